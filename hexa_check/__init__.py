@@ -1,0 +1,45 @@
+"""hexa-check: offline trajectory validator for the Hexa parallel robot.
+
+Public API (SI units: m, rad, s)::
+
+    import hexa_check
+    robot = hexa_check.load_robot("hexa")            # or a path to a robot file
+    I = hexa_check.singularity_index(robot, poses)   # poses (N, 6) -> I (N,) [m]
+
+Heavy modules (numba kernels, Pinocchio, TOPP-RA) load on first use, not on import.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+__version__ = "0.1.0"
+
+if TYPE_CHECKING:
+    import numpy as np
+    from numpy.typing import ArrayLike, NDArray
+
+    from hexa_check.robot.model import Robot
+
+__all__ = ["load_robot", "singularity_index", "__version__"]
+
+
+def load_robot(name_or_path: str) -> "Robot":
+    """A built-in robot by name (``"hexa"``) or a robot YAML file by path."""
+    from hexa_check.robot.loader import load_robot as _load
+
+    return _load(name_or_path)
+
+
+def singularity_index(robot: "Robot", poses: "ArrayLike") -> "NDArray[np.float64]":
+    """I = sqrt(lambda_min) [m], shape (N,), at SI poses [x y z roll pitch yaw] of shape (N, 6).
+
+    NaN where a pose is unreachable; 0 at a translational singularity.
+    """
+    from hexa_check.index.measure import singularity_index as _index
+
+    return _index(robot, poses)
+
+
+def __getattr__(name: str) -> Any:
+    raise AttributeError(f"module 'hexa_check' has no attribute {name!r}")

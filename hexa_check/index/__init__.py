@@ -1,0 +1,1 @@
+"""The power-inspired singularity index I = sqrt(lambda_min) (paper section 4)."""

@@ -1,0 +1,1 @@
+"""Kinematics of the Hexa: closed-form leg IK, Newton direct kinematics, Jacobians."""

@@ -1,0 +1,46 @@
+"""Roll-pitch-yaw rotations, vectorised: R = Rz(yaw) Ry(pitch) Rx(roll) (pinocchio.rpy convention)."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+
+def rpy_to_matrix(rpy: ArrayLike) -> NDArray[np.float64]:
+    """Rotation matrices, shape (..., 3, 3), from [roll, pitch, yaw] [rad], shape (..., 3)."""
+    rpy = np.asarray(rpy, dtype=float)
+    cr, sr = np.cos(rpy[..., 0]), np.sin(rpy[..., 0])
+    cp, sp = np.cos(rpy[..., 1]), np.sin(rpy[..., 1])
+    cy, sy = np.cos(rpy[..., 2]), np.sin(rpy[..., 2])
+    R = np.empty(rpy.shape[:-1] + (3, 3))
+    R[..., 0, 0] = cy * cp
+    R[..., 0, 1] = cy * sp * sr - sy * cr
+    R[..., 0, 2] = cy * sp * cr + sy * sr
+    R[..., 1, 0] = sy * cp
+    R[..., 1, 1] = sy * sp * sr + cy * cr
+    R[..., 1, 2] = sy * sp * cr - cy * sr
+    R[..., 2, 0] = -sp
+    R[..., 2, 1] = cp * sr
+    R[..., 2, 2] = cp * cr
+    return R
+
+
+def matrix_to_rpy(R: ArrayLike) -> NDArray[np.float64]:
+    """[roll, pitch, yaw] [rad], shape (..., 3), of rotation matrices (..., 3, 3); pitch in [-pi/2, pi/2]."""
+    R = np.asarray(R, dtype=float)
+    pitch = np.arcsin(np.clip(-R[..., 2, 0], -1.0, 1.0))
+    roll = np.arctan2(R[..., 2, 1], R[..., 2, 2])
+    yaw = np.arctan2(R[..., 1, 0], R[..., 0, 0])
+    return np.stack([roll, pitch, yaw], axis=-1)
+
+
+def angular_velocity_basis(rpy: ArrayLike) -> NDArray[np.float64]:
+    """E with omega = E @ d[roll, pitch, yaw]/dt, shape (..., 3, 3): columns Rz Ry x, Rz y, z."""
+    rpy = np.asarray(rpy, dtype=float)
+    cp, sp = np.cos(rpy[..., 1]), np.sin(rpy[..., 1])
+    cy, sy = np.cos(rpy[..., 2]), np.sin(rpy[..., 2])
+    E = np.zeros(rpy.shape[:-1] + (3, 3))
+    E[..., 0, 0], E[..., 1, 0], E[..., 2, 0] = cy * cp, sy * cp, -sp
+    E[..., 0, 1], E[..., 1, 1] = -sy, cy
+    E[..., 2, 2] = 1.0
+    return E

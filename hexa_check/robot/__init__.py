@@ -1,0 +1,1 @@
+"""Robot descriptions: the model, the YAML loader, the built-in robots."""

@@ -1,0 +1,133 @@
+"""The robot description as hexa-check uses it: SI arrays, frozen.
+
+Conventions (DOMAIN.md): base frame at the centre of the base plane, +z from the base towards
+the platform; leg i has base joint A_i, unit drive axis u_i, arm plane spanned by e1_i (arm
+direction at q = 0) and e2_i = u_i x e1_i, arm length a_i, rod length l_i and platform joint
+c_i (platform frame). Elbow B_i = A_i + a_i (cos q_i e1_i + sin q_i e2_i).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+
+
+class Geometry(NamedTuple):
+    """Plain arrays for the numerical kernels, all SI, leg-major."""
+
+    base_joints: FloatArray  #: A_i, shape (6, 3) [m]
+    drive_axes: FloatArray  #: u_i, shape (6, 3), unit
+    arm_zero: FloatArray  #: e1_i, shape (6, 3), unit, perpendicular to u_i
+    arm_normal: FloatArray  #: e2_i = u_i x e1_i, shape (6, 3)
+    arm_lengths: FloatArray  #: a_i, shape (6,) [m]
+    rod_lengths: FloatArray  #: l_i, shape (6,) [m]
+    platform_joints: FloatArray  #: c_i in the platform frame, shape (6, 3) [m]
+    elbow_branch: float  #: sign in q = atan2(Q, P) + sign * acos(K / sqrt(P^2 + Q^2))
+
+
+@dataclass(frozen=True)
+class AxisLimits:
+    """Per-actuator limits: velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3], each shape (6,)."""
+
+    velocity: FloatArray
+    acceleration: FloatArray
+    jerk: FloatArray
+
+
+@dataclass(frozen=True)
+class BodyInertia:
+    """A rigid body's mass [kg], centre of mass [m] (body frame) and inertia [kg m^2] about it."""
+
+    mass: float
+    com: FloatArray
+    inertia: FloatArray  #: shape (3, 3)
+
+
+@dataclass(frozen=True)
+class Dynamics:
+    """Optional masses for torque estimates (issue: sim backend)."""
+
+    platform: BodyInertia
+    arm: BodyInertia  #: arm frame: x along the arm
+    rod: BodyInertia  #: rod frame: x along the rod
+    payload: BodyInertia | None = None
+    torque_limits: FloatArray | None = None  #: [N m], shape (6,)
+
+
+@dataclass(frozen=True)
+class Robot:
+    """A Hexa-type 6-RUS robot. Every array is SI and read-only."""
+
+    name: str
+    source: str  #: where the numbers come from
+    file: str  #: the robot file, or ``builtin:NAME``
+    geometry: Geometry
+    home_pose: FloatArray  #: [x y z roll pitch yaw], shape (6,) [m, rad]
+    joint_limits: FloatArray  #: active joint range, shape (6, 2) [rad]
+    universal_cone_axes: FloatArray  #: cone axis in the arm frame [x_arm, u, x_arm x u], shape (6, 3)
+    universal_cone_half_angle: float  #: [rad]
+    spherical_cone_axes: FloatArray  #: cone axis in the platform frame, shape (6, 3)
+    spherical_cone_half_angle: float  #: [rad]
+    motion_limits: AxisLimits
+    braking_limits: AxisLimits  #: velocity entry unused by a stop; acceleration and jerk used
+    rate_hz: float  #: controller rate [Hz]
+    stop_threshold_m: float  #: supervisor stops the robot when I falls to this [m]
+    release_threshold_m: float  #: escape ends when I reaches this [m]
+    escape_linear_speed: float  #: escape speed cap for x, y, z [m/s]
+    escape_angular_speed: float  #: escape speed cap for roll, pitch, yaw [rad/s]
+    escape_locks: tuple[str, ...] = ()  #: pose components locked during escape, e.g. ("z",)
+    description: str = ""
+    dynamics: Dynamics | None = None
+    line_of: dict[str, int] = field(default_factory=dict, compare=False, repr=False)
+
+    @property
+    def period_s(self) -> float:
+        """Controller period [s]."""
+        return 1.0 / self.rate_hz
+
+    def as_json(self) -> dict[str, object]:
+        """The robot's SI description for ``robot show --json``."""
+        g = self.geometry
+        return {
+            "name": self.name,
+            "source": self.source,
+            "file": self.file,
+            "base_joints": g.base_joints.tolist(),
+            "drive_axes": g.drive_axes.tolist(),
+            "arm_zero_directions": g.arm_zero.tolist(),
+            "arm_lengths": g.arm_lengths.tolist(),
+            "rod_lengths": g.rod_lengths.tolist(),
+            "platform_joints": g.platform_joints.tolist(),
+            "elbow_branch": int(g.elbow_branch),
+            "home_pose": self.home_pose.tolist(),
+            "joint_limits": self.joint_limits.tolist(),
+            "universal_cone_half_angle": self.universal_cone_half_angle,
+            "spherical_cone_half_angle": self.spherical_cone_half_angle,
+            "motion_limits": _limits_json(self.motion_limits),
+            "braking_limits": _limits_json(self.braking_limits),
+            "stop_threshold": self.stop_threshold_m,
+            "release_threshold": self.release_threshold_m,
+            "rate_hz": self.rate_hz,
+            "escape": {
+                "linear_speed": self.escape_linear_speed,
+                "angular_speed": self.escape_angular_speed,
+                "lock": list(self.escape_locks),
+            },
+            "units": {"length": "m", "angle": "rad", "time": "s"},
+        }
+
+
+def _limits_json(limits: AxisLimits) -> dict[str, list[float]]:
+    return {
+        "velocity": limits.velocity.tolist(),
+        "acceleration": limits.acceleration.tolist(),
+        "jerk": limits.jerk.tolist(),
+    }
+
+
+POSE_AXES = ("x", "y", "z", "roll", "pitch", "yaw")

@@ -1,0 +1,69 @@
+"""Units at the file boundary: everything inside hexa-check is SI (m, rad, s).
+
+Conversion happens once, when a file or an option is read (see STYLE.md).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from hexa_check.errors import InputError
+
+LENGTH_UNITS_M = {"m": 1.0, "mm": 1e-3, "cm": 1e-2}
+ANGLE_UNITS_RAD = {"rad": 1.0, "deg": math.pi / 180.0}
+
+
+@dataclass(frozen=True)
+class Units:
+    """A length unit and an angle unit, e.g. ``Units("mm", "deg")``."""
+
+    length: str = "m"
+    angle: str = "rad"
+
+    @property
+    def length_to_m(self) -> float:
+        """Factor from the file's length unit to metres."""
+        return LENGTH_UNITS_M[self.length]
+
+    @property
+    def angle_to_rad(self) -> float:
+        """Factor from the file's angle unit to radians."""
+        return ANGLE_UNITS_RAD[self.angle]
+
+    def pose_to_si(self, pose: list[float] | tuple[float, ...]) -> list[float]:
+        """[x y z roll pitch yaw] in these units -> SI [m m m rad rad rad]."""
+        k, r = self.length_to_m, self.angle_to_rad
+        return [pose[0] * k, pose[1] * k, pose[2] * k, pose[3] * r, pose[4] * r, pose[5] * r]
+
+    def __str__(self) -> str:
+        return f"{self.length},{self.angle}"
+
+
+SI = Units("m", "rad")
+
+
+def make_units(length: object, angle: object, file: str | None = None, line: int | None = None) -> Units:
+    """Validate unit names and build :class:`Units`; raise :class:`InputError` otherwise."""
+    if length not in LENGTH_UNITS_M:
+        raise InputError(
+            f"unknown length unit {length!r}, expected one of {', '.join(LENGTH_UNITS_M)}", file, line
+        )
+    if angle not in ANGLE_UNITS_RAD:
+        raise InputError(
+            f"unknown angle unit {angle!r}, expected one of {', '.join(ANGLE_UNITS_RAD)}", file, line
+        )
+    return Units(str(length), str(angle))
+
+
+def parse_units_option(text: str) -> Units:
+    """Parse a ``--units`` option such as ``mm,deg`` or ``m,rad`` (order free)."""
+    parts = [p.strip() for p in text.split(",") if p.strip()]
+    length = next((p for p in parts if p in LENGTH_UNITS_M), None)
+    angle = next((p for p in parts if p in ANGLE_UNITS_RAD), None)
+    unknown = [p for p in parts if p not in LENGTH_UNITS_M and p not in ANGLE_UNITS_RAD]
+    if unknown or length is None or angle is None or len(parts) != 2:
+        raise InputError(
+            f"--units {text!r}: expected a length and an angle unit, e.g. 'mm,deg' or 'm,rad'"
+        )
+    return Units(length, angle)

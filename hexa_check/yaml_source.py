@@ -1,0 +1,262 @@
+"""YAML with line numbers: every mapping and list remembers where its items stand.
+
+Loading is bounded (file size, node count, nesting depth) so that huge files and alias
+bombs end in a clear :class:`~hexa_check.errors.InputError`, never in exhausted memory.
+Duplicate keys are rejected (PyYAML would silently keep the last one).
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+from hexa_check.errors import InputError
+
+MAX_FILE_BYTES = 64 * 1024 * 1024
+MAX_NODES = 5_000_000
+MAX_DEPTH = 64
+
+
+class LocatedDict(dict):  # type: ignore[type-arg]
+    """A mapping loaded from YAML; ``line`` of the mapping, ``key_lines[key]`` of each key."""
+
+    file: str
+    line: int
+    key_lines: dict[str, int]
+
+
+class LocatedList(list):  # type: ignore[type-arg]
+    """A sequence loaded from YAML; ``line`` of the sequence, ``item_lines[i]`` of each item."""
+
+    file: str
+    line: int
+    item_lines: list[int]
+
+
+def read_text(path: str | Path, what: str = "file") -> str:
+    """Read a UTF-8 text file with the size bound, as an :class:`InputError` on failure."""
+    path = Path(path)
+    try:
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise InputError(
+                f"{what} is {size / 2**20:.0f} MiB, expected at most {MAX_FILE_BYTES // 2**20} MiB",
+                path,
+            )
+        raw = path.read_bytes()
+    except IsADirectoryError:
+        raise InputError(f"is a directory, expected a {what}", path) from None
+    except FileNotFoundError:
+        raise InputError(f"no such {what}", path) from None
+    except PermissionError:
+        raise InputError(f"cannot read {what}: permission denied", path) from None
+    except OSError as exc:
+        raise InputError(f"cannot read {what}: {exc.strerror}", path) from None
+    if b"\x00" in raw:
+        raise InputError(f"binary data, expected a text {what}", path, 1)
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise InputError(f"not UTF-8 text, expected a text {what}", path, line) from None
+
+
+def load_yaml(path: str | Path, what: str = "YAML file") -> Any:
+    """Load one YAML document from ``path`` into located dicts and lists."""
+    return load_yaml_text(read_text(path, what), str(path))
+
+
+def load_yaml_text(text: str, file: str) -> Any:
+    """Load one YAML document from ``text``; ``file`` names it in errors."""
+    import yaml
+
+    loader_cls = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    if not text.strip():
+        raise InputError("empty file, expected a YAML mapping", file, 1)
+    try:
+        node = yaml.compose(text, Loader=loader_cls)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = mark.line + 1 if mark is not None else None
+        problem = exc.problem or exc.context or "malformed YAML"
+        raise InputError(f"malformed YAML: {problem}", file, line) from None
+    except yaml.YAMLError as exc:
+        raise InputError(f"malformed YAML: {exc}", file) from None
+    if node is None:
+        raise InputError("empty document, expected a YAML mapping", file, 1)
+    builder = _Builder(file, loader_cls(""))
+    return builder.build(node, 0)
+
+
+class _Builder:
+    def __init__(self, file: str, loader: Any):
+        self.file = file
+        self.loader = loader
+        self.count = 0
+
+    def build(self, node: Any, depth: int) -> Any:
+        import yaml
+
+        self.count += 1
+        line = node.start_mark.line + 1
+        if self.count > MAX_NODES:
+            raise InputError(
+                f"more than {MAX_NODES} YAML nodes (aliases expanded), expected a bounded file",
+                self.file,
+                line,
+            )
+        if depth > MAX_DEPTH:
+            raise InputError(f"nesting deeper than {MAX_DEPTH} levels", self.file, line)
+        if isinstance(node, yaml.MappingNode):
+            out = LocatedDict()
+            out.file, out.line, out.key_lines = self.file, line, {}
+            for key_node, value_node in node.value:
+                if key_node.tag == "tag:yaml.org,2002:merge":
+                    raise InputError("YAML merge keys (<<) are not supported", self.file, line)
+                key = self.build(key_node, depth + 1)
+                if not isinstance(key, str):
+                    raise InputError(f"key {key!r} is not a string", self.file, key_node.start_mark.line + 1)
+                if key in out:
+                    raise InputError(
+                        f"duplicate key {key!r} (first on line {out.key_lines[key]})",
+                        self.file,
+                        key_node.start_mark.line + 1,
+                    )
+                out[key] = self.build(value_node, depth + 1)
+                out.key_lines[key] = key_node.start_mark.line + 1
+            return out
+        if isinstance(node, yaml.SequenceNode):
+            seq = LocatedList()
+            seq.file, seq.line, seq.item_lines = self.file, line, []
+            for item in node.value:
+                seq.append(self.build(item, depth + 1))
+                seq.item_lines.append(item.start_mark.line + 1)
+            return seq
+        try:
+            return self.loader.construct_object(node, deep=True)
+        except Exception as exc:  # a constructor error is a malformed scalar
+            raise InputError(f"cannot read value {node.value!r}: {exc}", self.file, line) from None
+
+
+# --- typed accessors -------------------------------------------------------------------
+
+
+def line_of(container: Any, key: str | int | None = None) -> int | None:
+    """The line of ``container[key]`` (or of the container), when known."""
+    if isinstance(container, LocatedDict):
+        if key is None:
+            return container.line
+        return container.key_lines.get(str(key), container.line)
+    if isinstance(container, LocatedList):
+        if isinstance(key, int) and 0 <= key < len(container.item_lines):
+            return container.item_lines[key]
+        return container.line
+    return None
+
+
+def file_of(container: Any, default: str | None = None) -> str | None:
+    """The file a located container was loaded from."""
+    return getattr(container, "file", default)
+
+
+def require_mapping(value: Any, what: str, file: str | None, line: int | None) -> LocatedDict:
+    """``value`` must be a mapping."""
+    if not isinstance(value, dict):
+        raise InputError(f"{what}: expected a mapping, got {_kind(value)}", file, line)
+    if not isinstance(value, LocatedDict):
+        located = LocatedDict(value)
+        located.file, located.line, located.key_lines = file or "", line or 0, {}
+        return located
+    return value
+
+
+def check_keys(
+    mapping: LocatedDict, what: str, required: Iterable[str], optional: Iterable[str] = ()
+) -> None:
+    """Reject unknown keys (with a "did you mean") and report missing required ones."""
+    required = list(required)
+    allowed = required + list(optional)
+    for key in mapping:
+        if key not in allowed:
+            hint = difflib.get_close_matches(key, allowed, n=1)
+            suggestion = f"; did you mean {hint[0]!r}?" if hint else f"; expected one of {', '.join(allowed)}"
+            raise InputError(f"{what}: unknown key {key!r}{suggestion}", mapping.file, line_of(mapping, key))
+    for key in required:
+        if key not in mapping:
+            raise InputError(f"{what}: missing key {key!r}", mapping.file, mapping.line)
+
+
+def get_number(
+    mapping: LocatedDict,
+    key: str,
+    what: str,
+    *,
+    minimum: float | None = None,
+    maximum: float | None = None,
+    strict_min: bool = False,
+    default: float | None = None,
+) -> float:
+    """A finite number ``mapping[key]`` inside the given bounds."""
+    if key not in mapping:
+        if default is None:
+            raise InputError(f"{what}: missing key {key!r}", mapping.file, mapping.line)
+        return default
+    return as_number(
+        mapping[key],
+        f"{what}.{key}",
+        mapping.file,
+        line_of(mapping, key),
+        minimum=minimum,
+        maximum=maximum,
+        strict_min=strict_min,
+    )
+
+
+def as_number(
+    value: Any,
+    what: str,
+    file: str | None,
+    line: int | None,
+    *,
+    minimum: float | None = None,
+    maximum: float | None = None,
+    strict_min: bool = False,
+) -> float:
+    """``value`` as a finite float inside the given bounds, else :class:`InputError`."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise InputError(f"{what}: expected a number, got {_kind(value)}", file, line)
+    number = float(value)
+    if not math.isfinite(number):
+        raise InputError(f"{what}: expected a finite number, got {value}", file, line)
+    if minimum is not None and (number < minimum or (strict_min and number <= minimum)):
+        relation = ">" if strict_min else ">="
+        raise InputError(f"{what}: expected a number {relation} {minimum:g}, got {number:g}", file, line)
+    if maximum is not None and number > maximum:
+        raise InputError(f"{what}: expected a number <= {maximum:g}, got {number:g}", file, line)
+    return number
+
+
+def as_vector(value: Any, size: int, what: str, file: str | None, line: int | None) -> list[float]:
+    """``value`` as a list of ``size`` finite numbers."""
+    if not isinstance(value, list) or len(value) != size:
+        got = f"{len(value)} items" if isinstance(value, list) else _kind(value)
+        raise InputError(f"{what}: expected a list of {size} numbers, got {got}", file, line)
+    lines = value.item_lines if isinstance(value, LocatedList) else [line] * size
+    return [as_number(v, f"{what}[{i}]", file, lines[i] or line) for i, v in enumerate(value)]
+
+
+def _kind(value: Any) -> str:
+    if value is None:
+        return "nothing"
+    if isinstance(value, bool):
+        return f"a boolean ({value})"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, str):
+        return f"the text {value!r}" if len(value) < 40 else "a text"
+    return f"{value!r}"
