@@ -219,7 +219,12 @@ def _paired_layout(geo: LocatedDict, units: Units, file: str) -> tuple[np.ndarra
             file,
             layout.line,
         )
-    return base_a, np.array(axes), np.array(zero), plat_a[order]
+    return tuple(_zero_tiny(x) for x in (base_a, np.array(axes), np.array(zero), plat_a[order]))
+
+
+def _zero_tiny(array: np.ndarray) -> np.ndarray:
+    """Round the 1e-17 leftovers of cos/sin at multiples of 90 deg to exact zeros."""
+    return np.where(np.abs(array) < 1e-15, 0.0, array)
 
 
 def _half_angle(limits: LocatedDict, key: str, units: Units, file: str) -> float:

@@ -1,0 +1,82 @@
+"""Index throughput on one core against the literal per-sample M^-1 D form, plus peak memory.
+
+Run with ``make bench``. Every figure is measured in this run; ratios compare two timings
+taken here, on this machine.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+
+import resource  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+import hexa_check  # noqa: E402
+from hexa_check.index.literal import literal_lambdas  # noqa: E402
+from hexa_check.index.measure import index_detail, index_with_status  # noqa: E402
+
+
+def random_poses(n: int, seed: int = 7) -> np.ndarray:
+    """Poses around the workspace centre [m, rad], shape (n, 6)."""
+    rng = np.random.default_rng(seed)
+    return np.column_stack(
+        [rng.uniform(-0.1, 0.1, (n, 2)), rng.uniform(0.3, 0.55, n), rng.uniform(-0.4, 0.4, (n, 3))]
+    )
+
+
+def best_of(fn, repeats: int) -> float:  # type: ignore[no-untyped-def]
+    """Smallest wall time of ``repeats`` calls [s]."""
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def help_time() -> float:
+    """Best wall time of ``hexa-check --help`` over five runs [s]."""
+    exe = os.path.join(os.path.dirname(sys.executable), "hexa-check")
+    times = []
+    for _ in range(5):
+        start = time.perf_counter()
+        subprocess.run([exe, "--help"], check=True, capture_output=True)
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def main() -> None:
+    robot = hexa_check.load_robot("hexa")
+    n = 1_000_000
+    poses = random_poses(n)
+    index_with_status(robot, poses[:10])  # load the compiled kernels
+    index_detail(robot, poses[:10])
+    t_index = best_of(lambda: index_with_status(robot, poses), 3)
+    t_grad = best_of(lambda: index_detail(robot, poses, gradient=True), 3)
+    n_lit = 3000
+    lit_poses = poses[:n_lit]
+    t_lit = best_of(lambda: [literal_lambdas(robot, p) for p in lit_poses], 1)
+    per_lit = t_lit / n_lit
+    per_index = t_index / n
+    per_grad = t_grad / n
+    peak_mib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print("hexa-check index benchmark (one core)")
+    print(f"  I alone          {n / t_index / 1e6:6.2f} M poses/s   ({per_index * 1e9:6.0f} ns/pose)   target >= 3 M/s")
+    print(f"  I with gradient  {n / t_grad / 1e6:6.2f} M poses/s   ({per_grad * 1e9:6.0f} ns/pose)   target >= 1 M/s")
+    print(f"  literal M^-1 D   {1 / per_lit / 1e3:6.2f} k poses/s   ({per_lit * 1e6:6.1f} us/pose, {n_lit} poses)")
+    print(f"  ratio I / literal          {per_lit / per_index:7.0f}x   target >= 300x")
+    print(f"  ratio I+grad / literal     {per_lit / per_grad:7.0f}x")
+    print(f"  peak RSS                   {peak_mib:7.0f} MiB ({n} poses)")
+    print(f"  hexa-check --help          {help_time() * 1e3:7.0f} ms    target < 300 ms")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1 @@
+"""The ``hexa-check`` command line: one module per command, loaded on demand."""

@@ -1,0 +1,105 @@
+"""Entry point: a click group whose commands are imported only when called (fast ``--help``)."""
+
+from __future__ import annotations
+
+import importlib
+import os
+import sys
+from typing import Any
+
+import click
+
+from hexa_check import __version__
+from hexa_check.errors import HexaCheckError
+from hexa_check.exit_codes import ExitCode
+
+# command name -> (module, attribute, one-line help shown by --help without importing it)
+COMMANDS: dict[str, tuple[str, str, str]] = {
+    "validate": ("hexa_check.cli.validate_cmd", "validate", "Check trajectory files: index, braking, limits (CI gate)."),
+    "inspect": ("hexa_check.cli.inspect_cmd", "inspect", "The singularity index and leg state at one or more poses."),
+    "robot": ("hexa_check.cli.robot_cmd", "robot", "Show a robot description or export its URDF."),
+    "schema": ("hexa_check.cli.schema_cmd", "schema", "Print the JSON Schema of trajectory files."),
+}
+
+
+class LazyGroup(click.Group):
+    """A group that imports a command's module the first time the command is used."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return [name for name in COMMANDS if _available(name)]
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name not in COMMANDS or not _available(cmd_name):
+            return None
+        module, attribute, _ = COMMANDS[cmd_name]
+        command: click.Command = getattr(importlib.import_module(module), attribute)
+        return command
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        rows = [(name, COMMANDS[name][2]) for name in self.list_commands(ctx)]
+        with formatter.section("Commands"):
+            formatter.write_dl(rows)
+
+
+def _available(name: str) -> bool:
+    module = COMMANDS[name][0]
+    return importlib.util.find_spec(module) is not None
+
+
+@click.group(
+    cls=LazyGroup,
+    context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100},
+    epilog="""\b
+Examples:
+  hexa-check inspect --pose 0 0 400 0 25 0 --units mm,deg
+  hexa-check validate trajectories/*.yaml --format json -o reports/result.json
+  hexa-check robot show --robot hexa
+
+Exit codes: 0 safe, 1 findings (unsafe), 2 usage, input or internal error.""",
+)
+@click.version_option(__version__, prog_name="hexa-check")
+def cli() -> None:
+    """hexa-check: offline trajectory validator for the Hexa parallel robot.
+
+    Samples the power-inspired singularity index I = sqrt(lambda_min) [m] along a programme at
+    the controller rate and flags every stretch where the robot falls below the stop threshold
+    (0.029 m) or could not brake in time.
+    """
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; return (and exit with) an :class:`ExitCode`."""
+    code = run(argv)
+    sys.exit(int(code))
+
+
+def run(argv: list[str] | None = None) -> int:
+    """Run the command line and return the exit code without exiting (tests use this)."""
+    try:
+        result: Any = cli.main(args=argv, prog_name="hexa-check", standalone_mode=False)
+    except HexaCheckError as exc:
+        click.echo(f"hexa-check: {exc}", err=True)
+        return ExitCode.ERROR
+    except click.exceptions.Exit as exc:
+        return int(exc.exit_code)
+    except click.Abort:
+        click.echo("hexa-check: aborted", err=True)
+        return ExitCode.ERROR
+    except click.ClickException as exc:
+        exc.show()
+        return ExitCode.ERROR
+    except BrokenPipeError:
+        return ExitCode.ERROR
+    except Exception as exc:  # anything else is our bug: say so, in one line
+        if os.environ.get("HEXA_CHECK_DEBUG"):
+            raise
+        click.echo(
+            f"hexa-check: internal error: {type(exc).__name__}: {exc} (set HEXA_CHECK_DEBUG=1 for a traceback)",
+            err=True,
+        )
+        return ExitCode.ERROR
+    return int(result) if isinstance(result, int) else ExitCode.SAFE
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,88 @@
+"""``hexa-check robot``: show a robot description, export its URDF."""
+
+from __future__ import annotations
+
+import json
+
+import click
+import numpy as np
+
+from hexa_check.cli.options import json_option, robot_option
+from hexa_check.exit_codes import ExitCode
+
+
+@click.group()
+def robot() -> None:
+    """Robot descriptions: built-in ones by name (hexa) or your own YAML file."""
+
+
+@robot.command(epilog="Example:\n\n  hexa-check robot show --robot hexa --json")
+@robot_option
+@json_option
+def show(robot_ref: str, as_json: bool) -> int:
+    """Print the robot's geometry, limits and thresholds (JSON in SI units)."""
+    from hexa_check.robot.loader import load_robot
+
+    model = load_robot(robot_ref)
+    if as_json:
+        click.echo(json.dumps(model.as_json(), indent=2))
+        return ExitCode.SAFE
+    from rich.table import Table
+
+    from hexa_check.cli.console import make_console
+    from hexa_check.index.measure import singularity_index
+
+    console = make_console()
+    console.print(f"[bold]{model.name}[/]  {model.description}")
+    console.print(f"file: {model.file}\nsource: {model.source}")
+    g = model.geometry
+    table = Table(header_style="bold")
+    for column in ("leg", "base joint A \\[m]", "drive axis u", "arm \\[m]", "rod \\[m]", "platform joint c \\[m]", "q limits \\[deg]"):
+        table.add_column(column, justify="right")
+    for i in range(6):
+        table.add_row(
+            str(i + 1),
+            _vec(g.base_joints[i]),
+            _vec(g.drive_axes[i], 3),
+            f"{g.arm_lengths[i]:.4g}",
+            f"{g.rod_lengths[i]:.4g}",
+            _vec(g.platform_joints[i]),
+            f"{np.degrees(model.joint_limits[i, 0]):.0f}..{np.degrees(model.joint_limits[i, 1]):.0f}",
+        )
+    console.print(table)
+    home_index = float(singularity_index(model, model.home_pose)[0])
+    m, b = model.motion_limits, model.braking_limits
+    console.print(
+        f"elbow branch {int(g.elbow_branch):+d}   home {_vec(model.home_pose)} (I = {home_index:.4f} m)\n"
+        f"thresholds: stop {model.stop_threshold_m} m, release {model.release_threshold_m} m   controller {model.rate_hz:g} Hz\n"
+        f"motion limits: {np.degrees(m.velocity).max():.0f} deg/s, {np.degrees(m.acceleration).max():.0f} deg/s^2, "
+        f"{np.degrees(m.jerk).max():.0f} deg/s^3\n"
+        f"braking limits: {np.degrees(b.acceleration).max():.0f} deg/s^2, {np.degrees(b.jerk).max():.0f} deg/s^3\n"
+        f"passive cones: universal {np.degrees(model.universal_cone_half_angle):.0f} deg, "
+        f"spherical {np.degrees(model.spherical_cone_half_angle):.0f} deg"
+    )
+    return ExitCode.SAFE
+
+
+@robot.command(epilog="Example:\n\n  hexa-check robot urdf -o hexa.urdf")
+@robot_option
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE instead of stdout.")
+def urdf(robot_ref: str, output: str | None) -> int:
+    """Export the open-tree URDF; the five loop closures are listed in its header comment."""
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.robot.urdf import urdf_text
+
+    model = load_robot(robot_ref)
+    text = urdf_text(model)
+    if output:
+        from hexa_check.atomic import write_text_atomic
+
+        write_text_atomic(output, text)
+        click.echo(f"wrote {output}", err=True)
+    else:
+        click.echo(text, nl=False)
+    return ExitCode.SAFE
+
+
+def _vec(v: np.ndarray, digits: int = 4) -> str:
+    return "[" + " ".join(f"{x:.{digits}g}" for x in v) + "]"

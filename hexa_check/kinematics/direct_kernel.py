@@ -1,0 +1,154 @@
+"""Compiled Newton iteration for the direct kinematics (joint angles -> platform pose).
+
+Residual per leg: f_i(p) = (|C_i(p) - B_i(q_i)|^2 - l_i^2) / (2 l_i) [m]; Jacobian
+df_i/dp_k = (C_i - B_i) . dC_i/dp_k / l_i, with dC_i/dp_k = e_k for x, y, z and
+omega_k x (C_i - t) for roll, pitch, yaw (omega_k: columns Rz Ry x, Rz y, z).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from hexa_check.kinematics.kernels import _FAST, _inline, _rotation
+
+DK_OK = 0
+DK_NOT_CONVERGED = 5  #: Newton did not reach the tolerance in the allowed iterations
+DK_BRANCH_JUMP = 6  #: converged, but on another assembly mode than the previous sample
+DK_NOT_FINITE = 4  #: joint angles hold NaN or infinity
+
+
+@_inline
+def _solve6(J, f, dx):  # type: ignore[no-untyped-def]
+    """Solve J dx = -f (6x6) by Gaussian elimination with partial pivoting; J and f are destroyed.
+
+    Returns the determinant of J (0 when singular).
+    """
+    det = 1.0
+    for col in range(6):
+        piv = col
+        for r in range(col + 1, 6):
+            if abs(J[r, col]) > abs(J[piv, col]):
+                piv = r
+        if J[piv, col] == 0.0:
+            return 0.0
+        if piv != col:
+            det = -det
+            for k in range(6):
+                J[col, k], J[piv, k] = J[piv, k], J[col, k]
+            f[col], f[piv] = f[piv], f[col]
+        det *= J[col, col]
+        for r in range(col + 1, 6):
+            factor = J[r, col] / J[col, col]
+            for k in range(col, 6):
+                J[r, k] -= factor * J[col, k]
+            f[r] -= factor * f[col]
+    for r in range(5, -1, -1):
+        acc = -f[r]
+        for k in range(r + 1, 6):
+            acc -= J[r, k] * dx[k]
+        dx[r] = acc / J[r, r]
+    return det
+
+
+@njit(cache=True, error_model="numpy", fastmath=_FAST)
+def direct_kernel(  # type: ignore[no-untyped-def]
+    joints, guess, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_residual
+):
+    """Direct kinematics of every row of ``joints`` (N, 6) [rad], warm-started sample to sample.
+
+    The first sample starts from ``guess`` (6,); each later one from the linear extrapolation
+    of the two before. A sample whose Newton iteration fails keeps NaN and restarts the next
+    one from ``guess``. ``out_residual`` holds max_i |f_i| [m].
+    """
+    J = np.empty((6, 6))
+    f = np.empty(6)
+    dx = np.empty(6)
+    B = np.empty((6, 3))
+    p = np.empty(6)
+    prev_sign = 0.0
+    n_ok = 0  # consecutive converged samples before this one
+    for n in range(joints.shape[0]):
+        finite = True
+        for i in range(6):
+            finite = finite and math.isfinite(joints[n, i])
+        if not finite:
+            out_poses[n, :] = np.nan
+            out_status[n] = DK_NOT_FINITE
+            out_residual[n] = np.nan
+            n_ok = 0
+            continue
+        for i in range(6):
+            cq, sq = math.cos(joints[n, i]), math.sin(joints[n, i])
+            for r in range(3):
+                B[i, r] = A[i, r] + a[i] * (cq * E1[i, r] + sq * E2[i, r])
+        if n_ok == 0:
+            for k in range(6):
+                p[k] = guess[k]
+        elif n_ok == 1:
+            for k in range(6):
+                p[k] = out_poses[n - 1, k]
+        else:
+            for k in range(6):
+                p[k] = 2.0 * out_poses[n - 1, k] - out_poses[n - 2, k]
+        converged = False
+        det = 0.0
+        residual = np.inf
+        for _ in range(max_iter):
+            R = _rotation(p[3], p[4], p[5])
+            cth, sth = math.cos(p[4]), math.sin(p[4])
+            cph, sph = math.cos(p[5]), math.sin(p[5])
+            o = ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
+            residual = 0.0
+            for i in range(6):
+                r0 = R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
+                r1 = R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2]
+                r2 = R[6] * c[i, 0] + R[7] * c[i, 1] + R[8] * c[i, 2]
+                g0, g1, g2 = p[0] + r0 - B[i, 0], p[1] + r1 - B[i, 1], p[2] + r2 - B[i, 2]
+                f[i] = (g0 * g0 + g1 * g1 + g2 * g2 - l[i] * l[i]) / (2.0 * l[i])
+                residual = max(residual, abs(f[i]))
+                J[i, 0], J[i, 1], J[i, 2] = g0 / l[i], g1 / l[i], g2 / l[i]
+                for k in range(3):
+                    ok0, ok1, ok2 = o[k]
+                    d0 = ok1 * r2 - ok2 * r1
+                    d1 = ok2 * r0 - ok0 * r2
+                    d2 = ok0 * r1 - ok1 * r0
+                    J[i, 3 + k] = (g0 * d0 + g1 * d1 + g2 * d2) / l[i]
+            if not residual < 1e3:  # diverged (or NaN)
+                break
+            det = _solve6(J, f, dx)
+            if det == 0.0:
+                break
+            step = 0.0
+            for k in range(6):
+                p[k] += dx[k]
+                step = max(step, abs(dx[k]))
+            if residual < tol_m and step < 1e3 * tol_m:
+                converged = True
+                break
+        if not converged:
+            out_poses[n, :] = np.nan
+            out_status[n] = DK_NOT_CONVERGED
+            out_residual[n] = residual
+            n_ok = 0
+            prev_sign = 0.0
+            continue
+        for k in range(6):
+            out_poses[n, k] = p[k]
+        out_residual[n] = residual
+        sign = 1.0 if det > 0.0 else -1.0
+        status = DK_OK
+        if prev_sign != 0.0 and sign != prev_sign:
+            status = DK_BRANCH_JUMP
+        if n_ok >= 2:  # a step much longer than the one before: another assembly mode
+            step, before = 0.0, 0.0
+            for k in range(6):
+                step = max(step, abs(p[k] - out_poses[n - 1, k]))
+                before = max(before, abs(out_poses[n - 1, k] - out_poses[n - 2, k]))
+            if step > jump_m + 3.0 * before:
+                status = DK_BRANCH_JUMP
+        out_status[n] = status
+        prev_sign = sign
+        n_ok += 1
