@@ -17,7 +17,10 @@ FloatArray = NDArray[np.float64]
 
 @dataclass(frozen=True)
 class LegSolution:
-    """The six legs at N poses (SI). Unreachable poses hold NaN."""
+    """The six legs at N poses (SI). Unreachable poses hold NaN in joints, elbows and rods.
+
+    Platform joints C_i = p + R c_i are finite wherever the pose is: they need no leg to close.
+    """
 
     poses: FloatArray  #: shape (N, 6) [m, rad]
     joints: FloatArray  #: active joint angles q, shape (N, 6) [rad], in (-pi, pi]

@@ -31,6 +31,10 @@ def matrix_to_rpy(R: ArrayLike) -> NDArray[np.float64]:
     pitch = np.arcsin(np.clip(-R[..., 2, 0], -1.0, 1.0))
     roll = np.arctan2(R[..., 2, 1], R[..., 2, 2])
     yaw = np.arctan2(R[..., 1, 0], R[..., 0, 0])
+    # gimbal lock (pitch = +-90 deg): only roll -+ yaw is defined; take yaw = 0
+    locked = np.hypot(R[..., 0, 0], R[..., 1, 0]) < 1e-12
+    roll = np.where(locked, np.arctan2(-R[..., 1, 2], R[..., 1, 1]), roll)
+    yaw = np.where(locked, 0.0, yaw)
     return np.stack([roll, pitch, yaw], axis=-1)
 
 

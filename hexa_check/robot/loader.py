@@ -161,7 +161,16 @@ def _geometry(doc: LocatedDict, units: Units, file: str) -> Geometry:
     else:
         raise InputError("geometry: expected either 'legs' (six legs) or 'paired_layout'", file, geo.line)
     normal = np.cross(axes, zero)
-    return Geometry(*(_frozen(x) for x in (base, axes, zero, normal, arms, rods, plat)), float(branch))
+    return Geometry(
+        base_joints=_frozen(base),
+        drive_axes=_frozen(axes),
+        arm_zero=_frozen(zero),
+        arm_normal=_frozen(normal),
+        arm_lengths=_frozen(arms),
+        rod_lengths=_frozen(rods),
+        platform_joints=_frozen(plat),
+        elbow_branch=float(branch),
+    )
 
 
 def _unit(leg: LocatedDict, key: str, i: int, file: str) -> np.ndarray:

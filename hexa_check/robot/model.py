@@ -69,7 +69,7 @@ class Robot:
     geometry: Geometry
     home_pose: FloatArray  #: [x y z roll pitch yaw], shape (6,) [m, rad]
     joint_limits: FloatArray  #: active joint range, shape (6, 2) [rad]
-    universal_cone_axes: FloatArray  #: cone axis in the arm frame [x_arm, u, x_arm x u], shape (6, 3)
+    universal_cone_axes: FloatArray  #: cone axis in the arm frame (x_arm, u x x_arm, u), shape (6, 3)
     universal_cone_half_angle: float  #: [rad]
     spherical_cone_axes: FloatArray  #: cone axis in the platform frame, shape (6, 3)
     spherical_cone_half_angle: float  #: [rad]
