@@ -45,11 +45,11 @@ SI = Units("m", "rad")
 
 def make_units(length: object, angle: object, file: str | None = None, line: int | None = None) -> Units:
     """Validate unit names and build :class:`Units`; raise :class:`InputError` otherwise."""
-    if length not in LENGTH_UNITS_M:
+    if not isinstance(length, str) or length not in LENGTH_UNITS_M:
         raise InputError(
             f"unknown length unit {length!r}, expected one of {', '.join(LENGTH_UNITS_M)}", file, line
         )
-    if angle not in ANGLE_UNITS_RAD:
+    if not isinstance(angle, str) or angle not in ANGLE_UNITS_RAD:
         raise InputError(
             f"unknown angle unit {angle!r}, expected one of {', '.join(ANGLE_UNITS_RAD)}", file, line
         )

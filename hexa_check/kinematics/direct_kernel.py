@@ -53,6 +53,60 @@ def _solve6(J, f, dx):  # type: ignore[no-untyped-def]
     return det
 
 
+@_inline
+def _newton(qrow, p, A, E1, E2, a, l, c, tol_m, max_iter, J, f, dx, B):  # type: ignore[no-untyped-def]
+    """Newton from pose p (6, updated in place) for joint angles qrow (6).
+
+    Returns (converged, det J at the solution, max |f_i| [m]). J, f, dx, B are scratch.
+    """
+    for i in range(6):
+        cq, sq = math.cos(qrow[i]), math.sin(qrow[i])
+        for r in range(3):
+            B[i, r] = A[i, r] + a[i] * (cq * E1[i, r] + sq * E2[i, r])
+    det = 0.0
+    residual = np.inf
+    for _ in range(max_iter):
+        R = _rotation(p[3], p[4], p[5])
+        cth, sth = math.cos(p[4]), math.sin(p[4])
+        cph, sph = math.cos(p[5]), math.sin(p[5])
+        o = ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
+        residual = 0.0
+        for i in range(6):
+            r0 = R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
+            r1 = R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2]
+            r2 = R[6] * c[i, 0] + R[7] * c[i, 1] + R[8] * c[i, 2]
+            g0, g1, g2 = p[0] + r0 - B[i, 0], p[1] + r1 - B[i, 1], p[2] + r2 - B[i, 2]
+            f[i] = (g0 * g0 + g1 * g1 + g2 * g2 - l[i] * l[i]) / (2.0 * l[i])
+            residual = max(residual, abs(f[i]))
+            J[i, 0], J[i, 1], J[i, 2] = g0 / l[i], g1 / l[i], g2 / l[i]
+            for k in range(3):
+                ok0, ok1, ok2 = o[k]
+                d0 = ok1 * r2 - ok2 * r1
+                d1 = ok2 * r0 - ok0 * r2
+                d2 = ok0 * r1 - ok1 * r0
+                J[i, 3 + k] = (g0 * d0 + g1 * d1 + g2 * d2) / l[i]
+        if not residual < 1e3:  # diverged (or NaN)
+            return False, 0.0, residual
+        det = _solve6(J, f, dx)
+        if det == 0.0:
+            return False, 0.0, residual
+        step = 0.0
+        for k in range(6):
+            p[k] += dx[k]
+            step = max(step, abs(dx[k]))
+        if residual < tol_m and step < 1e3 * tol_m:
+            return True, det, residual
+    return False, det, residual
+
+
+@_inline
+def _finite_row(qrow):  # type: ignore[no-untyped-def]
+    finite = True
+    for i in range(6):
+        finite = finite and math.isfinite(qrow[i])
+    return finite
+
+
 @njit(cache=True, error_model="numpy", fastmath=_FAST)
 def direct_kernel(  # type: ignore[no-untyped-def]
     joints, guess, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_residual
@@ -71,19 +125,12 @@ def direct_kernel(  # type: ignore[no-untyped-def]
     prev_sign = 0.0
     n_ok = 0  # consecutive converged samples before this one
     for n in range(joints.shape[0]):
-        finite = True
-        for i in range(6):
-            finite = finite and math.isfinite(joints[n, i])
-        if not finite:
+        if not _finite_row(joints[n]):
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_FINITE
             out_residual[n] = np.nan
             n_ok = 0
             continue
-        for i in range(6):
-            cq, sq = math.cos(joints[n, i]), math.sin(joints[n, i])
-            for r in range(3):
-                B[i, r] = A[i, r] + a[i] * (cq * E1[i, r] + sq * E2[i, r])
         if n_ok == 0:
             for k in range(6):
                 p[k] = guess[k]
@@ -93,51 +140,16 @@ def direct_kernel(  # type: ignore[no-untyped-def]
         else:
             for k in range(6):
                 p[k] = 2.0 * out_poses[n - 1, k] - out_poses[n - 2, k]
-        converged = False
-        det = 0.0
-        residual = np.inf
-        for _ in range(max_iter):
-            R = _rotation(p[3], p[4], p[5])
-            cth, sth = math.cos(p[4]), math.sin(p[4])
-            cph, sph = math.cos(p[5]), math.sin(p[5])
-            o = ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
-            residual = 0.0
-            for i in range(6):
-                r0 = R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
-                r1 = R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2]
-                r2 = R[6] * c[i, 0] + R[7] * c[i, 1] + R[8] * c[i, 2]
-                g0, g1, g2 = p[0] + r0 - B[i, 0], p[1] + r1 - B[i, 1], p[2] + r2 - B[i, 2]
-                f[i] = (g0 * g0 + g1 * g1 + g2 * g2 - l[i] * l[i]) / (2.0 * l[i])
-                residual = max(residual, abs(f[i]))
-                J[i, 0], J[i, 1], J[i, 2] = g0 / l[i], g1 / l[i], g2 / l[i]
-                for k in range(3):
-                    ok0, ok1, ok2 = o[k]
-                    d0 = ok1 * r2 - ok2 * r1
-                    d1 = ok2 * r0 - ok0 * r2
-                    d2 = ok0 * r1 - ok1 * r0
-                    J[i, 3 + k] = (g0 * d0 + g1 * d1 + g2 * d2) / l[i]
-            if not residual < 1e3:  # diverged (or NaN)
-                break
-            det = _solve6(J, f, dx)
-            if det == 0.0:
-                break
-            step = 0.0
-            for k in range(6):
-                p[k] += dx[k]
-                step = max(step, abs(dx[k]))
-            if residual < tol_m and step < 1e3 * tol_m:
-                converged = True
-                break
+        converged, det, residual = _newton(joints[n], p, A, E1, E2, a, l, c, tol_m, max_iter, J, f, dx, B)
+        out_residual[n] = residual
         if not converged:
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_CONVERGED
-            out_residual[n] = residual
             n_ok = 0
             prev_sign = 0.0
             continue
         for k in range(6):
             out_poses[n, k] = p[k]
-        out_residual[n] = residual
         sign = 1.0 if det > 0.0 else -1.0
         status = DK_OK
         if prev_sign != 0.0 and sign != prev_sign:
@@ -152,3 +164,39 @@ def direct_kernel(  # type: ignore[no-untyped-def]
         out_status[n] = status
         prev_sign = sign
         n_ok += 1
+
+
+@njit(cache=True, error_model="numpy", fastmath=_FAST)
+def direct_rows_kernel(  # type: ignore[no-untyped-def]
+    joints, guesses, guess_signs, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status
+):
+    """Direct kinematics of each row of ``joints`` (N, 6) from its own guess (N, 6), independently.
+
+    A solution farther than ``jump_m`` (largest component) from its guess, or whose det J sign
+    differs from ``guess_signs[n]`` (when non-zero), is reported as DK_BRANCH_JUMP.
+    """
+    J = np.empty((6, 6))
+    f = np.empty(6)
+    dx = np.empty(6)
+    B = np.empty((6, 3))
+    p = np.empty(6)
+    for n in range(joints.shape[0]):
+        if not _finite_row(joints[n]) or not _finite_row(guesses[n]):
+            out_poses[n, :] = np.nan
+            out_status[n] = DK_NOT_FINITE
+            continue
+        for k in range(6):
+            p[k] = guesses[n, k]
+        converged, det, residual = _newton(joints[n], p, A, E1, E2, a, l, c, tol_m, max_iter, J, f, dx, B)
+        if not converged:
+            out_poses[n, :] = np.nan
+            out_status[n] = DK_NOT_CONVERGED
+            continue
+        status = DK_OK
+        step = 0.0
+        for k in range(6):
+            out_poses[n, k] = p[k]
+            step = max(step, abs(p[k] - guesses[n, k]))
+        if step > jump_m or (guess_signs[n] != 0.0 and (det > 0.0) != (guess_signs[n] > 0.0)):
+            status = DK_BRANCH_JUMP
+        out_status[n] = status

@@ -377,3 +377,23 @@ def leg_kernel(poses, A, U, E1, E2, a, l, c, branch, out_q, out_elbows, out_join
             out_q[n, :] = np.nan
             out_elbows[n, :, :] = np.nan
             out_rods[n, :, :] = np.nan
+
+
+@_kernel
+def joints_kernel(poses, A, U, E1, E2, a, l, c, branch, out_q, out_status):  # type: ignore[no-untyped-def]
+    """Joint angles q (N, 6) [rad, in (-pi, pi]] only; NaN where unreachable."""
+    for n in range(poses.shape[0]):
+        pose = poses[n]
+        if not _pose_finite(pose):
+            out_status[n] = STATUS_NOT_FINITE
+            out_q[n, :] = np.nan
+            continue
+        R = _rotation(pose[3], pose[4], pose[5])
+        status = STATUS_OK
+        for i in range(6):
+            st, c0, c1, c2, s0, s1, s2, cq, sq = _leg(i, pose, R, A, E1, E2, a, l, c, branch)
+            status = max(status, st)
+            out_q[n, i] = math.atan2(sq, cq)
+        out_status[n] = status
+        if status == STATUS_UNREACHABLE:
+            out_q[n, :] = np.nan

@@ -61,7 +61,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         required=["version", "name", "units", "geometry", "elbow_branch", "home", "limits", "actuators"],
         optional=["description", "source", "controller", "supervision", "dynamics"],
     )
-    if doc["version"] != 1:
+    if doc["version"] != 1 or isinstance(doc["version"], bool):
         raise InputError(f"version: expected 1, got {doc['version']!r}", file, line_of(doc, "version"))
     units_map = require_mapping(doc["units"], "units", file, line_of(doc, "units"))
     check_keys(units_map, "units", required=["length", "angle"])

@@ -1,0 +1,1 @@
+"""Timing of the programmed moves: path geometry, jerk-limited path profiles (Ruckig)."""

@@ -1,0 +1,119 @@
+"""Geometry of the programmed moves: pose as a function of one path parameter u.
+
+- linear: position on the straight line, orientation by slerp, u = s in [0, 1];
+- samples: a cubic spline through explicit timed poses (rpy unwrapped), u = time [s];
+- hold (dwell): one pose.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.kinematics.rotation import matrix_to_rpy, rpy_to_matrix
+
+FloatArray = NDArray[np.float64]
+
+
+def _rotvec_of(R: FloatArray) -> FloatArray:
+    """Rotation vector (axis * angle) [rad] of one rotation matrix."""
+    cos_angle = np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0)
+    angle = float(np.arccos(cos_angle))
+    if angle < 1e-12:
+        return np.zeros(3)
+    if np.pi - angle < 1e-6:  # near 180 deg: axis from the symmetric part
+        B = (R + np.eye(3)) / 2.0
+        axis = np.sqrt(np.clip(np.diag(B), 0.0, None))
+        k = int(np.argmax(axis))
+        axis = B[k] / np.sqrt(B[k, k])
+        return axis / np.linalg.norm(axis) * angle
+    axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2.0 * np.sin(angle))
+    return axis * angle
+
+
+def _exp_so3(rotvecs: FloatArray) -> FloatArray:
+    """Rotation matrices (M, 3, 3) of rotation vectors (M, 3) (Rodrigues)."""
+    angle = np.linalg.norm(rotvecs, axis=-1)
+    safe = np.where(angle > 0, angle, 1.0)
+    k = rotvecs / safe[:, None]
+    K = np.zeros(rotvecs.shape[:-1] + (3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = k[:, 2], -k[:, 1], k[:, 0]
+    s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
+    return np.eye(3) + s * K + (1 - c) * (K @ K)
+
+
+@dataclass(frozen=True)
+class LinearPath:
+    """Straight line in position, slerp in orientation, from ``start`` to ``end`` [m, rad]."""
+
+    start: FloatArray
+    end: FloatArray
+
+    @property
+    def length_m(self) -> float:
+        """Length of the position path [m]."""
+        return float(np.linalg.norm(self.end[:3] - self.start[:3]))
+
+    @property
+    def rotvec(self) -> FloatArray:
+        """Rotation vector of R_start^T R_end (body frame) [rad]."""
+        return _rotvec_of(rpy_to_matrix(self.start[3:]).T @ rpy_to_matrix(self.end[3:]))
+
+    @property
+    def angle_rad(self) -> float:
+        """Slerp angle [rad]."""
+        return float(np.linalg.norm(self.rotvec))
+
+    def poses(self, s: FloatArray) -> FloatArray:
+        """Poses (M, 6) at path parameters s (M,) (extrapolates outside [0, 1])."""
+        s = np.asarray(s, dtype=float)
+        position = self.start[:3] + s[:, None] * (self.end[:3] - self.start[:3])
+        R = rpy_to_matrix(self.start[3:]) @ _exp_so3(s[:, None] * self.rotvec)
+        rpy = matrix_to_rpy(R)
+        rpy = _unwrap_towards(rpy, self.start[3:])
+        return np.concatenate([position, rpy], axis=1)
+
+
+def _unwrap_towards(rpy: FloatArray, reference: FloatArray) -> FloatArray:
+    """Shift each angle by multiples of 2 pi to lie within pi of ``reference``."""
+    return reference + (rpy - reference + np.pi) % (2 * np.pi) - np.pi
+
+
+@dataclass(frozen=True)
+class SplinePath:
+    """Cubic spline (not-a-knot) through timed poses; u is the time from the segment start [s]."""
+
+    times: FloatArray  #: (M,) [s]
+    poses_at_knots: FloatArray  #: (M, 6) [m, rad], angles unwrapped
+
+    def poses(self, t: FloatArray) -> FloatArray:
+        """Poses (K, 6) at times t (K,) [s]."""
+        from scipy.interpolate import CubicSpline
+
+        if self.times.size < 3:
+            out = np.empty((np.size(t), 6))
+            for k in range(6):
+                out[:, k] = np.interp(t, self.times, self.poses_at_knots[:, k])
+            return out
+        return np.asarray(CubicSpline(self.times, self.poses_at_knots, axis=0)(t))
+
+    @classmethod
+    def through(cls, times: FloatArray, poses: FloatArray) -> SplinePath:
+        """A spline through ``poses`` (M, 6) at ``times`` (M,), unwrapping the angles."""
+        unwrapped = poses.copy()
+        unwrapped[:, 3:] = np.unwrap(poses[:, 3:], axis=0)
+        return cls(np.asarray(times, dtype=float), unwrapped)
+
+
+@dataclass(frozen=True)
+class HoldPath:
+    """One pose held (dwell)."""
+
+    pose: FloatArray
+
+    def poses(self, u: FloatArray) -> FloatArray:
+        """The held pose repeated, (M, 6)."""
+        return np.repeat(self.pose[None, :], np.size(u), axis=0)
