@@ -38,6 +38,7 @@ class DirectSolution:
     poses: FloatArray  #: shape (N, 6) [m, rad]; NaN where not converged
     status: NDArray[np.int8]  #: DK_* per sample, shape (N,)
     residual_m: FloatArray  #: max leg-length residual at the solution, shape (N,) [m]
+    det_sign: FloatArray | None = None  #: sign of det of the pose Jacobian (assembly mode), (N,)
 
     @property
     def ok(self) -> NDArray[np.bool_]:
@@ -71,8 +72,75 @@ def direct_kinematics(
         raise HexaCheckError(f"joints: expected shape (N, 6) [rad], got {np.shape(joints)}")
     start = robot.home_pose if guess is None else np.asarray(guess, dtype=np.float64)
     n = q.shape[0]
+    guesses = np.ascontiguousarray(np.broadcast_to(start, (n, 6)))
+    restart = np.zeros(n, dtype=np.bool_)
+    return direct_sequences(robot, q, guesses, restart, tol_m, max_iter, jump_m)
+
+
+def direct_sequences(
+    robot: Robot,
+    joints: NDArray[np.float64],
+    guesses: NDArray[np.float64],
+    restart: NDArray[np.bool_],
+    tol_m: float = 1e-12,
+    max_iter: int = 30,
+    jump_m: float = 5e-3,
+) -> DirectSolution:
+    """Direct kinematics of several sequences at once: each ``restart`` row begins a new one.
+
+    A restart row (and any row after a failure) starts Newton from its own ``guesses`` row;
+    the others are warm-started along their sequence. Shapes: joints, guesses (N, 6); restart (N,).
+    """
+    n = joints.shape[0]
     poses = np.empty((n, 6))
     status = np.empty(n, dtype=np.int8)
     residual = np.empty(n)
-    direct_kernel(q, np.ascontiguousarray(start), *robot.geometry, tol_m, max_iter, jump_m, poses, status, residual)
+    direct_kernel(
+        np.ascontiguousarray(joints, dtype=np.float64),
+        np.ascontiguousarray(guesses, dtype=np.float64),
+        np.ascontiguousarray(restart, dtype=np.bool_),
+        *robot.geometry,
+        tol_m,
+        max_iter,
+        jump_m,
+        poses,
+        status,
+        residual,
+    )
     return DirectSolution(poses, status, residual)
+
+
+def direct_from_guesses(
+    robot: Robot,
+    joints: NDArray[np.float64],
+    guesses: NDArray[np.float64],
+    reference_signs: NDArray[np.float64] | None = None,
+    tol_m: float = 1e-12,
+    max_iter: int = 30,
+    jump_m: float = 0.2,
+) -> DirectSolution:
+    """Direct kinematics of each row from its own guess, independently (no warm start).
+
+    A solution farther than ``jump_m`` from its guess, or whose det J sign differs from
+    ``reference_signs`` (when given, non-zero), is a branch jump.
+    """
+    from hexa_check.kinematics.direct_kernel import direct_rows_kernel
+
+    n = joints.shape[0]
+    poses = np.empty((n, 6))
+    status = np.empty(n, dtype=np.int8)
+    signs = np.zeros(n) if reference_signs is None else np.ascontiguousarray(reference_signs, dtype=np.float64)
+    out_sign = np.empty(n)
+    direct_rows_kernel(
+        np.ascontiguousarray(joints, dtype=np.float64),
+        np.ascontiguousarray(guesses, dtype=np.float64),
+        signs,
+        *robot.geometry,
+        tol_m,
+        max_iter,
+        jump_m,
+        poses,
+        status,
+        out_sign,
+    )
+    return DirectSolution(poses, status, np.full(n, np.nan), out_sign)

@@ -109,13 +109,13 @@ def _finite_row(qrow):  # type: ignore[no-untyped-def]
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST)
 def direct_kernel(  # type: ignore[no-untyped-def]
-    joints, guess, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_residual
+    joints, guesses, restart, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_residual
 ):
     """Direct kinematics of every row of ``joints`` (N, 6) [rad], warm-started sample to sample.
 
-    The first sample starts from ``guess`` (6,); each later one from the linear extrapolation
-    of the two before. A sample whose Newton iteration fails keeps NaN and restarts the next
-    one from ``guess``. ``out_residual`` holds max_i |f_i| [m].
+    A row with ``restart[n]`` (and the row after a failure) starts from ``guesses[n]`` (N, 6);
+    every other row from the linear extrapolation of the two before it (one sequence per
+    restart). A row whose Newton iteration fails keeps NaN. ``out_residual``: max_i |f_i| [m].
     """
     J = np.empty((6, 6))
     f = np.empty(6)
@@ -125,6 +125,9 @@ def direct_kernel(  # type: ignore[no-untyped-def]
     prev_sign = 0.0
     n_ok = 0  # consecutive converged samples before this one
     for n in range(joints.shape[0]):
+        if restart[n]:
+            n_ok = 0
+            prev_sign = 0.0
         if not _finite_row(joints[n]):
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_FINITE
@@ -133,7 +136,7 @@ def direct_kernel(  # type: ignore[no-untyped-def]
             continue
         if n_ok == 0:
             for k in range(6):
-                p[k] = guess[k]
+                p[k] = guesses[n, k]
         elif n_ok == 1:
             for k in range(6):
                 p[k] = out_poses[n - 1, k]
@@ -168,12 +171,13 @@ def direct_kernel(  # type: ignore[no-untyped-def]
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST)
 def direct_rows_kernel(  # type: ignore[no-untyped-def]
-    joints, guesses, guess_signs, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status
+    joints, guesses, guess_signs, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_sign
 ):
     """Direct kinematics of each row of ``joints`` (N, 6) from its own guess (N, 6), independently.
 
     A solution farther than ``jump_m`` (largest component) from its guess, or whose det J sign
-    differs from ``guess_signs[n]`` (when non-zero), is reported as DK_BRANCH_JUMP.
+    differs from ``guess_signs[n]`` (when non-zero), is reported as DK_BRANCH_JUMP. ``out_sign``
+    receives the sign of det J at each solution (0 where none).
     """
     J = np.empty((6, 6))
     f = np.empty(6)
@@ -181,6 +185,7 @@ def direct_rows_kernel(  # type: ignore[no-untyped-def]
     B = np.empty((6, 3))
     p = np.empty(6)
     for n in range(joints.shape[0]):
+        out_sign[n] = 0.0
         if not _finite_row(joints[n]) or not _finite_row(guesses[n]):
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_FINITE
@@ -192,6 +197,7 @@ def direct_rows_kernel(  # type: ignore[no-untyped-def]
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_CONVERGED
             continue
+        out_sign[n] = 1.0 if det > 0.0 else -1.0
         status = DK_OK
         step = 0.0
         for k in range(6):

@@ -1,0 +1,177 @@
+"""The braking check: a stop started at every sample must end clear (DOMAIN.md, "Braking").
+
+For each sample, the stop from the actuators' state there (velocity interface to rest, the
+robot's braking limits) is unsafe when any pose of it has I below the stop threshold, leaves
+reach or leaves the joint limits. Stops are found for all samples at once (closed form for
+the ``independent`` model, Ruckig per sample for ``phase``); those the screen cannot clear are
+computed with Ruckig and followed through direct kinematics at every controller cycle.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.braking.closed_form import independent_stops
+from hexa_check.braking.ruckig_stop import RuckigStopper
+from hexa_check.braking.screen import hermite_minimum, needs_full_stop
+from hexa_check.index.measure import index_with_status
+from hexa_check.kinematics import kernels
+from hexa_check.kinematics.direct import DK_OK, direct_from_guesses, direct_sequences
+from hexa_check.kinematics.inverse import solve_legs
+from hexa_check.sampling import SampledTrajectory
+
+FloatArray = NDArray[np.float64]
+
+STOP_CLEAR = 0
+STOP_INDEX = 1  #: the index falls below the stop threshold during the stop
+STOP_JOINT_LIMIT = 2  #: a joint leaves its range (or a passive joint its cone) during the stop
+STOP_UNREACHABLE = 3  #: direct kinematics fails or jumps branch during the stop
+
+STOP_REASON_TEXT = {
+    STOP_CLEAR: "clear",
+    STOP_INDEX: "index below the stop threshold during the stop",
+    STOP_JOINT_LIMIT: "a joint leaves its limits during the stop",
+    STOP_UNREACHABLE: "the platform pose during the stop cannot be resolved",
+}
+
+
+@dataclass(frozen=True)
+class BrakingResult:
+    """A stop from every sample. Arrays have one row per sample of the sampled trajectory."""
+
+    model: str  #: "independent" or "phase"
+    duration_s: FloatArray  #: (N,) stop duration [s]
+    end_joints: FloatArray  #: (N, 6) [rad] at standstill
+    end_poses: FloatArray  #: (N, 6) [m, rad] at standstill (NaN where unresolved)
+    end_index: FloatArray  #: (N,) [m]
+    index_min: FloatArray  #: (N,) lowest I during the stop [m]: exact where ``evaluated``
+    index_min_time_s: FloatArray  #: (N,) time into the stop of that minimum [s] (evaluated rows)
+    evaluated: NDArray[np.bool_]  #: (N,) the stop was followed cycle by cycle
+    reason: NDArray[np.int8]  #: (N,) STOP_* per sample
+    distance_m: FloatArray  #: (N,) straight-line platform travel from trip to standstill [m]
+    joint_travel_rad: FloatArray  #: (N,) largest joint travel during the stop [rad]
+
+    @property
+    def safe(self) -> NDArray[np.bool_]:
+        """Samples from which a stop stays clear, (N,)."""
+        return self.reason == STOP_CLEAR
+
+
+def check_braking(samples: SampledTrajectory, model: str = "independent", exhaustive: bool = False) -> BrakingResult:
+    """Stops from every sample of ``samples`` under the robot's braking limits."""
+    robot = samples.robot
+    lim = robot.braking_limits
+    q, qd, qdd = samples.joints, samples.joint_velocity, samples.joint_acceleration
+    n = q.shape[0]
+    stopper = RuckigStopper(lim, model)
+    if model == "independent":
+        axis_duration, displacement, extreme = independent_stops(qd, qdd, lim.acceleration, lim.jerk)
+        duration = axis_duration.max(axis=1)
+        end_joints = q + displacement
+        excursion = q + extreme
+    else:
+        duration, end_joints, excursion = _ruckig_ends(stopper, q, qd, qdd)
+    travel = np.abs(end_joints - q).max(axis=1)
+    moving = (np.abs(qd) > 0).any(axis=1) | (np.abs(qdd) > 0).any(axis=1)
+    # standstill poses: direct kinematics from each sample's pose, same assembly mode
+    reference = direct_from_guesses(robot, q, samples.poses)
+    ends = direct_from_guesses(robot, end_joints, samples.poses, reference.det_sign)
+    end_poses = np.where(moving[:, None], ends.poses, samples.poses)
+    end_dk_ok = (ends.status == DK_OK) | ~moving
+    end_index, end_status = index_with_status(robot, end_poses)
+    end_legs = solve_legs(robot, end_poses)
+    lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
+    with np.errstate(invalid="ignore"):
+        excursion_ok = ((excursion >= lo) & (excursion <= hi)).all(axis=1) & ((end_joints >= lo) & (end_joints <= hi)).all(axis=1)
+    slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)
+    estimate = hermite_minimum(samples.index, slope, end_index, duration)
+    threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
+    screened_ok = end_dk_ok & (end_status == kernels.STATUS_OK) & end_legs.within_limits & excursion_ok
+    full = moving & (exhaustive | needs_full_stop(estimate, samples.index, end_index, threshold) | ~screened_ok)
+    reason = np.full(n, STOP_CLEAR, dtype=np.int8)
+    index_min = np.where(moving, estimate, samples.index)
+    index_min_time = np.zeros(n)
+    still_bad = ~moving & ~np.isfinite(samples.index)
+    reason[still_bad] = STOP_UNREACHABLE
+    reason[~moving & np.isfinite(samples.index) & (samples.index < threshold)] = STOP_INDEX
+    rows = np.flatnonzero(full)
+    if rows.size:
+        _follow_stops(samples, stopper, rows, threshold, index_min, index_min_time, reason)
+    distance = np.linalg.norm(end_poses[:, :3] - samples.poses[:, :3], axis=1)
+    return BrakingResult(
+        model=model,
+        duration_s=np.where(moving, duration, 0.0),
+        end_joints=end_joints,
+        end_poses=end_poses,
+        end_index=end_index,
+        index_min=index_min,
+        index_min_time_s=index_min_time,
+        evaluated=full | ~moving,
+        reason=reason,
+        distance_m=distance,
+        joint_travel_rad=travel,
+    )
+
+
+def _ruckig_ends(stopper: RuckigStopper, q: FloatArray, qd: FloatArray, qdd: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Stop durations, end joints and farthest excursions from Ruckig, sample by sample."""
+    n = q.shape[0]
+    duration = np.zeros(n)
+    end = q.copy()
+    excursion = q.copy()
+    for k in np.flatnonzero((np.abs(qd) > 0).any(axis=1) | (np.abs(qdd) > 0).any(axis=1)):
+        traj = stopper.calculate(q[k], qd[k], qdd[k])
+        duration[k] = traj.duration
+        end[k] = traj.at_time(traj.duration)[0]
+        extrema = traj.position_extrema
+        for i in range(6):
+            low, high = extrema[i].min, extrema[i].max
+            excursion[k, i] = low if abs(low - q[k, i]) > abs(high - q[k, i]) else high
+    return duration, end, excursion
+
+
+def _follow_stops(
+    samples: SampledTrajectory,
+    stopper: RuckigStopper,
+    rows: NDArray[np.intp],
+    threshold: float,
+    index_min: FloatArray,
+    index_min_time: FloatArray,
+    reason: NDArray[np.int8],
+) -> None:
+    """Compute the stops at ``rows`` with Ruckig and follow each cycle by cycle (in place)."""
+    robot = samples.robot
+    period = samples.period_s
+    paths = [
+        stopper.stop(samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k], period) for k in rows
+    ]
+    sizes = np.array([p.times.size for p in paths])
+    joints = np.concatenate([p.joints for p in paths])
+    times = np.concatenate([p.times for p in paths])
+    owner = np.repeat(np.arange(rows.size), sizes)
+    restart = np.zeros(joints.shape[0], dtype=np.bool_)
+    restart[np.concatenate([[0], np.cumsum(sizes)[:-1]])] = True
+    guesses = samples.poses[rows][owner]
+    solution = direct_sequences(robot, joints, guesses, restart, jump_m=0.05)
+    index, status = index_with_status(robot, solution.poses)
+    legs = solve_legs(robot, solution.poses)
+    resolved = (solution.status == DK_OK) & (status == kernels.STATUS_OK)
+    inside = legs.within_limits
+    value = np.where(resolved, index, -np.inf)
+    starts = np.concatenate([[0], np.cumsum(sizes)])
+    for j, k in enumerate(rows):
+        a, b = starts[j], starts[j + 1]
+        worst = a + int(np.argmin(value[a:b]))
+        index_min[k] = index[worst] if resolved[worst] else np.nan
+        index_min_time[k] = times[worst]
+        if not resolved[a:b].all():
+            reason[k] = STOP_UNREACHABLE
+        elif not inside[a:b].all():
+            reason[k] = STOP_JOINT_LIMIT
+        elif index[a:b].min() < threshold:
+            reason[k] = STOP_INDEX
+        else:
+            reason[k] = STOP_CLEAR

@@ -1,0 +1,200 @@
+"""Findings: maximal runs of unsafe samples, each with its cause, place in time and in the file."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.braking.check import BrakingResult
+from hexa_check.kinematics import kernels
+from hexa_check.sampling import SampledTrajectory
+
+FloatArray = NDArray[np.float64]
+
+#: causes in order of precedence: a run is named after the first one present in it
+CAUSES = ("unreachable", "joint_limit", "index", "limits", "braking")
+
+CAUSE_TEXT = {
+    "unreachable": "pose not reachable (or a leg singularity)",
+    "joint_limit": "joint outside its limits",
+    "index": "index below the stop threshold on the path",
+    "limits": "joint velocity or acceleration beyond the motion limits",
+    "braking": "a stop started here would not end clear",
+}
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One unsafe segment of a trajectory (SI units)."""
+
+    cause: str  #: one of CAUSES
+    start_s: float  #: first unsafe sample [s]
+    end_s: float  #: last unsafe sample [s]
+    start_sample: int
+    end_sample: int
+    start_pose: FloatArray  #: (6,) [m, rad]
+    line: int  #: trajectory-file line of the step involved
+    step_index: int
+    lines: tuple[int, ...]  #: lines of every step the segment touches
+    threshold_m: float  #: stop threshold (plus the file's margin) [m]
+    index_min: float | None  #: lowest I on the path in the segment [m] (None: not evaluable)
+    index_min_s: float | None  #: where [s]
+    stop_index_min: float | None  #: lowest I reached by a stop started in the segment [m]
+    stop_index_min_from_s: float | None  #: the trip time of that stop [s]
+    latest_safe_trip_s: float | None  #: last sample before the segment whose stop stays clear [s]
+    latest_safe_stop_time_s: float | None  #: its stopping time [s]
+    latest_safe_stop_distance_m: float | None  #: its platform travel, trip to standstill [m]
+    latest_safe_stop_pose: FloatArray | None  #: its standstill pose (6,) [m, rad]
+    message: str
+
+    @property
+    def worst_pose_sample(self) -> int:
+        """Sample to start an escape from when there is no safe trip before the segment."""
+        return self.start_sample
+
+
+def find_segments(
+    samples: SampledTrajectory, braking: BrakingResult, threshold_m: float
+) -> list[Finding]:
+    """All findings of a sampled trajectory, in time order."""
+    status = samples.index_status
+    evaluable = (status == kernels.STATUS_OK) | (status == kernels.STATUS_TRANSLATIONAL)
+    with np.errstate(invalid="ignore"):
+        flags = {
+            "unreachable": ~evaluable,
+            "joint_limit": evaluable & ~samples.legs.within_limits & (status == kernels.STATUS_OK),
+            "index": evaluable & ~(samples.index >= threshold_m),
+            "limits": samples.over_motion_limits,
+            "braking": ~braking.safe,
+        }
+    unsafe = np.zeros(samples.times.size, dtype=bool)
+    for mask in flags.values():
+        unsafe |= mask
+    findings = [
+        _finding(samples, braking, flags, threshold_m, start, end) for start, end in _runs(unsafe)
+    ]
+    findings.extend(_timing_findings(samples, braking, threshold_m))
+    return sorted(findings, key=lambda f: (f.start_s, CAUSES.index(f.cause)))
+
+
+def _runs(mask: NDArray[np.bool_]) -> list[tuple[int, int]]:
+    """(first, last) sample of each maximal run of True."""
+    padded = np.concatenate([[False], mask, [False]]).astype(np.int8)
+    edges = np.flatnonzero(np.diff(padded))
+    return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2])]
+
+
+def _finding(
+    samples: SampledTrajectory,
+    braking: BrakingResult,
+    flags: dict[str, NDArray[np.bool_]],
+    threshold_m: float,
+    start: int,
+    end: int,
+) -> Finding:
+    window = slice(start, end + 1)
+    cause = next(c for c in CAUSES if flags[c][window].any())
+    index = samples.index[window]
+    finite = np.isfinite(index)
+    worst = start + int(np.nanargmin(index)) if finite.any() else start
+    stop = braking.index_min[window]
+    stop_finite = np.isfinite(stop)
+    stop_worst = start + int(np.nanargmin(stop)) if stop_finite.any() else None
+    steps = samples.step_of_sample[window]
+    step_lines = [samples.trajectory.steps[s].line for s in np.unique(steps)]
+    focus = worst if cause == "index" else start
+    step_index = int(samples.step_of_sample[focus])
+    trip = start - 1 if start > 0 else None
+    index_min = float(samples.index[worst]) if finite.any() else None
+    message = _message(cause, samples, braking, start, worst, stop_worst, trip, threshold_m)
+    return Finding(
+        cause=cause,
+        start_s=float(samples.times[start]),
+        end_s=float(samples.times[end]),
+        start_sample=start,
+        end_sample=end,
+        start_pose=samples.poses[start].copy(),
+        line=samples.trajectory.steps[step_index].line,
+        step_index=step_index,
+        lines=tuple(step_lines),
+        threshold_m=threshold_m,
+        index_min=index_min,
+        index_min_s=float(samples.times[worst]) if finite.any() else None,
+        stop_index_min=float(braking.index_min[stop_worst]) if stop_worst is not None else None,
+        stop_index_min_from_s=float(samples.times[stop_worst]) if stop_worst is not None else None,
+        latest_safe_trip_s=float(samples.times[trip]) if trip is not None else None,
+        latest_safe_stop_time_s=float(braking.duration_s[trip]) if trip is not None else None,
+        latest_safe_stop_distance_m=float(braking.distance_m[trip]) if trip is not None else None,
+        latest_safe_stop_pose=braking.end_poses[trip].copy() if trip is not None else None,
+        message=message,
+    )
+
+
+def _message(
+    cause: str,
+    samples: SampledTrajectory,
+    braking: BrakingResult,
+    start: int,
+    worst: int,
+    stop_worst: int | None,
+    trip: int | None,
+    threshold_m: float,
+) -> str:
+    t = samples.times
+    if cause == "index":
+        text = f"I falls to {samples.index[worst]:.4f} m at t = {t[worst]:.3f} s (stop threshold {threshold_m:.3f} m)"
+    elif cause == "braking":
+        k = start if stop_worst is None else stop_worst
+        reached = braking.index_min[k]
+        what = f"reaches I = {reached:.4f} m" if np.isfinite(reached) else "cannot be resolved"
+        text = f"path stays above {threshold_m:.3f} m, but a stop from t = {t[k]:.3f} s {what}"
+    elif cause == "unreachable":
+        text = f"pose at t = {t[start]:.3f} s cannot be reached by every leg"
+    elif cause == "joint_limit":
+        margin = samples.legs.joint_margin[start]
+        leg = int(np.nanargmin(margin)) + 1 if np.isfinite(margin).any() else 0
+        text = f"at t = {t[start]:.3f} s a joint leaves its limits (leg {leg})" if leg else f"joint limits left at t = {t[start]:.3f} s"
+    else:
+        text = f"joint velocity or acceleration beyond the motion limits from t = {t[start]:.3f} s"
+    if trip is not None and cause in ("index", "braking"):
+        text += f"; latest safe trip at t = {t[trip]:.3f} s (stop {braking.duration_s[trip] * 1e3:.0f} ms, {braking.distance_m[trip] * 1e3:.1f} mm)"
+    return text
+
+
+def _timing_findings(samples: SampledTrajectory, braking: BrakingResult, threshold_m: float) -> list[Finding]:
+    """One ``limits`` finding per step the robot cannot follow as written."""
+    out = []
+    for note in samples.limit_notes:
+        rows = np.flatnonzero(samples.step_of_sample == note.step_index)
+        if rows.size == 0:
+            continue
+        start, end = int(rows[0]), int(rows[-1])
+        index = samples.index[start : end + 1]
+        finite = np.isfinite(index)
+        worst = start + int(np.nanargmin(index)) if finite.any() else start
+        out.append(
+            Finding(
+                cause="limits",
+                start_s=float(samples.times[start]),
+                end_s=float(samples.times[end]),
+                start_sample=start,
+                end_sample=end,
+                start_pose=samples.poses[start].copy(),
+                line=note.line,
+                step_index=note.step_index,
+                lines=(note.line,),
+                threshold_m=threshold_m,
+                index_min=float(samples.index[worst]) if finite.any() else None,
+                index_min_s=float(samples.times[worst]) if finite.any() else None,
+                stop_index_min=None,
+                stop_index_min_from_s=None,
+                latest_safe_trip_s=None,
+                latest_safe_stop_time_s=None,
+                latest_safe_stop_distance_m=None,
+                latest_safe_stop_pose=None,
+                message=note.message,
+            )
+        )
+    return out

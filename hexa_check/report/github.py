@@ -1,0 +1,30 @@
+"""GitHub Actions workflow commands: one ::error annotation per finding or bad file."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from hexa_check.validation import TrajectoryResult
+
+
+def _escape_data(text: str) -> str:
+    return text.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+
+
+def _escape_property(text: str) -> str:
+    return _escape_data(text).replace(":", "%3A").replace(",", "%2C")
+
+
+def render_github(results: Sequence[TrajectoryResult]) -> str:
+    """Annotation lines, e.g. ``::error file=traj.yaml,line=7,title=index::I falls to ...``."""
+    out = []
+    for result in results:
+        file = _escape_property(result.file)
+        if result.status == "error":
+            line = f",line={result.error_line}" if result.error_line else ""
+            out.append(f"::error file={file}{line},title=hexa-check input error::{_escape_data(result.error or '')}")
+        for f in result.findings:
+            title = _escape_property(f"hexa-check {f.cause}")
+            text = _escape_data(f"{f.start_s:.3f}-{f.end_s:.3f} s: {f.message}")
+            out.append(f"::error file={file},line={f.line},title={title}::{text}")
+    return "".join(line + "\n" for line in out)

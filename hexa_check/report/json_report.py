@@ -1,0 +1,85 @@
+"""JSON report (versioned, SI units, never coloured)."""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Sequence
+from typing import Any
+
+from hexa_check import __version__
+from hexa_check.findings import Finding
+from hexa_check.validation import TrajectoryResult
+
+FORMAT_VERSION = 1
+
+
+def _num(value: float | None) -> float | None:
+    if value is None or not math.isfinite(value):
+        return None
+    return float(value)
+
+
+def _pose(pose: Any) -> list[float | None] | None:
+    return None if pose is None else [_num(float(v)) for v in pose]
+
+
+def finding_json(finding: Finding) -> dict[str, Any]:
+    """One unsafe segment as JSON."""
+    return {
+        "start_s": finding.start_s,
+        "end_s": finding.end_s,
+        "start_pose": _pose(finding.start_pose),
+        "cause": finding.cause,
+        "index_min": _num(finding.index_min),
+        "index_min_s": _num(finding.index_min_s),
+        "stop_index_min": _num(finding.stop_index_min),
+        "stop_index_min_from_s": _num(finding.stop_index_min_from_s),
+        "latest_safe_trip_s": _num(finding.latest_safe_trip_s),
+        "latest_safe_stop_time_s": _num(finding.latest_safe_stop_time_s),
+        "latest_safe_stop_distance_m": _num(finding.latest_safe_stop_distance_m),
+        "threshold_m": finding.threshold_m,
+        "line": finding.line,
+        "lines": list(finding.lines),
+        "message": finding.message,
+    }
+
+
+def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
+    """One trajectory's verdict as JSON."""
+    out: dict[str, Any] = {"file": result.file, "status": result.status}
+    if result.status == "error":
+        out["error"] = result.error
+        out["line"] = result.error_line
+        return out
+    out.update(
+        {
+            "name": result.name,
+            "robot": result.robot,
+            "samples": result.samples,
+            "rate_hz": result.rate_hz,
+            "duration_s": result.duration_s,
+            "index_min": _num(result.index_min),
+            "index_min_s": _num(result.index_min_s),
+            "stop_threshold_m": result.stop_threshold_m,
+            "release_threshold_m": result.release_threshold_m,
+            "stop_model": result.stop_model,
+            "segments": [finding_json(f) for f in result.findings],
+        }
+    )
+    return out
+
+
+def report_json(results: Sequence[TrajectoryResult]) -> dict[str, Any]:
+    """The whole report as a JSON-ready dict."""
+    return {
+        "format_version": FORMAT_VERSION,
+        "tool": {"name": "hexa-check", "version": __version__},
+        "units": {"length": "m", "angle": "rad", "time": "s"},
+        "trajectories": [trajectory_json(r) for r in results],
+    }
+
+
+def render_json(results: Sequence[TrajectoryResult]) -> str:
+    """The JSON report text."""
+    return json.dumps(report_json(results), indent=2) + "\n"

@@ -1,0 +1,34 @@
+"""JUnit XML: one test case per trajectory, a <failure> per unsafe one, an <error> per bad file."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from xml.sax.saxutils import escape, quoteattr
+
+from hexa_check.validation import TrajectoryResult
+
+
+def render_junit(results: Sequence[TrajectoryResult]) -> str:
+    """The JUnit XML text (time attributes are 0: reports stay reproducible)."""
+    failures = sum(r.status == "unsafe" for r in results)
+    errors = sum(r.status == "error" for r in results)
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<testsuites name="hexa-check" tests="{len(results)}" failures="{failures}" errors="{errors}">',
+        f'  <testsuite name="hexa-check validate" tests="{len(results)}" failures="{failures}" errors="{errors}" time="0">',
+    ]
+    for result in results:
+        name = quoteattr(result.file)
+        lines.append(f'    <testcase classname="hexa-check" name={name} file={name} time="0">')
+        if result.status == "unsafe":
+            first = result.findings[0]
+            summary = f"{len(result.findings)} unsafe segment(s); first at line {first.line}: {first.cause}"
+            body = "\n".join(
+                f"{result.file}:{f.line}: {f.cause}: {f.start_s:.3f}-{f.end_s:.3f} s: {f.message}" for f in result.findings
+            )
+            lines.append(f"      <failure message={quoteattr(summary)} type=\"unsafe\">{escape(body)}</failure>")
+        elif result.status == "error":
+            lines.append(f'      <error message={quoteattr(result.error or "error")} type="input"/>')
+        lines.append("    </testcase>")
+    lines += ["  </testsuite>", "</testsuites>", ""]
+    return "\n".join(lines)

@@ -1,0 +1,74 @@
+"""Terminal report: a verdict line per trajectory, a findings table, a summary line."""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Sequence
+
+from hexa_check.findings import CAUSE_TEXT
+from hexa_check.report.core import summary_line
+from hexa_check.validation import TrajectoryResult
+
+STATUS_STYLE = {"safe": ("SAFE", "bold green"), "unsafe": ("UNSAFE", "bold red"), "error": ("ERROR", "bold magenta")}
+
+
+def _mm(value: float | None) -> str:
+    return "-" if value is None else f"{value * 1e3:.1f}"
+
+
+def _m(value: float | None, digits: int = 4) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
+    """Print the report (colour on a terminal); with ``plain``, return it as text instead."""
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.table import Table
+
+    from hexa_check.cli.console import make_console
+
+    buffer = io.StringIO()
+    console = Console(file=buffer, no_color=True, width=120, highlight=False) if plain else make_console()
+    for result in results:
+        label, style = STATUS_STYLE[result.status]
+        if result.status == "error":
+            console.print(f"[{style}]{label:6}[/] {escape(result.error or '')}")
+            continue
+        console.print(
+            f"[{style}]{label:6}[/] [bold]{escape(result.file)}[/]  {result.duration_s:.2f} s, "
+            f"{result.samples} samples at {result.rate_hz:g} Hz, lowest I {_m(result.index_min)} m"
+            + (f" at {result.index_min_s:.3f} s" if result.index_min_s is not None else "")
+            + f"  (stop {result.stop_threshold_m:.3f} m, {result.stop_model} stops)"
+        )
+        if not result.findings:
+            continue
+        table = Table(box=None, pad_edge=False, header_style="bold", show_edge=False)
+        for column, justify in (
+            ("line", "right"),
+            ("cause", "left"),
+            ("from \\[s]", "right"),
+            ("to \\[s]", "right"),
+            ("min I \\[m]", "right"),
+            ("stop min I \\[m]", "right"),
+            ("latest safe trip \\[s]", "right"),
+            ("stop \\[ms / mm]", "right"),
+        ):
+            table.add_column(column, justify=justify)  # type: ignore[arg-type]
+        for f in result.findings:
+            stop = "-" if f.latest_safe_stop_time_s is None else f"{f.latest_safe_stop_time_s * 1e3:.0f} / {_mm(f.latest_safe_stop_distance_m)}"
+            table.add_row(
+                str(f.line),
+                f"[red]{f.cause}[/]",
+                f"{f.start_s:.3f}",
+                f"{f.end_s:.3f}",
+                _m(f.index_min),
+                _m(f.stop_index_min),
+                _m(f.latest_safe_trip_s, 3),
+                stop,
+            )
+        console.print(table)
+        for f in result.findings:
+            console.print(f"  {escape(result.file)}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}")
+    console.print(summary_line(results))
+    return buffer.getvalue()

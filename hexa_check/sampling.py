@@ -1,0 +1,185 @@
+"""Sample a trajectory once at the controller rate: the shared form every check reads.
+
+Per sample: time, pose, active joint angles, velocities and accelerations, the index and the
+limit state. Joint rates come from the path: q_dot = q_u u_dot and q_ddot = q_uu u_dot^2 +
+q_u u_ddot, with q_u and q_uu central differences of the closed-form IK along the path
+parameter u (s of a linear move, time of a samples segment).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.index.measure import index_with_status
+from hexa_check.kinematics.inverse import LegSolution, solve_legs
+from hexa_check.kinematics.kernels import joints_kernel
+from hexa_check.robot.model import Robot
+from hexa_check.timing.linear import time_linear_move
+from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
+from hexa_check.trajectory.model import Step, Trajectory
+
+FloatArray = NDArray[np.float64]
+
+POSE_STEP = 1e-5  #: finite-difference step along the path, in pose units [m or rad]
+TIME_STEP_S = 1e-4  #: finite-difference step of a samples segment [s]
+
+
+@dataclass(frozen=True)
+class LimitNote:
+    """A step the robot cannot follow as written (timing), with its file line."""
+
+    step_index: int
+    line: int
+    message: str
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One timed step: where it starts [s], how long it lasts [s], its path."""
+
+    step: Step
+    start_s: float
+    duration_s: float
+    path: LinearPath | SplinePath | HoldPath
+    profile: object | None  #: PathProfile of a linear move
+
+
+@dataclass(frozen=True)
+class SampledTrajectory:
+    """A trajectory sampled at the controller rate (SI). Arrays have one row per sample."""
+
+    trajectory: Trajectory
+    robot: Robot
+    rate_hz: float
+    times: FloatArray  #: (N,) [s]
+    step_of_sample: NDArray[np.int32]  #: (N,) index into trajectory.steps
+    poses: FloatArray  #: (N, 6) [m, rad]
+    joints: FloatArray  #: (N, 6) [rad]
+    joint_velocity: FloatArray  #: (N, 6) [rad/s]
+    joint_acceleration: FloatArray  #: (N, 6) [rad/s^2]
+    index: FloatArray  #: (N,) [m]; NaN where not evaluable
+    index_status: NDArray[np.int8]  #: (N,) kernels.STATUS_*
+    legs: LegSolution
+    pieces: tuple[Piece, ...]
+    limit_notes: tuple[LimitNote, ...] = field(default=())
+
+    @property
+    def period_s(self) -> float:
+        """Controller period [s]."""
+        return 1.0 / self.rate_hz
+
+    @property
+    def duration_s(self) -> float:
+        """Programme duration [s]."""
+        return float(self.times[-1]) if self.times.size else 0.0
+
+    @property
+    def over_motion_limits(self) -> NDArray[np.bool_]:
+        """Samples whose joint velocity or acceleration exceed the motion limits, (N,)."""
+        lim = self.robot.motion_limits
+        with np.errstate(invalid="ignore"):
+            fast = np.abs(self.joint_velocity) > lim.velocity * (1 + 1e-6)
+            hard = np.abs(self.joint_acceleration) > lim.acceleration * (1 + 1e-3)
+        return (fast | hard).any(axis=1)
+
+
+def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[LimitNote]]:
+    """Time every step in order; each starts at rest where the one before ended."""
+    pieces: list[Piece] = []
+    notes: list[LimitNote] = []
+    pose = np.asarray(trajectory.start, dtype=float)
+    t = 0.0
+    for step in trajectory.steps:
+        if step.kind == "linear":
+            assert step.target is not None
+            path = LinearPath(pose, np.asarray(step.target, dtype=float))
+            timing = time_linear_move(robot, path, step)
+            notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
+            pieces.append(Piece(step, t, timing.profile.duration_s, path, timing.profile))
+        elif step.kind == "dwell":
+            assert step.duration_s is not None
+            pieces.append(Piece(step, t, step.duration_s, HoldPath(pose), None))
+        else:
+            assert step.times_s is not None and step.poses is not None
+            spline = SplinePath.through(step.times_s - step.times_s[0], step.poses)
+            pieces.append(Piece(step, t, float(step.times_s[-1] - step.times_s[0]), spline, None))
+        t += pieces[-1].duration_s
+        pose = np.asarray(step.end_pose(pose), dtype=float)
+    return pieces, notes
+
+
+def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | None = None) -> SampledTrajectory:
+    """Sample ``trajectory`` at ``rate_hz`` (default: the file's rate, else the robot's) [Hz]."""
+    rate = rate_hz or trajectory.rate_hz or robot.rate_hz
+    pieces, notes = time_steps(robot, trajectory)
+    total = sum(p.duration_s for p in pieces)
+    count = int(np.floor(total * rate + 1e-9)) + 1
+    times = np.arange(count) / rate
+    if total - times[-1] > 1e-9:
+        times = np.append(times, total)
+    starts = np.array([p.start_s for p in pieces])
+    which = np.clip(np.searchsorted(starts, times, side="right") - 1, 0, len(pieces) - 1).astype(np.int32)
+    n = times.size
+    poses = np.empty((n, 6))
+    qd = np.zeros((n, 6))
+    qdd = np.zeros((n, 6))
+    for k, piece in enumerate(pieces):
+        rows = np.flatnonzero(which == k)
+        if rows.size:
+            poses[rows], qd[rows], qdd[rows] = _sample_piece(robot, piece, times[rows] - piece.start_s)
+    legs = solve_legs(robot, poses)
+    index, status = index_with_status(robot, poses)
+    step_of_sample = np.array([pieces[k].step.index for k in range(len(pieces))], dtype=np.int32)[which]
+    return SampledTrajectory(
+        trajectory=trajectory,
+        robot=robot,
+        rate_hz=float(rate),
+        times=times,
+        step_of_sample=step_of_sample,
+        poses=poses,
+        joints=legs.joints,
+        joint_velocity=qd,
+        joint_acceleration=qdd,
+        index=index,
+        index_status=status,
+        legs=legs,
+        pieces=tuple(pieces),
+        limit_notes=tuple(notes),
+    )
+
+
+def _sample_piece(robot: Robot, piece: Piece, local_t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Poses, joint velocities and accelerations of one piece at local times [s]."""
+    n = local_t.size
+    if isinstance(piece.path, HoldPath):
+        return piece.path.poses(local_t), np.zeros((n, 6)), np.zeros((n, 6))
+    if isinstance(piece.path, LinearPath):
+        u, u_dot, u_ddot = piece.profile.evaluate(local_t)  # type: ignore[attr-defined]
+        scale = max(piece.path.length_m, piece.path.angle_rad, 1e-9)
+        du = min(POSE_STEP / scale, 1e-3)
+    else:
+        u, u_dot, u_ddot = local_t, np.ones(n), np.zeros(n)
+        du = TIME_STEP_S
+    poses = piece.path.poses(u)
+    q_minus = _joints(robot, piece.path.poses(u - du))
+    q_plus = _joints(robot, piece.path.poses(u + du))
+    q_mid = _joints(robot, poses)
+    first = _wrap(q_plus - q_minus) / (2 * du)
+    second = (_wrap(q_plus - q_mid) - _wrap(q_mid - q_minus)) / du**2
+    qd = first * u_dot[:, None]
+    qdd = second * (u_dot**2)[:, None] + first * u_ddot[:, None]
+    return poses, qd, qdd
+
+
+def _joints(robot: Robot, poses: FloatArray) -> FloatArray:
+    q = np.empty((poses.shape[0], 6))
+    status = np.empty(poses.shape[0], dtype=np.int8)
+    joints_kernel(np.ascontiguousarray(poses), *robot.geometry, q, status)
+    return q
+
+
+def _wrap(angle: FloatArray) -> FloatArray:
+    return (angle + np.pi) % (2 * np.pi) - np.pi

@@ -1,0 +1,83 @@
+"""Timing of one linear move within the programmed speed or duration and the joint limits.
+
+The path parameter s follows a jerk-limited rest-to-rest profile (Ruckig). Its caps come from
+the programme (speed / length, angular speed / angle) and from the joints: with q' = dq/ds,
+q'' and q''' sampled along the path, |q_dot| = |q'| s_dot, |q_ddot| <= |q''| s_dot^2 + |q'| s_ddot
+and |q_dddot| <= |q'''| s_dot^3 + 3 |q''| s_dot s_ddot + |q'| s_dddot must stay inside the motion
+limits; a fifth of the acceleration and jerk budgets is kept for the path's own rate changes. A
+programmed speed or duration the joints cannot honour is reported, and the move is timed at
+what the robot can do.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hexa_check.kinematics.kernels import joints_kernel
+from hexa_check.robot.model import Robot
+from hexa_check.timing.path import LinearPath
+from hexa_check.timing.profile import PathProfile, rest_to_rest
+from hexa_check.trajectory.model import Step
+
+GRID_STEP_M = 1e-3  #: path grid for the joint-derivative bounds: 1 mm ...
+GRID_STEP_RAD = np.radians(0.5)  #: ... or 0.5 deg, whichever is finer
+RESERVE = 0.8  #: share of the acceleration / jerk budget the cruise may use
+
+
+@dataclass(frozen=True)
+class MoveTiming:
+    """A timed linear move: its profile and what kept it from the programmed timing."""
+
+    profile: PathProfile
+    programmed_duration_s: float | None  #: the duration the programme asks for, if it fixes one
+    limit_messages: tuple[str, ...]  #: why the programme cannot be followed as written (empty: it can)
+
+
+def time_linear_move(robot: Robot, path: LinearPath, step: Step) -> MoveTiming:
+    """Time ``step`` (a linear move along ``path``) for ``robot``."""
+    length, angle = path.length_m, path.angle_rad
+    programmed = np.inf
+    if step.speed_mps is not None and length > 0:
+        programmed = min(programmed, step.speed_mps / length)
+    if step.angular_speed_rps is not None and angle > 0:
+        programmed = min(programmed, step.angular_speed_rps / angle)
+    duration = step.duration_s if step.speed_mps is None and step.angular_speed_rps is None else None
+    if duration is not None and length == 0 and angle == 0:
+        return MoveTiming(rest_to_rest(2.0 / duration, 8.0 / duration**2, 64.0 / duration**3, duration), duration, ())
+    n = int(np.clip(np.ceil(max(length / GRID_STEP_M, angle / GRID_STEP_RAD)), 50, 4000)) + 1
+    s = np.linspace(0.0, 1.0, n)
+    q = np.empty((n, 6))
+    status = np.empty(n, dtype=np.int8)
+    joints_kernel(path.poses(s), *robot.geometry, q, status)
+    messages: list[str] = []
+    if not np.all(np.isfinite(q)):
+        # unreachable on the way: time by the programme alone; sampling reports the poses
+        nominal = duration if duration is not None else 1.0 / programmed
+        return MoveTiming(rest_to_rest(2.0 / nominal, 8.0 / nominal**2, 64.0 / nominal**3, nominal), duration, ())
+    q = np.unwrap(q, axis=0)
+    d1 = np.abs(np.gradient(q, s, axis=0)).max(axis=0) * 1.02 + 1e-12
+    d2 = np.abs(np.gradient(np.gradient(q, s, axis=0), s, axis=0)).max(axis=0) * 1.05 + 1e-12
+    d3 = np.abs(np.gradient(np.gradient(np.gradient(q, s, axis=0), s, axis=0), s, axis=0)).max(axis=0) * 1.1 + 1e-12
+    lim = robot.motion_limits
+    s_dot = min(programmed, float(np.min(lim.velocity / d1)) * 0.999, float(np.min(np.sqrt(RESERVE * lim.acceleration / d2))))
+    for _ in range(200):
+        s_ddot = float(np.min((lim.acceleration - d2 * s_dot**2) / d1))
+        s_dddot = float(np.min((lim.jerk - d3 * s_dot**3 - 3.0 * d2 * s_dot * s_ddot) / d1))
+        if s_ddot > 0 and s_dddot > (1.0 - RESERVE) * float(np.min(lim.jerk / d1)):
+            break
+        s_dot *= 0.95
+    if programmed < np.inf and s_dot < programmed * (1.0 - 1e-9):
+        joint = int(np.argmax(programmed * d1 / lim.velocity))
+        messages.append(
+            f"programmed speed needs leg {joint + 1} at {np.degrees(programmed * d1[joint]):.0f} deg/s "
+            f"(limit {np.degrees(lim.velocity[joint]):.0f} deg/s) or more acceleration than it has; "
+            f"the robot can follow this path at {s_dot / programmed * 100:.0f}% of that speed"
+        )
+    profile = rest_to_rest(s_dot, s_ddot, s_dddot, duration)
+    if duration is not None and profile.duration_s > duration * (1.0 + 1e-9) + 1e-9:
+        messages.append(
+            f"duration {duration:g} s is too short: within the joint limits this move takes {profile.duration_s:.3f} s"
+        )
+    return MoveTiming(profile, duration, tuple(messages))

@@ -1,0 +1,106 @@
+"""Validate one trajectory file: load, sample, check braking, find unsafe segments.
+
+Everything that cannot be evaluated ends as a finding or an ``error`` result, never as safe.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hexa_check.errors import HexaCheckError
+from hexa_check.findings import Finding
+
+STATUSES = ("safe", "unsafe", "error")
+
+
+@dataclass(frozen=True)
+class ValidationOptions:
+    """What to check and how; None means "from the trajectory file, else the robot"."""
+
+    robot: str | None = None  #: robot name or path overriding the file's
+    rate_hz: float | None = None
+    stop_model: str | None = None  #: "independent" (default) or "phase"
+    exhaustive: bool = False  #: follow every stop cycle by cycle (no screen)
+
+
+@dataclass(frozen=True)
+class TrajectoryResult:
+    """The verdict on one trajectory file."""
+
+    file: str
+    status: str  #: "safe", "unsafe" or "error"
+    name: str = ""
+    robot: str = ""
+    samples: int = 0
+    rate_hz: float = 0.0
+    duration_s: float = 0.0
+    index_min: float | None = None  #: lowest I on the path [m]
+    index_min_s: float | None = None
+    stop_threshold_m: float = 0.0
+    release_threshold_m: float = 0.0
+    stop_model: str = "independent"
+    findings: tuple[Finding, ...] = ()
+    error: str | None = None  #: one line, for status "error"
+    error_line: int | None = None
+    seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]
+    sampled: object | None = field(default=None, repr=False, compare=False)  #: SampledTrajectory
+    braking: object | None = field(default=None, repr=False, compare=False)  #: BrakingResult
+
+
+def validate_file(path: str, options: ValidationOptions | None = None) -> TrajectoryResult:
+    """Validate the trajectory file ``path``; input problems give an ``error`` result."""
+    options = options or ValidationOptions()
+    try:
+        return _validate(path, options)
+    except HexaCheckError as exc:
+        line = getattr(exc, "line", None)
+        return TrajectoryResult(file=path, status="error", error=str(exc), error_line=line)
+
+
+def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
+    from hexa_check.braking.check import check_braking
+    from hexa_check.findings import find_segments
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.sampling import sample_trajectory
+    from hexa_check.trajectory import load_trajectory
+
+    clock = {"start": time.perf_counter()}
+    trajectory = load_trajectory(path)
+    robot = load_robot(options.robot or trajectory.robot_path)
+    clock["loaded"] = time.perf_counter()
+    samples = sample_trajectory(robot, trajectory, options.rate_hz)
+    clock["sampled"] = time.perf_counter()
+    model = options.stop_model or trajectory.stop_model or "independent"
+    if model == "path":
+        raise HexaCheckError(f"{path}: stop model 'path' is not available yet; use independent or phase")
+    braking = check_braking(samples, model, exhaustive=options.exhaustive)
+    clock["braked"] = time.perf_counter()
+    threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
+    findings = tuple(find_segments(samples, braking, threshold))
+    finite = np.isfinite(samples.index)
+    worst = int(np.nanargmin(samples.index)) if finite.any() else None
+    return TrajectoryResult(
+        file=path,
+        status="unsafe" if findings else "safe",
+        name=trajectory.name,
+        robot=robot.name,
+        samples=int(samples.times.size),
+        rate_hz=samples.rate_hz,
+        duration_s=samples.duration_s,
+        index_min=float(samples.index[worst]) if worst is not None else None,
+        index_min_s=float(samples.times[worst]) if worst is not None else None,
+        stop_threshold_m=threshold,
+        release_threshold_m=robot.release_threshold_m,
+        stop_model=model,
+        findings=findings,
+        seconds={
+            "load": clock["loaded"] - clock["start"],
+            "sample": clock["sampled"] - clock["loaded"],
+            "braking": clock["braked"] - clock["sampled"],
+        },
+        sampled=samples,
+        braking=braking,
+    )
