@@ -64,7 +64,7 @@ def find_segments(
     with np.errstate(invalid="ignore"):
         flags = {
             "unreachable": ~evaluable,
-            "joint_limit": evaluable & ~samples.legs.within_limits & (status == kernels.STATUS_OK),
+            "joint_limit": evaluable & ~samples.limits.within_limits & (status == kernels.STATUS_OK),
             "index": evaluable & ~(samples.index >= threshold_m),
             "limits": samples.over_motion_limits,
             "braking": ~braking.safe,
@@ -153,7 +153,7 @@ def _message(
     elif cause == "unreachable":
         text = f"pose at t = {t[start]:.3f} s cannot be reached by every leg"
     elif cause == "joint_limit":
-        margin = samples.legs.joint_margin[start]
+        margin = samples.limits.joint_margin[start]
         leg = int(np.nanargmin(margin)) + 1 if np.isfinite(margin).any() else 0
         text = f"at t = {t[start]:.3f} s a joint leaves its limits (leg {leg})" if leg else f"joint limits left at t = {t[start]:.3f} s"
     else:

@@ -14,10 +14,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.index.measure import index_with_status
-from hexa_check.kinematics.inverse import LegSolution, solve_legs
-from hexa_check.kinematics.kernels import joints_kernel
+from hexa_check.kinematics.inverse import LegLimits, leg_limits
+from hexa_check.kinematics.kernels import joint_derivatives_kernel
 from hexa_check.robot.model import Robot
-from hexa_check.timing.linear import time_linear_move
+from hexa_check.timing.linear import MoveTiming, time_linear_move
 from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
 from hexa_check.trajectory.model import Step, Trajectory
 
@@ -62,7 +62,7 @@ class SampledTrajectory:
     joint_acceleration: FloatArray  #: (N, 6) [rad/s^2]
     index: FloatArray  #: (N,) [m]; NaN where not evaluable
     index_status: NDArray[np.int8]  #: (N,) kernels.STATUS_*
-    legs: LegSolution
+    limits: LegLimits  #: joint angles, limit margins, passive cones, assembly mode per sample
     pieces: tuple[Piece, ...]
     limit_notes: tuple[LimitNote, ...] = field(default=())
 
@@ -92,11 +92,16 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
     notes: list[LimitNote] = []
     pose = np.asarray(trajectory.start, dtype=float)
     t = 0.0
+    timings: dict[tuple[bytes, bytes, float | None, float | None, float | None], MoveTiming] = {}
     for step in trajectory.steps:
         if step.kind == "linear":
             assert step.target is not None
             path = LinearPath(pose, np.asarray(step.target, dtype=float))
-            timing = time_linear_move(robot, path, step)
+            # cycles repeat their moves: time each distinct move once
+            key = (path.start.tobytes(), path.end.tobytes(), step.speed_mps, step.angular_speed_rps, step.duration_s)
+            if key not in timings:
+                timings[key] = time_linear_move(robot, path, step)
+            timing = timings[key]
             notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
             pieces.append(Piece(step, t, timing.profile.duration_s, path, timing.profile))
         elif step.kind == "dwell":
@@ -126,11 +131,12 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
     poses = np.empty((n, 6))
     qd = np.zeros((n, 6))
     qdd = np.zeros((n, 6))
+    bounds = np.searchsorted(which, np.arange(len(pieces) + 1))  # samples are in time order
     for k, piece in enumerate(pieces):
-        rows = np.flatnonzero(which == k)
-        if rows.size:
+        rows = slice(bounds[k], bounds[k + 1])
+        if bounds[k + 1] > bounds[k]:
             poses[rows], qd[rows], qdd[rows] = _sample_piece(robot, piece, times[rows] - piece.start_s)
-    legs = solve_legs(robot, poses)
+    limits = leg_limits(robot, poses)
     index, status = index_with_status(robot, poses)
     step_of_sample = np.array([pieces[k].step.index for k in range(len(pieces))], dtype=np.int32)[which]
     return SampledTrajectory(
@@ -140,12 +146,12 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
         times=times,
         step_of_sample=step_of_sample,
         poses=poses,
-        joints=legs.joints,
+        joints=limits.joints,
         joint_velocity=qd,
         joint_acceleration=qdd,
         index=index,
         index_status=status,
-        legs=legs,
+        limits=limits,
         pieces=tuple(pieces),
         limit_notes=tuple(notes),
     )
@@ -164,22 +170,17 @@ def _sample_piece(robot: Robot, piece: Piece, local_t: FloatArray) -> tuple[Floa
         u, u_dot, u_ddot = local_t, np.ones(n), np.zeros(n)
         du = TIME_STEP_S
     poses = piece.path.poses(u)
-    q_minus = _joints(robot, piece.path.poses(u - du))
-    q_plus = _joints(robot, piece.path.poses(u + du))
-    q_mid = _joints(robot, poses)
-    first = _wrap(q_plus - q_minus) / (2 * du)
-    second = (_wrap(q_plus - q_mid) - _wrap(q_mid - q_minus)) / du**2
+    first = np.empty((n, 6))
+    second = np.empty((n, 6))
+    joint_derivatives_kernel(
+        np.ascontiguousarray(piece.path.poses(u - du)),
+        np.ascontiguousarray(piece.path.poses(u + du)),
+        np.ascontiguousarray(poses),
+        du,
+        *robot.geometry,
+        first,
+        second,
+    )
     qd = first * u_dot[:, None]
     qdd = second * (u_dot**2)[:, None] + first * u_ddot[:, None]
     return poses, qd, qdd
-
-
-def _joints(robot: Robot, poses: FloatArray) -> FloatArray:
-    q = np.empty((poses.shape[0], 6))
-    status = np.empty(poses.shape[0], dtype=np.int8)
-    joints_kernel(np.ascontiguousarray(poses), *robot.geometry, q, status)
-    return q
-
-
-def _wrap(angle: FloatArray) -> FloatArray:
-    return (angle + np.pi) % (2 * np.pi) - np.pi

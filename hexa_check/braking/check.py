@@ -19,11 +19,13 @@ from hexa_check.braking.ruckig_stop import RuckigStopper
 from hexa_check.braking.screen import hermite_minimum, needs_full_stop
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
-from hexa_check.kinematics.direct import DK_OK, direct_from_guesses, direct_sequences
-from hexa_check.kinematics.inverse import solve_legs
+from hexa_check.kinematics.direct import DK_OK, direct_sequences
+from hexa_check.kinematics.inverse import leg_limits, passive_joints_inside
 from hexa_check.sampling import SampledTrajectory
 
 FloatArray = NDArray[np.float64]
+
+END_TOLERANCE_M = 1e-10  #: leg-length residual of the standstill poses [m]
 
 STOP_CLEAR = 0
 STOP_INDEX = 1  #: the index falls below the stop threshold during the stop
@@ -45,8 +47,8 @@ class BrakingResult:
     model: str  #: "independent" or "phase"
     duration_s: FloatArray  #: (N,) stop duration [s]
     end_joints: FloatArray  #: (N, 6) [rad] at standstill
-    end_poses: FloatArray  #: (N, 6) [m, rad] at standstill (NaN where unresolved)
-    end_index: FloatArray  #: (N,) [m]
+    end_poses: FloatArray  #: (N, 6) [m, rad] at standstill
+    end_index: FloatArray  #: (N,) [m], I at ``end_poses``
     index_min: FloatArray  #: (N,) lowest I during the stop [m]: exact where ``evaluated``
     index_min_time_s: FloatArray  #: (N,) time into the stop of that minimum [s] (evaluated rows)
     evaluated: NDArray[np.bool_]  #: (N,) the stop was followed cycle by cycle
@@ -76,20 +78,22 @@ def check_braking(samples: SampledTrajectory, model: str = "independent", exhaus
         duration, end_joints, excursion = _ruckig_ends(stopper, q, qd, qdd)
     travel = np.abs(end_joints - q).max(axis=1)
     moving = (np.abs(qd) > 0).any(axis=1) | (np.abs(qdd) > 0).any(axis=1)
-    # standstill poses: direct kinematics from each sample's pose, same assembly mode
-    reference = direct_from_guesses(robot, q, samples.poses)
-    ends = direct_from_guesses(robot, end_joints, samples.poses, reference.det_sign)
+    # standstill poses: direct kinematics along the sequence of stop ends (warm-started, one
+    # sequence per piece of the programme), starting from the trip sample's pose
+    restart = np.ones(n, dtype=np.bool_)
+    restart[1:] = (samples.step_of_sample[1:] != samples.step_of_sample[:-1]) | ~moving[:-1]
+    ends = direct_sequences(robot, end_joints, samples.poses, restart, tol_m=END_TOLERANCE_M, jump_m=0.05)
     end_poses = np.where(moving[:, None], ends.poses, samples.poses)
-    end_dk_ok = (ends.status == DK_OK) | ~moving
+    end_trusted = (ends.status == DK_OK) | ~moving
     end_index, end_status = index_with_status(robot, end_poses)
-    end_legs = solve_legs(robot, end_poses)
+    end_passive_ok = passive_joints_inside(robot, end_poses)  # active joints: end_joints below
     lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
     with np.errstate(invalid="ignore"):
         excursion_ok = ((excursion >= lo) & (excursion <= hi)).all(axis=1) & ((end_joints >= lo) & (end_joints <= hi)).all(axis=1)
     slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)
     estimate = hermite_minimum(samples.index, slope, end_index, duration)
     threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
-    screened_ok = end_dk_ok & (end_status == kernels.STATUS_OK) & end_legs.within_limits & excursion_ok
+    screened_ok = end_trusted & (end_status == kernels.STATUS_OK) & end_passive_ok & excursion_ok
     full = moving & (exhaustive | needs_full_stop(estimate, samples.index, end_index, threshold) | ~screened_ok)
     reason = np.full(n, STOP_CLEAR, dtype=np.int8)
     index_min = np.where(moving, estimate, samples.index)
@@ -99,7 +103,7 @@ def check_braking(samples: SampledTrajectory, model: str = "independent", exhaus
     reason[~moving & np.isfinite(samples.index) & (samples.index < threshold)] = STOP_INDEX
     rows = np.flatnonzero(full)
     if rows.size:
-        _follow_stops(samples, stopper, rows, threshold, index_min, index_min_time, reason)
+        _follow_stops(samples, stopper, rows, threshold, index_min, index_min_time, reason, end_poses, end_index)
     distance = np.linalg.norm(end_poses[:, :3] - samples.poses[:, :3], axis=1)
     return BrakingResult(
         model=model,
@@ -141,6 +145,8 @@ def _follow_stops(
     index_min: FloatArray,
     index_min_time: FloatArray,
     reason: NDArray[np.int8],
+    end_poses: FloatArray,
+    end_index: FloatArray,
 ) -> None:
     """Compute the stops at ``rows`` with Ruckig and follow each cycle by cycle (in place)."""
     robot = samples.robot
@@ -157,9 +163,8 @@ def _follow_stops(
     guesses = samples.poses[rows][owner]
     solution = direct_sequences(robot, joints, guesses, restart, jump_m=0.05)
     index, status = index_with_status(robot, solution.poses)
-    legs = solve_legs(robot, solution.poses)
+    inside = leg_limits(robot, solution.poses).within_limits
     resolved = (solution.status == DK_OK) & (status == kernels.STATUS_OK)
-    inside = legs.within_limits
     value = np.where(resolved, index, -np.inf)
     starts = np.concatenate([[0], np.cumsum(sizes)])
     for j, k in enumerate(rows):
@@ -167,6 +172,8 @@ def _follow_stops(
         worst = a + int(np.argmin(value[a:b]))
         index_min[k] = index[worst] if resolved[worst] else np.nan
         index_min_time[k] = times[worst]
+        end_poses[k] = solution.poses[b - 1]
+        end_index[k] = index[b - 1]
         if not resolved[a:b].all():
             reason[k] = STOP_UNREACHABLE
         elif not inside[a:b].all():

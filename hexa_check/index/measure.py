@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.poses import as_pose_array
+from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
 
 FloatArray = NDArray[np.float64]
@@ -62,7 +63,7 @@ def index_with_status(robot: Robot, poses: ArrayLike) -> tuple[FloatArray, NDArr
     poses = as_pose_array(poses)
     index = np.empty(poses.shape[0])
     status = np.empty(poses.shape[0], dtype=np.int8)
-    kernels.index_kernel(poses, *robot.geometry, index, status)
+    run_rows(kernels.index_kernel, (poses,), robot.geometry, (index, status))
     return index, status
 
 
@@ -75,5 +76,5 @@ def index_detail(robot: Robot, poses: ArrayLike, gradient: bool = True) -> Index
     twist = np.empty((n, 6))
     grad = np.full((n, 6), np.nan)
     status = np.empty(n, dtype=np.int8)
-    kernels.index_detail_kernel(poses, *robot.geometry, gradient, index, lambdas, twist, grad, status)
+    run_rows(kernels.index_detail_kernel, (poses,), (*robot.geometry, gradient), (index, lambdas, twist, grad, status))
     return IndexDetail(index, lambdas, twist, grad, status)

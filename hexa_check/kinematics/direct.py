@@ -19,6 +19,7 @@ from hexa_check.kinematics.direct_kernel import (
     DK_OK,
     direct_kernel,
 )
+from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
 
 FloatArray = NDArray[np.float64]
@@ -95,17 +96,13 @@ def direct_sequences(
     poses = np.empty((n, 6))
     status = np.empty(n, dtype=np.int8)
     residual = np.empty(n)
-    direct_kernel(
-        np.ascontiguousarray(joints, dtype=np.float64),
-        np.ascontiguousarray(guesses, dtype=np.float64),
-        np.ascontiguousarray(restart, dtype=np.bool_),
-        *robot.geometry,
-        tol_m,
-        max_iter,
-        jump_m,
-        poses,
-        status,
-        residual,
+    restart = np.array(restart, dtype=np.bool_)  # a copy: chunk starts get marked
+    run_rows(
+        direct_kernel,
+        (np.ascontiguousarray(joints, dtype=np.float64), np.ascontiguousarray(guesses, dtype=np.float64), restart),
+        (*robot.geometry, tol_m, max_iter, jump_m),
+        (poses, status, residual),
+        restart=restart,
     )
     return DirectSolution(poses, status, residual)
 
@@ -144,3 +141,4 @@ def direct_from_guesses(
         out_sign,
     )
     return DirectSolution(poses, status, np.full(n, np.nan), out_sign)
+

@@ -12,12 +12,14 @@ import math
 import numpy as np
 from numba import njit
 
-from hexa_check.kinematics.kernels import _FAST, _inline, _rotation
+from hexa_check.kinematics.kernels import _FAST, STATUS_UNREACHABLE, _inline, _leg, _rotation
 
 DK_OK = 0
 DK_NOT_CONVERGED = 5  #: Newton did not reach the tolerance in the allowed iterations
 DK_BRANCH_JUMP = 6  #: converged, but on another assembly mode than the previous sample
 DK_NOT_FINITE = 4  #: joint angles hold NaN or infinity
+
+BRANCH_TOLERANCE = 1e-6  #: on cos q and sin q when checking the elbow branch of a solution
 
 
 @_inline
@@ -54,49 +56,98 @@ def _solve6(J, f, dx):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _newton(qrow, p, A, E1, E2, a, l, c, tol_m, max_iter, J, f, dx, B):  # type: ignore[no-untyped-def]
-    """Newton from pose p (6, updated in place) for joint angles qrow (6).
-
-    Returns (converged, det J at the solution, max |f_i| [m]). J, f, dx, B are scratch.
-    """
+def _elbows(qrow, A, E1, E2, a, B, cs):  # type: ignore[no-untyped-def]
+    """Elbow positions B (6, 3) and (cos q, sin q) per leg into cs (6, 2) for joint angles qrow (6)."""
     for i in range(6):
         cq, sq = math.cos(qrow[i]), math.sin(qrow[i])
+        cs[i, 0], cs[i, 1] = cq, sq
         for r in range(3):
             B[i, r] = A[i, r] + a[i] * (cq * E1[i, r] + sq * E2[i, r])
+
+
+@_inline
+def _residual(p, B, l, c, f):  # type: ignore[no-untyped-def]
+    """Leg-length residuals f (6) [m] at pose p; returns max |f| (NaN-propagating)."""
+    R = _rotation(p[3], p[4], p[5])
+    residual = 0.0
+    for i in range(6):
+        g0 = p[0] + R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2] - B[i, 0]
+        g1 = p[1] + R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2] - B[i, 1]
+        g2 = p[2] + R[6] * c[i, 0] + R[7] * c[i, 1] + R[8] * c[i, 2] - B[i, 2]
+        f[i] = (g0 * g0 + g1 * g1 + g2 * g2 - l[i] * l[i]) / (2.0 * l[i])
+        if not abs(f[i]) <= residual:
+            residual = abs(f[i])
+    return residual
+
+
+@_inline
+def _jacobian(p, B, l, c, J):  # type: ignore[no-untyped-def]
+    """d f_i / d p (6, 6) at pose p: (C_i - B_i) . dC_i/dp_k / l_i."""
+    R = _rotation(p[3], p[4], p[5])
+    cth, sth = math.cos(p[4]), math.sin(p[4])
+    cph, sph = math.cos(p[5]), math.sin(p[5])
+    o = ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
+    for i in range(6):
+        r0 = R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
+        r1 = R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2]
+        r2 = R[6] * c[i, 0] + R[7] * c[i, 1] + R[8] * c[i, 2]
+        g0, g1, g2 = p[0] + r0 - B[i, 0], p[1] + r1 - B[i, 1], p[2] + r2 - B[i, 2]
+        J[i, 0], J[i, 1], J[i, 2] = g0 / l[i], g1 / l[i], g2 / l[i]
+        for k in range(3):
+            ok0, ok1, ok2 = o[k]
+            d0 = ok1 * r2 - ok2 * r1
+            d1 = ok2 * r0 - ok0 * r2
+            d2 = ok0 * r1 - ok1 * r0
+            J[i, 3 + k] = (g0 * d0 + g1 * d1 + g2 * d2) / l[i]
+
+
+@_inline
+def _on_branch(p, cs, A, E1, E2, a, l, c, branch):  # type: ignore[no-untyped-def]
+    """Whether the closed-form IK of pose p on the robot's elbow branch gives back the joints.
+
+    A direct-kinematics solution may close a leg with its elbow on the other branch (the other
+    root of the leg equation): a pose this robot cannot be in without passing a leg singularity.
+    """
+    R = _rotation(p[3], p[4], p[5])
+    for i in range(6):
+        st, _, _, _, _, _, _, cq, sq = _leg(i, p, R, A, E1, E2, a, l, c, branch)
+        if st == STATUS_UNREACHABLE:
+            return False
+        if abs(cq - cs[i, 0]) > BRANCH_TOLERANCE or abs(sq - cs[i, 1]) > BRANCH_TOLERANCE:
+            return False
+    return True
+
+
+@_inline
+def _newton(qrow, p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, cs):  # type: ignore[no-untyped-def]
+    """Newton from pose p (6, updated in place) for joint angles qrow (6).
+
+    Converged when the largest leg-length residual is below ``tol_m`` and the IK of the
+    solution on the robot's elbow branch gives back ``qrow``. Returns (status, det J, max |f_i|
+    [m]); status is DK_OK, DK_NOT_CONVERGED or DK_BRANCH_JUMP (other elbow branch).
+    J, f, dx, B, cs are scratch.
+    """
+    _elbows(qrow, A, E1, E2, a, B, cs)
     det = 0.0
     residual = np.inf
-    for _ in range(max_iter):
-        R = _rotation(p[3], p[4], p[5])
-        cth, sth = math.cos(p[4]), math.sin(p[4])
-        cph, sph = math.cos(p[5]), math.sin(p[5])
-        o = ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
-        residual = 0.0
-        for i in range(6):
-            r0 = R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
-            r1 = R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2]
-            r2 = R[6] * c[i, 0] + R[7] * c[i, 1] + R[8] * c[i, 2]
-            g0, g1, g2 = p[0] + r0 - B[i, 0], p[1] + r1 - B[i, 1], p[2] + r2 - B[i, 2]
-            f[i] = (g0 * g0 + g1 * g1 + g2 * g2 - l[i] * l[i]) / (2.0 * l[i])
-            residual = max(residual, abs(f[i]))
-            J[i, 0], J[i, 1], J[i, 2] = g0 / l[i], g1 / l[i], g2 / l[i]
-            for k in range(3):
-                ok0, ok1, ok2 = o[k]
-                d0 = ok1 * r2 - ok2 * r1
-                d1 = ok2 * r0 - ok0 * r2
-                d2 = ok0 * r1 - ok1 * r0
-                J[i, 3 + k] = (g0 * d0 + g1 * d1 + g2 * d2) / l[i]
+    for _ in range(max_iter + 1):
+        residual = _residual(p, B, l, c, f)
         if not residual < 1e3:  # diverged (or NaN)
-            return False, 0.0, residual
+            return DK_NOT_CONVERGED, 0.0, residual
+        if residual < tol_m:
+            if det == 0.0:  # converged without a step: the Jacobian still tells the assembly mode
+                _jacobian(p, B, l, c, J)
+                det = _solve6(J, f, dx)
+            if not _on_branch(p, cs, A, E1, E2, a, l, c, branch):
+                return DK_BRANCH_JUMP, det, residual
+            return DK_OK, det, residual
+        _jacobian(p, B, l, c, J)
         det = _solve6(J, f, dx)
         if det == 0.0:
-            return False, 0.0, residual
-        step = 0.0
+            return DK_NOT_CONVERGED, 0.0, residual
         for k in range(6):
             p[k] += dx[k]
-            step = max(step, abs(dx[k]))
-        if residual < tol_m and step < 1e3 * tol_m:
-            return True, det, residual
-    return False, det, residual
+    return DK_NOT_CONVERGED, det, residual
 
 
 @_inline
@@ -107,7 +158,7 @@ def _finite_row(qrow):  # type: ignore[no-untyped-def]
     return finite
 
 
-@njit(cache=True, error_model="numpy", fastmath=_FAST)
+@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
 def direct_kernel(  # type: ignore[no-untyped-def]
     joints, guesses, restart, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_residual
 ):
@@ -121,6 +172,7 @@ def direct_kernel(  # type: ignore[no-untyped-def]
     f = np.empty(6)
     dx = np.empty(6)
     B = np.empty((6, 3))
+    cs = np.empty((6, 2))
     p = np.empty(6)
     prev_sign = 0.0
     n_ok = 0  # consecutive converged samples before this one
@@ -143,9 +195,9 @@ def direct_kernel(  # type: ignore[no-untyped-def]
         else:
             for k in range(6):
                 p[k] = 2.0 * out_poses[n - 1, k] - out_poses[n - 2, k]
-        converged, det, residual = _newton(joints[n], p, A, E1, E2, a, l, c, tol_m, max_iter, J, f, dx, B)
+        status, det, residual = _newton(joints[n], p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, cs)
         out_residual[n] = residual
-        if not converged:
+        if status == DK_NOT_CONVERGED:
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_CONVERGED
             n_ok = 0
@@ -154,7 +206,6 @@ def direct_kernel(  # type: ignore[no-untyped-def]
         for k in range(6):
             out_poses[n, k] = p[k]
         sign = 1.0 if det > 0.0 else -1.0
-        status = DK_OK
         if prev_sign != 0.0 and sign != prev_sign:
             status = DK_BRANCH_JUMP
         if n_ok >= 2:  # a step much longer than the one before: another assembly mode
@@ -169,7 +220,7 @@ def direct_kernel(  # type: ignore[no-untyped-def]
         n_ok += 1
 
 
-@njit(cache=True, error_model="numpy", fastmath=_FAST)
+@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
 def direct_rows_kernel(  # type: ignore[no-untyped-def]
     joints, guesses, guess_signs, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_sign
 ):
@@ -183,6 +234,7 @@ def direct_rows_kernel(  # type: ignore[no-untyped-def]
     f = np.empty(6)
     dx = np.empty(6)
     B = np.empty((6, 3))
+    cs = np.empty((6, 2))
     p = np.empty(6)
     for n in range(joints.shape[0]):
         out_sign[n] = 0.0
@@ -192,13 +244,12 @@ def direct_rows_kernel(  # type: ignore[no-untyped-def]
             continue
         for k in range(6):
             p[k] = guesses[n, k]
-        converged, det, residual = _newton(joints[n], p, A, E1, E2, a, l, c, tol_m, max_iter, J, f, dx, B)
-        if not converged:
+        status, det, residual = _newton(joints[n], p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, cs)
+        if status == DK_NOT_CONVERGED:
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_CONVERGED
             continue
         out_sign[n] = 1.0 if det > 0.0 else -1.0
-        status = DK_OK
         step = 0.0
         for k in range(6):
             out_poses[n, k] = p[k]

@@ -9,10 +9,37 @@ from numpy.typing import ArrayLike, NDArray
 
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.poses import as_pose_array
-from hexa_check.kinematics.rotation import rpy_to_matrix
+from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
 
 FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class LegLimits:
+    """Joint angles and every limit at N poses (SI); what the checks need, per sample."""
+
+    joints: FloatArray  #: active joint angles q, shape (N, 6) [rad], in (-pi, pi]; NaN if unreachable
+    status: NDArray[np.int8]  #: kernels.STATUS_* per pose, shape (N,)
+    joint_margin: FloatArray  #: distance of q to its nearer limit, negative outside, (N, 6) [rad]
+    universal_cos: FloatArray  #: cosine of the rod's angle from the universal joint's cone axis, (N, 6)
+    spherical_cos: FloatArray  #: cosine of the rod's angle from the spherical joint's cone axis, (N, 6)
+    within_limits: NDArray[np.bool_]  #: reachable and inside every active and passive limit, (N,)
+
+    @property
+    def reachable(self) -> NDArray[np.bool_]:
+        """Every leg closes and none sits on a leg (inverse) singularity, shape (N,)."""
+        return self.status == kernels.STATUS_OK
+
+    @property
+    def universal_angle(self) -> FloatArray:
+        """Rod angle from the universal joint's cone axis, (N, 6) [rad]."""
+        return np.arccos(np.clip(self.universal_cos, -1.0, 1.0))
+
+    @property
+    def spherical_angle(self) -> FloatArray:
+        """Rod angle from the spherical joint's cone axis, (N, 6) [rad]."""
+        return np.arccos(np.clip(self.spherical_cos, -1.0, 1.0))
 
 
 @dataclass(frozen=True)
@@ -23,32 +50,85 @@ class LegSolution:
     """
 
     poses: FloatArray  #: shape (N, 6) [m, rad]
-    joints: FloatArray  #: active joint angles q, shape (N, 6) [rad], in (-pi, pi]
     elbows: FloatArray  #: B_i in the base frame, shape (N, 6, 3) [m]
     platform_joints: FloatArray  #: C_i in the base frame, shape (N, 6, 3) [m]
     rods: FloatArray  #: unit rod directions s_i = (C_i - B_i) / l_i, shape (N, 6, 3)
-    status: NDArray[np.int8]  #: kernels.STATUS_* per pose, shape (N,)
-    joint_margin: FloatArray  #: distance of q to its nearer limit, negative outside, (N, 6) [rad]
-    universal_angle: FloatArray  #: rod angle from the universal joint's cone axis, (N, 6) [rad]
-    spherical_angle: FloatArray  #: rod angle from the spherical joint's cone axis, (N, 6) [rad]
+    limits: LegLimits
     universal_limit: float  #: [rad]
     spherical_limit: float  #: [rad]
 
     @property
+    def joints(self) -> FloatArray:
+        """Active joint angles q, shape (N, 6) [rad]."""
+        return self.limits.joints
+
+    @property
+    def status(self) -> NDArray[np.int8]:
+        """kernels.STATUS_* per pose, shape (N,)."""
+        return self.limits.status
+
+    @property
+    def joint_margin(self) -> FloatArray:
+        """Distance of q to its nearer limit, negative outside, (N, 6) [rad]."""
+        return self.limits.joint_margin
+
+    @property
+    def universal_angle(self) -> FloatArray:
+        """Rod angle from the universal joint's cone axis, (N, 6) [rad]."""
+        return self.limits.universal_angle
+
+    @property
+    def spherical_angle(self) -> FloatArray:
+        """Rod angle from the spherical joint's cone axis, (N, 6) [rad]."""
+        return self.limits.spherical_angle
+
+    @property
     def reachable(self) -> NDArray[np.bool_]:
         """Every leg closes and none sits on a leg (inverse) singularity, shape (N,)."""
-        return self.status == kernels.STATUS_OK
+        return self.limits.reachable
 
     @property
     def within_limits(self) -> NDArray[np.bool_]:
         """Reachable, active joints inside their range, passive joints inside their cones, (N,)."""
-        with np.errstate(invalid="ignore"):
-            inside = (
-                (self.joint_margin >= 0.0).all(axis=1)
-                & (self.universal_angle <= self.universal_limit).all(axis=1)
-                & (self.spherical_angle <= self.spherical_limit).all(axis=1)
-            )
-        return self.reachable & inside
+        return self.limits.within_limits
+
+
+def leg_limits(robot: Robot, poses: ArrayLike) -> LegLimits:
+    """Joint angles and limit state at ``poses`` (N, 6) [m, rad], in one compiled pass."""
+    poses = as_pose_array(poses)
+    n = poses.shape[0]
+    q = np.empty((n, 6))
+    status = np.empty(n, dtype=np.int8)
+    margin = np.empty((n, 6))
+    universal = np.empty((n, 6))
+    spherical = np.empty((n, 6))
+    within = np.empty(n, dtype=np.bool_)
+    args = (
+        *robot.geometry,
+        np.ascontiguousarray(robot.joint_limits[:, 0]),
+        np.ascontiguousarray(robot.joint_limits[:, 1]),
+        np.ascontiguousarray(robot.universal_cone_axes),
+        float(np.cos(robot.universal_cone_half_angle)),
+        np.ascontiguousarray(robot.spherical_cone_axes),
+        float(np.cos(robot.spherical_cone_half_angle)),
+    )
+    run_rows(kernels.limits_kernel, (poses,), args, (q, status, margin, universal, spherical, within))
+    return LegLimits(q, status, margin, universal, spherical, within)
+
+
+def passive_joints_inside(robot: Robot, poses: ArrayLike) -> NDArray[np.bool_]:
+    """Reachable with every passive joint inside its cone (active joints not checked), (N,)."""
+    poses = as_pose_array(poses)
+    within = np.empty(poses.shape[0], dtype=np.bool_)
+    args = (
+        *robot.geometry,
+        np.ascontiguousarray(robot.universal_cone_axes),
+        float(np.cos(robot.universal_cone_half_angle)),
+        np.ascontiguousarray(robot.spherical_cone_axes),
+        float(np.cos(robot.spherical_cone_half_angle)),
+    )
+    run_rows(kernels.cones_kernel, (poses,), args, (within,))
+    return within
 
 
 def solve_legs(robot: Robot, poses: ArrayLike) -> LegSolution:
@@ -60,20 +140,13 @@ def solve_legs(robot: Robot, poses: ArrayLike) -> LegSolution:
     joints = np.empty((n, 6, 3))
     rods = np.empty((n, 6, 3))
     status = np.empty(n, dtype=np.int8)
-    kernels.leg_kernel(poses, *robot.geometry, q, elbows, joints, rods, status)
-    lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
-    margin = np.minimum(q - lo, hi - q)
-    universal, spherical = passive_joint_angles(robot, poses, elbows, rods)
+    run_rows(kernels.leg_kernel, (poses,), robot.geometry, (q, elbows, joints, rods, status))
     return LegSolution(
         poses=poses,
-        joints=q,
         elbows=elbows,
         platform_joints=joints,
         rods=rods,
-        status=status,
-        joint_margin=margin,
-        universal_angle=universal,
-        spherical_angle=spherical,
+        limits=leg_limits(robot, poses),
         universal_limit=robot.universal_cone_half_angle,
         spherical_limit=robot.spherical_cone_half_angle,
     )
@@ -86,24 +159,3 @@ def arm_frames(robot: Robot, elbows: FloatArray) -> tuple[FloatArray, FloatArray
     z_arm = np.broadcast_to(g.drive_axes, x_arm.shape)
     y_arm = np.cross(z_arm, x_arm)
     return x_arm, y_arm, z_arm
-
-
-def passive_joint_angles(
-    robot: Robot, poses: FloatArray, elbows: FloatArray, rods: FloatArray
-) -> tuple[FloatArray, FloatArray]:
-    """Rod angles from the universal-joint and spherical-joint cone axes, each (N, 6) [rad]."""
-    x_arm, y_arm, z_arm = arm_frames(robot, elbows)
-    rod_in_arm = np.stack(
-        [np.sum(rods * x_arm, axis=-1), np.sum(rods * y_arm, axis=-1), np.sum(rods * z_arm, axis=-1)], axis=-1
-    )
-    universal = _angle(rod_in_arm, robot.universal_cone_axes)
-    R = rpy_to_matrix(poses[:, 3:])
-    rod_in_platform = np.einsum("nji,nkj->nki", R, rods)  # R^T s
-    spherical = _angle(rod_in_platform, robot.spherical_cone_axes)
-    return universal, spherical
-
-
-def _angle(vectors: FloatArray, axes: FloatArray) -> FloatArray:
-    with np.errstate(invalid="ignore"):
-        cosine = np.clip(np.sum(vectors * axes, axis=-1), -1.0, 1.0)
-    return np.arccos(cosine)

@@ -39,7 +39,8 @@ _FAST = {"contract", "arcp", "reassoc"}
 
 
 def _kernel(func):  # type: ignore[no-untyped-def]
-    return njit(cache=True, error_model="numpy", fastmath=_FAST)(func)
+    """A compiled kernel; it releases the GIL, so row chunks can run on several threads."""
+    return njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)(func)
 
 
 def _inline(func):  # type: ignore[no-untyped-def]
@@ -397,3 +398,124 @@ def joints_kernel(poses, A, U, E1, E2, a, l, c, branch, out_q, out_status):  # t
         out_status[n] = status
         if status == STATUS_UNREACHABLE:
             out_q[n, :] = np.nan
+
+
+@_inline
+def _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes):  # type: ignore[no-untyped-def]
+    """Cosines of rod i's angles from its universal-joint and spherical-joint cone axes.
+
+    Universal joint: the rod in the arm frame (x along the arm, y = u x x, z = u); spherical
+    joint: the rod in the platform frame (R^T s).
+    """
+    x0, x1, x2 = cq * E1[i, 0] + sq * E2[i, 0], cq * E1[i, 1] + sq * E2[i, 1], cq * E1[i, 2] + sq * E2[i, 2]
+    y0 = U[i, 1] * x2 - U[i, 2] * x1
+    y1 = U[i, 2] * x0 - U[i, 0] * x2
+    y2 = U[i, 0] * x1 - U[i, 1] * x0
+    uc = (
+        (s0 * x0 + s1 * x1 + s2 * x2) * u_axes[i, 0]
+        + (s0 * y0 + s1 * y1 + s2 * y2) * u_axes[i, 1]
+        + (s0 * U[i, 0] + s1 * U[i, 1] + s2 * U[i, 2]) * u_axes[i, 2]
+    )
+    sc = (
+        (R[0] * s0 + R[3] * s1 + R[6] * s2) * s_axes[i, 0]
+        + (R[1] * s0 + R[4] * s1 + R[7] * s2) * s_axes[i, 1]
+        + (R[2] * s0 + R[5] * s1 + R[8] * s2) * s_axes[i, 2]
+    )
+    return uc, sc
+
+
+@_kernel
+def cones_kernel(poses, A, U, E1, E2, a, l, c, branch, u_axes, u_cos, s_axes, s_cos, out_within):  # type: ignore[no-untyped-def]
+    """Reachable (no leg singularity) with every passive joint inside its cone, (N,) bool.
+
+    The active joints are not checked here (callers that know q check them directly).
+    """
+    for n in range(poses.shape[0]):
+        pose = poses[n]
+        if not _pose_finite(pose):
+            out_within[n] = False
+            continue
+        R = _rotation(pose[3], pose[4], pose[5])
+        inside = True
+        for i in range(6):
+            st, c0, c1, c2, s0, s1, s2, cq, sq = _leg(i, pose, R, A, E1, E2, a, l, c, branch)
+            uc, sc = _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes)
+            inside = inside and st == STATUS_OK and uc >= u_cos and sc >= s_cos
+        out_within[n] = inside
+
+
+@_kernel
+def limits_kernel(  # type: ignore[no-untyped-def]
+    poses, A, U, E1, E2, a, l, c, branch, lower, upper, u_axes, u_cos, s_axes, s_cos,
+    out_q, out_status, out_margin, out_u_cos, out_s_cos, out_within,
+):  # fmt: skip
+    """Joint angles, limit margins and passive-joint cone cosines per pose.
+
+    out_margin (N, 6): distance of q to its nearer active limit [rad] (negative outside);
+    out_u_cos / out_s_cos (N, 6): cosine of the rod's angle from the universal joint's cone axis
+    (arm frame x_arm, u x x_arm, u) and from the spherical joint's (platform frame); a joint is
+    inside its cone when the cosine is at least ``u_cos`` / ``s_cos`` (cosine of the half-angle).
+    out_within (N,): reachable and inside every limit.
+    """
+    for n in range(poses.shape[0]):
+        pose = poses[n]
+        if not _pose_finite(pose):
+            out_status[n] = STATUS_NOT_FINITE
+            out_q[n, :] = np.nan
+            out_margin[n, :] = np.nan
+            out_u_cos[n, :] = np.nan
+            out_s_cos[n, :] = np.nan
+            out_within[n] = False
+            continue
+        R = _rotation(pose[3], pose[4], pose[5])
+        status = STATUS_OK
+        inside = True
+        for i in range(6):
+            st, c0, c1, c2, s0, s1, s2, cq, sq = _leg(i, pose, R, A, E1, E2, a, l, c, branch)
+            status = max(status, st)
+            q = math.atan2(sq, cq)
+            out_q[n, i] = q
+            margin = min(q - lower[i], upper[i] - q)
+            out_margin[n, i] = margin
+            uc, sc = _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes)
+            out_u_cos[n, i] = uc
+            out_s_cos[n, i] = sc
+            inside = inside and margin >= 0.0 and uc >= u_cos and sc >= s_cos
+        out_status[n] = status
+        if status == STATUS_UNREACHABLE:
+            out_q[n, :] = np.nan
+            out_margin[n, :] = np.nan
+            out_u_cos[n, :] = np.nan
+            out_s_cos[n, :] = np.nan
+            out_within[n] = False
+            continue
+        out_within[n] = inside and status == STATUS_OK
+
+
+@_kernel
+def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, U, E1, E2, a, l, c, branch, out_first, out_second):  # type: ignore[no-untyped-def]
+    """dq/du and d2q/du2 (N, 6) by central differences of the IK at u - du, u, u + du.
+
+    Differences are taken on (cos q, sin q), which needs no atan2 and no angle wrapping:
+    q' = c s' - s c' and q'' = c s'' - s c'' for a unit vector (c, s).
+    """
+    for n in range(poses.shape[0]):
+        if not (_pose_finite(poses[n]) and _pose_finite(poses_minus[n]) and _pose_finite(poses_plus[n])):
+            out_first[n, :] = np.nan
+            out_second[n, :] = np.nan
+            continue
+        Rm = _rotation(poses_minus[n, 3], poses_minus[n, 4], poses_minus[n, 5])
+        R0 = _rotation(poses[n, 3], poses[n, 4], poses[n, 5])
+        Rp = _rotation(poses_plus[n, 3], poses_plus[n, 4], poses_plus[n, 5])
+        for i in range(6):
+            stm, _, _, _, _, _, _, cm, sm = _leg(i, poses_minus[n], Rm, A, E1, E2, a, l, c, branch)
+            st0, _, _, _, _, _, _, c0, s0 = _leg(i, poses[n], R0, A, E1, E2, a, l, c, branch)
+            stp, _, _, _, _, _, _, cp, sp = _leg(i, poses_plus[n], Rp, A, E1, E2, a, l, c, branch)
+            if max(stm, st0, stp) == STATUS_UNREACHABLE:
+                out_first[n, i] = np.nan
+                out_second[n, i] = np.nan
+                continue
+            dc, ds = (cp - cm) / (2.0 * du), (sp - sm) / (2.0 * du)
+            ddc, dds = (cp - 2.0 * c0 + cm) / (du * du), (sp - 2.0 * s0 + sm) / (du * du)
+            out_first[n, i] = c0 * ds - s0 * dc
+            out_second[n, i] = c0 * dds - s0 * ddc

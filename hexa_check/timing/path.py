@@ -8,6 +8,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
@@ -57,7 +58,7 @@ class LinearPath:
         """Length of the position path [m]."""
         return float(np.linalg.norm(self.end[:3] - self.start[:3]))
 
-    @property
+    @cached_property
     def rotvec(self) -> FloatArray:
         """Rotation vector of R_start^T R_end (body frame) [rad]."""
         return _rotvec_of(rpy_to_matrix(self.start[3:]).T @ rpy_to_matrix(self.end[3:]))
@@ -71,7 +72,10 @@ class LinearPath:
         """Poses (M, 6) at path parameters s (M,) (extrapolates outside [0, 1])."""
         s = np.asarray(s, dtype=float)
         position = self.start[:3] + s[:, None] * (self.end[:3] - self.start[:3])
-        R = rpy_to_matrix(self.start[3:]) @ _exp_so3(s[:, None] * self.rotvec)
+        rotvec = self.rotvec
+        if not rotvec.any():  # pure translation: the orientation stays
+            return np.concatenate([position, np.broadcast_to(self.start[3:], (s.size, 3))], axis=1)
+        R = rpy_to_matrix(self.start[3:]) @ _exp_so3(s[:, None] * rotvec)
         rpy = matrix_to_rpy(R)
         rpy = _unwrap_towards(rpy, self.start[3:])
         return np.concatenate([position, rpy], axis=1)

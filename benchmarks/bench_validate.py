@@ -1,0 +1,83 @@
+"""End-to-end validation of a 10-minute programme at 1 kHz (600k samples), from a cold start.
+
+Prints wall time and peak RSS of ``hexa-check validate`` run as a fresh process, and the cost
+of braking-aware validation relative to sampling the index alone (measured in-process).
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+CYCLE = [  # one pick-and-place cycle in mm/deg, about 4.6 s
+    {"linear": {"to": [-60, 40, 420, 0, 0, 0], "speed": 250}},
+    {"linear": {"to": [-60, 40, 500, 0, 0, 0], "speed": 120}},
+    {"dwell": 0.3},
+    {"linear": {"to": [-60, 40, 420, 0, 0, 0], "speed": 120}},
+    {"linear": {"to": [60, -30, 430, 0, 0, 30], "speed": 250, "angular_speed": 90}},
+    {"linear": {"to": [60, -30, 500, 0, 0, 30], "speed": 120}},
+    {"dwell": 0.3},
+    {"linear": {"to": [60, -30, 430, 0, 0, 30], "speed": 120}},
+    {"linear": {"to": [0, 0, 420, 0, 0, 0], "speed": 250, "angular_speed": 90}},
+]
+TARGET_S = 600.0
+
+
+def programme(path: Path) -> None:
+    """Write the benchmark programme: pick-and-place cycles for TARGET_S seconds."""
+    cycles = 131  # 131 x 4.61 s = 604 s
+    doc = {
+        "version": 1,
+        "name": "bench_10min",
+        "robot": "hexa",
+        "units": {"length": "mm", "angle": "deg"},
+        "start": [0, 0, 420, 0, 0, 0],
+        "segments": CYCLE * cycles,
+    }
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+
+
+def main() -> None:
+    exe = os.path.join(os.path.dirname(sys.executable), "hexa-check")
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "bench_10min.yaml"
+        programme(path)
+        start = time.perf_counter()
+        proc = subprocess.run([exe, "validate", str(path), "--format", "json", "-o", str(Path(tmp) / "out.json")], capture_output=True, text=True)
+        wall = time.perf_counter() - start
+        peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+        import json
+
+        report = json.loads((Path(tmp) / "out.json").read_text())["trajectories"][0]
+        # in-process: sampling the index alone versus sampling plus braking
+        from hexa_check.braking.check import check_braking
+        from hexa_check.robot.loader import load_robot
+        from hexa_check.sampling import sample_trajectory
+        from hexa_check.trajectory import load_trajectory
+
+        robot = load_robot("hexa")
+        trajectory = load_trajectory(path)
+        sample_trajectory(robot, trajectory)  # warm
+        t0 = time.perf_counter()
+        samples = sample_trajectory(robot, trajectory)
+        t1 = time.perf_counter()
+        braking = check_braking(samples)
+        t2 = time.perf_counter()
+    print("hexa-check validate benchmark: 10-minute programme at 1 kHz")
+    print(f"  programme          {report['duration_s']:.0f} s, {report['samples']} samples, status {report['status']} (exit {proc.returncode})")
+    print(f"  cold-start wall    {wall:6.2f} s        target <= 3 s")
+    print(f"  peak RSS           {peak:6.0f} MiB      target <= 1024 MiB")
+    print(f"  sampling I alone   {t1 - t0:6.2f} s (warm)")
+    print(f"  braking check      {t2 - t1:6.2f} s (warm), {int((braking.evaluated & (braking.duration_s > 0)).sum())} stops followed cycle by cycle")
+    print(f"  braking overhead   {(t2 - t0) / (t1 - t0):6.2f}x sampling alone   target <= 3x")
+
+
+if __name__ == "__main__":
+    main()

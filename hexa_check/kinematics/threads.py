@@ -1,0 +1,65 @@
+"""Run a compiled row kernel on several threads, one chunk of rows each.
+
+The kernels release the GIL (numba ``nogil``), so chunks of a long array run in parallel on
+Python threads with nothing extra to compile. Rows are independent, so results do not depend
+on the number of threads. ``HEXA_CHECK_THREADS`` sets the count (default: the cores this
+process may use); below ``MIN_ROWS`` rows a kernel runs on the calling thread.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+
+MIN_ROWS = 40_000
+
+
+def thread_count() -> int:
+    """Threads for row kernels: HEXA_CHECK_THREADS, else the usable cores."""
+    env = os.environ.get("HEXA_CHECK_THREADS")
+    if env and env.isdigit() and int(env) > 0:
+        return int(env)
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+@lru_cache(maxsize=1)
+def _pool(workers: int) -> ThreadPoolExecutor:
+    return ThreadPoolExecutor(max_workers=workers, thread_name_prefix="hexa-check")
+
+
+def run_rows(
+    kernel: Callable[..., Any],
+    rows_in: Sequence[np.ndarray],
+    args: Sequence[Any],
+    rows_out: Sequence[np.ndarray],
+    restart: np.ndarray | None = None,
+) -> None:
+    """Call ``kernel(*rows_in, *args, *rows_out)`` over row chunks (in parallel when long).
+
+    ``restart`` (a row flag among ``rows_in`` for sequential kernels) is set at every chunk
+    start, so a warm-started sequence begins afresh there.
+    """
+    n = rows_in[0].shape[0]
+    workers = thread_count()
+    if workers == 1 or n < MIN_ROWS:
+        kernel(*rows_in, *args, *rows_out)
+        return
+    edges = np.linspace(0, n, workers + 1).astype(int)
+    if restart is not None:
+        restart[edges[:-1]] = True
+    futures = [
+        _pool(workers).submit(
+            kernel, *(a[lo:hi] for a in rows_in), *args, *(o[lo:hi] for o in rows_out)
+        )
+        for lo, hi in zip(edges[:-1], edges[1:])
+    ]
+    for future in futures:
+        future.result()

@@ -1,0 +1,13 @@
+# The situation of the paper's Fig. 3: a slow test run (new programme, low speed) tilts the
+# platform in roll and pitch while it rises a little, and the supervisor stops it near
+# t = 1 s when I falls to 0.029 m. The escape along the gradient of I is mostly roll, pitch
+# and +z, with little x, y and yaw.
+version: 1
+name: fig3_escape
+description: Slow tilt into the singular region (paper Fig. 3 situation)
+robot: hexa
+units: {length: mm, angle: deg}
+start: [0, 0, 430, 2, 2, 0]
+segments:
+  - linear: {to: [0, 0, 410, 20, 20, 0], duration: 1.5, name: slow tilt}
+  - dwell: 0.5
