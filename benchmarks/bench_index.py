@@ -11,6 +11,7 @@ import os
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+os.environ["HEXA_CHECK_THREADS"] = "1"  # the figures are per core
 
 import resource  # noqa: E402
 import subprocess  # noqa: E402

@@ -87,8 +87,35 @@ def load_yaml_text(text: str, file: str) -> Any:
         raise InputError(f"malformed YAML: {exc}", file) from None
     if node is None:
         raise InputError("empty document, expected a YAML mapping", file, 1)
+    size = _expanded_size(node, {})
+    if size > MAX_NODES:
+        raise InputError(
+            f"more than {MAX_NODES} YAML nodes once aliases are expanded (an alias bomb?), expected a bounded file",
+            file,
+            node.start_mark.line + 1,
+        )
     builder = _Builder(file, loader_cls(""))
     return builder.build(node, 0)
+
+
+def _expanded_size(node: Any, memo: dict[int, int], depth: int = 0) -> int:
+    """Node count of the document with every alias expanded, without expanding it (memoised)."""
+    import yaml
+
+    key = id(node)
+    if key in memo:
+        return memo[key]
+    if depth > MAX_DEPTH:
+        raise InputError(f"nesting deeper than {MAX_DEPTH} levels", None, node.start_mark.line + 1)
+    memo[key] = MAX_NODES + 1  # a node reached again while being counted: a cycle
+    if isinstance(node, yaml.MappingNode):
+        total = 1 + sum(_expanded_size(k, memo, depth + 1) + _expanded_size(v, memo, depth + 1) for k, v in node.value)
+    elif isinstance(node, yaml.SequenceNode):
+        total = 1 + sum(_expanded_size(item, memo, depth + 1) for item in node.value)
+    else:
+        total = 1
+    memo[key] = min(total, 10 * MAX_NODES)
+    return memo[key]
 
 
 class _Builder:

@@ -168,7 +168,7 @@ def test_inspect_bad_pose_file(capsys, tmp_path: Path, content: str, line: int, 
     path.write_text(content, encoding="utf-8")
     assert run(["inspect", "--poses", str(path)]) == 2
     error = _one_error_line(capsys)
-    assert error.startswith(f"hexa-check: {path}:{line}: "), error
+    assert error.startswith(f"{path}:{line}: "), error
     assert fragment in error
 
 

@@ -1,7 +1,7 @@
 """Robot files: the built-in hexa against DOMAIN.md's numbers, and a table of bad files.
 
 Every bad file must end in one :class:`InputError` naming the right line, and on the command
-line in exit code 2 with one stderr line (``hexa-check: FILE:LINE: message``), no traceback.
+line in exit code 2 with one stderr line (``FILE:LINE: message``), no traceback.
 """
 
 from __future__ import annotations
@@ -313,7 +313,7 @@ def _c_duplicate_key(h: str, legs: str) -> tuple[str, int, str]:
 
 def _c_alias_bomb(h: str, legs: str) -> tuple[str, int, str]:
     # 9 levels of 9: 9^9 = 387 million scalars once the aliases are expanded
-    return _alias_bomb(), -1, "more than 5000000 YAML nodes (aliases expanded)"
+    return _alias_bomb(), -1, "more than 5000000 YAML nodes once aliases are expanded"
 
 
 BAD_FILES: dict[str, Case] = {
@@ -419,7 +419,7 @@ def test_bad_robot_file_on_the_command_line(name: str, tmp_path: Path, hexa_text
     assert "Traceback" not in captured.err and "Traceback" not in captured.out
     lines = captured.err.splitlines()
     assert len(lines) == 1, captured.err
-    prefix = f"hexa-check: {path}:"
+    prefix = f"{path}:"
     assert lines[0].startswith(prefix), lines[0]
     where, _, message = lines[0][len(prefix) :].partition(": ")
     _assert_line(name, int(where), line)

@@ -77,8 +77,8 @@ def run(argv: list[str] | None = None) -> int:
     """Run the command line and return the exit code without exiting (tests use this)."""
     try:
         result: Any = cli.main(args=argv, prog_name="hexa-check", standalone_mode=False)
-    except HexaCheckError as exc:
-        click.echo(f"hexa-check: {exc}", err=True)
+    except HexaCheckError as exc:  # "file:line: what is wrong, what was expected"
+        click.echo(str(exc), err=True)
         return ExitCode.ERROR
     except click.exceptions.Exit as exc:
         return int(exc.exit_code)

@@ -197,9 +197,9 @@ def direct_kernel(  # type: ignore[no-untyped-def]
                 p[k] = 2.0 * out_poses[n - 1, k] - out_poses[n - 2, k]
         status, det, residual = _newton(joints[n], p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, cs)
         out_residual[n] = residual
-        if status == DK_NOT_CONVERGED:
+        if status != DK_OK:  # no pose, or a pose of the other elbow branch: not this robot's
             out_poses[n, :] = np.nan
-            out_status[n] = DK_NOT_CONVERGED
+            out_status[n] = status
             n_ok = 0
             prev_sign = 0.0
             continue
@@ -245,9 +245,9 @@ def direct_rows_kernel(  # type: ignore[no-untyped-def]
         for k in range(6):
             p[k] = guesses[n, k]
         status, det, residual = _newton(joints[n], p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, cs)
-        if status == DK_NOT_CONVERGED:
+        if status != DK_OK:
             out_poses[n, :] = np.nan
-            out_status[n] = DK_NOT_CONVERGED
+            out_status[n] = status
             continue
         out_sign[n] = 1.0 if det > 0.0 else -1.0
         step = 0.0
