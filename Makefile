@@ -18,18 +18,20 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP) ## Create .venv and install hexa-check with its test tools
 
-demo: $(STAMP) ## Run hexa-check on the shipped example trajectories, write reports/
+demo: $(STAMP) ## Validate the shipped example trajectories; reports in reports/
 	$(BIN)/hexa-check robot show --robot hexa
-	-$(BIN)/hexa-check inspect --pose 0 0 400 0 0 0 --units mm,deg
-	-$(BIN)/hexa-check inspect --pose 20 -10 450 0 30 -5 --units mm,deg
-	$(BIN)/hexa-check inspect --poses trajectories/poses_demo.csv --units mm,deg --json > reports/inspect_demo.json || true
-	@echo "wrote reports/inspect_demo.json"
+	@$(BIN)/hexa-check inspect --pose 0 0 410 20 20 0 --units mm,deg; echo "  -> exit $$? (1: this pose is below the stop threshold)"
+	@$(BIN)/hexa-check validate trajectories/*.yaml; echo "  -> exit $$? (1: findings; the examples are unsafe on purpose but one)"
+	@$(BIN)/hexa-check validate trajectories/*.yaml --format json -o reports/validate.json; \
+	 $(BIN)/hexa-check validate trajectories/*.yaml --format junit -o reports/validate.junit.xml; \
+	 echo "reports written: reports/validate.json, reports/validate.junit.xml"
 
 test: $(STAMP) ## Run the whole test suite
 	$(BIN)/python -m pytest -q
 
-bench: $(STAMP) ## Benchmarks: throughput against the literal per-sample form, peak memory
+bench: $(STAMP) ## Benchmarks: index against the literal per-sample form, 10-minute validation
 	$(BIN)/python benchmarks/bench_index.py
+	$(BIN)/python benchmarks/bench_validate.py
 
 lint: $(STAMP) ## ruff and mypy
 	$(BIN)/ruff check hexa_check tests benchmarks

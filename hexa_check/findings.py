@@ -79,6 +79,16 @@ def find_segments(
     return sorted(findings, key=lambda f: (f.start_s, CAUSES.index(f.cause)))
 
 
+def responsible_step(samples: SampledTrajectory, sample: int) -> int:
+    """The step whose motion led to ``sample``: a dip during a dwell, or at a step's very first
+    sample, belongs to the move before it."""
+    k = int(samples.step_of_sample[sample])
+    pieces = samples.pieces
+    while k > 0 and (pieces[k].step.kind == "dwell" or samples.times[sample] - pieces[k].start_s < samples.period_s):
+        k -= 1
+    return k
+
+
 def _runs(mask: NDArray[np.bool_]) -> list[tuple[int, int]]:
     """(first, last) sample of each maximal run of True."""
     padded = np.concatenate([[False], mask, [False]]).astype(np.int8)
@@ -104,8 +114,7 @@ def _finding(
     stop_worst = start + int(np.nanargmin(stop)) if stop_finite.any() else None
     steps = samples.step_of_sample[window]
     step_lines = [samples.trajectory.steps[s].line for s in np.unique(steps)]
-    focus = worst if cause == "index" else start
-    step_index = int(samples.step_of_sample[focus])
+    step_index = responsible_step(samples, worst) if cause == "index" else int(samples.step_of_sample[start])
     trip = start - 1 if start > 0 else None
     index_min = float(samples.index[worst]) if finite.any() else None
     message = _message(cause, samples, braking, start, worst, stop_worst, trip, threshold_m)

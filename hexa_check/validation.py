@@ -6,12 +6,17 @@ Everything that cannot be evaluated ends as a finding or an ``error`` result, ne
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hexa_check.errors import HexaCheckError
 from hexa_check.findings import Finding
+
+if TYPE_CHECKING:
+    from hexa_check.robot.model import Robot
+    from hexa_check.trajectory.model import Trajectory
 
 STATUSES = ("safe", "unsafe", "error")
 
@@ -24,6 +29,10 @@ class ValidationOptions:
     rate_hz: float | None = None
     stop_model: str | None = None  #: "independent" (default) or "phase"
     exhaustive: bool = False  #: follow every stop cycle by cycle (no screen)
+    escapes: bool = True  #: compute the escape of every finding
+    propose_dir: str | None = None  #: write an adjusted trajectory per unsafe input here
+    locks: tuple[str, ...] | None = None  #: escape locks overriding the file's and the robot's
+    inputs: tuple[str, ...] = ()  #: every input of the run (a proposal never overwrites one)
 
 
 @dataclass(frozen=True)
@@ -43,6 +52,10 @@ class TrajectoryResult:
     release_threshold_m: float = 0.0
     stop_model: str = "independent"
     findings: tuple[Finding, ...] = ()
+    escapes: tuple[object | None, ...] = ()  #: EscapeResult per finding (None: not computed)
+    proposals: tuple[object | None, ...] = ()  #: Proposal per finding (empty without --propose)
+    proposal_file: str | None = None  #: the adjusted trajectory written
+    proposal_status: str | None = None  #: its own validation status
     error: str | None = None  #: one line, for status "error"
     error_line: int | None = None
     seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]
@@ -61,29 +74,43 @@ def validate_file(path: str, options: ValidationOptions | None = None) -> Trajec
 
 
 def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
-    from hexa_check.braking.check import check_braking
-    from hexa_check.findings import find_segments
     from hexa_check.robot.loader import load_robot
-    from hexa_check.sampling import sample_trajectory
     from hexa_check.trajectory import load_trajectory
 
-    clock = {"start": time.perf_counter()}
+    start = time.perf_counter()
     trajectory = load_trajectory(path)
     robot = load_robot(options.robot or trajectory.robot_path)
-    clock["loaded"] = time.perf_counter()
+    result = validate_trajectory(robot, trajectory, options)
+    seconds = {"load": time.perf_counter() - start - sum(result.seconds.values()), **result.seconds}
+    result = replace(result, file=path, seconds=seconds)
+    if result.findings and (options.escapes or options.propose_dir):
+        from hexa_check.proposals.attach import attach
+
+        result = attach(result, robot, trajectory, options)
+    return result
+
+
+def validate_trajectory(robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None) -> TrajectoryResult:
+    """Sample ``trajectory`` for ``robot``, check braking from every sample, find unsafe segments."""
+    from hexa_check.braking.check import check_braking
+    from hexa_check.findings import find_segments
+    from hexa_check.sampling import sample_trajectory
+
+    options = options or ValidationOptions()
+    clock = [time.perf_counter()]
     samples = sample_trajectory(robot, trajectory, options.rate_hz)
-    clock["sampled"] = time.perf_counter()
+    clock.append(time.perf_counter())
     model = options.stop_model or trajectory.stop_model or "independent"
     if model == "path":
-        raise HexaCheckError(f"{path}: stop model 'path' is not available yet; use independent or phase")
+        raise HexaCheckError(f"{trajectory.file}: stop model 'path' is not available yet; use independent or phase")
     braking = check_braking(samples, model, exhaustive=options.exhaustive)
-    clock["braked"] = time.perf_counter()
+    clock.append(time.perf_counter())
     threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
     findings = tuple(find_segments(samples, braking, threshold))
     finite = np.isfinite(samples.index)
     worst = int(np.nanargmin(samples.index)) if finite.any() else None
     return TrajectoryResult(
-        file=path,
+        file=trajectory.file,
         status="unsafe" if findings else "safe",
         name=trajectory.name,
         robot=robot.name,
@@ -96,11 +123,7 @@ def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
         release_threshold_m=robot.release_threshold_m,
         stop_model=model,
         findings=findings,
-        seconds={
-            "load": clock["loaded"] - clock["start"],
-            "sample": clock["sampled"] - clock["loaded"],
-            "braking": clock["braked"] - clock["sampled"],
-        },
+        seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1]},
         sampled=samples,
         braking=braking,
     )

@@ -9,5 +9,5 @@ robot: hexa
 units: {length: mm, angle: deg}
 start: [0, 0, 430, 2, 2, 0]
 segments:
-  - linear: {to: [0, 0, 410, 20, 20, 0], duration: 1.5, name: slow tilt}
+  - linear: {to: [0, 0, 410, 20, 20, 0], duration: 1.5, name: slow tilt, free: {z: 30, roll: 8, pitch: 8}}
   - dwell: 0.5

@@ -17,45 +17,65 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-from hexa_check.kinematics.kernels import _FAST
+from hexa_check.kinematics.kernels import _FAST, _inline
+
+
+@_inline
+def _phase(x, v, a, j, t, extreme):  # type: ignore[no-untyped-def]
+    """Advance (x, v, a) by a constant-jerk phase of length t; track the farthest |x| (zero-v points)."""
+    # interior points where v(tau) = v + a tau + j tau^2 / 2 = 0
+    if j != 0.0:
+        disc = a * a - 2.0 * j * v
+        if disc >= 0.0:
+            root = math.sqrt(disc)
+            for tau in ((-a - root) / j, (-a + root) / j):
+                if 0.0 < tau < t:
+                    xt = x + v * tau + 0.5 * a * tau * tau + j * tau**3 / 6.0
+                    if abs(xt) > abs(extreme):
+                        extreme = xt
+    elif a != 0.0:
+        tau = -v / a
+        if 0.0 < tau < t:
+            xt = x + v * tau + 0.5 * a * tau * tau
+            if abs(xt) > abs(extreme):
+                extreme = xt
+    x_end = x + v * t + 0.5 * a * t * t + j * t**3 / 6.0
+    if abs(x_end) > abs(extreme):
+        extreme = x_end
+    return x_end, v + a * t + 0.5 * j * t * t, a + j * t, extreme
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST)
 def _stop_1d(v0, a0, a_max, j_max):  # type: ignore[no-untyped-def]
-    """(duration [s], displacement [rad], peak |displacement| on the way [rad]) of one axis."""
-    if v0 == 0.0 and a0 == 0.0:
-        return 0.0, 0.0, 0.0
-    v_free = v0 + a0 * abs(a0) / (2.0 * j_max)  # velocity left after jerking a to 0 now
+    """(duration [s], displacement [rad], farthest displacement on the way [rad]) of one axis.
+
+    An acceleration beyond a_max is first brought back to the limit at full jerk (Ruckig's
+    brake pre-phase); then jerk towards the peak deceleration, a plateau at a_max if needed,
+    and jerk back to a = 0 at v = 0.
+    """
+    x, v, a, extreme, total_t = 0.0, v0, a0, 0.0, 0.0
+    if abs(a) > a_max:
+        tb = (abs(a) - a_max) / j_max
+        x, v, a, extreme = _phase(x, v, a, -j_max if a > 0.0 else j_max, tb, extreme)
+        a = a_max if a > 0.0 else -a_max
+        total_t = tb
+    if v == 0.0 and a == 0.0:
+        return total_t, x, extreme
+    v_free = v + a * abs(a) / (2.0 * j_max)  # velocity left after jerking a to 0 now
     sign = 1.0 if v_free >= 0.0 else -1.0
-    v, a = sign * v0, sign * a0
-    peak_sq = j_max * v + 0.5 * a * a
+    vm, am = sign * v, sign * a  # mirrored: the stop decelerates (negative acceleration)
+    peak_sq = j_max * vm + 0.5 * am * am
     if peak_sq <= a_max * a_max:
         a_p = -math.sqrt(max(peak_sq, 0.0))
         t2 = 0.0
     else:
         a_p = -a_max
-        t2 = (v + 0.5 * a * a / j_max - a_max * a_max / j_max) / a_max
-    t1 = (a - a_p) / j_max
+        t2 = (vm + 0.5 * am * am / j_max - a_max * a_max / j_max) / a_max
+    t1 = max((am - a_p) / j_max, 0.0)
     t3 = -a_p / j_max
-    x1 = v * t1 + 0.5 * a * t1 * t1 - j_max * t1 ** 3 / 6.0
-    v1 = v + a * t1 - 0.5 * j_max * t1 * t1
-    x2 = v1 * t2 + 0.5 * a_p * t2 * t2
-    v2 = v1 + a_p * t2
-    x3 = v2 * t3 + 0.5 * a_p * t3 * t3 + j_max * t3 ** 3 / 6.0
-    total = x1 + x2 + x3
-    # an axis that must reverse (v0 and v_free of opposite signs) first runs on past its start
-    # position's velocity zero: the farthest point lies where v crosses 0 in phase 1
-    extreme = total
-    if v0 != 0.0 and (v0 > 0.0) != (sign > 0.0):
-        # in the mirrored frame v starts negative and rises; v(t) = v + a t - j t^2 / 2 = 0
-        disc = a * a + 2.0 * j_max * v
-        if disc >= 0.0:
-            tz = (a - math.sqrt(disc)) / j_max
-            if 0.0 <= tz <= t1:
-                xz = v * tz + 0.5 * a * tz * tz - j_max * tz ** 3 / 6.0
-                if abs(xz) > abs(total):
-                    extreme = xz
-    return t1 + t2 + t3, sign * total, sign * extreme
+    for j, t in ((-sign * j_max, t1), (0.0, t2), (sign * j_max, t3)):
+        x, v, a, extreme = _phase(x, v, a, j, t, extreme)
+    return total_t + t1 + t2 + t3, x, extreme
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST)

@@ -17,6 +17,7 @@ from hexa_check.exit_codes import ExitCode
 COMMANDS: dict[str, tuple[str, str, str]] = {
     "validate": ("hexa_check.cli.validate_cmd", "validate", "Check trajectory files: index, braking, limits (CI gate)."),
     "inspect": ("hexa_check.cli.inspect_cmd", "inspect", "The singularity index and leg state at one or more poses."),
+    "escape": ("hexa_check.cli.escape_cmd", "escape", "Escape along the gradient of I from a pose (paper eq. 19)."),
     "robot": ("hexa_check.cli.robot_cmd", "robot", "Show a robot description or export its URDF."),
     "schema": ("hexa_check.cli.schema_cmd", "schema", "Print the JSON Schema of trajectory files."),
 }

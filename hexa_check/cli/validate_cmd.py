@@ -16,6 +16,7 @@ Examples:
   hexa-check validate trajectories/pick_place_safe.yaml
   hexa-check validate 'trajectories/*.yaml' --format json -o reports/validate.json
   hexa-check validate new_programme.yaml --stop-model phase --rate 2000
+  hexa-check validate new_programme.yaml --propose proposals/   # adjusted, re-validated files
   hexa-check validate programmes/*.yaml --format github     # annotations in a GitHub job
 
 Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hidden)."""
@@ -39,6 +40,9 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
     help="How the actuators brake: each as fast as it can (independent, default) or synchronised (phase).",
 )
 @click.option("--exhaustive", is_flag=True, help="Follow every stop cycle by cycle (no screen; slower).")
+@click.option("--propose", "propose_dir", type=click.Path(file_okay=False), help="Write an adjusted, re-validated trajectory per unsafe input into DIR.")
+@click.option("--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw), overriding the files'.")
+@click.option("--no-escape", is_flag=True, help="Skip the escape computed for each finding.")
 @click.option("-j", "--jobs", type=click.IntRange(min=1, max=64), default=1, show_default=True, help="Files validated in parallel.")
 def validate(
     files: tuple[str, ...],
@@ -48,6 +52,9 @@ def validate(
     rate_hz: float | None,
     stop_model: str | None,
     exhaustive: bool,
+    propose_dir: str | None,
+    locks: tuple[str, ...],
+    no_escape: bool,
     jobs: int,
 ) -> int:
     """Validate trajectory files: index along the path, braking from every sample, limits."""
@@ -55,8 +62,20 @@ def validate(
     from hexa_check.report.core import render_report, summary_line
     from hexa_check.validation import ValidationOptions
 
+    from hexa_check.robot.loader import parse_locks
+
     paths = expand_paths(files)
-    options = ValidationOptions(robot=robot_ref, rate_hz=rate_hz, stop_model=stop_model, exhaustive=exhaustive)
+    lock_list = parse_locks([a.strip() for item in locks for a in item.split(",") if a.strip()], None, None)
+    options = ValidationOptions(
+        robot=robot_ref,
+        rate_hz=rate_hz,
+        stop_model=stop_model,
+        exhaustive=exhaustive,
+        escapes=not no_escape,
+        propose_dir=propose_dir,
+        locks=lock_list or None,
+        inputs=tuple(paths),
+    )
     results = run_validation(paths, options, jobs)
     render_report(results, fmt, output)
     if fmt != "terminal" or output:

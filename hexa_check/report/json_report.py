@@ -64,9 +64,21 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
             "stop_threshold_m": result.stop_threshold_m,
             "release_threshold_m": result.release_threshold_m,
             "stop_model": result.stop_model,
-            "segments": [finding_json(f) for f in result.findings],
+            "segments": [_segment(result, n) for n in range(len(result.findings))],
         }
     )
+    if result.proposal_file is not None:
+        out["proposal_file"] = result.proposal_file
+        out["proposal_status"] = result.proposal_status
+    return out
+
+
+def _segment(result: TrajectoryResult, n: int) -> dict[str, Any]:
+    out = finding_json(result.findings[n])
+    escape = result.escapes[n] if n < len(result.escapes) else None
+    proposal = result.proposals[n] if n < len(result.proposals) else None
+    out["escape"] = escape.as_json() if escape is not None else None  # type: ignore[attr-defined]
+    out["proposal"] = proposal.as_json() if proposal is not None else None  # type: ignore[attr-defined]
     return out
 
 

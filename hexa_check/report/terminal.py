@@ -68,7 +68,21 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
                 stop,
             )
         console.print(table)
-        for f in result.findings:
+        for n, f in enumerate(result.findings):
             console.print(f"  {escape(result.file)}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}")
+            way_out = result.escapes[n] if n < len(result.escapes) else None
+            if way_out is not None:
+                moved = ", ".join(
+                    f"{axis} {value * (1e3 if i < 3 else 57.29577951308232):+.1f}{'mm' if i < 3 else 'deg'}"
+                    for i, (axis, value) in enumerate(zip(("x", "y", "z", "roll", "pitch", "yaw"), way_out.displacement))  # type: ignore[attr-defined]
+                    if abs(value) * (1e3 if i < 3 else 57.29577951308232) >= 0.05
+                )
+                verdict = "escape" if way_out.ok else "[red]no escape[/]"  # type: ignore[attr-defined]
+                console.print(f"      {verdict} {way_out.duration_s:.2f} s to I = {way_out.final_index:.4f} m: {moved or '-'}")  # type: ignore[attr-defined]
+            proposal = result.proposals[n] if n < len(result.proposals) else None
+            if proposal is not None:
+                console.print(f"      proposal ({proposal.kind}): {escape(proposal.summary)}")  # type: ignore[attr-defined]
+        if result.proposal_file:
+            console.print(f"  adjusted trajectory: {escape(result.proposal_file)} (re-validated: {result.proposal_status})")
     console.print(summary_line(results))
     return buffer.getvalue()

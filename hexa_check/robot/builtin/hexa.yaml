@@ -9,9 +9,9 @@
 #   index at the home pose is 0.059 m, it grows with +z (paper section 5), and tilting the
 #   platform by about 25-30 deg brings it below the paper's 0.029 m.
 # - limits, rate and actuator figures are our choice for a robot of this size (0.3 m arms):
-#   active joints -30..100 deg keep the legs away from inverse singularities inside the
-#   workspace (the paper's Hexa is limited the same way); they do not exclude the regions of
-#   the workspace where I < 0.029 m.
+#   active joints -30..100 deg and 70 deg passive-joint cones keep the legs away from inverse
+#   singularities (the paper's Hexa is limited the same way; near the +z boundary it is the
+#   universal-joint cone that binds); they do not exclude the regions where I < 0.029 m.
 version: 1
 name: hexa
 description: Hexa 6-RUS parallel robot, paired layout (default robot of hexa-check)
@@ -42,4 +42,4 @@ controller: {rate_hz: 1000}
 supervision:
   stop_threshold: 0.029
   release_threshold: 0.031
-  escape: {linear_speed: 0.01, angular_speed: 0.1, lock: []}
+  escape: {linear_speed: 0.02, angular_speed: 12, lock: []}   # m/s, deg/s

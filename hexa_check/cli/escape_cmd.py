@@ -1,0 +1,54 @@
+"""``hexa-check escape``: the paper's escape along the gradient of I from a pose."""
+
+from __future__ import annotations
+
+import json
+
+import click
+import numpy as np
+
+from hexa_check.cli.options import json_option, pose_option, robot_option, units_option
+from hexa_check.exit_codes import ExitCode
+
+
+@click.command(
+    epilog="""\b
+Examples:
+  hexa-check escape --pose 0 0 410 20 20 0 --units mm,deg
+  hexa-check escape --pose 0 0 410 20 20 0 --units mm,deg --lock z     # objects under the tool
+  hexa-check escape --pose 0 0 0.41 0.35 0.35 0 --json
+
+Exit code 0 when the escape reaches the release threshold, 1 when it cannot, 2 on bad input."""
+)
+@pose_option("Start pose (at rest): position and roll/pitch/yaw, in --units.")
+@click.option(
+    "--lock",
+    "locks",
+    multiple=True,
+    metavar="AXIS",
+    help="Pose component kept fixed: x y z roll pitch yaw (repeat, or comma-separate).",
+)
+@units_option
+@robot_option
+@click.option("--rate", "rate_hz", type=click.FloatRange(min=1.0, max=100_000.0), help="Controller rate [Hz].")
+@json_option
+def escape(pose: tuple[float, ...] | None, locks: tuple[str, ...], units_text: str, robot_ref: str, rate_hz: float | None, as_json: bool) -> int:
+    """Drive out along grad I (locked axes zeroed) until I reaches the release threshold."""
+    from hexa_check.errors import InputError
+    from hexa_check.escape import escape as run_escape
+    from hexa_check.robot.loader import load_robot, parse_locks
+    from hexa_check.units import parse_units_option
+
+    if pose is None:
+        raise InputError("--pose X Y Z ROLL PITCH YAW is required")
+    units = parse_units_option(units_text)
+    robot = load_robot(robot_ref)
+    lock_list = parse_locks([a.strip() for item in locks for a in item.split(",") if a.strip()], None, None)
+    result = run_escape(robot, np.array(units.pose_to_si(list(pose))), lock_list or robot.escape_locks, rate_hz)
+    if as_json:
+        click.echo(json.dumps(result.as_json(), indent=2))
+    else:
+        from hexa_check.cli.escape_view import render_escape
+
+        render_escape(result, units)
+    return ExitCode.SAFE if result.ok else ExitCode.FINDINGS

@@ -1,0 +1,58 @@
+"""Attach escapes and proposals to a validation result, and write the adjusted trajectory."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from hexa_check.escape import escape
+from hexa_check.robot.model import Robot
+from hexa_check.trajectory.model import Trajectory, dump_trajectory_yaml
+from hexa_check.validation import TrajectoryResult, ValidationOptions
+
+MAX_ESCAPES = 20  #: escapes computed per trajectory (the first findings)
+
+
+def attach(result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions) -> TrajectoryResult:
+    """``result`` with an escape per finding and, with ``options.propose_dir``, proposals."""
+    locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
+    escapes = []
+    if options.escapes:
+        for n, finding in enumerate(result.findings):
+            if n >= MAX_ESCAPES:
+                escapes.append(None)
+                continue
+            start = finding.latest_safe_stop_pose
+            if start is None or not np.all(np.isfinite(start)):
+                start = finding.start_pose  # no safe trip before the segment: from where it begins
+            escapes.append(escape(robot, start, tuple(locks), result.rate_hz))
+    result = replace(result, escapes=tuple(escapes))
+    if not options.propose_dir:
+        return result
+    return _propose(result, robot, trajectory, options)
+
+
+def _propose(result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions) -> TrajectoryResult:
+    from hexa_check.atomic import write_text_atomic
+    from hexa_check.proposals.propose import header, propose_for, proposal_path, robot_reference
+    from hexa_check.validation import validate_trajectory
+
+    assert options.propose_dir is not None
+    out_dir = Path(options.propose_dir)
+    proposals, adjusted, notes = propose_for(robot, trajectory, result.sampled, result.findings, result.stop_model)
+    if adjusted is None:
+        return replace(result, proposals=tuple(proposals))
+    inputs = {Path(p).resolve() for p in (*options.inputs, result.file)}
+    target = proposal_path(out_dir, Path(result.file), inputs)
+    check = validate_trajectory(robot, adjusted, ValidationOptions(stop_model=result.stop_model, rate_hz=options.rate_hz))
+    status = check.status
+    text = dump_trajectory_yaml(
+        replace(adjusted, name=f"{trajectory.name} (proposed)"),
+        header(result.file, notes, status, result.findings),
+        robot=robot_reference(trajectory, out_dir),
+    )
+    write_text_atomic(target, text)
+    proposals = [replace(p, file=str(target)) if p.kind != "none" else p for p in proposals]
+    return replace(result, proposals=tuple(proposals), proposal_file=str(target), proposal_status=status)

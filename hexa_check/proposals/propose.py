@@ -1,0 +1,122 @@
+"""Proposals for an unsafe trajectory: one adjusted file, re-validated, with what changed and why."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from hexa_check.findings import Finding
+from hexa_check.proposals.reshape import find_reshape
+from hexa_check.proposals.slowdown import find_slowdown
+from hexa_check.robot.model import Robot
+from hexa_check.trajectory.model import Step, Trajectory
+
+MAX_ROUNDS = 3
+
+
+@dataclass(frozen=True)
+class Proposal:
+    """What hexa-check proposes for one finding."""
+
+    kind: str  #: "slowdown", "reshape" or "none"
+    summary: str
+    file: str | None = None  #: the adjusted trajectory file (shared by the trajectory's findings)
+
+    def as_json(self) -> dict[str, object]:
+        """JSON form of the proposal."""
+        return {"kind": self.kind, "file": self.file, "summary": self.summary}
+
+
+def propose_for(robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], stop_model: str | None) -> tuple[list[Proposal], Trajectory | None, list[str]]:
+    """Per-finding proposals and the adjusted trajectory (None when nothing could be changed)."""
+    from hexa_check.validation import ValidationOptions, validate_trajectory
+
+    changes: dict[int, Step] = {}
+    notes: list[str] = []
+    proposals: list[Proposal] = []
+    for finding in findings:
+        index = finding.step_index  # the move that led to the dip, or where the segment starts
+        if finding.cause in ("unreachable", "joint_limit"):
+            proposals.append(Proposal("none", f"line {finding.line}: move the programmed pose back inside the workspace and joint limits"))
+            continue
+        if index in changes:
+            proposals.append(Proposal(_kind(changes[index], trajectory.steps[index]), f"line {trajectory.steps[index].line}: covered by the change above"))
+            continue
+        if finding.cause == "index":
+            reshape = find_reshape(robot, samples, index)  # type: ignore[arg-type]
+            if reshape.step is None:
+                proposals.append(Proposal("none", reshape.summary))
+                continue
+            changes[index] = reshape.step
+            proposals.append(Proposal("reshape", reshape.summary))
+            notes.append(reshape.summary)
+        else:
+            slowdown = find_slowdown(robot, trajectory, index, stop_model)
+            if slowdown is None:
+                proposals.append(Proposal("none", f"line {finding.line}: no speed reduction down to 2% makes this step safe"))
+                continue
+            changes[index] = slowdown.step
+            proposals.append(Proposal("slowdown", slowdown.summary))
+            notes.append(slowdown.summary)
+    if not changes:
+        return proposals, None, notes
+    adjusted = _with(trajectory, changes)
+    options = ValidationOptions(stop_model=stop_model)
+    for _ in range(MAX_ROUNDS):  # a reshaped step may still brake badly: slow it down too
+        check = validate_trajectory(robot, adjusted, options)
+        if check.status == "safe":
+            break
+        fixable = [f for f in check.findings if f.cause in ("braking", "limits") and f.step_index in changes]
+        if not fixable:
+            break
+        for finding in fixable:
+            slowdown = find_slowdown(robot, adjusted, finding.step_index, stop_model)
+            if slowdown is not None:
+                changes[finding.step_index] = slowdown.step
+                notes.append(slowdown.summary)
+        adjusted = _with(trajectory, changes)
+    return proposals, adjusted, notes
+
+
+def _kind(new: Step, old: Step) -> str:
+    return "reshape" if new.kind != old.kind else "slowdown"
+
+
+def _with(trajectory: Trajectory, changes: dict[int, Step]) -> Trajectory:
+    steps = tuple(changes.get(i, step) for i, step in enumerate(trajectory.steps))
+    return replace(trajectory, steps=steps)
+
+
+def proposal_path(out_dir: Path, source: Path, inputs: set[Path]) -> Path:
+    """``DIR/<stem>.proposed.yaml``, never one of the input files."""
+    candidate = out_dir / f"{source.stem}.proposed.yaml"
+    n = 2
+    while candidate.resolve() in inputs:
+        candidate = out_dir / f"{source.stem}.proposed-{n}.yaml"
+        n += 1
+    return candidate
+
+
+def robot_reference(trajectory: Trajectory, out_dir: Path) -> str:
+    """The robot reference as seen from ``out_dir`` (built-in names stay as they are)."""
+    ref = trajectory.robot_path
+    if not ref.endswith((".yaml", ".yml")):
+        return trajectory.robot_ref
+    try:
+        return str(Path(ref).resolve().relative_to(out_dir.resolve()))
+    except ValueError:
+        return str(Path(ref).resolve())
+
+
+def header(source: str, notes: list[str], status: str, findings: tuple[Finding, ...]) -> str:
+    """The comment block on top of a proposed file: what changed and why."""
+    lines = [
+        f"Proposed by hexa-check for {source}.",
+        f"The original has {len(findings)} unsafe segment(s): "
+        + "; ".join(f"line {f.line} {f.cause} {f.start_s:.3f}-{f.end_s:.3f} s" for f in findings[:6]),
+        "Changes:",
+        *[f"  - {note}" for note in dict.fromkeys(notes)],
+        f"Re-validated with hexa-check: {status}.",
+    ]
+    return "\n".join(lines)
+

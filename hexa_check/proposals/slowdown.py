@@ -1,0 +1,91 @@
+"""The smallest speed reduction that makes every stop from a step safe.
+
+Steps start and end at rest, so a step can be checked on its own: a one-step trajectory from
+the pose the step starts at. The speed factor is found by bisection (largest factor whose
+step validates safe), then the whole adjusted trajectory is validated again.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from hexa_check.robot.model import Robot
+from hexa_check.trajectory.model import Step, Trajectory
+
+BISECTION_STEPS = 10
+MIN_FACTOR = 0.02
+
+
+@dataclass(frozen=True)
+class Slowdown:
+    """A slower version of one step."""
+
+    step: Step  #: the adjusted step
+    factor: float  #: new speed / old speed
+    summary: str
+
+
+def step_start_pose(trajectory: Trajectory, index: int) -> np.ndarray:
+    """The pose a step starts at [m, rad]."""
+    pose = np.asarray(trajectory.start, dtype=float)
+    for step in trajectory.steps[:index]:
+        pose = np.asarray(step.end_pose(pose), dtype=float)
+    return pose
+
+
+def scaled_step(step: Step, factor: float) -> Step:
+    """``step`` run at ``factor`` times its speed (durations and sample times stretched)."""
+    if step.kind == "linear":
+        if step.speed_mps is None and step.angular_speed_rps is None:
+            return replace(step, duration_s=(step.duration_s or 0.0) / factor)
+        return replace(
+            step,
+            speed_mps=None if step.speed_mps is None else step.speed_mps * factor,
+            angular_speed_rps=None if step.angular_speed_rps is None else step.angular_speed_rps * factor,
+        )
+    if step.kind == "samples" and step.times_s is not None:
+        times = step.times_s / factor
+        times.setflags(write=False)
+        return replace(step, times_s=times, duration_s=float(times[-1]))
+    return step
+
+
+def alone(trajectory: Trajectory, step: Step, start: np.ndarray) -> Trajectory:
+    """A trajectory holding only ``step``, from ``start``."""
+    return replace(trajectory, start=start, steps=(replace(step, index=0),))
+
+
+def find_slowdown(robot: Robot, trajectory: Trajectory, index: int, stop_model: str | None = None) -> Slowdown | None:
+    """The largest speed factor < 1 that makes step ``index`` validate safe, or None."""
+    from hexa_check.validation import ValidationOptions, validate_trajectory
+
+    step = trajectory.steps[index]
+    if step.kind not in ("linear", "samples"):
+        return None
+    start = step_start_pose(trajectory, index)
+    options = ValidationOptions(stop_model=stop_model)
+
+    def safe(factor: float) -> bool:
+        return validate_trajectory(robot, alone(trajectory, scaled_step(step, factor), start), options).status == "safe"
+
+    if not safe(MIN_FACTOR):
+        return None
+    low, high = MIN_FACTOR, 1.0  # safe at low, unsafe at high
+    for _ in range(BISECTION_STEPS):
+        middle = np.sqrt(low * high)
+        low, high = (middle, high) if safe(middle) else (low, middle)
+    factor = float(np.floor(low * 1000) / 1000)  # a round figure, on the safe side
+    new = scaled_step(step, factor)
+    what = _speed_text(step, new, trajectory)
+    return Slowdown(new, factor, f"line {step.line}: {what} ({factor * 100:.1f}% of the programmed speed) so that every stop ends clear")
+
+
+def _speed_text(old: Step, new: Step, trajectory: Trajectory) -> str:
+    units = trajectory.units
+    if old.speed_mps is not None and new.speed_mps is not None:
+        return f"speed {old.speed_mps / units.length_to_m:.4g} -> {new.speed_mps / units.length_to_m:.4g} {units.length}/s"
+    if old.angular_speed_rps is not None and new.angular_speed_rps is not None:
+        return f"angular speed {old.angular_speed_rps / units.angle_to_rad:.4g} -> {new.angular_speed_rps / units.angle_to_rad:.4g} {units.angle}/s"
+    return f"duration {old.duration_s:.4g} -> {new.duration_s:.4g} s"
