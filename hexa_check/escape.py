@@ -27,6 +27,9 @@ LINEAR_ACCELERATION = 0.1  #: escape acceleration cap for x, y, z [m/s^2]
 LINEAR_JERK = 2.0  #: [m/s^3]
 ANGULAR_ACCELERATION = 1.0  #: escape acceleration cap for roll, pitch, yaw [rad/s^2]
 ANGULAR_JERK = 20.0  #: [rad/s^3]
+STAGNATION_S = 0.5  #: I must rise by STAGNATION_RISE_M within this time [s] ...
+STAGNATION_RISE_M = 1e-6  #: ... or the escape is stuck [m]
+CAP_RESERVE = 0.999  #: commanded speed as a share of the cap
 VANISHING_GRADIENT = 1e-6  #: |masked dI/dp| below this cannot lead anywhere [m/m, m/rad]
 
 
@@ -120,7 +123,8 @@ def escape(robot: Robot, start_pose: FloatArray, locks: tuple[str, ...] = (), ra
                 braking = True
             else:
                 direction = masked / norm  # paper eq. 19: v_hat = grad I / |grad I|
-                scale = min(_cap(lin, direction[:3]), _cap(ang, direction[3:]))
+                # 0.1 % below the caps: room for the smoothing's lag when the direction turns
+                scale = CAP_RESERVE * min(_cap(lin, direction[:3]), _cap(ang, direction[3:]))
                 inp.target_velocity = (direction * scale).tolist()
         if braking:
             inp.target_velocity = [0.0] * 6
@@ -140,6 +144,16 @@ def escape(robot: Robot, start_pose: FloatArray, locks: tuple[str, ...] = (), ra
         times.append(step * period)
         poses.append(new_pose)
         values.append(float(detail.index[0]))
+        window = int(STAGNATION_S / period)
+        if not braking and step > window and values[-1] - values[-1 - window] < STAGNATION_RISE_M:
+            message = _blocked_message(
+                f"I stops rising (a local maximum along the free axes) after {times[-1]:.2f} s",
+                detail.gradient[0],
+                locked,
+                values[-1],
+                release,
+            )
+            braking = True
         if not braking and values[-1] >= release:
             braking = True
             ok = True

@@ -65,6 +65,7 @@ class SampledTrajectory:
     limits: LegLimits  #: joint angles, limit margins, passive cones, assembly mode per sample
     pieces: tuple[Piece, ...]
     limit_notes: tuple[LimitNote, ...] = field(default=())
+    sample_lines: NDArray[np.int64] | None = None  #: input-file line of every sample (joint logs)
 
     @property
     def period_s(self) -> float:

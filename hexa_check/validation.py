@@ -56,6 +56,9 @@ class TrajectoryResult:
     proposals: tuple[object | None, ...] = ()  #: Proposal per finding (empty without --propose)
     proposal_file: str | None = None  #: the adjusted trajectory written
     proposal_status: str | None = None  #: its own validation status
+    events: tuple[object, ...] = ()  #: supervisor events (simulate)
+    log: dict[str, object] | None = field(default=None, repr=False, compare=False)  #: per-cycle log (simulate)
+    kind: str = "validate"  #: "validate", "simulate" or "replay"
     error: str | None = None  #: one line, for status "error"
     error_line: int | None = None
     seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]

@@ -14,6 +14,7 @@ import pytest
 
 from hexa_check.braking.closed_form import independent_stops
 from hexa_check.braking.ruckig_stop import RuckigStopper
+from hexa_check.errors import SolverError
 from hexa_check.robot.loader import load_robot
 from hexa_check.validation import ValidationOptions, validate_file
 
@@ -62,16 +63,15 @@ def _ruckig_stops(limits, v0: np.ndarray, a0: np.ndarray) -> tuple[np.ndarray, .
 
 
 def _compare(limits, kind: str, seed: int) -> dict[str, float]:  # type: ignore[no-untyped-def]
-    """Largest |closed form - Ruckig| of duration [s], displacement and farthest excursion [rad]."""
+    """Largest |closed form - Ruckig| of duration [s], displacement and both position extrema [rad]."""
     v0, a0 = _states(kind, float(limits.acceleration[0]), seed)
-    duration, displacement, extreme = independent_stops(v0, a0, limits.acceleration, limits.jerk)
-    r_duration, r_displacement, low, high = _ruckig_stops(limits, v0, a0)
-    # the closed form gives the excursion farthest from the start (0): Ruckig's farther extremum
-    r_extreme = np.where(np.abs(low) > np.abs(high), low, high)
+    duration, displacement, low, high = independent_stops(v0, a0, limits.acceleration, limits.jerk)
+    r_duration, r_displacement, r_low, r_high = _ruckig_stops(limits, v0, a0)
     return {
         "duration": float(np.abs(duration - r_duration).max()),
         "displacement": float(np.abs(displacement - r_displacement).max()),
-        "extreme": float(np.abs(extreme - r_extreme).max()),
+        "low": float(np.abs(low - r_low).max()),
+        "high": float(np.abs(high - r_high).max()),
     }
 
 
@@ -101,7 +101,8 @@ def test_closed_form_decelerating_beyond_limit_single_state(limits) -> None:  # 
     v_b = v0 + a0 * t_b + 0.5 * j_max * t_b**2
     t_plateau = (v_b - 0.5 * a_max**2 / j_max) / a_max
     expected_duration = t_b + t_plateau + a_max / j_max
-    duration, displacement, _ = independent_stops(np.full((1, 6), v0), np.full((1, 6), a0), limits.acceleration, limits.jerk)
+    v_row, a_row = np.full((1, 6), v0), np.full((1, 6), a0)
+    duration, displacement, _, _ = independent_stops(v_row, a_row, limits.acceleration, limits.jerk)
     traj = RuckigStopper(limits).calculate(np.zeros(6), np.full(6, v0), np.full(6, a0))
     assert traj.duration == pytest.approx(expected_duration, abs=CLOSE)
     assert traj.duration == pytest.approx(0.058996, abs=1e-6)
@@ -119,10 +120,11 @@ def test_closed_form_matches_domain_formula(limits) -> None:  # type: ignore[no-
     speed = np.abs(v0)
     expected_t = speed / a_max + a_max / j_max
     expected_x = np.sign(v0) * 0.5 * speed * expected_t
-    duration, displacement, extreme = independent_stops(v0, np.zeros_like(v0), a_max, j_max)
+    duration, displacement, low, high = independent_stops(v0, np.zeros_like(v0), a_max, j_max)
     np.testing.assert_allclose(duration, expected_t, rtol=0, atol=CLOSE)
     np.testing.assert_allclose(displacement, expected_x, rtol=0, atol=CLOSE)
-    np.testing.assert_allclose(extreme, expected_x, rtol=0, atol=CLOSE)
+    np.testing.assert_allclose(np.where(v0 > 0, high, low), expected_x, rtol=0, atol=CLOSE)  # monotone stop
+    np.testing.assert_allclose(np.where(v0 > 0, low, high), 0.0, rtol=0, atol=CLOSE)
     r_duration, r_displacement, _, _ = _ruckig_stops(limits, v0, np.zeros_like(v0))
     np.testing.assert_allclose(r_duration, expected_t, rtol=0, atol=CLOSE)
     np.testing.assert_allclose(r_displacement, expected_x, rtol=0, atol=CLOSE)
@@ -163,6 +165,18 @@ def test_ruckig_stop_samples_equal_at_time_and_end_at_rest(limits, model: str) -
     assert worst < CLOSE
 
 
+def test_ruckig_failure_is_a_solver_error(limits) -> None:  # type: ignore[no-untyped-def]
+    """A stop Ruckig cannot compute raises SolverError (a HexaCheckError), whatever Ruckig returns.
+
+    qdd = 48321.55 rad/s^2 is the state sampled next to the reach boundary of a z move to 900 mm
+    at 400 mm/s (test_validate.py): the brake pre-phase alone lasts 23 s and the stop exceeds
+    Ruckig's duration limit (its C++ result -101, which the Python enum of ruckig 0.19.4 lacks).
+    """
+    stopper = RuckigStopper(limits)
+    with pytest.raises(SolverError, match="Ruckig could not compute a stop"):
+        stopper.calculate(np.full(6, 1.695), np.full(6, 37.29), np.full(6, 48321.55))
+
+
 # --- the screen against following every stop ----------------------------------------------------
 
 HEAD = "version: 1\nrobot: hexa\nunits: {length: mm, angle: deg}\n"
@@ -173,7 +187,11 @@ CONSTRUCTED = {
     "z_cross_50": ("[0, 0, 400, 0, 0, 0]", ["linear: {to: [0, 0, 200, 0, 0, 0], speed: 50}"]),
     "z_skim_300": (
         "[0, 0, 400, 0, 0, 0]",
-        ["linear: {to: [0, 0, 218, 0, 0, 0], speed: 300}", "dwell: 0.1", "linear: {to: [0, 0, 400, 0, 0, 0], speed: 400}"],
+        [
+            "linear: {to: [0, 0, 218, 0, 0, 0], speed: 300}",
+            "dwell: 0.1",
+            "linear: {to: [0, 0, 400, 0, 0, 0], speed: 400}",
+        ],
     ),
     "z_skim_80": ("[0, 0, 400, 0, 0, 0]", ["linear: {to: [0, 0, 218, 0, 0, 0], speed: 80}"]),
     "roll_pitch_150": (
@@ -186,7 +204,10 @@ CONSTRUCTED = {
     ),
     "approach_200": (APPROACH, [f"linear: {{to: {APPROACH_TO}, speed: 200}}"]),
     "approach_400": (APPROACH, [f"linear: {{to: {APPROACH_TO}, speed: 400}}"]),
-    "lateral_pitch_250": ("[-100, 0, 320, 0, 12, 0]", ["linear: {to: [100, 20, 300, 0, 16, 10], speed: 250, angular_speed: 30}"]),
+    "lateral_pitch_250": (
+        "[-100, 0, 320, 0, 12, 0]",
+        ["linear: {to: [100, 20, 300, 0, 16, 10], speed: 250, angular_speed: 30}"],
+    ),
     "pitch_lift_120": ("[0, 0, 450, 0, 0, 0]", ["linear: {to: [0, 0, 400, 0, 24, 0], speed: 120, angular_speed: 50}"]),
 }
 

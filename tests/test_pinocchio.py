@@ -78,7 +78,11 @@ def test_urdf_active_limits_and_comment(robot: Robot, model) -> None:
     header = text.split("-->")[0]
     for rod_end, platform_joint in loop_closures(robot):
         assert f"{rod_end} == {platform_joint}" in header
-    assert "PLACEHOLDER" in header  # the built-in robot has no dynamics
+    # placeholder inertias are announced exactly when the robot file gives no masses
+    assert ("PLACEHOLDER" in header) == (robot.dynamics is None)
+    from dataclasses import replace
+
+    assert "PLACEHOLDER" in urdf_text(replace(robot, dynamics=None)).split("-->")[0]
     for i in range(6):
         jid = model.getJointId(f"leg{i + 1}_active")
         iq = model.joints[jid].idx_q

@@ -88,7 +88,8 @@ def test_inputs_give_safe_unsafe_error(results: list[TrajectoryResult]) -> None:
     assert [r.status for r in results] == ["safe", "unsafe", "error"]
     assert [f.cause for f in results[1].findings] == ["index"]
     assert results[2].error_line == 8
-    assert results[2].error == "tests/data/golden_error.yaml:8: segments[0].linear: unknown key 'sped'; did you mean 'speed'?"
+    expected = "tests/data/golden_error.yaml:8: segments[0].linear: unknown key 'sped'; did you mean 'speed'?"
+    assert results[2].error == expected
 
 
 @pytest.mark.parametrize("name", list(FORMATS))
@@ -96,13 +97,15 @@ def test_report_matches_golden(results: list[TrajectoryResult], name: str) -> No
     render, scrub = FORMATS[name]
     actual = scrub(render(results))
     assert str(ROOT) not in actual
-    assert __version__ not in actual or name != "validate.json"
+    if name == "validate.json":
+        assert f'"version": "{VERSION}"' in actual
     check_golden(name, actual)
 
 
 def test_scrubbers_remove_volatile_fields() -> None:
-    raw = json.dumps({"tool": {"name": "hexa-check", "version": __version__}, "file": f"{ROOT}{os.sep}a.yaml", "x": 0.123456789})
-    assert json.loads(scrub_json(raw)) == {"tool": {"name": "hexa-check", "version": VERSION}, "file": "a.yaml", "x": 0.123457}
+    raw = {"tool": {"name": "hexa-check", "version": __version__}, "file": f"{ROOT}{os.sep}a.yaml", "x": 0.123456789}
+    expected = {"tool": {"name": "hexa-check", "version": VERSION}, "file": "a.yaml", "x": 0.123457}
+    assert json.loads(scrub_json(json.dumps(raw))) == expected
     assert scrub_text(f"{ROOT}{os.sep}tests/data/x.yaml:3: bad") == "tests/data/x.yaml:3: bad"
 
 

@@ -158,7 +158,8 @@ def vertical_runs(tmp_path_factory: pytest.TempPathFactory) -> dict[int, object]
     folder = tmp_path_factory.mktemp("vertical")
     runs = {}
     for speed in (100, 400):
-        path = write(folder, f"up_{speed}", "[0, 0, 400, 0, 0, 0]", [f"linear: {{to: [0, 0, 150, 0, 0, 0], speed: {speed}}}"])
+        segments = [f"linear: {{to: [0, 0, 150, 0, 0, 0], speed: {speed}}}"]
+        path = write(folder, f"up_{speed}", "[0, 0, 400, 0, 0, 0]", segments)
         runs[speed] = validate_file(str(path))
     return runs
 
@@ -208,15 +209,22 @@ def test_limits_finding_reports_the_step_line(tmp_path: Path, capsys: pytest.Cap
     assert result.findings[0].start_s == pytest.approx(0.05, abs=1e-3)
 
 
-def test_unreachable_pose_in_a_programme(tmp_path: Path) -> None:
-    path = write(tmp_path, "too_deep", "[0, 0, 400, 0, 0, 0]", ["linear: {to: [0, 0, 900, 0, 0, 0], speed: 400}"])
-    assert run(["validate", str(path)]) == ExitCode.FINDINGS
-    result = validate_file(str(path))
-    assert [(f.cause, f.line) for f in result.findings] == [("unreachable", FIRST_SEGMENT_LINE)]
-    finding = result.findings[0]
-    assert finding.end_s == pytest.approx(result.duration_s, abs=1e-12)
-    assert 0.6 < finding.start_pose[2] < 0.9
-    assert "cannot be reached by every leg" in finding.message
+@pytest.mark.parametrize("speed", [200, 400])
+def test_unreachable_pose_in_a_programme(tmp_path: Path, capsys: pytest.CaptureFixture[str], speed: int) -> None:
+    """At 400 mm/s the last reachable sample has qd = 37 rad/s, qdd = 48000 rad/s^2 (IK near a leg
+    singularity); its Ruckig stop must not turn the programme into an internal error."""
+    segments = [f"linear: {{to: [0, 0, 900, 0, 0, 0], speed: {speed}}}"]
+    path = write(tmp_path, "too_deep", "[0, 0, 400, 0, 0, 0]", segments)
+    code = run(["validate", str(path), "--format", "json"])
+    captured = capsys.readouterr()
+    assert "internal error" not in captured.err
+    assert code == ExitCode.FINDINGS
+    (trajectory,) = json.loads(captured.out)["trajectories"]
+    assert [(s["cause"], s["line"]) for s in trajectory["segments"]] == [("unreachable", FIRST_SEGMENT_LINE)]
+    segment = trajectory["segments"][0]
+    assert segment["end_s"] == pytest.approx(trajectory["duration_s"], abs=1e-9)
+    assert 0.6 < segment["start_pose"][2] < 0.9
+    assert "cannot be reached by every leg" in segment["message"]
 
 
 def test_joint_limit_pose(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -262,11 +270,11 @@ def test_json_keys_for_several_files_and_a_glob(
     assert files == ["single.yaml", "a_clear.yaml", "b_tilt.yaml", "c_braking.yaml"]
     assert [t["status"] for t in report["trajectories"]] == ["safe", "safe", "unsafe", "unsafe"]
     for trajectory in report["trajectories"]:
-        assert TRAJECTORY_KEYS <= set(trajectory)
+        assert set(trajectory) >= TRAJECTORY_KEYS
         assert trajectory["rate_hz"] == 1000.0
         assert trajectory["samples"] == pytest.approx(trajectory["duration_s"] * 1000, abs=2)
         for segment in trajectory["segments"]:
-            assert SEGMENT_KEYS <= set(segment)
+            assert set(segment) >= SEGMENT_KEYS
             assert len(segment["start_pose"]) == 6
             assert segment["start_s"] <= segment["end_s"] <= trajectory["duration_s"]
     tilt, braking = report["trajectories"][2], report["trajectories"][3]
@@ -300,7 +308,9 @@ def test_bad_file_among_good_ones_exits_2_and_reports_all(
     assert report["trajectories"][2]["segments"][0]["cause"] == "index"
 
 
-def test_output_file_and_summary_on_stderr(tmp_path: Path, programme_dir: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_output_file_and_summary_on_stderr(
+    tmp_path: Path, programme_dir: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     out = tmp_path / "reports" / "validate.json"
     out.parent.mkdir()
     code = run(["validate", str(programme_dir / "*.yaml"), "--format", "json", "-o", str(out)])

@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 from hexa_check.braking.closed_form import independent_stops
 from hexa_check.braking.ruckig_stop import RuckigStopper
 from hexa_check.braking.screen import hermite_minimum, needs_full_stop
+from hexa_check.errors import SolverError
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.direct import DK_OK, direct_sequences
@@ -70,12 +71,12 @@ def check_braking(samples: SampledTrajectory, model: str = "independent", exhaus
     n = q.shape[0]
     stopper = RuckigStopper(lim, model)
     if model == "independent":
-        axis_duration, displacement, extreme = independent_stops(qd, qdd, lim.acceleration, lim.jerk)
+        axis_duration, displacement, low, high = independent_stops(qd, qdd, lim.acceleration, lim.jerk)
         duration = axis_duration.max(axis=1)
         end_joints = q + displacement
-        excursion = q + extreme
+        lowest, highest = q + low, q + high
     else:
-        duration, end_joints, excursion = _ruckig_ends(stopper, q, qd, qdd)
+        duration, end_joints, lowest, highest = _ruckig_ends(stopper, q, qd, qdd)
     travel = np.abs(end_joints - q).max(axis=1)
     moving = (np.abs(qd) > 0).any(axis=1) | (np.abs(qdd) > 0).any(axis=1)
     # standstill poses: direct kinematics along the sequence of stop ends (warm-started, one
@@ -89,7 +90,7 @@ def check_braking(samples: SampledTrajectory, model: str = "independent", exhaus
     end_passive_ok = passive_joints_inside(robot, end_poses)  # active joints: end_joints below
     lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
     with np.errstate(invalid="ignore"):
-        excursion_ok = ((excursion >= lo) & (excursion <= hi)).all(axis=1) & ((end_joints >= lo) & (end_joints <= hi)).all(axis=1)
+        excursion_ok = ((lowest >= lo) & (highest <= hi)).all(axis=1)
     slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)
     estimate = hermite_minimum(samples.index, slope, end_index, duration)
     threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
@@ -120,21 +121,27 @@ def check_braking(samples: SampledTrajectory, model: str = "independent", exhaus
     )
 
 
-def _ruckig_ends(stopper: RuckigStopper, q: FloatArray, qd: FloatArray, qdd: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Stop durations, end joints and farthest excursions from Ruckig, sample by sample."""
+def _ruckig_ends(
+    stopper: RuckigStopper, q: FloatArray, qd: FloatArray, qdd: FloatArray
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Stop durations, end joints and the lowest / highest joint positions, from Ruckig per sample.
+
+    A stop Ruckig cannot compute gets NaN (the sample is then followed and fails closed).
+    """
     n = q.shape[0]
     duration = np.zeros(n)
-    end = q.copy()
-    excursion = q.copy()
+    end, lowest, highest = q.copy(), q.copy(), q.copy()
     for k in np.flatnonzero((np.abs(qd) > 0).any(axis=1) | (np.abs(qdd) > 0).any(axis=1)):
-        traj = stopper.calculate(q[k], qd[k], qdd[k])
+        try:
+            traj = stopper.calculate(q[k], qd[k], qdd[k])
+        except SolverError:
+            duration[k], end[k], lowest[k], highest[k] = np.nan, np.nan, np.nan, np.nan
+            continue
         duration[k] = traj.duration
         end[k] = traj.at_time(traj.duration)[0]
-        extrema = traj.position_extrema
-        for i in range(6):
-            low, high = extrema[i].min, extrema[i].max
-            excursion[k, i] = low if abs(low - q[k, i]) > abs(high - q[k, i]) else high
-    return duration, end, excursion
+        lowest[k] = [e.min for e in traj.position_extrema]
+        highest[k] = [e.max for e in traj.position_extrema]
+    return duration, end, lowest, highest
 
 
 def _follow_stops(
@@ -151,9 +158,19 @@ def _follow_stops(
     """Compute the stops at ``rows`` with Ruckig and follow each cycle by cycle (in place)."""
     robot = samples.robot
     period = samples.period_s
-    paths = [
-        stopper.stop(samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k], period) for k in rows
-    ]
+    paths, failed = [], []
+    for k in rows:
+        try:
+            paths.append(stopper.stop(samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k], period))
+        except SolverError:  # no stop computed: fail closed
+            failed.append(k)
+    for k in failed:
+        reason[k] = STOP_UNREACHABLE
+        index_min[k] = np.nan
+    if failed:
+        rows = np.array([k for k in rows if k not in set(failed)], dtype=np.intp)
+    if rows.size == 0:
+        return
     sizes = np.array([p.times.size for p in paths])
     joints = np.concatenate([p.joints for p in paths])
     times = np.concatenate([p.times for p in paths])

@@ -63,7 +63,10 @@ class RuckigStopper:
         inp.current_position = q.tolist()
         inp.current_velocity = qd.tolist()
         inp.current_acceleration = qdd.tolist()
-        result = self._otg.calculate(inp, self._traj)
+        try:
+            result = self._otg.calculate(inp, self._traj)
+        except ValueError as exc:  # a Result code the binding has no name for (e.g. -101)
+            raise SolverError(f"Ruckig could not compute a stop ({exc}) from v={qd.round(4).tolist()}") from None
         if result not in self._working:
             raise SolverError(f"Ruckig could not compute a stop ({result.name}) from v={qd.round(4).tolist()}")
         return self._traj

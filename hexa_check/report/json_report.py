@@ -67,6 +67,9 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
             "segments": [_segment(result, n) for n in range(len(result.findings))],
         }
     )
+    out["kind"] = result.kind
+    if result.events:
+        out["events"] = [event.as_json() for event in result.events]  # type: ignore[attr-defined]
     if result.proposal_file is not None:
         out["proposal_file"] = result.proposal_file
         out["proposal_status"] = result.proposal_status

@@ -41,6 +41,11 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             + (f" at {result.index_min_s:.3f} s" if result.index_min_s is not None else "")
             + f"  (stop {result.stop_threshold_m:.3f} m, {result.stop_model} stops)"
         )
+        if result.events:
+            console.print(
+                "  supervisor: "
+                + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]
+            )
         if not result.findings:
             continue
         table = Table(box=None, pad_edge=False, header_style="bold", show_edge=False)

@@ -38,8 +38,28 @@ limits:
 actuators:
   motion: {velocity: 180, acceleration: 1800, jerk: 60000}
   braking: {velocity: 180, acceleration: 3600, jerk: 120000}
+  # Peak torque per actuator [N m] (always N m, whatever `units` says): a 400 W servo (about
+  # 3.8 N m peak) behind a 10:1 gearbox gives about 38 N m; 30 N m leaves a margin. Our choice.
+  torque: 30
 controller: {rate_hz: 1000}
 supervision:
   stop_threshold: 0.029
   release_threshold: 0.031
   escape: {linear_speed: 0.02, angular_speed: 12, lock: []}   # m/s, deg/s
+# Masses [kg], centres of mass [m, body frame] and principal inertias about the centre of mass
+# [kg m^2] (always kg and kg m^2). No published figures: our estimates for a robot of this size.
+# Arm frame and rod frame: x along the body (arm: from the drive axis to the elbow; rod: from the
+# elbow to the platform joint). Slender bodies: I = m L^2 / 12 across, m r^2 / 2 along.
+# - arm: aluminium tube 0.3 m, 30 mm x 2 mm (~0.45 kg/m) plus joint hardware: 0.4 kg;
+#   across 0.4 * 0.3^2 / 12 = 3.0e-3, along 0.4 * 0.015^2 / 2 = 4.5e-5.
+# - rod: carbon tube 0.4 m, 12 mm (~0.15 kg/m) plus ball cups: 0.1 kg;
+#   across 0.1 * 0.4^2 / 12 = 1.3e-3, along 0.1 * 0.006^2 / 2 = 1.8e-6.
+# - platform: aluminium plate of radius 0.12 m (joints at 0.1 m), 0.5 kg;
+#   disc: Izz = m r^2 / 2 = 3.6e-3, Ixx = Iyy = m r^2 / 4 = 1.8e-3.
+# - payload: a 0.5 kg tool, an 80 mm cube whose centre is 50 mm below the platform (+z);
+#   I = m a^2 / 6 = 5.3e-4.
+dynamics:
+  platform: {mass: 0.5, com: [0, 0, 0], inertia: [1.8e-3, 1.8e-3, 3.6e-3]}
+  arm: {mass: 0.4, com: [0.15, 0, 0], inertia: [4.5e-5, 3.0e-3, 3.0e-3]}
+  rod: {mass: 0.1, com: [0.2, 0, 0], inertia: [1.8e-6, 1.3e-3, 1.3e-3]}
+  payload: {mass: 0.5, com: [0, 0, 0.05], inertia: [5.3e-4, 5.3e-4, 5.3e-4]}

@@ -1,0 +1,35 @@
+"""``hexa-check replay``: audit joint logs recorded on the robot."""
+
+from __future__ import annotations
+
+import click
+
+from hexa_check.cli.report_options import report_options
+
+
+@click.command(
+    epilog="""\b
+Log format: CSV with a header t,q1,q2,q3,q4,q5,q6 (time [s], six actuator angles), units per
+column (q1[deg]) or in a comment line '# units: deg', or given with --units.
+
+Examples:
+  hexa-check replay robot_log.csv --units deg
+  hexa-check replay logs/*.csv --format junit -o reports/replay.xml
+
+Exit codes: 0 safe, 1 findings, 2 input, usage or internal error."""
+)
+@click.argument("files", nargs=-1, required=True)
+@click.option("--units", "angle_unit", type=click.Choice(["rad", "deg"]), default=None, help="Angle unit when the log declares none.")
+@report_options
+@click.option("--robot", "robot_ref", default=None, metavar="NAME|PATH", help="The robot the log comes from (default hexa).")
+@click.option("--stop-model", type=click.Choice(["independent", "phase"]), default=None, help="How the actuators brake.")
+def replay(files: tuple[str, ...], angle_unit: str | None, fmt: str, output: str | None, robot_ref: str | None, stop_model: str | None) -> int:
+    """Direct kinematics of every logged cycle, the index, braking: findings as in validate."""
+    from hexa_check.cli.report_options import finish_report
+    from hexa_check.cli.validate_cmd import expand_paths
+    from hexa_check.replay import replay_file
+    from hexa_check.validation import ValidationOptions
+
+    options = ValidationOptions(robot=robot_ref, stop_model=stop_model)
+    results = [replay_file(p, options, angle_unit) for p in expand_paths(files)]
+    return finish_report(results, fmt, output)

@@ -1,0 +1,47 @@
+"""``hexa-check simulate``: replay programmes through the simulated Hexa under supervision."""
+
+from __future__ import annotations
+
+import click
+
+from hexa_check.cli.report_options import report_options
+
+
+@click.command(
+    epilog="""\b
+Examples:
+  hexa-check simulate trajectories/fig3_escape.yaml
+  hexa-check simulate 'trajectories/*.yaml' --format json -o reports/simulate.json --log-dir reports/logs
+  hexa-check simulate programme.yaml --lock z
+
+The supervisor runs while I >= the stop threshold, stops the robot (Ruckig) at the first
+cycle below it, drives it out along grad I until the release threshold, then holds.
+Exit codes: 0 no trip, 1 a trip (unsafe), 2 input, usage or internal error."""
+)
+@click.argument("files", nargs=-1, required=True)
+@report_options
+@click.option("--robot", "robot_ref", default=None, metavar="NAME|PATH", help="Robot overriding the files' own.")
+@click.option("--rate", "rate_hz", type=click.FloatRange(min=1.0, max=100_000.0), help="Controller rate override [Hz].")
+@click.option("--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw).")
+@click.option("--log-dir", type=click.Path(file_okay=False), help="Write each run's per-cycle log (CSV and NPZ) here.")
+def simulate(files: tuple[str, ...], fmt: str, output: str | None, robot_ref: str | None, rate_hz: float | None, locks: tuple[str, ...], log_dir: str | None) -> int:
+    """Replay programmes at the controller rate with the paper's online supervisor."""
+    from pathlib import Path
+
+    from hexa_check.cli.report_options import finish_report
+    from hexa_check.cli.validate_cmd import expand_paths
+    from hexa_check.robot.loader import parse_locks
+    from hexa_check.simulation import simulate_file
+    from hexa_check.validation import ValidationOptions
+
+    paths = expand_paths(files)
+    lock_list = parse_locks([a.strip() for item in locks for a in item.split(",") if a.strip()], None, None)
+    options = ValidationOptions(robot=robot_ref, rate_hz=rate_hz, locks=lock_list or None)
+    results = [simulate_file(p, options) for p in paths]
+    if log_dir:
+        from hexa_check.sim_log import write_log
+
+        for result in results:
+            if result.log is not None:
+                write_log(result.log, Path(log_dir) / f"{Path(result.file).stem}.sim")  # type: ignore[arg-type]
+    return finish_report(results, fmt, output)

@@ -1,0 +1,116 @@
+"""Joint logs as a controller records them: time plus the six actuator angles, one row per cycle.
+
+CSV, comma or whitespace separated, ``#`` comments. The first non-comment line is the header:
+``t,q1,q2,q3,q4,q5,q6`` (``time`` is accepted for ``t``). Units are declared per column in
+brackets (``t[s],q1[deg],...``), by a comment line ``# units: deg`` (or ``rad``), or by the
+caller (``--units``); a declared unit that contradicts the option is an error. Times are in
+seconds (or ``ms``), strictly increasing.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.errors import InputError
+from hexa_check.units import ANGLE_UNITS_RAD
+from hexa_check.yaml_source import read_text
+
+TIME_UNITS_S = {"s": 1.0, "ms": 1e-3}
+_COLUMN = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[\s*([A-Za-z]+)\s*\])?\s*$")
+MAX_ROWS = 20_000_000
+
+
+@dataclass(frozen=True)
+class JointLog:
+    """A joint log in SI: times [s] (N,) and actuator angles [rad] (N, 6)."""
+
+    file: str
+    times: NDArray[np.float64]
+    joints: NDArray[np.float64]
+    lines: NDArray[np.int64]  #: file line of each row
+
+
+def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
+    """Read a joint log; ``angle_unit`` ("rad"/"deg") applies when the file declares none."""
+    text = read_text(path, "joint log")
+    declared: str | None = None
+    header: list[str] | None = None
+    time_scale = 1.0
+    angle_scale: float | None = None
+    rows: list[list[float]] = []
+    lines: list[int] = []
+    for number, raw in enumerate(text.splitlines(), start=1):
+        stripped = raw.strip()
+        if stripped.startswith("#"):
+            match = re.match(r"#\s*units\s*:\s*(\w+)\s*$", stripped)
+            if match:
+                declared = match.group(1)
+                if declared not in ANGLE_UNITS_RAD:
+                    raise InputError(f"units: {declared!r} is not an angle unit, expected rad or deg", path, number)
+            continue
+        if not stripped:
+            continue
+        fields = [f for f in re.split(r"[,;\s]+", stripped) if f]
+        if header is None:
+            header, units = _header(fields, path, number)
+            time_scale = TIME_UNITS_S[units[0] or "s"]
+            column_unit = {u for u in units[1:] if u}
+            if len(column_unit) > 1:
+                raise InputError("joint columns declare different units, expected one angle unit", path, number)
+            if column_unit:
+                declared = declared or column_unit.pop()
+            unit = declared or angle_unit
+            if declared and angle_unit and declared != angle_unit:
+                raise InputError(f"the file declares {declared} but --units says {angle_unit}", path, number)
+            if unit is None:
+                raise InputError("no angle unit: add '# units: deg' (or rad) or column units like q1[deg], or pass --units", path, number)
+            angle_scale = ANGLE_UNITS_RAD[unit]
+            continue
+        if len(fields) != 7:
+            raise InputError(f"expected 7 values (t and q1..q6), got {len(fields)}", path, number)
+        try:
+            values = [float(f) for f in fields]
+        except ValueError:
+            raise InputError(f"expected numbers, got {stripped[:60]!r}", path, number) from None
+        if not all(math.isfinite(v) for v in values):
+            raise InputError("expected finite numbers, got NaN or infinity", path, number)
+        if rows and values[0] * time_scale <= rows[-1][0]:
+            raise InputError(f"time {values[0]:g} does not increase (previous row {rows[-1][0] / time_scale:g})", path, number)
+        rows.append([values[0] * time_scale] + values[1:])
+        lines.append(number)
+        if len(rows) > MAX_ROWS:
+            raise InputError(f"more than {MAX_ROWS} rows, expected a bounded log", path, number)
+    if header is None:
+        raise InputError("empty joint log, expected a header t,q1,...,q6 and rows", path, 1)
+    if len(rows) < 2:
+        raise InputError("expected at least two rows of samples", path, max(lines, default=1))
+    data = np.array(rows)
+    assert angle_scale is not None
+    return JointLog(str(path), data[:, 0].copy(), data[:, 1:] * angle_scale, np.array(lines))
+
+
+def _header(fields: list[str], path: str | Path, number: int) -> tuple[list[str], list[str | None]]:
+    names, units = [], []
+    for field in fields:
+        match = _COLUMN.match(field)
+        if not match:
+            raise InputError(f"header: cannot read column {field!r}, expected t,q1,...,q6", path, number)
+        names.append(match.group(1).lower())
+        units.append(match.group(2))
+    expected = ["t", "q1", "q2", "q3", "q4", "q5", "q6"]
+    if names and names[0] == "time":
+        names[0] = "t"
+    if names != expected:
+        raise InputError(f"header: expected columns t,q1,q2,q3,q4,q5,q6, got {','.join(names)}", path, number)
+    if units[0] not in (None, *TIME_UNITS_S):
+        raise InputError(f"header: time unit {units[0]!r}, expected s or ms", path, number)
+    for unit in units[1:]:
+        if unit is not None and unit not in ANGLE_UNITS_RAD:
+            raise InputError(f"header: angle unit {unit!r}, expected rad or deg", path, number)
+    return names, units

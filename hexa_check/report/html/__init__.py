@@ -1,0 +1,51 @@
+"""HTML report: an index page per run, one page per trajectory, shared assets once per folder.
+
+Pages open from file:// with no network: the plots are drawn by ``hexa-check.js`` (written
+here, no third-party code) from data embedded in each page as JSON.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from hexa_check.validation import TrajectoryResult
+
+INDEX_NAME = "index.html"
+
+#: called after each page with (pages done, pages in all, the page's file name)
+ProgressHook = Callable[[int, int, str], None]
+
+
+def page_names(results: Sequence[TrajectoryResult]) -> list[str]:
+    """A distinct page file name per result, from its file's stem (``fig3_escape.html``)."""
+    names: list[str] = []
+    for result in results:
+        stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", Path(result.file).stem).strip("._") or "trajectory"
+        name, n = f"{stem}.html", 2
+        while name in names or name == INDEX_NAME:
+            name, n = f"{stem}-{n}.html", n + 1
+        names.append(name)
+    return names
+
+
+def write_html_report(results: Sequence[TrajectoryResult], out_dir: str | Path, progress: ProgressHook | None = None) -> Path:
+    """Write the report of ``results`` into ``out_dir``; return the index page's path.
+
+    Every file is written whole or not at all; the assets once per folder. Used by
+    ``validate --html`` and meant for every command that produces TrajectoryResults.
+    """
+    from hexa_check.atomic import write_text_atomic
+    from hexa_check.report.html.assets import write_assets
+    from hexa_check.report.html.index_page import render_index
+    from hexa_check.report.html.page import render_page
+
+    folder = Path(out_dir)
+    write_assets(folder)
+    names = page_names(results)
+    for n, (result, name) in enumerate(zip(results, names)):
+        write_text_atomic(folder / name, render_page(result))
+        if progress is not None:
+            progress(n + 1, len(results), name)
+    return write_text_atomic(folder / INDEX_NAME, render_index(results, names))

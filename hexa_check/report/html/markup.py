@@ -1,0 +1,50 @@
+"""The HTML shell every page shares, and small formatting helpers (SI in, display units out)."""
+
+from __future__ import annotations
+
+from html import escape
+
+from hexa_check import __version__
+
+#: no network, ever: scripts and styles from the page's folder only, images inline
+CSP = "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'"
+CSP_INLINE = "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data:; base-uri 'none'; form-action 'none'"
+
+STATUS_LABEL = {"safe": "SAFE", "unsafe": "UNSAFE", "error": "ERROR"}
+
+
+def badge(status: str) -> str:
+    """A coloured status label."""
+    return f'<span class="badge {escape(status)}">{STATUS_LABEL.get(status, escape(status.upper()))}</span>'
+
+
+def mm(value_m: float | None, digits: int = 1) -> str:
+    """Metres as millimetres text, '-' for None."""
+    return "-" if value_m is None else f"{value_m * 1e3:.{digits}f}"
+
+
+def seconds(value_s: float | None, digits: int = 3) -> str:
+    """Seconds as text, '-' for None."""
+    return "-" if value_s is None else f"{value_s:.{digits}f}"
+
+
+def shell(title: str, body: str, data_json: str | None = None, inline_assets: tuple[str, str] | None = None) -> str:
+    """A whole page: ``body`` inside <main>, the shared CSS and JS from the folder (or inline,
+    ``inline_assets`` = (css, js), for a standalone file), ``data_json`` embedded for the plots."""
+    if inline_assets is None:
+        head = f'<meta http-equiv="Content-Security-Policy" content="{CSP}">\n<link rel="stylesheet" href="hexa-check.css">'
+        script = '<script src="hexa-check.js"></script>'
+    else:
+        css, js = inline_assets
+        head = f'<meta http-equiv="Content-Security-Policy" content="{CSP_INLINE}">\n<style>\n{css}</style>'
+        script = f"<script>\n{js}</script>"
+    data = "" if data_json is None else f'<script type="application/json" id="hc-data">{data_json}</script>\n'
+    return (
+        "<!doctype html>\n"
+        '<html lang="en">\n<head>\n<meta charset="utf-8">\n'
+        '<meta name="viewport" content="width=device-width, initial-scale=1">\n'
+        f"{head}\n<title>{escape(title)}</title>\n</head>\n<body>\n"
+        f"<main>\n{body}\n</main>\n"
+        f'<footer>hexa-check {escape(__version__)}: offline trajectory validator for the Hexa parallel robot</footer>\n'
+        f"{data}{script}\n</body>\n</html>\n"
+    )

@@ -1,0 +1,28 @@
+"""Per-cycle logs of a supervised run, as CSV (for people and spreadsheets) and NPZ (for numpy)."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+
+from hexa_check.atomic import write_bytes_atomic, write_text_atomic
+from hexa_check.supervisor import STATES
+
+
+def write_log(log: dict[str, np.ndarray], stem: Path) -> list[Path]:
+    """Write ``stem``.csv and ``stem``.npz (SI units); return the paths."""
+    columns = ["t_s", "state", "index_m", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"] + [
+        f"q{i}_rad" for i in range(1, 7)
+    ]
+    lines = [",".join(columns)]
+    for k in range(log["t"].size):
+        values = [f"{log['t'][k]:.6f}", STATES[int(log["state"][k])], f"{log['index'][k]:.9g}"]
+        values += [f"{v:.9g}" for v in log["pose"][k]] + [f"{v:.9g}" for v in log["joints"][k]]
+        lines.append(",".join(values))
+    csv_path = write_text_atomic(stem.parent / f"{stem.name}.csv", "\n".join(lines) + "\n")
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, **log, states=np.array(STATES))
+    npz_path = write_bytes_atomic(stem.parent / f"{stem.name}.npz", buffer.getvalue())
+    return [csv_path, npz_path]

@@ -1,0 +1,100 @@
+"""``simulate``: replay a programme at the controller rate through a backend under supervision."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from hexa_check.backends.sim import SimBackend
+from hexa_check.findings import Finding
+from hexa_check.robot.model import Robot
+from hexa_check.supervisor import Supervisor
+from hexa_check.trajectory.model import Trajectory
+from hexa_check.validation import TrajectoryResult, ValidationOptions
+
+
+def simulate_trajectory(robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None) -> TrajectoryResult:
+    """Run ``trajectory`` on the simulated Hexa under the paper's supervisor."""
+    from hexa_check.sampling import sample_trajectory
+
+    options = options or ValidationOptions()
+    samples = sample_trajectory(robot, trajectory, options.rate_hz)
+    locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
+    backend = SimBackend(samples.period_s)
+    threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
+    run = Supervisor(robot, backend, tuple(locks), threshold).run(
+        samples.times, samples.joints, samples.joint_velocity, samples.joint_acceleration, samples.poses[0]
+    )
+    log = run.log
+    findings: tuple[Finding, ...] = ()
+    if run.tripped and run.trip_sample is not None:
+        k = run.trip_sample
+        stop_event = next(e for e in run.events if e.state == "stop")
+        hold = run.events[-1]
+        findings = (
+            Finding(
+                cause="index" if np.isfinite(stop_event.index) else "unreachable",
+                start_s=float(samples.times[k]),
+                end_s=hold.t_s,
+                start_pose=samples.poses[k].copy(),
+                start_sample=k,
+                end_sample=k,
+                line=samples.trajectory.steps[int(samples.step_of_sample[k])].line,
+                step_index=int(samples.step_of_sample[k]),
+                lines=(samples.trajectory.steps[int(samples.step_of_sample[k])].line,),
+                threshold_m=threshold,
+                index_min=_lowest(log["index"]),
+                index_min_s=float(log["t"][int(np.nanargmin(log["index"]))]) if np.isfinite(log["index"]).any() else None,
+                stop_index_min=_lowest(log["index"][log["state"] == 1]),
+                stop_index_min_from_s=float(samples.times[k]),
+                latest_safe_trip_s=None,
+                latest_safe_stop_time_s=None,
+                latest_safe_stop_distance_m=None,
+                latest_safe_stop_pose=None,
+                message=f"supervisor tripped at t = {samples.times[k]:.3f} s ({stop_event.note}); " + hold.note,
+            ),
+        )
+    finite = np.isfinite(log["index"])
+    worst = int(np.nanargmin(log["index"])) if finite.any() else None
+    result = TrajectoryResult(
+        file=trajectory.file,
+        status="unsafe" if run.tripped else "safe",
+        name=trajectory.name,
+        robot=robot.name,
+        samples=int(log["t"].size),
+        rate_hz=samples.rate_hz,
+        duration_s=float(log["t"][-1]) if log["t"].size else 0.0,
+        index_min=float(log["index"][worst]) if worst is not None else None,
+        index_min_s=float(log["t"][worst]) if worst is not None else None,
+        stop_threshold_m=threshold,
+        release_threshold_m=robot.release_threshold_m,
+        stop_model="independent",
+        findings=findings,
+        escapes=(run.escape,) if findings else (),
+        sampled=samples,
+        events=run.events,
+        log=log,
+        kind="simulate",
+    )
+    return result
+
+
+def simulate_file(path: str, options: ValidationOptions | None = None) -> TrajectoryResult:
+    """Simulate the trajectory file ``path``; input problems give an ``error`` result."""
+    from hexa_check.errors import HexaCheckError
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.trajectory import load_trajectory
+
+    options = options or ValidationOptions()
+    try:
+        trajectory = load_trajectory(path)
+        robot = load_robot(options.robot or trajectory.robot_path)
+        return replace(simulate_trajectory(robot, trajectory, options), file=path)
+    except HexaCheckError as exc:
+        return TrajectoryResult(file=path, status="error", error=str(exc), error_line=getattr(exc, "line", None), kind="simulate")
+
+
+def _lowest(values: np.ndarray) -> float | None:
+    finite = values[np.isfinite(values)]
+    return float(finite.min()) if finite.size else None

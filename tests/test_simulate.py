@@ -1,0 +1,136 @@
+"""The sim backend: supervised replay (run, stop, escape, hold) and joint-log replay."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hexa_check.backends.base import Backend
+from hexa_check.backends.sim import SimBackend
+from hexa_check.cli.main import run
+from hexa_check.replay import replay_file
+from hexa_check.simulation import simulate_file
+from hexa_check.supervisor import STATES
+from hexa_check.validation import ValidationOptions, validate_file
+
+ROOT = Path(__file__).resolve().parents[1]
+FIG3 = str(ROOT / "trajectories" / "fig3_escape.yaml")
+SAFE = str(ROOT / "trajectories" / "pick_place_safe.yaml")
+
+
+@pytest.fixture(scope="module")
+def fig3():  # type: ignore[no-untyped-def]
+    return simulate_file(FIG3), validate_file(FIG3, ValidationOptions(escapes=False))
+
+
+def test_trip_at_the_first_sample_below_the_stop_threshold(fig3) -> None:  # type: ignore[no-untyped-def]
+    sim, validated = fig3
+    samples = validated.sampled
+    first_below = int(np.flatnonzero(~(samples.index >= 0.029))[0])
+    stop = next(e for e in sim.events if e.state == "stop")
+    assert stop.t_s == pytest.approx(samples.times[first_below], abs=1e-12)
+    assert stop.index < 0.029 <= samples.index[first_below - 1]
+    assert [e.state for e in sim.events] == ["run", "stop", "escape", "hold"]
+    assert sim.status == "unsafe"
+
+
+def test_at_rest_after_the_stop_and_escape_to_release(fig3) -> None:  # type: ignore[no-untyped-def]
+    sim, _ = fig3
+    log = sim.log
+    states = log["state"]
+    stop_rows = np.flatnonzero(states == STATES.index("stop"))
+    joints = log["joints"]
+    last_speed = np.abs(joints[stop_rows[-1]] - joints[stop_rows[-2]]).max() / 1e-3
+    first_speed = np.abs(joints[stop_rows[0]] - joints[stop_rows[0] - 1]).max() / 1e-3
+    assert last_speed < 1e-3 * first_speed  # the stop ends at rest
+    hold = sim.events[-1]
+    assert hold.state == "hold" and hold.index >= 0.031
+    assert log["t"][-1] == pytest.approx(hold.t_s, abs=1e-9)
+    # the rest of the programme is not executed
+    assert log["t"][-1] < validate_file(FIG3, ValidationOptions(escapes=False)).duration_s + 5.0
+
+
+def test_escape_keeps_locked_axes(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    sim = simulate_file(FIG3, ValidationOptions(locks=("z", "yaw")))
+    log = sim.log
+    escaping = np.flatnonzero(log["state"] == STATES.index("escape"))
+    start = escaping[0] - 1  # the standstill pose
+    for axis in (2, 5):
+        assert np.abs(log["pose"][escaping, axis] - log["pose"][start, axis]).max() <= 1e-9
+    assert sim.events[-1].index >= 0.031
+
+
+def test_safe_programme_replays_to_its_end_without_stop() -> None:
+    sim = simulate_file(SAFE)
+    validated = validate_file(SAFE, ValidationOptions(escapes=False))
+    assert sim.status == "safe"
+    assert [e.state for e in sim.events] == ["run"]
+    assert sim.log["t"][-1] == pytest.approx(validated.duration_s, abs=1e-9)
+    assert np.nanmin(sim.log["index"]) == pytest.approx(validated.index_min, abs=1e-9)
+
+
+def test_simulate_cli_json_events_and_logs(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    code = run(["simulate", FIG3, SAFE, "--format", "json", "--log-dir", str(tmp_path)])
+    assert code == 1
+    data = json.loads(capsys.readouterr().out)
+    events = data["trajectories"][0]["events"]
+    assert [e["state"] for e in events] == ["run", "stop", "escape", "hold"]
+    assert all(len(e["pose"]) == 6 and isinstance(e["t_s"], float) for e in events)
+    assert data["trajectories"][1]["status"] == "safe"
+    csv = (tmp_path / "fig3_escape.sim.csv").read_text().splitlines()
+    assert csv[0].startswith("t_s,state,index_m,x_m")
+    npz = np.load(tmp_path / "fig3_escape.sim.npz")
+    assert npz["pose"].shape == (len(csv) - 1, 6)
+
+
+def test_sim_backend_is_a_backend() -> None:
+    backend: Backend = SimBackend(1e-3)
+    start = backend.start(np.zeros(6))
+    assert np.array_equal(start, np.zeros(6))
+    assert np.array_equal(backend.cycle(np.ones(6)), np.ones(6))
+    backend.close()
+
+
+def _write_log(path: Path, times: np.ndarray, joints: np.ndarray, unit: str = "deg") -> None:
+    scale = 180 / np.pi if unit == "deg" else 1.0
+    rows = [f"# units: {unit}", "t,q1,q2,q3,q4,q5,q6"]
+    rows += [",".join(repr(float(v)) for v in (t, *(q * scale))) for t, q in zip(times, joints)]
+    path.write_text("\n".join(rows) + "\n")
+
+
+@pytest.mark.parametrize("name", ["fig3_escape", "braking_fast_approach", "singular_crossing", "pick_place_safe"])
+def test_replaying_a_joint_log_reproduces_validate(tmp_path, name: str) -> None:  # type: ignore[no-untyped-def]
+    validated = validate_file(str(ROOT / "trajectories" / f"{name}.yaml"), ValidationOptions(escapes=False))
+    samples = validated.sampled
+    log = tmp_path / f"{name}.csv"
+    _write_log(log, samples.times, samples.joints)
+    replayed = replay_file(str(log))
+    assert replayed.status == validated.status
+    assert [f.cause for f in replayed.findings] == [f.cause for f in validated.findings]
+    for a, b in zip(replayed.findings, validated.findings):
+        assert abs(a.start_s - b.start_s) <= 2e-3 and abs(a.end_s - b.end_s) <= 2e-3
+        assert a.line >= 3  # a line of the log file
+    assert np.nanmax(np.abs(replayed.sampled.poses - samples.poses)) < 1e-9
+    assert replayed.index_min == pytest.approx(validated.index_min, abs=1e-9)
+
+
+def test_replay_reports_a_branch_jump(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    validated = validate_file(SAFE, ValidationOptions(escapes=False))
+    joints = validated.sampled.joints[:400].copy()
+    joints[200:, 2] += 1.2  # a leg jumps by 69 deg between two cycles
+    log = tmp_path / "jump.csv"
+    _write_log(log, validated.sampled.times[:400], joints)
+    replayed = replay_file(str(log))
+    assert replayed.status == "unsafe"
+    assert any(f.cause == "unreachable" and "direct kinematics" in f.message for f in replayed.findings)
+
+
+def test_replay_cli(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    validated = validate_file(SAFE, ValidationOptions(escapes=False))
+    log = tmp_path / "log.csv"
+    _write_log(log, validated.sampled.times, validated.sampled.joints, unit="rad")
+    assert run(["replay", str(log)]) == 0
+    assert run(["replay", str(log), "--units", "deg"]) == 2  # the file says rad
