@@ -14,7 +14,8 @@ from hexa_check.sampling import SampledTrajectory
 FloatArray = NDArray[np.float64]
 
 #: causes in order of precedence: a run is named after the first one present in it
-CAUSES = ("unreachable", "joint_limit", "index", "limits", "braking")
+#: ("torque" findings come from simulate and replay, separately from the runs)
+CAUSES = ("unreachable", "joint_limit", "index", "limits", "braking", "torque")
 
 CAUSE_TEXT = {
     "unreachable": "pose not reachable (or a leg singularity)",
@@ -22,6 +23,7 @@ CAUSE_TEXT = {
     "index": "index below the stop threshold on the path",
     "limits": "joint velocity or acceleration beyond the motion limits",
     "braking": "a stop started here would not end clear",
+    "torque": "actuator torque beyond the motor limit",
 }
 
 
@@ -62,7 +64,7 @@ def find_segments(
     status = samples.index_status
     evaluable = (status == kernels.STATUS_OK) | (status == kernels.STATUS_TRANSLATIONAL)
     with np.errstate(invalid="ignore"):
-        flags = {
+        flags: dict[str, NDArray[np.bool_]] = {
             "unreachable": ~evaluable,
             "joint_limit": evaluable & ~samples.limits.within_limits & (status == kernels.STATUS_OK),
             "index": evaluable & ~(samples.index >= threshold_m),
@@ -105,7 +107,7 @@ def _finding(
     end: int,
 ) -> Finding:
     window = slice(start, end + 1)
-    cause = next(c for c in CAUSES if flags[c][window].any())
+    cause = next(c for c in CAUSES if c in flags and flags[c][window].any())
     index = samples.index[window]
     finite = np.isfinite(index)
     worst = start + int(np.nanargmin(index)) if finite.any() else start

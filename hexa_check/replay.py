@@ -90,6 +90,10 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
                 f"(log line {log.lines[first]})",
             )
         findings.append(finding)
+    from hexa_check.torque_check import torque_findings
+
+    torques, torque_list = torque_findings(robot, samples.times, samples.poses, log.lines, threshold)
+    findings.extend(torque_list)
     finite = np.isfinite(samples.index)
     worst = int(np.nanargmin(samples.index)) if finite.any() else None
     return TrajectoryResult(
@@ -110,4 +114,5 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
         sampled=samples,
         braking=braking,
         kind="replay",
+        torques=torques,
     )

@@ -55,6 +55,11 @@ def simulate_trajectory(robot: Robot, trajectory: Trajectory, options: Validatio
                 message=f"supervisor tripped at t = {samples.times[k]:.3f} s ({stop_event.note}); " + hold.note,
             ),
         )
+    from hexa_check.torque_check import torque_findings
+
+    lines = _lines_of_cycles(samples, log["t"], run.trip_sample)
+    torques, torque_list = torque_findings(robot, log["t"], log["pose"], lines, threshold)
+    findings = findings + tuple(torque_list)
     finite = np.isfinite(log["index"])
     worst = int(np.nanargmin(log["index"])) if finite.any() else None
     result = TrajectoryResult(
@@ -76,8 +81,20 @@ def simulate_trajectory(robot: Robot, trajectory: Trajectory, options: Validatio
         events=run.events,
         log=log,
         kind="simulate",
+        torques=torques,
     )
     return result
+
+
+def _lines_of_cycles(samples: object, times: np.ndarray, trip: int | None) -> np.ndarray:
+    """File line of the step each logged cycle belongs to (stop and escape: the tripped step)."""
+    steps = samples.trajectory.steps  # type: ignore[attr-defined]
+    which = samples.step_of_sample  # type: ignore[attr-defined]
+    count = times.size if trip is None else trip + 1
+    lines = np.array([steps[int(k)].line for k in which[: min(count, which.size)]], dtype=np.int64)
+    if lines.size < times.size:
+        lines = np.concatenate([lines, np.full(times.size - lines.size, lines[-1] if lines.size else 0)])
+    return lines
 
 
 def simulate_file(path: str, options: ValidationOptions | None = None) -> TrajectoryResult:

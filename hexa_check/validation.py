@@ -59,6 +59,7 @@ class TrajectoryResult:
     events: tuple[object, ...] = ()  #: supervisor events (simulate)
     log: dict[str, object] | None = field(default=None, repr=False, compare=False)  #: per-cycle log (simulate)
     kind: str = "validate"  #: "validate", "simulate" or "replay"
+    torques: dict[str, object] | None = None  #: torque summary (simulate, replay; robots with masses)
     error: str | None = None  #: one line, for status "error"
     error_line: int | None = None
     seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]

@@ -32,7 +32,7 @@ STATIC_POSES = np.array([
     [0.0, 0.0, 0.40, 0.0, 0.0, 0.0],
     [0.03, -0.02, 0.45, 0.10, -0.05, 0.08],
     [-0.05, 0.04, 0.36, -0.15, 0.12, -0.10],
-    [0.0, 0.0, 0.41, 0.30, 0.30, 0.0],  # I about 0.025 m: inside the singular region
+    [0.0, 0.0, 0.41, 0.30, 0.30, 0.0],  # I = 0.027 m: inside the singular region
 ])
 STATIC_REL_TOL = 1e-6
 DQ_RAD = 1e-5  # joint step of the potential-energy differences (error ~ h^2: 3e-8 at the worst pose)

@@ -97,7 +97,7 @@ def actuator_torques(
     if times.shape != (n,) or (n > 1 and np.any(np.diff(times) <= 0)):
         raise HexaCheckError(f"times: expected {n} strictly increasing values [s], got shape {times.shape}")
     legs = solve_legs(robot, poses)
-    qd = _rates(legs.joints, times, joint_velocity, joint_acceleration)
+    velocity, acceleration = _rates(legs.joints, times, joint_velocity, joint_acceleration)
     model, _ = build_model(robot)
     model.gravity = pin.Motion(np.asarray(gravity, dtype=float), np.zeros(3))
     data = model.createData()
@@ -120,14 +120,14 @@ def actuator_torques(
         condition[k] = np.linalg.cond(A)
         if not condition[k] <= MAX_CONDITION:
             continue
-        v = np.linalg.solve(A, np.concatenate([qd[0][k], np.zeros(15)]))
+        v = np.linalg.solve(A, np.concatenate([velocity[k], np.zeros(15)]))
         pin.forwardKinematics(model, data, q, v, zero)
         drift = np.concatenate([
             pin.getFrameClassicalAcceleration(model, data, f1, world).linear
             - pin.getFrameClassicalAcceleration(model, data, f2, world).linear
             for f1, f2 in pairs
         ])
-        a = np.linalg.solve(A, np.concatenate([qd[1][k], -drift]))
+        a = np.linalg.solve(A, np.concatenate([acceleration[k], -drift]))
         tree = np.column_stack([pin.rnea(model, data, q, v, a), pin.computeGeneralizedGravity(model, data, q)])
         multipliers = np.linalg.solve(A.T, tree)
         torques[k], gravity_part[k] = multipliers[:6, 0], multipliers[:6, 1]

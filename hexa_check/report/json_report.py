@@ -68,6 +68,8 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
         }
     )
     out["kind"] = result.kind
+    if result.torques is not None:
+        out["torques"] = result.torques
     if result.events:
         out["events"] = [event.as_json() for event in result.events]  # type: ignore[attr-defined]
     if result.proposal_file is not None:

@@ -20,6 +20,15 @@ def _m(value: float | None, digits: int = 4) -> str:
     return "-" if value is None else f"{value:.{digits}f}"
 
 
+def _band(band: dict) -> str:  # type: ignore[type-arg]
+    lo, hi = band["index_from_m"], band["index_to_m"]
+    if lo is None:
+        return f"I < {hi:g}"
+    if hi is None:
+        return f"I >= {lo:g}"
+    return f"{lo:g} <= I < {hi:g}"
+
+
 def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
     """Print the report (colour on a terminal); with ``plain``, return it as text instead."""
     from rich.console import Console
@@ -45,6 +54,17 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             console.print(
                 "  supervisor: "
                 + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]
+            )
+        if result.torques is not None:
+            peaks = result.torques["max_abs"]  # type: ignore[index]
+            bands = result.torques["by_index"]  # type: ignore[index]
+            band_text = ", ".join(
+                f"{_band(b)}: {b['max_abs']:.1f}" for b in bands if b["max_abs"] is not None  # type: ignore[index]
+            )
+            console.print(
+                f"  torques: max |tau| {max(p for p in peaks if p is not None):.1f} N m; by I band {band_text} N m"
+                if any(p is not None for p in peaks)
+                else "  torques: not evaluable"
             )
         if not result.findings:
             continue

@@ -334,6 +334,13 @@ def _dynamics(doc: LocatedDict, actuators: LocatedDict, units: Units, file: str)
             raise InputError("actuators.torque: expected positive limits [N m]", file, line)
         torque = _frozen(vec)
     if "dynamics" not in doc:
+        if torque is not None:
+            raise InputError(
+                "actuators.torque: torque limits need masses to be checked; add a dynamics block "
+                "(platform, arm, rod) or remove the limit",
+                file,
+                line_of(actuators, "torque"),
+            )
         return None
     dyn = require_mapping(doc["dynamics"], "dynamics", file, line_of(doc, "dynamics"))
     check_keys(dyn, "dynamics", required=["platform", "arm", "rod"], optional=["payload"])

@@ -118,8 +118,19 @@ class Robot:
                 "angular_speed": self.escape_angular_speed,
                 "lock": list(self.escape_locks),
             },
+            "dynamics": None if self.dynamics is None else _dynamics_json(self.dynamics),
             "units": {"length": "m", "angle": "rad", "time": "s"},
         }
+
+
+def _dynamics_json(dynamics: Dynamics) -> dict[str, object]:
+    bodies = {"platform": dynamics.platform, "arm": dynamics.arm, "rod": dynamics.rod, "payload": dynamics.payload}
+    out: dict[str, object] = {
+        name: None if body is None else {"mass": body.mass, "com": body.com.tolist(), "inertia": body.inertia.tolist()}
+        for name, body in bodies.items()
+    }
+    out["torque_limits"] = None if dynamics.torque_limits is None else dynamics.torque_limits.tolist()
+    return out
 
 
 def _limits_json(limits: AxisLimits) -> dict[str, list[float]]:

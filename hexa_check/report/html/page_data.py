@@ -13,8 +13,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.report.html.downsample import display_indices
-from hexa_check.report.html.jsonable import numbers
-from hexa_check.report.index_colours import index_stops
+from hexa_check.report.html.jsonable import numbers, packed
+from hexa_check.report.index_colours import OUTSIDE_LIMITS_BLEND, UNREACHABLE_RGB, index_stops
 from hexa_check.report.map_display import INDEX_TOP_M
 from hexa_check.robot.model import POSE_AXES
 from hexa_check.validation import TrajectoryResult
@@ -22,8 +22,8 @@ from hexa_check.validation import TrajectoryResult
 FloatArray = NDArray[np.float64]
 
 DATA_VERSION = 1
-SERIES_POINTS = 3000  #: display points per time series outside findings (min/max pairs)
-PATH_POINTS = 1200  #: 3D path points outside findings (per column min/max: up to 4x)
+SERIES_POINTS = 2400  #: display points per time series outside findings (min/max pairs)
+PATH_POINTS = 1600  #: 3D path points outside findings
 ESCAPE_POINTS = 800  #: points per escape plot
 MAX_ESCAPE_PLOTS = 12  #: escapes drawn per page (the first findings)
 MAP_RESOLUTION = 81  #: cells per map axis
@@ -43,6 +43,7 @@ def page_data(result: TrajectoryResult) -> dict[str, Any]:
         "units": {"time": "s", "length": "mm", "angle": "deg", "index": "mm"},
         "thresholds": {"stop": result.stop_threshold_m * MM, "release": result.release_threshold_m * MM},
         "colormap": [[round(v * MM, 4), c] for v, c in index_stops(result.stop_threshold_m, result.release_threshold_m, INDEX_TOP_M)],
+        "map_style": {"outside_blend": OUTSIDE_LIMITS_BLEND, "unreachable": list(UNREACHABLE_RGB)},
         "spans": [[f.start_s, f.end_s, f.cause, f.line] for f in result.findings],
     }
     samples, braking = result.sampled, result.braking
@@ -51,7 +52,8 @@ def page_data(result: TrajectoryResult) -> dict[str, Any]:
         digits = time_digits(result.rate_hz or 1000.0)
         data["index"] = _index_plot(samples, braking, windows, digits)
         data["joints"] = _joint_plot(samples, windows, digits)
-        path_rows = display_indices(np.column_stack([samples.index, samples.poses[:, :3]]), PATH_POINTS, windows)
+        stride = np.linspace(0, samples.times.size - 1, min(samples.times.size, PATH_POINTS // 2)).astype(np.intp)
+        path_rows = np.union1d(display_indices(samples.index, PATH_POINTS // 2, windows), stride)
         data["path3d"] = _path_plot(samples, path_rows, digits)
         data["maps"] = _maps(samples, path_rows)
     data["escapes"] = _escapes(result)
@@ -60,7 +62,7 @@ def page_data(result: TrajectoryResult) -> dict[str, Any]:
 
 def _series(name: str, times: FloatArray, values: FloatArray, windows: list[tuple[int, int]], digits: int, scale: float, value_digits: int, **extra: Any) -> dict[str, Any]:
     rows = display_indices(values, SERIES_POINTS, windows)
-    return {"name": name, "t": numbers(times[rows], digits), "y": numbers(values[rows] * scale, value_digits), **extra}
+    return {"name": name, "t": packed(times[rows], digits), "y": packed(values[rows] * scale, value_digits), **extra}
 
 
 def _index_plot(samples: Any, braking: Any, windows: list[tuple[int, int]], digits: int) -> dict[str, Any]:
@@ -95,11 +97,11 @@ def _joint_plot(samples: Any, windows: list[tuple[int, int]], digits: int) -> di
 def _path_plot(samples: Any, rows: NDArray[np.intp], digits: int) -> dict[str, Any]:
     poses = samples.poses[rows]
     return {
-        "t": numbers(samples.times[rows], digits),
-        "x": numbers(poses[:, 0] * MM, 2),
-        "y": numbers(poses[:, 1] * MM, 2),
-        "z": numbers(poses[:, 2] * MM, 2),
-        "i": numbers(samples.index[rows] * MM, 3),
+        "t": packed(samples.times[rows], digits),
+        "x": packed(poses[:, 0] * MM, 2),
+        "y": packed(poses[:, 1] * MM, 2),
+        "z": packed(poses[:, 2] * MM, 2),
+        "i": packed(samples.index[rows] * MM, 3),
     }
 
 
@@ -129,16 +131,16 @@ def _escapes(result: TrajectoryResult) -> list[dict[str, Any]]:
         keep = np.unique(np.append(np.linspace(0, times.size - 1, min(times.size, ESCAPE_POINTS)).astype(int), times.size - 1))
         delta = poses[keep] - poses[0]
         digits = time_digits(result.rate_hz or 1000.0)
-        t = numbers(times[keep], digits)
+        t = packed(times[keep], digits)
         out.append(
             {
                 "finding": n,
                 "ok": bool(way_out.ok),  # type: ignore[attr-defined]
                 "message": str(way_out.message),  # type: ignore[attr-defined]
                 "start": numbers(np.concatenate([poses[0, :3] * MM, poses[0, 3:] * DEG]), 2),
-                "position": [{"name": f"Δ{a}", "t": t, "y": numbers(delta[:, i] * MM, 3)} for i, a in enumerate(POSE_AXES[:3])],
-                "orientation": [{"name": f"Δ{a}", "t": t, "y": numbers(delta[:, 3 + i] * DEG, 3)} for i, a in enumerate(POSE_AXES[3:])],
-                "index": [{"name": "I", "t": t, "y": numbers(index[keep] * MM, 3)}],
+                "position": [{"name": f"Δ{a}", "t": t, "y": packed(delta[:, i] * MM, 3)} for i, a in enumerate(POSE_AXES[:3])],
+                "orientation": [{"name": f"Δ{a}", "t": t, "y": packed(delta[:, 3 + i] * DEG, 3)} for i, a in enumerate(POSE_AXES[3:])],
+                "index": [{"name": "I", "t": t, "y": packed(index[keep] * MM, 3)}],
                 "release": float(way_out.release_threshold_m) * MM,  # type: ignore[attr-defined]
             }
         )

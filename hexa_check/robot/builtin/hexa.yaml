@@ -46,8 +46,8 @@ supervision:
   stop_threshold: 0.029
   release_threshold: 0.031
   escape: {linear_speed: 0.02, angular_speed: 12, lock: []}   # m/s, deg/s
-# Masses [kg], centres of mass [m, body frame] and principal inertias about the centre of mass
-# [kg m^2] (always kg and kg m^2). No published figures: our estimates for a robot of this size.
+# Masses [kg], centres of mass [file length unit, m here; body frame] and principal inertias about the
+# centre of mass [kg m^2] (always kg and kg m^2). No published figures: our estimates for a robot of this size.
 # Arm frame and rod frame: x along the body (arm: from the drive axis to the elbow; rod: from the
 # elbow to the platform joint). Slender bodies: I = m L^2 / 12 across, m r^2 / 2 along.
 # - arm: aluminium tube 0.3 m, 30 mm x 2 mm (~0.45 kg/m) plus joint hardware: 0.4 kg;

@@ -1,0 +1,63 @@
+"""Actuator torques along a replayed or simulated run, flagged against the motor torque limits."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.findings import Finding
+from hexa_check.robot.model import Robot
+
+FloatArray = NDArray[np.float64]
+
+
+def torque_findings(
+    robot: Robot, times: FloatArray, poses: FloatArray, lines: NDArray[np.int64], threshold_m: float
+) -> tuple[dict[str, object] | None, list[Finding]]:
+    """Torque summary and one ``torque`` finding per span where an actuator exceeds its limit.
+
+    ``lines`` gives the input-file line of every sample. Nothing is computed when the robot
+    file has no masses (``dynamics``). Samples whose torques cannot be evaluated (at a
+    singularity) count as over the limit: fail closed.
+    """
+    if robot.dynamics is None:
+        return None, []
+    from hexa_check.dynamics.torques import actuator_torques, torque_summary
+
+    finite = np.all(np.isfinite(poses), axis=1)
+    if finite.sum() < 3:
+        return None, []
+    result = actuator_torques(robot, np.where(finite[:, None], poses, robot.home_pose), times)
+    summary = torque_summary(result)
+    findings = []
+    for span in summary["over_limit_spans"]:  # type: ignore[union-attr]
+        start = int(np.searchsorted(times, span["start_s"]))
+        end = int(np.searchsorted(times, span["end_s"]))
+        peak = span["peak_abs"]
+        what = f"{peak:.1f} N m" if peak is not None else "not evaluable (singular)"
+        limit = robot.dynamics.torque_limits
+        limit_text = f" (limit {limit[span['actuator'] - 1]:.1f} N m)" if limit is not None else ""
+        findings.append(
+            Finding(
+                cause="torque",
+                start_s=float(times[start]),
+                end_s=float(times[end]),
+                start_pose=poses[start].copy(),
+                start_sample=start,
+                end_sample=end,
+                line=int(lines[start]),
+                step_index=0,
+                lines=(int(lines[start]),),
+                threshold_m=threshold_m,
+                index_min=None,
+                index_min_s=None,
+                stop_index_min=None,
+                stop_index_min_from_s=None,
+                latest_safe_trip_s=None,
+                latest_safe_stop_time_s=None,
+                latest_safe_stop_distance_m=None,
+                latest_safe_stop_pose=None,
+                message=f"actuator {span['actuator']} torque {what}{limit_text} from t = {times[start]:.3f} s",
+            )
+        )
+    return summary, findings

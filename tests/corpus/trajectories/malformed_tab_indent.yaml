@@ -1,0 +1,8 @@
+# malformed YAML: a tab used for indentation
+# expect: 8: malformed YAML
+version: 1
+robot: hexa
+units: {length: mm, angle: deg}
+start: [0, 0, 420, 0, 0, 0]
+segments:
+	- dwell: 1

@@ -1,0 +1,3 @@
+# a bare number as the whole document
+# expect: 3: expected a mapping
+42

@@ -1,0 +1,9 @@
+# linear and dwell in one item
+# expect: 9: two kinds in one item
+version: 1
+robot: hexa
+units: {length: mm, angle: deg}
+start: [0, 0, 420, 0, 0, 0]
+segments:
+  - linear: {to: [10, 0, 420, 0, 0, 0], speed: 100}
+    dwell: 1

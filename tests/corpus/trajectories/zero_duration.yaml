@@ -1,0 +1,8 @@
+# zero duration
+# expect: 8: expected a number > 0, got 0
+version: 1
+robot: hexa
+units: {length: mm, angle: deg}
+start: [0, 0, 420, 0, 0, 0]
+segments:
+  - linear: {to: [10, 0, 420, 0, 0, 0], duration: 0}
