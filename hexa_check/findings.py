@@ -174,38 +174,58 @@ def _message(
     return text
 
 
+def plain_finding(
+    cause: str,
+    times: FloatArray,
+    poses: FloatArray,
+    start: int,
+    end: int,
+    line: int,
+    step_index: int,
+    threshold_m: float,
+    message: str,
+    index: FloatArray | None = None,
+) -> Finding:
+    """A finding that is not a braking-aware run (timing, torque): no trip or stop figures."""
+    low, low_s = None, None
+    if index is not None:
+        window = index[start : end + 1]
+        if np.isfinite(window).any():
+            worst = start + int(np.nanargmin(window))
+            low, low_s = float(index[worst]), float(times[worst])
+    return Finding(
+        cause=cause,
+        start_s=float(times[start]),
+        end_s=float(times[end]),
+        start_sample=start,
+        end_sample=end,
+        start_pose=poses[start].copy(),
+        line=line,
+        step_index=step_index,
+        lines=(line,),
+        threshold_m=threshold_m,
+        index_min=low,
+        index_min_s=low_s,
+        stop_index_min=None,
+        stop_index_min_from_s=None,
+        latest_safe_trip_s=None,
+        latest_safe_stop_time_s=None,
+        latest_safe_stop_distance_m=None,
+        latest_safe_stop_pose=None,
+        message=message,
+    )
+
+
 def _timing_findings(samples: SampledTrajectory, braking: BrakingResult, threshold_m: float) -> list[Finding]:
     """One ``limits`` finding per step the robot cannot follow as written."""
     out = []
     for note in samples.limit_notes:
         rows = np.flatnonzero(samples.step_of_sample == note.step_index)
-        if rows.size == 0:
-            continue
-        start, end = int(rows[0]), int(rows[-1])
-        index = samples.index[start : end + 1]
-        finite = np.isfinite(index)
-        worst = start + int(np.nanargmin(index)) if finite.any() else start
-        out.append(
-            Finding(
-                cause="limits",
-                start_s=float(samples.times[start]),
-                end_s=float(samples.times[end]),
-                start_sample=start,
-                end_sample=end,
-                start_pose=samples.poses[start].copy(),
-                line=note.line,
-                step_index=note.step_index,
-                lines=(note.line,),
-                threshold_m=threshold_m,
-                index_min=float(samples.index[worst]) if finite.any() else None,
-                index_min_s=float(samples.times[worst]) if finite.any() else None,
-                stop_index_min=None,
-                stop_index_min_from_s=None,
-                latest_safe_trip_s=None,
-                latest_safe_stop_time_s=None,
-                latest_safe_stop_distance_m=None,
-                latest_safe_stop_pose=None,
-                message=note.message,
+        if rows.size:
+            out.append(
+                plain_finding(
+                    "limits", samples.times, samples.poses, int(rows[0]), int(rows[-1]), note.line,
+                    note.step_index, threshold_m, note.message, samples.index,
+                )  # fmt: skip
             )
-        )
     return out

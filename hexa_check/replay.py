@@ -22,7 +22,7 @@ from hexa_check.sampling import Piece, SampledTrajectory
 from hexa_check.timing.path import SplinePath
 from hexa_check.trajectory.model import Step, Trajectory, frozen_array
 from hexa_check.units import SI
-from hexa_check.validation import TrajectoryResult, ValidationOptions
+from hexa_check.validation import TrajectoryResult, ValidationOptions, lowest_index
 
 
 def samples_from_log(robot: Robot, log: JointLog, start_pose: np.ndarray | None = None) -> tuple[SampledTrajectory, np.ndarray]:
@@ -94,8 +94,7 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
 
     torques, torque_list = torque_findings(robot, samples.times, samples.poses, log.lines, threshold)
     findings.extend(torque_list)
-    finite = np.isfinite(samples.index)
-    worst = int(np.nanargmin(samples.index)) if finite.any() else None
+    index_min, index_min_s = lowest_index(samples.index, samples.times)
     return TrajectoryResult(
         file=path,
         status="unsafe" if findings else "safe",
@@ -104,8 +103,8 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
         samples=int(samples.times.size),
         rate_hz=samples.rate_hz,
         duration_s=samples.duration_s,
-        index_min=float(samples.index[worst]) if worst is not None else None,
-        index_min_s=float(samples.times[worst]) if worst is not None else None,
+        index_min=index_min,
+        index_min_s=index_min_s,
         stop_threshold_m=threshold,
         release_threshold_m=robot.release_threshold_m,
         stop_model=options.stop_model or "independent",

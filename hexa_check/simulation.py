@@ -11,7 +11,7 @@ from hexa_check.findings import Finding
 from hexa_check.robot.model import Robot
 from hexa_check.supervisor import Supervisor
 from hexa_check.trajectory.model import Trajectory
-from hexa_check.validation import TrajectoryResult, ValidationOptions
+from hexa_check.validation import TrajectoryResult, ValidationOptions, lowest_index
 
 
 def simulate_trajectory(robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None) -> TrajectoryResult:
@@ -60,8 +60,7 @@ def simulate_trajectory(robot: Robot, trajectory: Trajectory, options: Validatio
     lines = _lines_of_cycles(samples, log["t"], run.trip_sample)
     torques, torque_list = torque_findings(robot, log["t"], log["pose"], lines, threshold)
     findings = findings + tuple(torque_list)
-    finite = np.isfinite(log["index"])
-    worst = int(np.nanargmin(log["index"])) if finite.any() else None
+    index_min, index_min_s = lowest_index(log["index"], log["t"])
     result = TrajectoryResult(
         file=trajectory.file,
         status="unsafe" if run.tripped else "safe",
@@ -70,8 +69,8 @@ def simulate_trajectory(robot: Robot, trajectory: Trajectory, options: Validatio
         samples=int(log["t"].size),
         rate_hz=samples.rate_hz,
         duration_s=float(log["t"][-1]) if log["t"].size else 0.0,
-        index_min=float(log["index"][worst]) if worst is not None else None,
-        index_min_s=float(log["t"][worst]) if worst is not None else None,
+        index_min=index_min,
+        index_min_s=index_min_s,
         stop_threshold_m=threshold,
         release_threshold_m=robot.release_threshold_m,
         stop_model="independent",

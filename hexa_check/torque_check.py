@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.findings import Finding
+from hexa_check.findings import Finding, plain_finding
 from hexa_check.robot.model import Robot
 
 FloatArray = NDArray[np.float64]
@@ -38,26 +38,9 @@ def torque_findings(
         limit = robot.dynamics.torque_limits
         limit_text = f" (limit {limit[span['actuator'] - 1]:.1f} N m)" if limit is not None else ""
         findings.append(
-            Finding(
-                cause="torque",
-                start_s=float(times[start]),
-                end_s=float(times[end]),
-                start_pose=poses[start].copy(),
-                start_sample=start,
-                end_sample=end,
-                line=int(lines[start]),
-                step_index=0,
-                lines=(int(lines[start]),),
-                threshold_m=threshold_m,
-                index_min=None,
-                index_min_s=None,
-                stop_index_min=None,
-                stop_index_min_from_s=None,
-                latest_safe_trip_s=None,
-                latest_safe_stop_time_s=None,
-                latest_safe_stop_distance_m=None,
-                latest_safe_stop_pose=None,
-                message=f"actuator {span['actuator']} torque {what}{limit_text} from t = {times[start]:.3f} s",
-            )
+            plain_finding(
+                "torque", times, poses, start, end, int(lines[start]), 0, threshold_m,
+                f"actuator {span['actuator']} torque {what}{limit_text} from t = {times[start]:.3f} s",
+            )  # fmt: skip
         )
     return summary, findings

@@ -67,6 +67,14 @@ class TrajectoryResult:
     braking: object | None = field(default=None, repr=False, compare=False)  #: BrakingResult
 
 
+def lowest_index(index: np.ndarray, times: np.ndarray) -> tuple[float | None, float | None]:
+    """The lowest finite I [m] and its time [s] (None, None when no sample is evaluable)."""
+    if not np.isfinite(index).any():
+        return None, None
+    worst = int(np.nanargmin(index))
+    return float(index[worst]), float(times[worst])
+
+
 def validate_file(path: str, options: ValidationOptions | None = None) -> TrajectoryResult:
     """Validate the trajectory file ``path``; input problems give an ``error`` result."""
     options = options or ValidationOptions()
@@ -111,8 +119,7 @@ def validate_trajectory(robot: Robot, trajectory: Trajectory, options: Validatio
     clock.append(time.perf_counter())
     threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
     findings = tuple(find_segments(samples, braking, threshold))
-    finite = np.isfinite(samples.index)
-    worst = int(np.nanargmin(samples.index)) if finite.any() else None
+    index_min, index_min_s = lowest_index(samples.index, samples.times)
     return TrajectoryResult(
         file=trajectory.file,
         status="unsafe" if findings else "safe",
@@ -121,8 +128,8 @@ def validate_trajectory(robot: Robot, trajectory: Trajectory, options: Validatio
         samples=int(samples.times.size),
         rate_hz=samples.rate_hz,
         duration_s=samples.duration_s,
-        index_min=float(samples.index[worst]) if worst is not None else None,
-        index_min_s=float(samples.times[worst]) if worst is not None else None,
+        index_min=index_min,
+        index_min_s=index_min_s,
         stop_threshold_m=threshold,
         release_threshold_m=robot.release_threshold_m,
         stop_model=model,

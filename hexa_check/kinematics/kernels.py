@@ -246,35 +246,51 @@ def _eigenvalues(S):  # type: ignore[no-untyped-def]
     return mean - radius, mean + radius, big
 
 
+@_inline
+def _gramian(pose, A, E1, E2, a, l, c, branch, G, legs):  # type: ignore[no-untyped-def]
+    """Solve the legs at one finite pose and accumulate the Gramian blocks G (21).
+
+    legs (6, 8) receives C_i (3), s_i (3), cos q_i, sin q_i per leg. Returns the pose status
+    (worst leg); with STATUS_TRANSLATIONAL when C is (nearly) singular, and then S, C^-1 as
+    returned by :func:`_schur`.
+    """
+    R = _rotation(pose[3], pose[4], pose[5])
+    G[:] = 0.0
+    status = STATUS_OK
+    for i in range(6):
+        st, c0, c1, c2, s0, s1, s2, cq, sq = _leg(i, pose, R, A, E1, E2, a, l, c, branch)
+        status = max(status, st)
+        legs[i, 0], legs[i, 1], legs[i, 2] = c0, c1, c2
+        legs[i, 3], legs[i, 4], legs[i, 5] = s0, s1, s2
+        legs[i, 6], legs[i, 7] = cq, sq
+        _accumulate(G, c0, c1, c2, s0, s1, s2)
+    ok, S, Ci = _schur(G)
+    if status != STATUS_UNREACHABLE and not ok:
+        status = STATUS_TRANSLATIONAL
+    return status, S, Ci
+
+
 @_kernel
 def index_kernel(poses, A, U, E1, E2, a, l, c, branch, out_index, out_status):  # type: ignore[no-untyped-def]
-    """I = sqrt(lambda_min) [m] for each pose of ``poses`` (N, 6); status per pose."""
+    """I = sqrt(lambda_min) [m] for each pose of ``poses`` (N, 6); status per pose.
+
+    I is NaN where the pose is not finite or unreachable, 0 at a translational singularity.
+    """
     G = np.empty(21)
+    legs = np.empty((6, 8))
     for n in range(poses.shape[0]):
         pose = poses[n]
-        if not _pose_finite(pose):
-            out_index[n] = np.nan
-            out_status[n] = STATUS_NOT_FINITE
-            continue
-        R = _rotation(pose[3], pose[4], pose[5])
-        G[:] = 0.0
-        status = STATUS_OK
-        for i in range(6):
-            st, c0, c1, c2, s0, s1, s2, cq, sq = _leg(i, pose, R, A, E1, E2, a, l, c, branch)
-            status = max(status, st)
-            _accumulate(G, c0, c1, c2, s0, s1, s2)
-        if status == STATUS_UNREACHABLE:
-            out_index[n] = np.nan
-            out_status[n] = status
-            continue
-        ok, S, _ = _schur(G)
-        if not ok:
-            out_index[n] = 0.0
-            out_status[n] = STATUS_TRANSLATIONAL
-            continue
-        lam0, _, _ = _eigenvalues(S)
-        out_index[n] = math.sqrt(max(lam0, 0.0))
+        status = STATUS_NOT_FINITE
+        if _pose_finite(pose):
+            status, S, _ = _gramian(pose, A, E1, E2, a, l, c, branch, G, legs)
         out_status[n] = status
+        if status >= STATUS_UNREACHABLE:
+            out_index[n] = np.nan
+        elif status == STATUS_TRANSLATIONAL:
+            out_index[n] = 0.0
+        else:
+            lam0, _, _ = _eigenvalues(S)
+            out_index[n] = math.sqrt(max(lam0, 0.0))
 
 
 @_kernel
@@ -290,36 +306,20 @@ def index_detail_kernel(  # type: ignore[no-untyped-def]
     for n in range(poses.shape[0]):
         pose = poses[n]
         out_gradient[n, :] = np.nan
-        if not _pose_finite(pose):
+        status = STATUS_NOT_FINITE
+        if _pose_finite(pose):
+            status, S, Ci = _gramian(pose, A, E1, E2, a, l, c, branch, G, legs)
+        out_status[n] = status
+        if status >= STATUS_UNREACHABLE:
             out_index[n] = np.nan
             out_lambdas[n, :] = np.nan
             out_twist[n, :] = np.nan
-            out_status[n] = STATUS_NOT_FINITE
             continue
-        R = _rotation(pose[3], pose[4], pose[5])
-        G[:] = 0.0
-        status = STATUS_OK
-        for i in range(6):
-            st, c0, c1, c2, s0, s1, s2, cq, sq = _leg(i, pose, R, A, E1, E2, a, l, c, branch)
-            status = max(status, st)
-            legs[i, 0], legs[i, 1], legs[i, 2] = c0, c1, c2
-            legs[i, 3], legs[i, 4], legs[i, 5] = s0, s1, s2
-            legs[i, 6], legs[i, 7] = cq, sq
-            _accumulate(G, c0, c1, c2, s0, s1, s2)
-        if status == STATUS_UNREACHABLE:
-            out_index[n] = np.nan
-            out_lambdas[n, :] = np.nan
-            out_twist[n, :] = np.nan
-            out_status[n] = status
-            continue
-        ok, S, Ci = _schur(G)
-        if not ok:
+        if status == STATUS_TRANSLATIONAL:
             out_index[n] = 0.0
             out_lambdas[n, :] = 0.0
             out_twist[n, :] = np.nan
-            out_status[n] = STATUS_TRANSLATIONAL
             continue
-        out_status[n] = status
         lam0, lam1, lam2 = _eigenvalues(S)
         index = math.sqrt(max(lam0, 0.0))
         out_index[n] = index
