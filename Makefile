@@ -3,9 +3,10 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+FUZZ_SECONDS ?= 300
 
 .DEFAULT_GOAL := help
-.PHONY: help setup demo test bench lint clean
+.PHONY: help setup demo test bench lint fuzz mutation clean
 
 help: ## Show this help
 	@grep -E '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  make %-8s %s\n", $$1, $$2}'
@@ -16,7 +17,9 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[test]"
 	@touch $(STAMP)
 
-setup: $(STAMP) ## Create .venv and install hexa-check with its test tools
+setup: $(STAMP) ## Create .venv and install hexa-check with its test tools (and Chromium for the HTML tests)
+	@command -v chromium >/dev/null || (apt-get update && apt-get install -y chromium) \
+	 || echo "warning: could not install chromium (not root?); the browser tests will be skipped" >&2
 
 demo: $(STAMP) ## Validate the shipped example trajectories; reports in reports/
 	$(BIN)/hexa-check robot show --robot hexa
@@ -32,6 +35,13 @@ test: $(STAMP) ## Run the whole test suite
 bench: $(STAMP) ## Benchmarks: index against the literal per-sample form, 10-minute validation
 	$(BIN)/python benchmarks/bench_index.py
 	$(BIN)/python benchmarks/bench_validate.py
+
+fuzz: $(STAMP) ## Fuzz the trajectory, robot and joint-log loaders for FUZZ_SECONDS (default 300)
+	$(BIN)/python fuzz/fuzz_loaders.py $(FUZZ_SECONDS)
+
+mutation: $(STAMP) ## Mutation testing (mutmut 2, scratch copy) of index, braking, findings, gate
+	@$(BIN)/python -c "import mutmut" 2>/dev/null || $(BIN)/python -m pip install --quiet -e ".[mutation]"
+	$(BIN)/python tools/mutation/run.py
 
 lint: $(STAMP) ## ruff and mypy
 	$(BIN)/ruff check hexa_check tests benchmarks

@@ -15,7 +15,12 @@ from hexa_check.errors import HexaCheckError
 from hexa_check.findings import Finding
 
 if TYPE_CHECKING:
+    from hexa_check.braking.check import BrakingResult
+    from hexa_check.escape import EscapeResult
+    from hexa_check.proposals.propose import Proposal
     from hexa_check.robot.model import Robot
+    from hexa_check.sampling import SampledTrajectory
+    from hexa_check.supervisor import Event
     from hexa_check.trajectory.model import Trajectory
 
 STATUSES = ("safe", "unsafe", "error")
@@ -52,19 +57,19 @@ class TrajectoryResult:
     release_threshold_m: float = 0.0
     stop_model: str = "independent"
     findings: tuple[Finding, ...] = ()
-    escapes: tuple[object | None, ...] = ()  #: EscapeResult per finding (None: not computed)
-    proposals: tuple[object | None, ...] = ()  #: Proposal per finding (empty without --propose)
+    escapes: tuple[EscapeResult | None, ...] = ()  #: escape per finding (None: not computed)
+    proposals: tuple[Proposal | None, ...] = ()  #: proposal per finding (empty without --propose)
     proposal_file: str | None = None  #: the adjusted trajectory written
     proposal_status: str | None = None  #: its own validation status
-    events: tuple[object, ...] = ()  #: supervisor events (simulate)
-    log: dict[str, object] | None = field(default=None, repr=False, compare=False)  #: per-cycle log (simulate)
+    events: tuple[Event, ...] = ()  #: supervisor events (simulate)
+    log: dict[str, np.ndarray] | None = field(default=None, repr=False, compare=False)  #: per-cycle log (simulate)
     kind: str = "validate"  #: "validate", "simulate" or "replay"
     torques: dict[str, object] | None = None  #: torque summary (simulate, replay; robots with masses)
     error: str | None = None  #: one line, for status "error"
     error_line: int | None = None
     seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]
-    sampled: object | None = field(default=None, repr=False, compare=False)  #: SampledTrajectory
-    braking: object | None = field(default=None, repr=False, compare=False)  #: BrakingResult
+    sampled: SampledTrajectory | None = field(default=None, repr=False, compare=False)
+    braking: BrakingResult | None = field(default=None, repr=False, compare=False)
 
 
 def lowest_index(index: np.ndarray, times: np.ndarray) -> tuple[float | None, float | None]:

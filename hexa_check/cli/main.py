@@ -20,6 +20,7 @@ COMMANDS: dict[str, tuple[str, str, str]] = {
     "replay": ("hexa_check.cli.replay_cmd", "replay", "Audit joint logs recorded on the robot: index, braking, findings."),
     "inspect": ("hexa_check.cli.inspect_cmd", "inspect", "The singularity index and leg state at one or more poses."),
     "escape": ("hexa_check.cli.escape_cmd", "escape", "Escape along the gradient of I from a pose (paper eq. 19)."),
+    "map": ("hexa_check.cli.map_cmd", "map_command", "Map I over a workspace slice: singular regions and reach (SVG, PNG, HTML)."),
     "robot": ("hexa_check.cli.robot_cmd", "robot", "Show a robot description or export its URDF."),
     "schema": ("hexa_check.cli.schema_cmd", "schema", "Print the JSON Schema of trajectory files."),
 }

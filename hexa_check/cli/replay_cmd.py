@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from hexa_check.cli.report_options import report_options
+from hexa_check.cli.report_options import html_option, report_options
 
 
 @click.command(
@@ -21,15 +21,17 @@ Exit codes: 0 safe, 1 findings, 2 input, usage or internal error."""
 @click.argument("files", nargs=-1, required=True)
 @click.option("--units", "angle_unit", type=click.Choice(["rad", "deg"]), default=None, help="Angle unit when the log declares none.")
 @report_options
+@html_option
 @click.option("--robot", "robot_ref", default=None, metavar="NAME|PATH", help="The robot the log comes from (default hexa).")
 @click.option("--stop-model", type=click.Choice(["independent", "phase"]), default=None, help="How the actuators brake.")
-def replay(files: tuple[str, ...], angle_unit: str | None, fmt: str, output: str | None, robot_ref: str | None, stop_model: str | None) -> int:
+def replay(files: tuple[str, ...], angle_unit: str | None, fmt: str, output: str | None, html_dir: str | None, robot_ref: str | None, stop_model: str | None) -> int:
     """Direct kinematics of every logged cycle, the index, braking: findings as in validate."""
-    from hexa_check.cli.report_options import finish_report
+    from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.cli.validate_cmd import expand_paths
     from hexa_check.replay import replay_file
     from hexa_check.validation import ValidationOptions
 
     options = ValidationOptions(robot=robot_ref, stop_model=stop_model)
     results = [replay_file(p, options, angle_unit) for p in expand_paths(files)]
+    write_html(results, html_dir)
     return finish_report(results, fmt, output)

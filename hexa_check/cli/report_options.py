@@ -21,11 +21,43 @@ def report_options(func: Callable[..., Any]) -> Callable[..., Any]:
     )(func)
 
 
+def html_option(func: Callable[..., Any]) -> Callable[..., Any]:
+    """``--html DIR``: an offline HTML report with plots."""
+    return click.option(
+        "--html",
+        "html_dir",
+        type=click.Path(file_okay=False),
+        metavar="DIR",
+        help="Also write an HTML report into DIR (e.g. reports/): index.html, a page with plots per trajectory; offline.",
+    )(func)
+
+
+def write_html(results: Sequence[Any], html_dir: str | None, pages: list[str | None] | None = None) -> None:
+    """Write the HTML report when asked (not when every input is in error: nothing to show)."""
+    if not html_dir or not results or all(r.status == "error" for r in results):
+        return
+    from hexa_check.cli.progress import progress_steps
+    from hexa_check.report.html import write_html_report
+
+    with progress_steps("writing HTML", len(results)) as step:
+        index = write_html_report(results, html_dir, progress=lambda done, total, name: step(name), rendered=pages)
+    click.echo(f"HTML report: {index}", err=True)
+
+
 def finish_report(results: Sequence[Any], fmt: str, output: str | None) -> int:
-    """Render the report, print the summary line (stderr for machine formats), return the exit code."""
+    """Render the report, print the summary line (stderr for machine formats), return the exit code.
+
+    When every input is in error there is nothing to report: each error goes to stderr as one
+    ``file:line: message`` line, nothing is written, and the exit code is 2.
+    """
+    from hexa_check.exit_codes import ExitCode
     from hexa_check.gate import exit_code
     from hexa_check.report.core import render_report, summary_line
 
+    if results and all(r.status == "error" for r in results):
+        for result in results:
+            click.echo(result.error, err=True)
+        return int(ExitCode.ERROR)
     render_report(results, fmt, output)
     if fmt != "terminal" or output:
         click.echo(summary_line(results), err=True)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from hexa_check.cli.report_options import report_options
+from hexa_check.cli.report_options import html_option, report_options
 
 
 @click.command(
@@ -20,15 +20,16 @@ Exit codes: 0 no trip, 1 a trip (unsafe), 2 input, usage or internal error."""
 )
 @click.argument("files", nargs=-1, required=True)
 @report_options
+@html_option
 @click.option("--robot", "robot_ref", default=None, metavar="NAME|PATH", help="Robot overriding the files' own.")
 @click.option("--rate", "rate_hz", type=click.FloatRange(min=1.0, max=100_000.0), help="Controller rate override [Hz].")
 @click.option("--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw).")
 @click.option("--log-dir", type=click.Path(file_okay=False), help="Write each run's per-cycle log (CSV and NPZ) here.")
-def simulate(files: tuple[str, ...], fmt: str, output: str | None, robot_ref: str | None, rate_hz: float | None, locks: tuple[str, ...], log_dir: str | None) -> int:
+def simulate(files: tuple[str, ...], fmt: str, output: str | None, html_dir: str | None, robot_ref: str | None, rate_hz: float | None, locks: tuple[str, ...], log_dir: str | None) -> int:
     """Replay programmes at the controller rate with the paper's online supervisor."""
     from pathlib import Path
 
-    from hexa_check.cli.report_options import finish_report
+    from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.cli.validate_cmd import expand_paths
     from hexa_check.robot.loader import parse_locks
     from hexa_check.simulation import simulate_file
@@ -44,4 +45,5 @@ def simulate(files: tuple[str, ...], fmt: str, output: str | None, robot_ref: st
         for result in results:
             if result.log is not None:
                 write_log(result.log, Path(log_dir) / f"{Path(result.file).stem}.sim")  # type: ignore[arg-type]
+    write_html(results, html_dir)
     return finish_report(results, fmt, output)

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import glob
 import sys
+from collections.abc import Callable
 
 import click
 
+from hexa_check.cli.report_options import html_option, report_options
 from hexa_check.exit_codes import ExitCode
 
 
@@ -18,19 +20,12 @@ Examples:
   hexa-check validate new_programme.yaml --stop-model phase --rate 2000
   hexa-check validate new_programme.yaml --propose proposals/   # adjusted, re-validated files
   hexa-check validate programmes/*.yaml --format github     # annotations in a GitHub job
+  hexa-check validate trajectories/*.yaml --html reports/     # reports/index.html, one page each
 
 Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hidden)."""
 )
 @click.argument("files", nargs=-1, required=True)
-@click.option(
-    "--format",
-    "fmt",
-    type=click.Choice(["terminal", "json", "junit", "github"]),
-    default="terminal",
-    show_default=True,
-    help="Report format (machine formats are never coloured).",
-)
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the report to FILE (whole or not at all).")
+@report_options
 @click.option("--robot", "robot_ref", default=None, metavar="NAME|PATH", help="Robot overriding the files' own.")
 @click.option("--rate", "rate_hz", type=click.FloatRange(min=1.0, max=100_000.0), help="Controller rate override [Hz].")
 @click.option(
@@ -44,6 +39,7 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
 @click.option("--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw), overriding the files'.")
 @click.option("--no-escape", is_flag=True, help="Skip the escape computed for each finding.")
 @click.option("-j", "--jobs", type=click.IntRange(min=1, max=64), default=1, show_default=True, help="Files validated in parallel.")
+@html_option
 def validate(
     files: tuple[str, ...],
     fmt: str,
@@ -56,13 +52,13 @@ def validate(
     locks: tuple[str, ...],
     no_escape: bool,
     jobs: int,
+    html_dir: str | None,
 ) -> int:
     """Validate trajectory files: index along the path, braking from every sample, limits."""
-    from hexa_check.gate import exit_code
-    from hexa_check.report.core import render_report, summary_line
-    from hexa_check.validation import ValidationOptions
-
+    from hexa_check.cli.progress import progress_steps
+    from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.robot.loader import parse_locks
+    from hexa_check.validation import ValidationOptions
 
     paths = expand_paths(files)
     lock_list = parse_locks([a.strip() for item in locks for a in item.split(",") if a.strip()], None, None)
@@ -76,11 +72,12 @@ def validate(
         locks=lock_list or None,
         inputs=tuple(paths),
     )
-    results = run_validation(paths, options, jobs)
-    render_report(results, fmt, output)
-    if fmt != "terminal" or output:
-        click.echo(summary_line(results), err=True)
-    return exit_code(r.status for r in results)
+    pages: list[str | None] | None = [None] * len(paths) if html_dir else None
+    following = dict(zip(paths, [*paths[1:], ""], strict=True))  # the bar names the file in work
+    with progress_steps("validating", len(paths), first=paths[0] if paths else "") as step:
+        results = run_validation(paths, options, jobs, on_done=lambda path: step(following[path]), pages=pages)
+    write_html(results, html_dir, pages)
+    return finish_report(results, fmt, output)
 
 
 def expand_paths(patterns: tuple[str, ...]) -> list[str]:
@@ -99,26 +96,55 @@ def expand_paths(patterns: tuple[str, ...]) -> list[str]:
     return list(dict.fromkeys(paths))
 
 
-def run_validation(paths: list[str], options: object, jobs: int) -> list:  # type: ignore[type-arg]
-    """Validate ``paths``, in parallel processes when ``jobs`` > 1; results in input order."""
+def run_validation(
+    paths: list[str],
+    options: object,
+    jobs: int,
+    on_done: Callable[[str], None] | None = None,
+    pages: list[str | None] | None = None,
+) -> list:  # type: ignore[type-arg]
+    """Validate ``paths``, in parallel processes when ``jobs`` > 1; results in input order.
+
+    ``on_done(path)`` is called as each file finishes. With ``pages`` (one slot per path),
+    parallel workers render each HTML page before dropping the per-sample arrays.
+    """
     from hexa_check.validation import validate_file
 
+    done = on_done or (lambda path: None)
     if jobs == 1 or len(paths) == 1:
-        return [validate_file(p, options) for p in paths]  # type: ignore[arg-type]
-    from concurrent.futures import ProcessPoolExecutor
+        results = []
+        for path in paths:
+            results.append(validate_file(path, options))  # type: ignore[arg-type]
+            done(path)
+        return results
+    from concurrent.futures import ProcessPoolExecutor, as_completed
 
+    out: list = [None] * len(paths)  # type: ignore[type-arg]
     with ProcessPoolExecutor(max_workers=min(jobs, len(paths))) as pool:
-        return list(pool.map(_validate_light, paths, [options] * len(paths)))
+        futures = {pool.submit(_validate_light, path, options, pages is not None): k for k, path in enumerate(paths)}
+        for future in as_completed(futures):
+            k = futures[future]
+            out[k], page = future.result()
+            if pages is not None:
+                pages[k] = page
+            done(paths[k])
+    return out
 
 
-def _validate_light(path: str, options: object):  # type: ignore[no-untyped-def]
-    """Validate in a worker and drop the per-sample arrays before sending the result back."""
+def _validate_light(path: str, options: object, render_page: bool = False):  # type: ignore[no-untyped-def]
+    """Validate in a worker, render its HTML page if asked, and drop the per-sample arrays
+    before sending the result back: (result, page HTML or None)."""
     from dataclasses import replace
 
     from hexa_check.validation import validate_file
 
     result = validate_file(path, options)  # type: ignore[arg-type]
-    return replace(result, sampled=None, braking=None)
+    page = None
+    if render_page:
+        from hexa_check.report.html.page import render_page as render
+
+        page = render(result)
+    return replace(result, sampled=None, braking=None), page
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -13,7 +13,10 @@ from numpy.typing import NDArray
 FloatArray = NDArray[np.float64]
 
 UNREACHABLE_RGB = (77, 77, 77)  #: dark grey: some leg cannot close (or a leg singularity)
-OUTSIDE_LIMITS_BLEND = 0.6  #: reachable but outside a joint limit: the colour mixed with this much white
+OUTSIDE_LIMITS_RGB = (214, 214, 214)  #: reachable but outside a joint limit: the colour mixed with this grey
+OUTSIDE_LIMITS_BLEND = 0.75  #: share of that grey
+STOP_CONTOUR = "#111111"  #: the line I = stop threshold
+RELEASE_CONTOUR = "#6b6b6b"  #: the line I = release threshold (thinner)
 
 
 def index_stops(stop_m: float, release_m: float, top_m: float) -> list[tuple[float, str]]:
@@ -50,11 +53,11 @@ def index_rgb(index_m: FloatArray, stops: list[tuple[float, str]]) -> NDArray[np
 
 
 def map_rgb(index_m: FloatArray, category: NDArray[np.int8], stops: list[tuple[float, str]]) -> NDArray[np.uint8]:
-    """RGB of a map grid: I colours, paled outside the joint limits, grey where unreachable."""
+    """RGB of a map grid: I colours, greyed outside the joint limits, dark grey where unreachable."""
     from hexa_check.report.map import OUTSIDE_LIMITS, UNREACHABLE
 
     rgb = index_rgb(index_m, stops).astype(float)
     outside = category == OUTSIDE_LIMITS
-    rgb[outside] = rgb[outside] * (1 - OUTSIDE_LIMITS_BLEND) + 255 * OUTSIDE_LIMITS_BLEND
+    rgb[outside] = rgb[outside] * (1 - OUTSIDE_LIMITS_BLEND) + np.array(OUTSIDE_LIMITS_RGB) * OUTSIDE_LIMITS_BLEND
     rgb[category == UNREACHABLE] = UNREACHABLE_RGB
     return np.round(rgb).astype(np.uint8)

@@ -6,8 +6,8 @@ import io
 
 import numpy as np
 
-from hexa_check.report.index_colours import index_stops, map_rgb
-from hexa_check.report.map import SliceMap
+from hexa_check.report.index_colours import RELEASE_CONTOUR, STOP_CONTOUR, index_stops, map_rgb
+from hexa_check.report.map import OUTSIDE_LIMITS, SliceMap
 from hexa_check.report.map_display import INDEX_TOP_M, axis_label, axis_scale, fixed_text
 from hexa_check.units import Units
 
@@ -27,14 +27,17 @@ def render_map_png(smap: SliceMap, units: Units, title: str = "") -> bytes:
     extent = (smap.u[0] * u_k, smap.u[-1] * u_k, smap.v[0] * v_k, smap.v[-1] * v_k)
     figure = Figure(figsize=(7.2, 5.2), dpi=100)
     axes = figure.add_subplot()
-    axes.imshow(map_rgb(smap.index, smap.category, stops), origin="lower", extent=extent, aspect="auto", interpolation="nearest")
+    axes.imshow(
+        map_rgb(smap.index, smap.category, stops), origin="lower", extent=extent, aspect="auto", interpolation="nearest"
+    )
     grid_u, grid_v = np.meshgrid(smap.u * u_k, smap.v * v_k)
     finite = smap.index[np.isfinite(smap.index)]
-    drawn = [(level, style) for level, style in ((smap.stop_threshold_m, "solid"), (smap.release_threshold_m, "dashed"))
-             if finite.size and finite.min() < level < finite.max()]
-    if drawn:
-        axes.contour(grid_u, grid_v, smap.index, levels=[d[0] for d in drawn], colors="#111", linewidths=1.0,
-                     linestyles=[d[1] for d in drawn])
+    for level, colour, width in (
+        (smap.release_threshold_m, RELEASE_CONTOUR, 0.8),
+        (smap.stop_threshold_m, STOP_CONTOUR, 1.3),
+    ):
+        if finite.size and finite.min() < level < finite.max():
+            axes.contour(grid_u, grid_v, smap.index, levels=[level], colors=colour, linewidths=width)
     fu, fv = smap.fixed_pose[smap.axes[0]] * u_k, smap.fixed_pose[smap.axes[1]] * v_k
     if extent[0] <= fu <= extent[1] and extent[2] <= fv <= extent[3]:
         axes.plot([fu], [fv], marker="+", color="black", markersize=12, mew=2)
@@ -47,7 +50,7 @@ def render_map_png(smap: SliceMap, units: Units, title: str = "") -> bytes:
     scale = ScalarMappable(norm=Normalize(0.0, top * 1e3), cmap=colours)
     colour_bar = figure.colorbar(scale, ax=axes, label="I [mm]")
     colour_bar.set_ticks([0, smap.stop_threshold_m * 1e3, smap.release_threshold_m * 1e3, top * 1e3])
-    outside = map_rgb(np.array([smap.release_threshold_m]), np.array([1], dtype=np.int8), stops)[0] / 255.0
+    outside = map_rgb(np.array([smap.release_threshold_m]), np.array([OUTSIDE_LIMITS], dtype=np.int8), stops)[0] / 255.0
     axes.legend(
         handles=[Patch(color=outside, label="outside joint limits"), Patch(color=(0.3, 0.3, 0.3), label="unreachable")],
         loc="upper right",

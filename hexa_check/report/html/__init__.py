@@ -30,11 +30,18 @@ def page_names(results: Sequence[TrajectoryResult]) -> list[str]:
     return names
 
 
-def write_html_report(results: Sequence[TrajectoryResult], out_dir: str | Path, progress: ProgressHook | None = None) -> Path:
+def write_html_report(
+    results: Sequence[TrajectoryResult],
+    out_dir: str | Path,
+    progress: ProgressHook | None = None,
+    rendered: Sequence[str | None] | None = None,
+) -> Path:
     """Write the report of ``results`` into ``out_dir``; return the index page's path.
 
-    Every file is written whole or not at all; the assets once per folder. Used by
-    ``validate --html`` and meant for every command that produces TrajectoryResults.
+    Every file is written whole or not at all; the assets once per folder. ``rendered``
+    holds pages already rendered (by :func:`hexa_check.report.html.page.render_page`, e.g. in a
+    worker process that still had the per-sample arrays), None where to render here. Used
+    by ``validate --html`` and meant for every command that produces TrajectoryResults.
     """
     from hexa_check.atomic import write_text_atomic
     from hexa_check.report.html.assets import write_assets
@@ -44,8 +51,9 @@ def write_html_report(results: Sequence[TrajectoryResult], out_dir: str | Path, 
     folder = Path(out_dir)
     write_assets(folder)
     names = page_names(results)
-    for n, (result, name) in enumerate(zip(results, names)):
-        write_text_atomic(folder / name, render_page(result))
+    for n, (result, name) in enumerate(zip(results, names, strict=True)):
+        page = rendered[n] if rendered is not None and n < len(rendered) else None
+        write_text_atomic(folder / name, page if page is not None else render_page(result))
         if progress is not None:
             progress(n + 1, len(results), name)
     return write_text_atomic(folder / INDEX_NAME, render_index(results, names))

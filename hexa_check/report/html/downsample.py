@@ -59,7 +59,7 @@ def display_indices(
     first = columns[:, 0]
     if np.isfinite(first).any():
         parts.append(np.array([int(np.nanargmin(first))]))
-    changes = np.flatnonzero(np.diff(np.isfinite(columns).all(axis=1).astype(np.int8)))
+    changes = np.flatnonzero((np.diff(np.isfinite(columns).astype(np.int8), axis=0) != 0).any(axis=1))
     parts.extend([changes, changes + 1])
     spans = [(max(0, int(a)), min(n - 1, int(b))) for a, b in windows if b >= 0 and a < n]
     total = sum(b - a + 1 for a, b in spans)
@@ -71,3 +71,33 @@ def display_indices(
             share = max(1, int(window_cap * (b - a + 1) / total) // 2)
             parts.append(minmax_indices(columns, a, b + 1, share))
     return np.unique(np.concatenate(parts).astype(np.intp))
+
+
+def spatial_indices(points: FloatArray, priority: FloatArray, cells: int, max_points: int) -> IndexArray:
+    """One sample per occupied cell of a grid over the bounding box of ``points`` (N, k): the
+    one with the lowest ``priority`` (NaN first, so unreachable samples are never hidden).
+
+    For long, repetitive programmes, whose path is the same loop many times: the path drawn
+    as dots, one per ``cells``-th of its extent. The grid is coarsened until at most
+    ``max_points`` cells are occupied. Sorted by descending priority (draw the lowest last).
+    """
+    data = np.asarray(points, dtype=float)
+    finite = np.isfinite(data).all(axis=1)
+    rows = np.flatnonzero(finite)
+    if rows.size == 0:
+        return rows.astype(np.intp)
+    data = data[rows]
+    lo, hi = data.min(axis=0), data.max(axis=0)
+    span = np.where(hi - lo > 0, hi - lo, 1.0)
+    rank = np.where(np.isnan(priority[rows]), -np.inf, priority[rows])
+    while True:
+        cell = np.minimum((data - lo) / span * cells, cells - 1).astype(np.int64)
+        key = np.zeros(rows.size, dtype=np.int64)
+        for column in range(cell.shape[1]):
+            key = key * (cells + 1) + cell[:, column]
+        order = np.lexsort((rank, key))
+        first = order[np.concatenate([[True], np.diff(key[order]) != 0])]
+        if first.size <= max_points or cells <= 8:
+            break
+        cells = max(8, int(cells / 1.4))
+    return rows[first[np.argsort(-rank[first], kind="stable")]].astype(np.intp)

@@ -48,6 +48,10 @@
     return [0, 1, 2].map(function (k) { return Math.round(ca[k] + (cb[k] - ca[k]) * w); });
   }
 
+  function greyed(colour, style) {
+    return colour.map(function (v, k) { return Math.round(v * (1 - style.outside_blend) + style.outside_rgb[k] * style.outside_blend); });
+  }
+
   function rgb(c) { return "rgb(" + c[0] + "," + c[1] + "," + c[2] + ")"; }
 
   function lowerBound(array, value) {
@@ -106,7 +110,7 @@
     items.forEach(function (item) {
       var entry = document.createElement("span");
       var swatch = document.createElement("i");
-      swatch.style.borderTop = (item.width ? 3 : 3) + "px " + (item.dash ? "dashed" : "solid") + " " + item.color;
+      swatch.style.borderTop = "3px " + (item.dash ? "dashed" : "solid") + " " + item.color;
       if (item.fill) { swatch.style.background = item.fill; swatch.style.borderTop = "0"; swatch.className = "box"; }
       entry.appendChild(swatch);
       entry.appendChild(document.createTextNode(item.name));
@@ -122,6 +126,7 @@
   // ---- time series -----------------------------------------------------------------------
 
   function TimeChart(container, spec) {
+    spec.series.forEach(function (series) { if (!series.t) { series.t = spec.t; } });  // one time base per plot
     var total = spec.series.reduce(function (n, s) { return n + s.t.length; }, 0);
     var s = surface(container, spec.kind, total, spec.height || 260);
     var pad = { l: 58, r: 14, t: 10, b: 30 };
@@ -142,7 +147,7 @@
         var a = Math.max(lowerBound(series.t, view[0]) - 1, 0), b = Math.min(lowerBound(series.t, view[1]) + 1, series.t.length);
         for (var k = a; k < b; k++) { var y = series.y[k]; if (y !== null) { if (y < lo) { lo = y; } if (y > hi) { hi = y; } } }
       });
-      (spec.hlines || []).forEach(function (line) { if (!line.soft || (line.y > lo - (hi - lo) && line.y < hi + (hi - lo))) { lo = Math.min(lo, line.y); hi = Math.max(hi, line.y); } });
+      (spec.hlines || []).forEach(function (line) { lo = Math.min(lo, line.y); hi = Math.max(hi, line.y); });
       if (!isFinite(lo)) { lo = 0; hi = 1; }
       if (hi - lo < 1e-9) { lo -= 0.5; hi += 0.5; }
       var margin = (hi - lo) * 0.06;
@@ -190,7 +195,9 @@
         c.strokeStyle = "#000"; c.lineWidth = 1.5;
         c.beginPath(); c.arc(px(spec.minimum[0]), py(spec.minimum[1]), 5, 0, 2 * Math.PI); c.stroke();
         c.fillStyle = "#000"; c.textAlign = "left";
-        c.fillText("lowest I " + fmt(spec.minimum[1], 2), px(spec.minimum[0]) + 8, py(spec.minimum[1]) + 14);
+        var below = py(spec.minimum[1]) < s.h - pad.b - 20;
+        c.textAlign = px(spec.minimum[0]) > s.w - 140 ? "right" : "left";
+        c.fillText("lowest I " + fmt(spec.minimum[1], 2), px(spec.minimum[0]) + (c.textAlign === "left" ? 8 : -8), py(spec.minimum[1]) + (below ? 16 : -8));
       }
       c.restore();
       c.strokeStyle = "#999"; c.lineWidth = 1;
@@ -229,12 +236,14 @@
       spec.series.forEach(function (series) {
         if (!series.t.length) { return; }
         var k = nearest(series.t, t);
-        if (series.y[k] !== null && Math.abs(series.t[k] - t) <= (view[1] - view[0]) * 0.02) { parts.push(series.name + " " + fmt(series.y[k], spec.digits)); }
+        if (series.y[k] !== null && Math.abs(series.t[k] - t) <= (view[1] - view[0]) * 0.02) {
+          parts.push(series.name + " " + fmt(series.y[k], spec.digits) + (spec.unit ? " " + spec.unit : ""));
+        }
       });
       (spec.spans || []).forEach(function (span, n) {
         if (t >= span[0] && t <= span[1]) { parts.push("finding " + (n + 1) + ": " + span[2] + " (line " + span[3] + ")"); }
       });
-      s.readout.textContent = parts.join("  \u00b7  ") + (spec.unit ? "  [" + spec.unit + "]" : "");
+      s.readout.textContent = parts.join("  \u00b7  ");
     }
 
     s.canvas.addEventListener("mousemove", function (event) {
@@ -318,19 +327,27 @@
         c.fillStyle = AXIS_COLOURS[a]; c.fillText(name, p1[0] + 4, p1[1] + 4);
       });
       projected = pts.map(project);
-      c.lineWidth = 2.5; c.lineCap = "round";
-      for (var k = 1; k < n; k++) {
-        var v = spec.i[k] === null || spec.i[k - 1] === null ? null : Math.min(spec.i[k], spec.i[k - 1]);
-        c.strokeStyle = rgb(colourOf(v, stops));
-        c.beginPath(); c.moveTo(projected[k - 1][0], projected[k - 1][1]); c.lineTo(projected[k][0], projected[k][1]); c.stroke();
+      if (spec.mode === "dots") {  // one dot per cell, lowest I last (on top)
+        for (var d = 0; d < n; d++) {
+          c.fillStyle = rgb(colourOf(spec.i[d], stops));
+          c.beginPath(); c.arc(projected[d][0], projected[d][1], 2.2, 0, 2 * Math.PI); c.fill();
+        }
+      } else {
+        c.lineWidth = 2.5; c.lineCap = "round";
+        for (var k = 1; k < n; k++) {
+          var v = spec.i[k] === null || spec.i[k - 1] === null ? null : Math.min(spec.i[k], spec.i[k - 1]);
+          c.strokeStyle = rgb(colourOf(v, stops));
+          c.beginPath(); c.moveTo(projected[k - 1][0], projected[k - 1][1]); c.lineTo(projected[k][0], projected[k][1]); c.stroke();
+        }
       }
       if (n) {
         c.strokeStyle = "#000"; c.lineWidth = 1.5;
         c.beginPath(); c.arc(projected[worst][0], projected[worst][1], 6, 0, 2 * Math.PI); c.stroke();
         c.fillStyle = "#000"; c.fillText("lowest I", projected[worst][0] + 9, projected[worst][1] - 6);
-        c.fillStyle = "#2a2"; c.beginPath(); c.arc(projected[0][0], projected[0][1], 4, 0, 2 * Math.PI); c.fill();
+        if (spec.mode !== "dots") { c.fillStyle = "#2a2"; c.beginPath(); c.arc(projected[0][0], projected[0][1], 4, 0, 2 * Math.PI); c.fill(); }
       }
-      c.fillStyle = "#666"; c.fillText("[mm], z down", 8, s.h - 8);
+      c.fillStyle = "#666";
+      c.fillText("x " + fmt(lo[0], 0) + "…" + fmt(hi[0], 0) + ", y " + fmt(lo[1], 0) + "…" + fmt(hi[1], 0) + ", z " + fmt(lo[2], 0) + "…" + fmt(hi[2], 0) + " mm (z down)", 8, s.h - 8);
     }
 
     function draw() {
@@ -397,7 +414,7 @@
       for (var col = 0; col < nu; col++) {
         var cell = row * nu + col, value = spec.index[cell], kind = spec.cells.charCodeAt(cell) - 48;
         var colour = kind === 2 || value === null ? style.unreachable : colourOf(value, stops);
-        if (kind === 1) { colour = colour.map(function (v) { return Math.round(v * (1 - style.outside_blend) + 255 * style.outside_blend); }); }
+        if (kind === 1) { colour = greyed(colour, style); }
         var at = ((nv - 1 - row) * nu + col) * 4;  // image row 0 at the top: highest v
         pixels.data[at] = colour[0]; pixels.data[at + 1] = colour[1]; pixels.data[at + 2] = colour[2]; pixels.data[at + 3] = 255;
       }
@@ -418,14 +435,17 @@
       c.imageSmoothingEnabled = false;
       c.drawImage(image, b.x, b.y, b.w, b.h);
       c.save(); c.beginPath(); c.rect(b.x, b.y, b.w, b.h); c.clip();
-      spec.contours.forEach(function (segments, level) {
-        c.strokeStyle = "#111"; c.lineWidth = 1.2; c.setLineDash(level ? [4, 3] : []);
+      [1, 0].forEach(function (level) {  // release (thin, grey) under stop (black)
+        var segments = spec.contours[level];
+        c.strokeStyle = style.contours[level]; c.lineWidth = level ? 0.8 : 1.3; c.lineCap = "round";
         c.beginPath();
         for (var k = 0; k + 3 < segments.length; k += 4) { c.moveTo(px(segments[k]), py(segments[k + 1])); c.lineTo(px(segments[k + 2]), py(segments[k + 3])); }
         c.stroke();
       });
-      c.setLineDash([]);
-      if (spec.path) {
+      if (spec.path && spec.path_mode === "dots") {
+        c.fillStyle = "#000";
+        for (var d = 0; d < spec.path[0].length; d++) { c.fillRect(px(spec.path[0][d]) - 1, py(spec.path[1][d]) - 1, 2, 2); }
+      } else if (spec.path) {
         [["#fff", 3.5], ["#000", 1.5]].forEach(function (pen) {
           c.strokeStyle = pen[0]; c.lineWidth = pen[1]; c.beginPath();
           for (var k = 0; k < spec.path[0].length; k++) {
@@ -448,9 +468,6 @@
       niceTicks(spec.v[0], spec.v[1], 7).forEach(function (v) { c.fillText(tickText(v), b.x - 6, py(v) + 4); });
       c.save(); c.translate(14, b.y + b.h / 2); c.rotate(-Math.PI / 2); c.textAlign = "center";
       c.fillText(spec.axes[1] + " [" + spec.units[1] + "]", 0, 0); c.restore();
-      c.textAlign = "left"; c.fillStyle = "#555";
-      var fixed = spec.fixed.map(function (f) { return f[0] + " " + f[1] + " " + f[2]; }).join(", ");
-      c.fillText("fixed: " + fixed, b.x + b.w + 10 > s.w - 150 ? b.x : b.x + b.w + 10, b.x + b.w + 10 > s.w - 150 ? s.h - 2 : b.y + 12);
     }
 
     function draw() {
@@ -475,13 +492,17 @@
       draw();
     });
     s.canvas.addEventListener("mouseleave", function () { hover = null; draw(); });
+    var fixed = document.createElement("div");
+    fixed.className = "fixed";
+    fixed.textContent = "fixed: " + spec.fixed.map(function (f) { return f[0] + " " + fmt(f[1], 1) + " " + f[2]; }).join(", ");
+    s.legend.parentNode.insertBefore(fixed, s.legend);
     addIndexLegend(s, stops);
     addLegend(s, [
-      { name: "outside joint limits", fill: rgb(colourOf(stops[4][0], stops).map(function (v) { return Math.round(v * (1 - style.outside_blend) + 255 * style.outside_blend); })) },
+      { name: "outside joint limits", fill: rgb(greyed(colourOf(stops[4][0], stops), style)) },
       { name: "unreachable", fill: rgb(style.unreachable) },
-      { name: "I = stop (dashed: release)", color: "#111" },
-      { name: "path (projected)", color: "#000" }
-    ]);
+      { name: "I = stop", color: style.contours[0] },
+      { name: "I = release", color: style.contours[1] }
+    ].concat(spec.path ? [{ name: "path (projected)", color: "#000" }] : []));
     var plot = { redraw: function () { s.resize(); drawBase(); draw(); } };
     plot.redraw();
     return plot;
@@ -499,24 +520,24 @@
   function build(element, data) {
     var kind = element.dataset.hcPlot;
     var stops = data.colormap;
-    var style = data.map_style || { outside_blend: 0.6, unreachable: [77, 77, 77] };
+    var style = data.map_style;
     if (kind === "index") {
-      return TimeChart(element, { kind: "index", series: data.index.series, hlines: thresholdLines(data), spans: data.spans,
+      return TimeChart(element, { kind: "index", t: data.index.t, series: data.index.series, hlines: thresholdLines(data), spans: data.spans,
         minimum: data.index.minimum, ylabel: "I [mm]", unit: "mm", digits: 3 });
     }
     if (kind === "joints") {
       var seen = {}, lines = [];
       data.joints.limits.forEach(function (pair) {
-        pair.forEach(function (value) { if (value !== null && !seen[value]) { seen[value] = 1; lines.push({ y: value, color: "#777", dash: [3, 3], soft: false }); } });
+        pair.forEach(function (value) { if (value !== null && !seen[value]) { seen[value] = 1; lines.push({ y: value, color: "#777", dash: [3, 3] }); } });
       });
       if (lines.length) { lines[0].legend = "joint limits"; }
-      return TimeChart(element, { kind: "joints", series: data.joints.series, hlines: lines, spans: data.spans, ylabel: "q [deg]", unit: "deg", digits: 2 });
+      return TimeChart(element, { kind: "joints", t: data.joints.t, series: data.joints.series, hlines: lines, spans: data.spans, ylabel: "q [deg]", unit: "deg", digits: 2 });
     }
     if (kind === "path3d") { return Path3D(element, data.path3d, stops); }
     if (kind === "map") { return MapPlot(element, data.maps[Number(element.dataset.map || 0)], stops, style); }
     if (kind === "escape") {
       var entry = data.escapes[Number(element.dataset.escape)], panel = element.dataset.panel;
-      var series = entry[panel].map(function (item, a) { return { name: item.name, t: item.t, y: item.y, color: AXIS_COLOURS[a % 3], width: 1.5 }; });
+      var series = entry[panel].map(function (item, a) { return { name: item.name, t: entry.t, y: item.y, color: AXIS_COLOURS[a % 3], width: 1.5 }; });
       var hlines = panel === "index" ? [{ y: entry.release, label: "release " + fmt(entry.release, 1), color: "#e08a00", legend: "release threshold" }] : [];
       var label = { position: "\u0394 position [mm]", orientation: "\u0394 angle [deg]", index: "I [mm]" }[panel];
       return TimeChart(element, { kind: "escape", series: series, hlines: hlines, ylabel: label, xlabel: "t from escape start [s]",

@@ -9,32 +9,49 @@ from hexa_check.report.core import summary_line
 from hexa_check.report.html.markup import badge, mm, shell
 from hexa_check.validation import TrajectoryResult
 
+COLUMNS = (
+    "status",
+    "trajectory",
+    "duration [s]",
+    "samples",
+    "lowest I [mm]",
+    "findings",
+    "proposal re-validated",
+    "error",
+)
+
+
+def _row(result: TrajectoryResult, page: str) -> str:
+    worst = "-" if result.index_min is None else mm(result.index_min, 2)
+    if result.index_min_s is not None:
+        worst += f" <small>at {result.index_min_s:.3f} s</small>"
+    below = result.index_min is not None and result.index_min < result.stop_threshold_m
+    link = f'<a href="{escape(page)}">{escape(result.name or result.file)}</a>'
+    name = f"{link}<br><small><code>{escape(result.file)}</code></small>"
+    cells = [
+        badge(result.status),
+        name,
+        f"{result.duration_s:.2f}",
+        str(result.samples),
+        f'<span class="bad">{worst}</span>' if below else worst,
+        str(len(result.findings)),
+        badge(result.proposal_status or "error") if result.proposal_file else "-",
+        escape(result.error or ""),
+    ]
+    return f'<tr class="{escape(result.status)}">' + "".join(f"<td>{c}</td>" for c in cells) + "</tr>"
+
 
 def render_index(results: Sequence[TrajectoryResult], pages: Sequence[str]) -> str:
     """The index page; ``pages`` holds each result's page file name (same order)."""
-    rows = []
-    for result, page in zip(results, pages):
-        worst = "-" if result.index_min is None else f"{mm(result.index_min, 2)}" + (
-            f" <small>at {result.index_min_s:.3f} s</small>" if result.index_min_s is not None else ""
-        )
-        below = result.index_min is not None and result.index_min < result.stop_threshold_m
-        proposal = "-" if not result.proposal_file else badge(result.proposal_status or "error")
-        rows.append(
-            f'<tr class="{escape(result.status)}"><td>{badge(result.status)}</td>'
-            f'<td><a href="{escape(page)}">{escape(result.name or result.file)}</a><br><small><code>{escape(result.file)}</code></small></td>'
-            f"<td>{result.duration_s:.2f}</td><td>{result.samples}</td>"
-            f'<td class="{"bad" if below else ""}">{worst}</td><td>{len(result.findings)}</td><td>{proposal}</td>'
-            f"<td>{escape(result.error or '')}</td></tr>"
-        )
-    head = "<tr><th>status</th><th>trajectory</th><th>duration [s]</th><th>samples</th><th>lowest I [mm]</th><th>findings</th><th>proposal</th><th>error</th></tr>"
+    rows = "".join(_row(result, page) for result, page in zip(results, pages, strict=True))
+    head = "<tr>" + "".join(f"<th>{c}</th>" for c in COLUMNS) + "</tr>"
+    first = next((r for r in results if r.status != "error"), None)
     thresholds = ""
-    if results:
-        first = next((r for r in results if r.status != "error"), None)
-        if first is not None:
-            thresholds = f" Stop threshold {mm(first.stop_threshold_m)} mm, release {mm(first.release_threshold_m)} mm."
+    if first is not None:
+        thresholds = f" Stop threshold {mm(first.stop_threshold_m)} mm, release {mm(first.release_threshold_m)} mm."
     body = (
         "<h1>hexa-check report</h1>\n"
         f'<p class="summary-line">{escape(summary_line(results))}.{thresholds}</p>\n'
-        f'<div class="scroll"><table class="runs"><thead>{head}</thead><tbody>{"".join(rows)}</tbody></table></div>'
+        f'<div class="scroll"><table class="runs"><thead>{head}</thead><tbody>{rows}</tbody></table></div>'
     )
     return shell("hexa-check report", body)

@@ -51,7 +51,7 @@ def _runs(steps: np.ndarray, finite: np.ndarray) -> list[Any]:
     starts = np.concatenate([[0], edges])
     lengths = np.diff(np.concatenate([starts, [steps.size]]))
     out: list[Any] = []
-    for start, length in zip(starts.tolist(), lengths.tolist()):
+    for start, length in zip(starts.tolist(), lengths.tolist(), strict=True):
         value = int(steps[start]) if finite[start] else None
         if value is not None and length >= RUN:
             out.append([value, length])

@@ -5,10 +5,29 @@ from __future__ import annotations
 from html import escape
 
 from hexa_check import __version__
+from hexa_check.report.html.assets import CSS_NAME, JS_NAME
 
 #: no network, ever: scripts and styles from the page's folder only, images inline
-CSP = "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'"
-CSP_INLINE = "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data:; base-uri 'none'; form-action 'none'"
+CSP = "; ".join(
+    [
+        "default-src 'none'",
+        "script-src 'self'",
+        "style-src 'self'",
+        "img-src 'self' data:",
+        "base-uri 'none'",
+        "form-action 'none'",
+    ]
+)
+#: the same for a standalone page that carries its script and style inside
+CSP_INLINE = "; ".join(
+    [
+        "default-src 'none'",
+        "script-src 'unsafe-inline'",
+        "style-src 'unsafe-inline'",
+        "img-src data:",
+        "base-uri 'none'",
+    ]
+)
 
 STATUS_LABEL = {"safe": "SAFE", "unsafe": "UNSAFE", "error": "ERROR"}
 
@@ -32,8 +51,8 @@ def shell(title: str, body: str, data_json: str | None = None, inline_assets: tu
     """A whole page: ``body`` inside <main>, the shared CSS and JS from the folder (or inline,
     ``inline_assets`` = (css, js), for a standalone file), ``data_json`` embedded for the plots."""
     if inline_assets is None:
-        head = f'<meta http-equiv="Content-Security-Policy" content="{CSP}">\n<link rel="stylesheet" href="hexa-check.css">'
-        script = '<script src="hexa-check.js"></script>'
+        head = f'<meta http-equiv="Content-Security-Policy" content="{CSP}">\n<link rel="stylesheet" href="{CSS_NAME}">'
+        script = f'<script src="{JS_NAME}"></script>'
     else:
         css, js = inline_assets
         head = f'<meta http-equiv="Content-Security-Policy" content="{CSP_INLINE}">\n<style>\n{css}</style>'
@@ -45,6 +64,6 @@ def shell(title: str, body: str, data_json: str | None = None, inline_assets: tu
         '<meta name="viewport" content="width=device-width, initial-scale=1">\n'
         f"{head}\n<title>{escape(title)}</title>\n</head>\n<body>\n"
         f"<main>\n{body}\n</main>\n"
-        f'<footer>hexa-check {escape(__version__)}: offline trajectory validator for the Hexa parallel robot</footer>\n'
+        f"<footer>hexa-check {escape(__version__)}: offline trajectory validator for the Hexa parallel robot</footer>\n"
         f"{data}{script}\n</body>\n</html>\n"
     )

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import math
 from html import escape
 from pathlib import Path
+from typing import Any
 
 from hexa_check.findings import CAUSE_TEXT
 from hexa_check.report.html.jsonable import script_json
@@ -11,6 +13,21 @@ from hexa_check.report.html.markup import badge, mm, seconds, shell
 from hexa_check.report.html.page_data import MAX_ESCAPE_PLOTS, page_data
 from hexa_check.robot.model import POSE_AXES
 from hexa_check.validation import TrajectoryResult
+
+FINDING_COLUMNS = (
+    "#", "where", "cause", "from<br>[s]", "to<br>[s]", "min I<br>[mm]", "stop min I<br>[mm]",
+    "latest safe<br>trip [s]", "stop<br>[ms / mm]", "what",
+)  # fmt: skip
+MAP_CAPTION = (
+    "I over two pose axes, the other four fixed at the pose of the lowest I (+); the path is projected on the "
+    "slice (its other axes vary). Red: below the stop threshold; amber: below release; light grey: outside the "
+    "joint limits; dark grey: unreachable."
+)
+INDEX_CAPTION = (
+    "I(t) on the programmed path, and from each sample the lowest I a stop started there reaches (solid: followed "
+    "cycle by cycle; dashed: the screen's estimate). Lines: stop and release thresholds; shaded: the findings. "
+    "Drag to zoom, double-click to reset."
+)
 
 
 def file_link(path: str, line: int | None = None) -> str:
@@ -26,29 +43,36 @@ def file_link(path: str, line: int | None = None) -> str:
 def render_page(result: TrajectoryResult) -> str:
     """The HTML of ``result``'s page (assets and data as the shell embeds them)."""
     title = result.name or Path(result.file).stem
-    head = f'<nav><a href="index.html">&larr; all trajectories</a></nav>\n<h1>{badge(result.status)} {escape(title)}</h1>\n'
+    head = (
+        f'<nav><a href="index.html">&larr; all trajectories</a></nav>\n<h1>{badge(result.status)} {escape(title)}</h1>'
+    )
     if result.status == "error":
-        body = head + f'<p class="file">{file_link(result.file, result.error_line)}</p>\n<p class="error">{escape(result.error or "")}</p>'
-        return shell(f"hexa-check: {title}", body)
+        where = f'<p class="file">{file_link(result.file, result.error_line)}</p>'
+        return shell(f"hexa-check: {title}", f'{head}\n{where}\n<p class="error">{escape(result.error or "")}</p>')
     data = page_data(result)
     parts = [head, _summary(result), _findings(result), _escapes(result), _plots(result, data)]
     return shell(f"hexa-check: {title}", "\n".join(parts), script_json(data))
 
 
 def _summary(result: TrajectoryResult) -> str:
+    lowest = f"{mm(result.index_min, 2)} mm"
+    if result.index_min_s is not None:
+        lowest += f" at t = {result.index_min_s:.3f} s"
     rows = [
         ("file", file_link(result.file)),
         ("robot", escape(result.robot)),
         ("duration", f"{result.duration_s:.3f} s, {result.samples} samples at {result.rate_hz:g} Hz"),
-        ("lowest I", f"{mm(result.index_min, 2)} mm" + (f" at t = {result.index_min_s:.3f} s" if result.index_min_s is not None else "")),
+        ("lowest I", lowest),
         ("thresholds", f"stop {mm(result.stop_threshold_m, 1)} mm, release {mm(result.release_threshold_m, 1)} mm"),
         ("stop model", escape(result.stop_model)),
         ("findings", str(len(result.findings))),
     ]
-    if getattr(result, "kind", "validate") != "validate":
-        rows.insert(0, ("run", escape(str(result.kind))))
+    kind = getattr(result, "kind", "validate")
+    if kind != "validate":
+        rows.insert(0, ("run", escape(str(kind))))
     if result.proposal_file:
-        rows.append(("proposal", f"{file_link(result.proposal_file)} (re-validated: {badge(result.proposal_status or 'error')})"))
+        status = badge(result.proposal_status or "error")
+        rows.append(("proposal", f"{file_link(result.proposal_file)} (re-validated: {status})"))
     if result.seconds:
         rows.append(("wall time", ", ".join(f"{escape(k)} {v:.2f} s" for k, v in result.seconds.items())))
     items = "".join(f"<dt>{k}</dt><dd>{v}</dd>" for k, v in rows)
@@ -57,24 +81,51 @@ def _summary(result: TrajectoryResult) -> str:
 
 def _findings(result: TrajectoryResult) -> str:
     if not result.findings:
-        return '<section><h2>Findings</h2><p class="ok">None: every sample is clear, and so is a stop started from it.</p></section>'
-    head = (
-        "<tr><th>#</th><th>where</th><th>cause</th><th>from [s]</th><th>to [s]</th><th>min I [mm]</th>"
-        "<th>stop min I [mm]</th><th>latest safe trip [s]</th><th>stop [ms / mm]</th><th>what</th></tr>"
-    )
+        clear = "None: every sample is clear, and so is a stop started from it."
+        return f'<section><h2>Findings</h2><p class="ok">{clear}</p></section>'
+    head = "<tr>" + "".join(f"<th>{c}</th>" for c in FINDING_COLUMNS) + "</tr>"
     rows = []
     for n, f in enumerate(result.findings):
-        stop = "-" if f.latest_safe_stop_time_s is None else f"{f.latest_safe_stop_time_s * 1e3:.0f} / {mm(f.latest_safe_stop_distance_m)}"
-        rows.append(
-            f'<tr data-t0="{f.start_s}" data-t1="{f.end_s}" id="finding-{n + 1}"><td>{n + 1}</td><td>{file_link(result.file, f.line)}</td>'
-            f'<td><span class="cause" title="{escape(CAUSE_TEXT.get(f.cause, ""))}">{escape(f.cause)}</span></td>'
-            f"<td>{seconds(f.start_s)}</td><td>{seconds(f.end_s)}</td><td>{mm(f.index_min, 2)}</td><td>{mm(f.stop_index_min, 2)}</td>"
-            f"<td>{seconds(f.latest_safe_trip_s)}</td><td>{stop}</td><td>{escape(f.message)}</td></tr>"
-        )
-    return (
-        '<section><h2>Findings</h2><p class="hint">Click a row to zoom the time plots to it.</p>'
-        f'<div class="scroll"><table class="findings"><thead>{head}</thead><tbody>{"".join(rows)}</tbody></table></div></section>'
+        stop = "-"
+        if f.latest_safe_stop_time_s is not None:
+            stop = f"{f.latest_safe_stop_time_s * 1e3:.0f} / {mm(f.latest_safe_stop_distance_m)}"
+        cause = f'<span class="cause" title="{escape(CAUSE_TEXT.get(f.cause, ""))}">{escape(f.cause)}</span>'
+        cells = [
+            str(n + 1),
+            file_link(result.file, f.line),
+            cause,
+            seconds(f.start_s),
+            seconds(f.end_s),
+            mm(f.index_min, 2),
+            mm(f.stop_index_min, 2),
+            seconds(f.latest_safe_trip_s),
+            stop,
+            escape(f.message),
+        ]
+        row = "".join(f"<td>{c}</td>" for c in cells)
+        rows.append(f'<tr data-t0="{f.start_s}" data-t1="{f.end_s}" id="finding-{n + 1}">{row}</tr>')
+    table = f'<table class="findings"><thead>{head}</thead><tbody>{"".join(rows)}</tbody></table>'
+    hint = '<p class="hint">Click a row to zoom the time plots to it.</p>'
+    return f'<section><h2>Findings</h2>{hint}<div class="scroll">{table}</div></section>'
+
+
+def _escape_text(way_out: Any) -> str:
+    """One escape (an EscapeResult): verdict, time, final I, displacement [mm, deg], message."""
+    moved = ", ".join(
+        f"{axis} {value * (1e3 if i < 3 else 180 / math.pi):+.1f} {'mm' if i < 3 else 'deg'}"
+        for i, (axis, value) in enumerate(zip(POSE_AXES, way_out.displacement, strict=True))
     )
+    verdict = "escape" if way_out.ok else '<span class="bad">no escape</span>'
+    return (
+        f"{verdict} in {way_out.duration_s:.2f} s to I = {mm(way_out.final_index, 2)} mm: {moved}"
+        f"<br><small>{escape(way_out.message)}</small>"
+    )
+
+
+def _proposal_text(proposal: Any) -> str:
+    """One proposal (a Proposal): kind, the adjusted file, what changed."""
+    where = f" in {file_link(proposal.file)}" if proposal.file else ""
+    return f"proposal ({escape(proposal.kind)}){where}: {escape(proposal.summary)}"
 
 
 def _escapes(result: TrajectoryResult) -> str:
@@ -82,74 +133,53 @@ def _escapes(result: TrajectoryResult) -> str:
     for n, f in enumerate(result.findings):
         way_out = result.escapes[n] if n < len(result.escapes) else None
         proposal = result.proposals[n] if n < len(result.proposals) else None
-        if way_out is None and proposal is None:
-            continue
-        lines = []
-        if way_out is not None:
-            moved = ", ".join(
-                f"{axis} {value * (1e3 if i < 3 else 57.29577951308232):+.1f} {'mm' if i < 3 else 'deg'}"
-                for i, (axis, value) in enumerate(zip(POSE_AXES, way_out.displacement))  # type: ignore[attr-defined]
-            )
-            verdict = "escape" if way_out.ok else '<span class="bad">no escape</span>'  # type: ignore[attr-defined]
-            lines.append(
-                f"{verdict} in {way_out.duration_s:.2f} s to I = {mm(way_out.final_index, 2)} mm: {moved}"  # type: ignore[attr-defined]
-                f"<br><small>{escape(way_out.message)}</small>"  # type: ignore[attr-defined]
-            )
-        if proposal is not None:
-            where = f" in {file_link(proposal.file)}" if getattr(proposal, "file", None) else ""  # type: ignore[attr-defined]
-            lines.append(f"proposal ({escape(proposal.kind)}){where}: {escape(proposal.summary)}")  # type: ignore[attr-defined]
-        items.append(f'<li><a href="#finding-{n + 1}">finding {n + 1}</a> ({escape(f.cause)}, line {f.line}): ' + "<br>".join(lines) + "</li>")
+        lines = [_escape_text(way_out)] if way_out is not None else []
+        lines += [_proposal_text(proposal)] if proposal is not None else []
+        if lines:
+            what = f'<a href="#finding-{n + 1}">finding {n + 1}</a> ({escape(f.cause)}, line {f.line})'
+            items.append(f"<li>{what}: " + "<br>".join(lines) + "</li>")
     if not items:
         return ""
     return f'<section><h2>Escapes and proposals</h2><ul class="escapes">{"".join(items)}</ul></section>'
 
 
-def _figure(title: str, plot: str, caption: str, extra: str = "") -> str:
+def _figure(title: str, plot: str, caption: str, extra: str = "", wide: bool = False) -> str:
+    css = ' class="wide"' if wide else ""
     return (
-        f'<figure><h3>{escape(title)}</h3><div class="plot" data-hc-plot="{plot}"{extra}></div>'
+        f'<figure{css}><h3>{escape(title)}</h3><div class="plot" data-hc-plot="{plot}"{extra}></div>'
         f"<figcaption>{caption}</figcaption></figure>"
     )
 
 
-def _plots(result: TrajectoryResult, data: dict[str, object]) -> str:
+def _escape_figure(k: int, entry: dict[str, Any]) -> str:
+    start = ", ".join(f"{a} {v}" for a, v in zip(POSE_AXES, entry["start"], strict=True))
+    panels = "".join(
+        f'<div class="plot small" data-hc-plot="escape" data-escape="{k}" data-panel="{p}"></div>'
+        for p in ("position", "orientation", "index")
+    )
+    caption = (
+        f"Pose components relative to the escape's start pose ({escape(start)} [mm, deg]) and I, "
+        "against time from the start of the escape."
+    )
+    title = f"Escape for finding {entry['finding'] + 1} (as the paper's Fig. 3)"
+    return f'<figure class="escape"><h3>{title}</h3>{panels}<figcaption>{caption}</figcaption></figure>'
+
+
+def _plots(result: TrajectoryResult, data: dict[str, Any]) -> str:
     figures = []
     if "index" in data:
-        figures.append(
-            _figure(
-                "Index along the path",
-                "index",
-                "I(t) on the programmed path, and from each sample the lowest I a stop started there reaches "
-                "(solid: followed cycle by cycle; dashed: the screen's estimate). Lines: stop and release thresholds; "
-                "shaded: the findings. Drag to zoom, double-click to reset.",
-            )
-        )
-        figures.append(_figure("Joint angles", "joints", "Active joint angles q1..q6 against time; dashed lines: the joint limits."))
-        figures.append(
-            _figure("Path in 3D", "path3d", "Platform position coloured by I (same colours as the maps). Drag to rotate, wheel to zoom.")
-        )
-        maps = data.get("maps") or []
+        joints = "Active joint angles q1..q6 against time; dashed lines: the joint limits."
+        path = "Platform position coloured by I (same colours as the maps). Drag to rotate, wheel to zoom."
+        figures.append(_figure("Index along the path", "index", INDEX_CAPTION, wide=True))
+        figures.append(_figure("Joint angles", "joints", joints, wide=True))
+        figures.append(_figure("Path in 3D", "path3d", path))
         figures.extend(
-            _figure(
-                str(m["title"]),  # type: ignore[index]
-                "map",
-                "I over two pose axes, the other four fixed at the pose of the lowest I (+); the path is projected on the slice "
-                "(its other axes vary). Red: below the stop threshold; amber: below release; pale: outside the joint limits; grey: unreachable.",
-                f' data-map="{k}"',
-            )
-            for k, m in enumerate(maps)  # type: ignore[arg-type]
+            _figure(str(m["title"]), "map", MAP_CAPTION, f' data-map="{k}"') for k, m in enumerate(data["maps"])
         )
-    escapes = data.get("escapes") or []
-    for k, entry in enumerate(escapes):  # type: ignore[arg-type]
-        n = entry["finding"]  # type: ignore[index]
-        start = ", ".join(f"{a} {v}" for a, v in zip(POSE_AXES, entry["start"]))  # type: ignore[index]
-        figures.append(
-            '<figure class="escape"><h3>'
-            f"Escape for finding {n + 1} (as the paper's Fig. 3)</h3>"
-            + "".join(f'<div class="plot small" data-hc-plot="escape" data-escape="{k}" data-panel="{p}"></div>' for p in ("position", "orientation", "index"))
-            + f"<figcaption>Pose components relative to the escape's start pose ({escape(start)} [mm, deg]) and I, against time from the start of the escape.</figcaption></figure>"
-        )
+    figures.extend(_escape_figure(k, entry) for k, entry in enumerate(data["escapes"]))
     if len(result.escapes) > MAX_ESCAPE_PLOTS:
-        figures.append(f'<p class="hint">Escapes of findings after the first {MAX_ESCAPE_PLOTS} are listed above, not drawn.</p>')
+        more = f"Escapes of findings after the first {MAX_ESCAPE_PLOTS} are listed above, not drawn."
+        figures.append(f'<p class="hint">{more}</p>')
     if not figures:
         return ""
     return '<section class="plots"><h2>Plots</h2>' + "\n".join(figures) + "</section>"

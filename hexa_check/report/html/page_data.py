@@ -12,9 +12,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.report.html.downsample import display_indices
+from hexa_check.report.html.downsample import display_indices, spatial_indices
 from hexa_check.report.html.jsonable import numbers, packed
-from hexa_check.report.index_colours import OUTSIDE_LIMITS_BLEND, UNREACHABLE_RGB, index_stops
+from hexa_check.report.html.map_data import map_style
+from hexa_check.report.index_colours import index_stops
 from hexa_check.report.map_display import INDEX_TOP_M
 from hexa_check.robot.model import POSE_AXES
 from hexa_check.validation import TrajectoryResult
@@ -23,7 +24,10 @@ FloatArray = NDArray[np.float64]
 
 DATA_VERSION = 1
 SERIES_POINTS = 2400  #: display points per time series outside findings (min/max pairs)
-PATH_POINTS = 1600  #: 3D path points outside findings
+PATH_POINTS = 1600  #: 3D path points drawn as a line (decimated), up to LINE_SAMPLES samples
+LINE_SAMPLES = 8 * PATH_POINTS  #: longer programmes draw their path as dots, one per occupied cell
+PATH_CELLS = 240  #: cells per axis of that dot grid (coarsened to at most DOT_POINTS dots)
+DOT_POINTS = 5000
 ESCAPE_POINTS = 800  #: points per escape plot
 MAX_ESCAPE_PLOTS = 12  #: escapes drawn per page (the first findings)
 MAP_RESOLUTION = 81  #: cells per map axis
@@ -42,8 +46,11 @@ def page_data(result: TrajectoryResult) -> dict[str, Any]:
         "version": DATA_VERSION,
         "units": {"time": "s", "length": "mm", "angle": "deg", "index": "mm"},
         "thresholds": {"stop": result.stop_threshold_m * MM, "release": result.release_threshold_m * MM},
-        "colormap": [[round(v * MM, 4), c] for v, c in index_stops(result.stop_threshold_m, result.release_threshold_m, INDEX_TOP_M)],
-        "map_style": {"outside_blend": OUTSIDE_LIMITS_BLEND, "unreachable": list(UNREACHABLE_RGB)},
+        "colormap": [
+            [round(v * MM, 4), c]
+            for v, c in index_stops(result.stop_threshold_m, result.release_threshold_m, INDEX_TOP_M)
+        ],
+        "map_style": map_style(),
         "spans": [[f.start_s, f.end_s, f.cause, f.line] for f in result.findings],
     }
     samples, braking = result.sampled, result.braking
@@ -52,51 +59,67 @@ def page_data(result: TrajectoryResult) -> dict[str, Any]:
         digits = time_digits(result.rate_hz or 1000.0)
         data["index"] = _index_plot(samples, braking, windows, digits)
         data["joints"] = _joint_plot(samples, windows, digits)
-        stride = np.linspace(0, samples.times.size - 1, min(samples.times.size, PATH_POINTS // 2)).astype(np.intp)
-        path_rows = np.union1d(display_indices(samples.index, PATH_POINTS // 2, windows), stride)
-        data["path3d"] = _path_plot(samples, path_rows, digits)
-        data["maps"] = _maps(samples, path_rows)
+        data["path3d"] = _path_plot(samples, _path_rows(samples, windows, samples.poses[:, :3]), digits)
+        data["maps"] = _maps(samples, windows)
     data["escapes"] = _escapes(result)
     return data
 
 
-def _series(name: str, times: FloatArray, values: FloatArray, windows: list[tuple[int, int]], digits: int, scale: float, value_digits: int, **extra: Any) -> dict[str, Any]:
+def _time_plot(
+    times: FloatArray, columns: list[tuple[dict[str, Any], FloatArray]], windows: list[tuple[int, int]], digits: int
+) -> dict[str, Any]:
+    """Series sharing one decimated time base: per bucket the extremes of every column [display units]."""
+    values = np.column_stack([v for _, v in columns])
     rows = display_indices(values, SERIES_POINTS, windows)
-    return {"name": name, "t": packed(times[rows], digits), "y": packed(values[rows] * scale, value_digits), **extra}
+    series = [{**style, "y": packed(v[rows], style.pop("digits"))} for style, v in columns]
+    return {"t": packed(times[rows], digits), "series": series}
 
 
 def _index_plot(samples: Any, braking: Any, windows: list[tuple[int, int]], digits: int) -> dict[str, Any]:
     t, index = samples.times, samples.index
-    series = [_series("I on the path", t, index, windows, digits, MM, 3, color="#1f5fa8", width=1.6)]
+    columns = [({"name": "I on the path", "color": "#1f5fa8", "width": 1.6, "digits": 3}, index * MM)]
     if braking is not None:
-        followed = np.where(braking.evaluated, braking.index_min, np.nan)
-        estimated = np.where(braking.evaluated, np.nan, braking.index_min)
-        series.append(_series("min I of a stop from here", t, followed, windows, digits, MM, 3, color="#c0392b", width=1.2))
-        series.append(
-            _series("min I of a stop from here (estimate)", t, estimated, windows, digits, MM, 3, color="#c0392b", width=1.0, dash=[4, 3])
-        )
+        stop: dict[str, Any] = {"name": "min I of a stop from here", "color": "#c0392b", "width": 1.2, "digits": 3}
+        estimate = {**stop, "name": stop["name"] + " (estimate)", "width": 1.0, "dash": [4, 3]}
+        columns.append((stop, np.where(braking.evaluated, braking.index_min, np.nan) * MM))
+        columns.append((estimate, np.where(braking.evaluated, np.nan, braking.index_min) * MM))
     finite = np.isfinite(index)
     worst = int(np.nanargmin(index)) if finite.any() else None
     return {
-        "series": series,
+        **_time_plot(t, columns, windows, digits),
         "ylabel": "I [mm]",
-        "minimum": None if worst is None else [round(float(t[worst]), digits), round(float(index[worst]) * MM, 3)],
+        "minimum": None if worst is None else [round(float(t[worst]), digits), round(float(index[worst]) * MM, 6)],
     }
 
 
 def _joint_plot(samples: Any, windows: list[tuple[int, int]], digits: int) -> dict[str, Any]:
     colours = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
-    series = [
-        _series(f"q{i + 1}", samples.times, samples.joints[:, i], windows, digits, DEG, 2, color=colours[i], width=1.2)
+    columns = [
+        ({"name": f"q{i + 1}", "color": colours[i], "width": 1.2, "digits": 2}, samples.joints[:, i] * DEG)
         for i in range(samples.joints.shape[1])
     ]
     limits = np.asarray(samples.robot.joint_limits) * DEG
-    return {"series": series, "ylabel": "joint angle [deg]", "limits": [numbers(row, 2) for row in limits]}
+    return {
+        **_time_plot(samples.times, columns, windows, digits),
+        "ylabel": "joint angle [deg]",
+        "limits": [numbers(row, 2) for row in limits],
+    }
+
+
+def _path_rows(samples: Any, windows: list[tuple[int, int]], points: FloatArray) -> NDArray[np.intp]:
+    """Samples to draw a path with: decimated in time (a line) or one per cell of ``points``
+    (dots, in order of descending I so the lowest is drawn on top)."""
+    n = samples.times.size
+    if n <= LINE_SAMPLES:
+        stride = np.linspace(0, n - 1, min(n, PATH_POINTS // 2)).astype(np.intp)
+        return np.union1d(display_indices(samples.index, PATH_POINTS // 2, windows), stride)
+    return spatial_indices(points, samples.index, PATH_CELLS, DOT_POINTS)
 
 
 def _path_plot(samples: Any, rows: NDArray[np.intp], digits: int) -> dict[str, Any]:
     poses = samples.poses[rows]
     return {
+        "mode": "line" if samples.times.size <= LINE_SAMPLES else "dots",
         "t": packed(samples.times[rows], digits),
         "x": packed(poses[:, 0] * MM, 2),
         "y": packed(poses[:, 1] * MM, 2),
@@ -105,43 +128,50 @@ def _path_plot(samples: Any, rows: NDArray[np.intp], digits: int) -> dict[str, A
     }
 
 
-def _maps(samples: Any, rows: NDArray[np.intp]) -> list[dict[str, Any]]:
+def _maps(samples: Any, windows: list[tuple[int, int]]) -> list[dict[str, Any]]:
     from hexa_check.report.html.map_data import map_json
     from hexa_check.report.map import slice_around
 
     index = samples.index
     worst = int(np.nanargmin(index)) if np.isfinite(index).any() else index.size // 2
     pose = samples.poses[worst]
-    path = samples.poses[rows]
     maps = []
     for axes in MAP_AXES:
+        path = samples.poses[_path_rows(samples, windows, samples.poses[:, list(axes)])]
         smap = slice_around(samples.robot, pose, path, axes, MAP_RESOLUTION)
         entry = map_json(smap, path)
-        entry["title"] = f"{POSE_AXES[axes[0]]}-{POSE_AXES[axes[1]]} slice through the lowest I (t = {samples.times[worst]:.3f} s)"
+        entry["path_mode"] = "line" if samples.times.size <= LINE_SAMPLES else "dots"
+        entry["title"] = (
+            f"{POSE_AXES[axes[0]]}-{POSE_AXES[axes[1]]} slice through the lowest I (t = {samples.times[worst]:.3f} s)"
+        )
         maps.append(entry)
     return maps
 
 
 def _escapes(result: TrajectoryResult) -> list[dict[str, Any]]:
+    """Each escape (EscapeResult) as the paper's Fig. 3: pose change from its start [mm, deg] and I [mm]."""
     out = []
+    digits = time_digits(result.rate_hz or 1000.0)
     for n, way_out in enumerate(result.escapes[:MAX_ESCAPE_PLOTS]):
-        if way_out is None or not getattr(way_out, "times", np.empty(0)).size:
+        escape: Any = way_out
+        if escape is None or not escape.times.size:
             continue
-        times, poses, index = way_out.times, way_out.poses, way_out.index  # type: ignore[attr-defined]
-        keep = np.unique(np.append(np.linspace(0, times.size - 1, min(times.size, ESCAPE_POINTS)).astype(int), times.size - 1))
+        times, poses = escape.times, escape.poses
+        keep = np.unique(np.linspace(0, times.size - 1, min(times.size, ESCAPE_POINTS)).astype(int))
         delta = poses[keep] - poses[0]
-        digits = time_digits(result.rate_hz or 1000.0)
-        t = packed(times[keep], digits)
         out.append(
             {
                 "finding": n,
-                "ok": bool(way_out.ok),  # type: ignore[attr-defined]
-                "message": str(way_out.message),  # type: ignore[attr-defined]
+                "ok": bool(escape.ok),
+                "message": str(escape.message),
                 "start": numbers(np.concatenate([poses[0, :3] * MM, poses[0, 3:] * DEG]), 2),
-                "position": [{"name": f"Δ{a}", "t": t, "y": packed(delta[:, i] * MM, 3)} for i, a in enumerate(POSE_AXES[:3])],
-                "orientation": [{"name": f"Δ{a}", "t": t, "y": packed(delta[:, 3 + i] * DEG, 3)} for i, a in enumerate(POSE_AXES[3:])],
-                "index": [{"name": "I", "t": t, "y": packed(index[keep] * MM, 3)}],
-                "release": float(way_out.release_threshold_m) * MM,  # type: ignore[attr-defined]
+                "t": packed(times[keep], digits),
+                "position": [{"name": f"Δ{a}", "y": packed(delta[:, i] * MM, 3)} for i, a in enumerate(POSE_AXES[:3])],
+                "orientation": [
+                    {"name": f"Δ{a}", "y": packed(delta[:, 3 + i] * DEG, 3)} for i, a in enumerate(POSE_AXES[3:])
+                ],
+                "index": [{"name": "I", "y": packed(escape.index[keep] * MM, 3)}],
+                "release": float(escape.release_threshold_m) * MM,
             }
         )
     return out
