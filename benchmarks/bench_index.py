@@ -13,24 +13,22 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 os.environ["HEXA_CHECK_THREADS"] = "1"  # the figures are per core
 
-import resource  # noqa: E402
-import subprocess  # noqa: E402
-import sys  # noqa: E402
-import time  # noqa: E402
+import resource
+import subprocess
+import sys
+import time
 
-import numpy as np  # noqa: E402
+import numpy as np
 
-import hexa_check  # noqa: E402
-from hexa_check.index.literal import literal_lambdas  # noqa: E402
-from hexa_check.index.measure import index_detail, index_with_status  # noqa: E402
+import hexa_check
+from hexa_check.index.literal import literal_lambdas
+from hexa_check.index.measure import index_detail, index_with_status
 
 
 def random_poses(n: int, seed: int = 7) -> np.ndarray:
     """Poses around the workspace centre [m, rad], shape (n, 6)."""
     rng = np.random.default_rng(seed)
-    return np.column_stack(
-        [rng.uniform(-0.1, 0.1, (n, 2)), rng.uniform(0.3, 0.55, n), rng.uniform(-0.4, 0.4, (n, 3))]
-    )
+    return np.column_stack([rng.uniform(-0.1, 0.1, (n, 2)), rng.uniform(0.3, 0.55, n), rng.uniform(-0.4, 0.4, (n, 3))])
 
 
 def best_of(fn, repeats: int) -> float:  # type: ignore[no-untyped-def]

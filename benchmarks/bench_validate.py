@@ -50,7 +50,11 @@ def main() -> None:
         path = Path(tmp) / "bench_10min.yaml"
         programme(path)
         start = time.perf_counter()
-        proc = subprocess.run([exe, "validate", str(path), "--format", "json", "-o", str(Path(tmp) / "out.json")], capture_output=True, text=True)
+        proc = subprocess.run(
+            [exe, "validate", str(path), "--format", "json", "-o", str(Path(tmp) / "out.json")],
+            capture_output=True,
+            text=True,
+        )
         wall = time.perf_counter() - start
         peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
         import json
@@ -71,11 +75,15 @@ def main() -> None:
         braking = check_braking(samples)
         t2 = time.perf_counter()
     print("hexa-check validate benchmark: 10-minute programme at 1 kHz")
-    print(f"  programme          {report['duration_s']:.0f} s, {report['samples']} samples, status {report['status']} (exit {proc.returncode})")
+    print(
+        f"  programme          {report['duration_s']:.0f} s, {report['samples']} samples, "
+        f"status {report['status']} (exit {proc.returncode})"
+    )
     print(f"  cold-start wall    {wall:6.2f} s        target <= 3 s")
     print(f"  peak RSS           {peak:6.0f} MiB      target <= 1024 MiB")
     print(f"  sampling I alone   {t1 - t0:6.2f} s (warm)")
-    print(f"  braking check      {t2 - t1:6.2f} s (warm), {int((braking.evaluated & (braking.duration_s > 0)).sum())} stops followed cycle by cycle")
+    followed = int((braking.evaluated & (braking.duration_s > 0)).sum())
+    print(f"  braking check      {t2 - t1:6.2f} s (warm), {followed} stops followed cycle by cycle")
     print(f"  braking overhead   {(t2 - t0) / (t1 - t0):6.2f}x sampling alone   target <= 3x")
 
 

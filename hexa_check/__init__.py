@@ -21,7 +21,7 @@ if TYPE_CHECKING:
 
     from hexa_check.robot.model import Robot
 
-__all__ = ["load_robot", "singularity_index", "__version__"]
+__all__ = ["__version__", "load_robot", "singularity_index"]
 
 
 def load_robot(name_or_path: str) -> "Robot":

@@ -85,7 +85,9 @@ class EscapeResult:
         }
 
 
-def escape(robot: Robot, start_pose: FloatArray, locks: tuple[str, ...] = (), rate_hz: float | None = None) -> EscapeResult:
+def escape(
+    robot: Robot, start_pose: FloatArray, locks: tuple[str, ...] = (), rate_hz: float | None = None
+) -> EscapeResult:
     """Escape from ``start_pose`` (at rest) until I >= the release threshold, then stop."""
     from ruckig import ControlInterface, InputParameter, OutputParameter, Result, Ruckig
 
@@ -107,7 +109,15 @@ def escape(robot: Robot, start_pose: FloatArray, locks: tuple[str, ...] = (), ra
     times, poses, values = [0.0], [pose.copy()], []
     detail = index_detail(robot, pose[None, :])
     if not detail.evaluable[0]:
-        return _result(False, "the start pose cannot be evaluated (unreachable or a leg singularity)", locks, times, poses, [np.nan], release)
+        return _result(
+            False,
+            "the start pose cannot be evaluated (unreachable or a leg singularity)",
+            locks,
+            times,
+            poses,
+            [np.nan],
+            release,
+        )
     values.append(float(detail.index[0]))
     braking = values[0] >= release  # already clear: nothing to do but report
     message = f"already at I = {values[0]:.4f} m >= release {release:.3f} m" if braking else ""
@@ -131,14 +141,22 @@ def escape(robot: Robot, start_pose: FloatArray, locks: tuple[str, ...] = (), ra
         result = otg.update(inp, out)
         stopping = braking  # this update already aims at rest
         if result not in (Result.Working, Result.Finished):
-            return _result(False, f"Ruckig failed during the escape ({result.name})", locks, times, poses, values, release)
+            return _result(
+                False, f"Ruckig failed during the escape ({result.name})", locks, times, poses, values, release
+            )
         new_pose = np.array(out.new_position)
         limits = leg_limits(robot, new_pose[None, :])
         detail = index_detail(robot, new_pose[None, :])
         if not (limits.within_limits[0] and detail.evaluable[0]):
             leg = int(np.nanargmin(limits.joint_margin[0])) + 1 if np.isfinite(limits.joint_margin[0]).any() else 0
             what = f"the limits of leg {leg}" if leg else "the workspace boundary"
-            message = _blocked_message(f"{what} block the escape", detail.gradient[0] if detail.evaluable[0] else np.zeros(6), locked, values[-1], release)
+            message = _blocked_message(
+                f"{what} block the escape",
+                detail.gradient[0] if detail.evaluable[0] else np.zeros(6),
+                locked,
+                values[-1],
+                release,
+            )
             return _result(False, message, locks, times, poses, values, release)
         out.pass_to_input(inp)
         times.append(step * period)
@@ -185,5 +203,13 @@ def _blocked_message(reason: str, gradient: FloatArray, locked: NDArray[np.bool_
     return text
 
 
-def _result(ok: bool, message: str, locks: tuple[str, ...], times: list[float], poses: list[FloatArray], values: list[float], release: float) -> EscapeResult:
+def _result(
+    ok: bool,
+    message: str,
+    locks: tuple[str, ...],
+    times: list[float],
+    poses: list[FloatArray],
+    values: list[float],
+    release: float,
+) -> EscapeResult:
     return EscapeResult(ok, message, tuple(locks), np.array(times), np.array(poses), np.array(values), release)

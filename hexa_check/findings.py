@@ -57,9 +57,7 @@ class Finding:
         return self.start_sample
 
 
-def find_segments(
-    samples: SampledTrajectory, braking: BrakingResult, threshold_m: float
-) -> list[Finding]:
+def find_segments(samples: SampledTrajectory, braking: BrakingResult, threshold_m: float) -> list[Finding]:
     """All findings of a sampled trajectory, in time order."""
     status = samples.index_status
     evaluable = (status == kernels.STATUS_OK) | (status == kernels.STATUS_TRANSLATIONAL)
@@ -74,9 +72,7 @@ def find_segments(
     unsafe = np.zeros(samples.times.size, dtype=bool)
     for mask in flags.values():
         unsafe |= mask
-    findings = [
-        _finding(samples, braking, flags, threshold_m, start, end) for start, end in _runs(unsafe)
-    ]
+    findings = [_finding(samples, braking, flags, threshold_m, start, end) for start, end in _runs(unsafe)]
     findings.extend(_timing_findings(samples, braking, threshold_m))
     return sorted(findings, key=lambda f: (f.start_s, CAUSES.index(f.cause)))
 
@@ -95,7 +91,7 @@ def _runs(mask: NDArray[np.bool_]) -> list[tuple[int, int]]:
     """(first, last) sample of each maximal run of True."""
     padded = np.concatenate([[False], mask, [False]]).astype(np.int8)
     edges = np.flatnonzero(np.diff(padded))
-    return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2])]
+    return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2], strict=False)]
 
 
 def _finding(
@@ -127,9 +123,13 @@ def _finding(
         start_sample=start,
         end_sample=end,
         start_pose=samples.poses[start].copy(),
-        line=samples.trajectory.steps[step_index].line if samples.sample_lines is None else int(samples.sample_lines[start]),
+        line=samples.trajectory.steps[step_index].line
+        if samples.sample_lines is None
+        else int(samples.sample_lines[start]),
         step_index=step_index,
-        lines=tuple(step_lines) if samples.sample_lines is None else (int(samples.sample_lines[start]), int(samples.sample_lines[end])),
+        lines=tuple(step_lines)
+        if samples.sample_lines is None
+        else (int(samples.sample_lines[start]), int(samples.sample_lines[end])),
         threshold_m=threshold_m,
         index_min=index_min,
         index_min_s=float(samples.times[worst]) if finite.any() else None,
@@ -166,11 +166,16 @@ def _message(
     elif cause == "joint_limit":
         margin = samples.limits.joint_margin[start]
         leg = int(np.nanargmin(margin)) + 1 if np.isfinite(margin).any() else 0
-        text = f"at t = {t[start]:.3f} s a joint leaves its limits (leg {leg})" if leg else f"joint limits left at t = {t[start]:.3f} s"
+        text = (
+            f"at t = {t[start]:.3f} s a joint leaves its limits (leg {leg})"
+            if leg
+            else f"joint limits left at t = {t[start]:.3f} s"
+        )
     else:
         text = f"joint velocity or acceleration beyond the motion limits from t = {t[start]:.3f} s"
     if trip is not None and cause in ("index", "braking"):
-        text += f"; latest safe trip at t = {t[trip]:.3f} s (stop {braking.duration_s[trip] * 1e3:.0f} ms, {braking.distance_m[trip] * 1e3:.1f} mm)"
+        stop_ms, stop_mm = braking.duration_s[trip] * 1e3, braking.distance_m[trip] * 1e3
+        text += f"; latest safe trip at t = {t[trip]:.3f} s (stop {stop_ms:.0f} ms, {stop_mm:.1f} mm)"
     return text
 
 
@@ -224,8 +229,16 @@ def _timing_findings(samples: SampledTrajectory, braking: BrakingResult, thresho
         if rows.size:
             out.append(
                 plain_finding(
-                    "limits", samples.times, samples.poses, int(rows[0]), int(rows[-1]), note.line,
-                    note.step_index, threshold_m, note.message, samples.index,
-                )  # fmt: skip
+                    "limits",
+                    samples.times,
+                    samples.poses,
+                    int(rows[0]),
+                    int(rows[-1]),
+                    note.line,
+                    note.step_index,
+                    threshold_m,
+                    note.message,
+                    samples.index,
+                )
             )
     return out

@@ -69,7 +69,11 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
             if declared and angle_unit and declared != angle_unit:
                 raise InputError(f"the file declares {declared} but --units says {angle_unit}", path, number)
             if unit is None:
-                raise InputError("no angle unit: add '# units: deg' (or rad) or column units like q1[deg], or pass --units", path, number)
+                raise InputError(
+                    "no angle unit: add '# units: deg' (or rad) or column units like q1[deg], or pass --units",
+                    path,
+                    number,
+                )
             angle_scale = ANGLE_UNITS_RAD[unit]
             continue
         if len(fields) != 7:
@@ -81,8 +85,10 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
         if not all(math.isfinite(v) for v in values):
             raise InputError("expected finite numbers, got NaN or infinity", path, number)
         if rows and values[0] * time_scale <= rows[-1][0]:
-            raise InputError(f"time {values[0]:g} does not increase (previous row {rows[-1][0] / time_scale:g})", path, number)
-        rows.append([values[0] * time_scale] + values[1:])
+            raise InputError(
+                f"time {values[0]:g} does not increase (previous row {rows[-1][0] / time_scale:g})", path, number
+            )
+        rows.append([values[0] * time_scale, *values[1:]])
         lines.append(number)
         if len(rows) > MAX_ROWS:
             raise InputError(f"more than {MAX_ROWS} rows, expected a bounded log", path, number)

@@ -29,7 +29,9 @@ def read_pose_csv(path: str | Path, units: Units) -> NDArray[np.float64]:
             if first_data and not rows:
                 first_data = False  # a header line
                 continue
-            raise InputError(f"expected six numbers (x y z roll pitch yaw in {units}), got {raw.strip()!r}", path, number) from None
+            raise InputError(
+                f"expected six numbers (x y z roll pitch yaw in {units}), got {raw.strip()!r}", path, number
+            ) from None
         first_data = False
         if len(values) != 6:
             raise InputError(f"expected six numbers (x y z roll pitch yaw), got {len(values)}", path, number)

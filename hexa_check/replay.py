@@ -25,7 +25,9 @@ from hexa_check.units import SI
 from hexa_check.validation import TrajectoryResult, ValidationOptions, lowest_index
 
 
-def samples_from_log(robot: Robot, log: JointLog, start_pose: np.ndarray | None = None) -> tuple[SampledTrajectory, np.ndarray]:
+def samples_from_log(
+    robot: Robot, log: JointLog, start_pose: np.ndarray | None = None
+) -> tuple[SampledTrajectory, np.ndarray]:
     """The log as a sampled trajectory, and the mask of samples whose direct kinematics failed."""
     solution = direct_kinematics(robot, log.joints, guess=start_pose)
     failed = solution.status != DK_OK
@@ -34,7 +36,15 @@ def samples_from_log(robot: Robot, log: JointLog, start_pose: np.ndarray | None 
     limits = leg_limits(robot, poses)
     qd = np.gradient(log.joints, log.times, axis=0)
     qdd = np.gradient(qd, log.times, axis=0)
-    step = Step(kind="samples", index=0, line=int(log.lines[0]), name="joint log", times_s=frozen_array(log.times - log.times[0]), poses=frozen_array(np.nan_to_num(poses)), duration_s=float(log.times[-1] - log.times[0]))
+    step = Step(
+        kind="samples",
+        index=0,
+        line=int(log.lines[0]),
+        name="joint log",
+        times_s=frozen_array(log.times - log.times[0]),
+        poses=frozen_array(np.nan_to_num(poses)),
+        duration_s=float(log.times[-1] - log.times[0]),
+    )
     trajectory = Trajectory(
         file=log.file, name="joint log", robot_ref=robot.name, robot_path=robot.file, robot_line=0, units=SI,
         rate_hz=None, start=frozen_array(np.nan_to_num(poses[0])), start_line=int(log.lines[0]), steps=(step,),
@@ -77,7 +87,9 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
         braking = check_braking(samples, options.stop_model or "independent", exhaustive=options.exhaustive)
         braked_at = time.perf_counter()
     except HexaCheckError as exc:
-        return TrajectoryResult(file=path, status="error", error=str(exc), error_line=getattr(exc, "line", None), kind="replay")
+        return TrajectoryResult(
+            file=path, status="error", error=str(exc), error_line=getattr(exc, "line", None), kind="replay"
+        )
     threshold = robot.stop_threshold_m
     findings = []
     for finding in find_segments(samples, braking, threshold):
@@ -86,7 +98,8 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
             first = finding.start_sample + int(np.argmax(window))
             finding = replace(
                 finding,
-                message=f"direct kinematics failed or jumped to another assembly mode at t = {samples.times[first]:.3f} s "
+                message="direct kinematics failed or jumped to another assembly mode at "
+                f"t = {samples.times[first]:.3f} s "
                 f"(log line {log.lines[first]})",
             )
         findings.append(finding)

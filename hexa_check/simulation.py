@@ -14,7 +14,9 @@ from hexa_check.trajectory.model import Trajectory
 from hexa_check.validation import TrajectoryResult, ValidationOptions, lowest_index
 
 
-def simulate_trajectory(robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None) -> TrajectoryResult:
+def simulate_trajectory(
+    robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None
+) -> TrajectoryResult:
     """Run ``trajectory`` on the simulated Hexa under the paper's supervisor."""
     from hexa_check.sampling import sample_trajectory
 
@@ -45,7 +47,9 @@ def simulate_trajectory(robot: Robot, trajectory: Trajectory, options: Validatio
                 lines=(samples.trajectory.steps[int(samples.step_of_sample[k])].line,),
                 threshold_m=threshold,
                 index_min=_lowest(log["index"]),
-                index_min_s=float(log["t"][int(np.nanargmin(log["index"]))]) if np.isfinite(log["index"]).any() else None,
+                index_min_s=float(log["t"][int(np.nanargmin(log["index"]))])
+                if np.isfinite(log["index"]).any()
+                else None,
                 stop_index_min=_lowest(log["index"][log["state"] == 1]),
                 stop_index_min_from_s=float(samples.times[k]),
                 latest_safe_trip_s=None,
@@ -108,7 +112,9 @@ def simulate_file(path: str, options: ValidationOptions | None = None) -> Trajec
         robot = load_robot(options.robot or trajectory.robot_path)
         return replace(simulate_trajectory(robot, trajectory, options), file=path)
     except HexaCheckError as exc:
-        return TrajectoryResult(file=path, status="error", error=str(exc), error_line=getattr(exc, "line", None), kind="simulate")
+        return TrajectoryResult(
+            file=path, status="error", error=str(exc), error_line=getattr(exc, "line", None), kind="simulate"
+        )
 
 
 def _lowest(values: np.ndarray) -> float | None:

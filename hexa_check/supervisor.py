@@ -93,7 +93,9 @@ class SupervisedRun:
 class Supervisor:
     """Runs joint setpoints through a backend under the paper's supervision."""
 
-    def __init__(self, robot: Robot, backend: Backend, locks: tuple[str, ...] = (), stop_threshold_m: float | None = None):
+    def __init__(
+        self, robot: Robot, backend: Backend, locks: tuple[str, ...] = (), stop_threshold_m: float | None = None
+    ):
         self.robot = robot
         self.backend = backend
         self.locks = locks
@@ -110,7 +112,12 @@ class Supervisor:
         return pose, float(index[0]), bool(status[0] == kernels.STATUS_OK) and inside
 
     def run(
-        self, times: FloatArray, joints: FloatArray, velocities: FloatArray, accelerations: FloatArray, start_pose: FloatArray
+        self,
+        times: FloatArray,
+        joints: FloatArray,
+        velocities: FloatArray,
+        accelerations: FloatArray,
+        start_pose: FloatArray,
     ) -> SupervisedRun:
         """Run the programme given as joint setpoints (N, 6) at ``times`` (N,) [s]."""
         log = SupervisorLog()
@@ -127,7 +134,9 @@ class Supervisor:
                 continue
             note = "I below the stop threshold" if trusted else "pose not resolved or outside limits: fail closed"
             events.append(Event(float(times[k]), "stop", index, pose.copy(), note))
-            escape_result = self._stop_and_escape(float(times[k]), joints[k], velocities[k], accelerations[k], pose, period, log, events)
+            escape_result = self._stop_and_escape(
+                float(times[k]), joints[k], velocities[k], accelerations[k], pose, period, log, events
+            )
             return SupervisedRun(tuple(events), log.arrays(), True, k, escape_result)
         return SupervisedRun(tuple(events), log.arrays(), False, None, None)
 
@@ -145,7 +154,7 @@ class Supervisor:
         stopper = RuckigStopper(self.robot.braking_limits, "independent")
         stop = stopper.stop(q, qd, qdd, period)
         index = float("nan")
-        for tau, setpoint in zip(stop.times[1:], stop.joints[1:]):
+        for tau, setpoint in zip(stop.times[1:], stop.joints[1:], strict=False):
             measured = self.backend.cycle(setpoint)
             pose, index, _ = self._observe(measured, pose)
             log.add(t + float(tau), "stop", index, pose.copy(), measured.copy())
@@ -156,7 +165,7 @@ class Supervisor:
             return None
         result = escape(self.robot, pose, self.locks, 1.0 / period)
         legs_q = leg_limits(self.robot, result.poses).joints
-        for tau, setpoint in zip(result.times[1:], legs_q[1:]):
+        for tau, setpoint in zip(result.times[1:], legs_q[1:], strict=False):
             measured = self.backend.cycle(setpoint)
             pose, index, _ = self._observe(measured, pose)
             log.add(t + float(tau), "escape", index, pose.copy(), measured.copy())

@@ -39,8 +39,15 @@ def torque_findings(
         limit_text = f" (limit {limit[span['actuator'] - 1]:.1f} N m)" if limit is not None else ""
         findings.append(
             plain_finding(
-                "torque", times, poses, start, end, int(lines[start]), 0, threshold_m,
+                "torque",
+                times,
+                poses,
+                start,
+                end,
+                int(lines[start]),
+                0,
+                threshold_m,
                 f"actuator {span['actuator']} torque {what}{limit_text} from t = {times[start]:.3f} s",
-            )  # fmt: skip
+            )
         )
     return summary, findings

@@ -46,13 +46,9 @@ SI = Units("m", "rad")
 def make_units(length: object, angle: object, file: str | None = None, line: int | None = None) -> Units:
     """Validate unit names and build :class:`Units`; raise :class:`InputError` otherwise."""
     if not isinstance(length, str) or length not in LENGTH_UNITS_M:
-        raise InputError(
-            f"unknown length unit {length!r}, expected one of {', '.join(LENGTH_UNITS_M)}", file, line
-        )
+        raise InputError(f"unknown length unit {length!r}, expected one of {', '.join(LENGTH_UNITS_M)}", file, line)
     if not isinstance(angle, str) or angle not in ANGLE_UNITS_RAD:
-        raise InputError(
-            f"unknown angle unit {angle!r}, expected one of {', '.join(ANGLE_UNITS_RAD)}", file, line
-        )
+        raise InputError(f"unknown angle unit {angle!r}, expected one of {', '.join(ANGLE_UNITS_RAD)}", file, line)
     return Units(str(length), str(angle))
 
 
@@ -63,7 +59,5 @@ def parse_units_option(text: str) -> Units:
     angle = next((p for p in parts if p in ANGLE_UNITS_RAD), None)
     unknown = [p for p in parts if p not in LENGTH_UNITS_M and p not in ANGLE_UNITS_RAD]
     if unknown or length is None or angle is None or len(parts) != 2:
-        raise InputError(
-            f"--units {text!r}: expected a length and an angle unit, e.g. 'mm,deg' or 'm,rad'"
-        )
+        raise InputError(f"--units {text!r}: expected a length and an angle unit, e.g. 'mm,deg' or 'm,rad'")
     return Units(length, angle)

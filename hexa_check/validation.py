@@ -107,7 +107,9 @@ def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
     return result
 
 
-def validate_trajectory(robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None) -> TrajectoryResult:
+def validate_trajectory(
+    robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None
+) -> TrajectoryResult:
     """Sample ``trajectory`` for ``robot``, check braking from every sample, find unsafe segments."""
     from hexa_check.braking.check import check_braking
     from hexa_check.findings import find_segments

@@ -200,9 +200,7 @@ def require_mapping(value: Any, what: str, file: str | None, line: int | None) -
     return value
 
 
-def check_keys(
-    mapping: LocatedDict, what: str, required: Iterable[str], optional: Iterable[str] = ()
-) -> None:
+def check_keys(mapping: LocatedDict, what: str, required: Iterable[str], optional: Iterable[str] = ()) -> None:
     """Reject unknown keys (with a "did you mean") and report missing required ones."""
     required = list(required)
     allowed = required + list(optional)

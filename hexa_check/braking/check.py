@@ -161,7 +161,9 @@ def _follow_stops(
     paths, failed = [], []
     for k in rows:
         try:
-            paths.append(stopper.stop(samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k], period))
+            paths.append(
+                stopper.stop(samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k], period)
+            )
         except SolverError:  # no stop computed: fail closed
             failed.append(k)
     for k in failed:

@@ -88,7 +88,10 @@ def stop_kernel(v0, a0, a_max, j_max, out_duration, out_displacement, out_low, o
 
 
 def independent_stops(
-    velocity: NDArray[np.float64], acceleration: NDArray[np.float64], a_max: NDArray[np.float64], j_max: NDArray[np.float64]
+    velocity: NDArray[np.float64],
+    acceleration: NDArray[np.float64],
+    a_max: NDArray[np.float64],
+    j_max: NDArray[np.float64],
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Per-axis stop durations [s], displacements [rad] and the lowest and highest displacement
     reached on the way [rad], each (N, 6), for ``velocity`` [rad/s] and ``acceleration``

@@ -32,7 +32,14 @@ Exit code 0 when the escape reaches the release threshold, 1 when it cannot, 2 o
 @robot_option
 @click.option("--rate", "rate_hz", type=click.FloatRange(min=1.0, max=100_000.0), help="Controller rate [Hz].")
 @json_option
-def escape(pose: tuple[float, ...] | None, locks: tuple[str, ...], units_text: str, robot_ref: str, rate_hz: float | None, as_json: bool) -> int:
+def escape(
+    pose: tuple[float, ...] | None,
+    locks: tuple[str, ...],
+    units_text: str,
+    robot_ref: str,
+    rate_hz: float | None,
+    as_json: bool,
+) -> int:
     """Drive out along grad I (locked axes zeroed) until I reaches the release threshold."""
     from hexa_check.errors import InputError
     from hexa_check.escape import escape as run_escape

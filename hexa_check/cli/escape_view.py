@@ -34,7 +34,7 @@ def render_escape(result: EscapeResult, units: Units) -> None:
     moved = np.abs(result.displacement * scale)
     total = moved.sum() or 1.0
     for i, axis in enumerate(POSE_AXES):
-        bar = "#" * int(round(20 * moved[i] / total))
+        bar = "#" * round(20 * moved[i] / total)
         table.add_row(
             axis,
             f"{result.poses[0, i] * scale[i]:.3f}",

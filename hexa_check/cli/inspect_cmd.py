@@ -23,11 +23,15 @@ Exit code 0 when every pose is reachable, inside its limits and above the stop t
 1 otherwise, 2 on bad input."""
 )
 @pose_option("One pose: position and roll/pitch/yaw (R = Rz Ry Rx), in --units.")
-@click.option("--poses", "poses_file", type=click.Path(dir_okay=False), help="CSV with one pose per line (optional header).")
+@click.option(
+    "--poses", "poses_file", type=click.Path(dir_okay=False), help="CSV with one pose per line (optional header)."
+)
 @units_option
 @robot_option
 @json_option
-def inspect(pose: tuple[float, ...] | None, poses_file: str | None, units_text: str, robot_ref: str, as_json: bool) -> int:
+def inspect(
+    pose: tuple[float, ...] | None, poses_file: str | None, units_text: str, robot_ref: str, as_json: bool
+) -> int:
     """The singularity index I = sqrt(lambda_min) [m] and the leg state at poses."""
     from hexa_check.errors import InputError
     from hexa_check.pose_file import read_pose_csv

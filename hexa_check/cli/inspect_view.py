@@ -51,7 +51,9 @@ def _one(console, report: PoseReport, robot: Robot, units: Units) -> None:  # ty
         )
         lam = report.lambdas
         close = report.close_lambdas
-        note = {1: "distinct", 2: "two smallest close: near gaining 2 DOF", 3: "all three close: near gaining 3 DOF"}[close]
+        note = {1: "distinct", 2: "two smallest close: near gaining 2 DOF", 3: "all three close: near gaining 3 DOF"}[
+            close
+        ]
         console.print(f"[bold]lambda[/] {lam[0]:.4g}  {lam[1]:.4g}  {lam[2]:.4g} m^2   ({note})")
         twist = report.least_constrained_twist
         console.print(
@@ -63,14 +65,24 @@ def _one(console, report: PoseReport, robot: Robot, units: Units) -> None:  # ty
             parts = "  ".join(f"{axis} {grad[i]:+.4f}" for i, axis in enumerate(POSE_AXES))
             unit_dir = grad / (np.linalg.norm(grad) or 1.0)
             top = [POSE_AXES[i] for i in np.argsort(-np.abs(unit_dir))[:3] if abs(unit_dir[i]) > 0.2]
-            console.print(f"[bold]Gradient[/] dI/dp  {parts}  \\[m/m, m/rad]; escape mostly along {', '.join(top) or '-'}")
+            console.print(
+                f"[bold]Gradient[/] dI/dp  {parts}  \\[m/m, m/rad]; escape mostly along {', '.join(top) or '-'}"
+            )
     else:
         console.print(f"[bold]Index[/] [{style}]{text}[/]")
     if not report.reachable and report.index is None:
         console.print()
         return
     table = Table(box=None, pad_edge=False, header_style="bold")
-    for column in ("leg", "q \\[deg]", "limits \\[deg]", "margin \\[deg]", "U-joint \\[deg]", "S-joint \\[deg]", "note"):
+    for column in (
+        "leg",
+        "q \\[deg]",
+        "limits \\[deg]",
+        "margin \\[deg]",
+        "U-joint \\[deg]",
+        "S-joint \\[deg]",
+        "note",
+    ):
         table.add_column(column, justify="right" if column != "note" else "left")
     lim = np.degrees(robot.joint_limits)
     for i in range(6):

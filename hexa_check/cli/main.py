@@ -15,12 +15,28 @@ from hexa_check.exit_codes import ExitCode
 
 # command name -> (module, attribute, one-line help shown by --help without importing it)
 COMMANDS: dict[str, tuple[str, str, str]] = {
-    "validate": ("hexa_check.cli.validate_cmd", "validate", "Check trajectory files: index, braking, limits (CI gate)."),
-    "simulate": ("hexa_check.cli.simulate_cmd", "simulate", "Replay programmes through the simulated Hexa with the online supervisor."),
-    "replay": ("hexa_check.cli.replay_cmd", "replay", "Audit joint logs recorded on the robot: index, braking, findings."),
+    "validate": (
+        "hexa_check.cli.validate_cmd",
+        "validate",
+        "Check trajectory files: index, braking, limits (CI gate).",
+    ),
+    "simulate": (
+        "hexa_check.cli.simulate_cmd",
+        "simulate",
+        "Replay programmes through the simulated Hexa with the online supervisor.",
+    ),
+    "replay": (
+        "hexa_check.cli.replay_cmd",
+        "replay",
+        "Audit joint logs recorded on the robot: index, braking, findings.",
+    ),
     "inspect": ("hexa_check.cli.inspect_cmd", "inspect", "The singularity index and leg state at one or more poses."),
     "escape": ("hexa_check.cli.escape_cmd", "escape", "Escape along the gradient of I from a pose (paper eq. 19)."),
-    "map": ("hexa_check.cli.map_cmd", "map_command", "Map I over a workspace slice: singular regions and reach (SVG, PNG, HTML)."),
+    "map": (
+        "hexa_check.cli.map_cmd",
+        "map_command",
+        "Map I over a workspace slice: singular regions and reach (SVG, PNG, HTML).",
+    ),
     "robot": ("hexa_check.cli.robot_cmd", "robot", "Show a robot description or export its URDF."),
     "schema": ("hexa_check.cli.schema_cmd", "schema", "Print the JSON Schema of trajectory files."),
 }

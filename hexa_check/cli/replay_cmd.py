@@ -19,12 +19,30 @@ Examples:
 Exit codes: 0 safe, 1 findings, 2 input, usage or internal error."""
 )
 @click.argument("files", nargs=-1, required=True)
-@click.option("--units", "angle_unit", type=click.Choice(["rad", "deg"]), default=None, help="Angle unit when the log declares none.")
+@click.option(
+    "--units",
+    "angle_unit",
+    type=click.Choice(["rad", "deg"]),
+    default=None,
+    help="Angle unit when the log declares none.",
+)
 @report_options
 @html_option
-@click.option("--robot", "robot_ref", default=None, metavar="NAME|PATH", help="The robot the log comes from (default hexa).")
-@click.option("--stop-model", type=click.Choice(["independent", "phase"]), default=None, help="How the actuators brake.")
-def replay(files: tuple[str, ...], angle_unit: str | None, fmt: str, output: str | None, html_dir: str | None, robot_ref: str | None, stop_model: str | None) -> int:
+@click.option(
+    "--robot", "robot_ref", default=None, metavar="NAME|PATH", help="The robot the log comes from (default hexa)."
+)
+@click.option(
+    "--stop-model", type=click.Choice(["independent", "phase"]), default=None, help="How the actuators brake."
+)
+def replay(
+    files: tuple[str, ...],
+    angle_unit: str | None,
+    fmt: str,
+    output: str | None,
+    html_dir: str | None,
+    robot_ref: str | None,
+    stop_model: str | None,
+) -> int:
     """Direct kinematics of every logged cycle, the index, braking: findings as in validate."""
     from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.cli.validate_cmd import expand_paths

@@ -10,7 +10,9 @@ import click
 
 def report_options(func: Callable[..., Any]) -> Callable[..., Any]:
     """``--format`` and ``-o/--output``."""
-    func = click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the report to FILE (whole or not at all).")(func)
+    func = click.option(
+        "-o", "--output", type=click.Path(dir_okay=False), help="Write the report to FILE (whole or not at all)."
+    )(func)
     return click.option(
         "--format",
         "fmt",
@@ -28,7 +30,7 @@ def html_option(func: Callable[..., Any]) -> Callable[..., Any]:
         "html_dir",
         type=click.Path(file_okay=False),
         metavar="DIR",
-        help="Also write an HTML report into DIR (e.g. reports/): index.html, a page with plots per trajectory; offline.",
+        help="Also write an HTML report into DIR (e.g. reports/): index.html and a page of plots per trajectory.",
     )(func)
 
 

@@ -37,7 +37,15 @@ def show(robot_ref: str, as_json: bool) -> int:
     console.print(f"file: {model.file}\nsource: {model.source}")
     g = model.geometry
     table = Table(header_style="bold")
-    for column in ("leg", "base joint A \\[m]", "drive axis u", "arm \\[m]", "rod \\[m]", "platform joint c \\[m]", "q limits \\[deg]"):
+    for column in (
+        "leg",
+        "base joint A \\[m]",
+        "drive axis u",
+        "arm \\[m]",
+        "rod \\[m]",
+        "platform joint c \\[m]",
+        "q limits \\[deg]",
+    ):
         table.add_column(column, justify="right")
     for i in range(6):
         table.add_row(
@@ -54,7 +62,8 @@ def show(robot_ref: str, as_json: bool) -> int:
     m, b = model.motion_limits, model.braking_limits
     console.print(
         f"elbow branch {int(g.elbow_branch):+d}   home {_vec(model.home_pose)} (I = {home_index:.4f} m)\n"
-        f"thresholds: stop {model.stop_threshold_m} m, release {model.release_threshold_m} m   controller {model.rate_hz:g} Hz\n"
+        f"thresholds: stop {model.stop_threshold_m} m, release {model.release_threshold_m} m   "
+        f"controller {model.rate_hz:g} Hz\n"
         f"motion limits: {np.degrees(m.velocity).max():.0f} deg/s, {np.degrees(m.acceleration).max():.0f} deg/s^2, "
         f"{np.degrees(m.jerk).max():.0f} deg/s^3\n"
         f"braking limits: {np.degrees(b.acceleration).max():.0f} deg/s^2, {np.degrees(b.jerk).max():.0f} deg/s^3\n"

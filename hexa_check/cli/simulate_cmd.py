@@ -25,7 +25,16 @@ Exit codes: 0 no trip, 1 a trip (unsafe), 2 input, usage or internal error."""
 @click.option("--rate", "rate_hz", type=click.FloatRange(min=1.0, max=100_000.0), help="Controller rate override [Hz].")
 @click.option("--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw).")
 @click.option("--log-dir", type=click.Path(file_okay=False), help="Write each run's per-cycle log (CSV and NPZ) here.")
-def simulate(files: tuple[str, ...], fmt: str, output: str | None, html_dir: str | None, robot_ref: str | None, rate_hz: float | None, locks: tuple[str, ...], log_dir: str | None) -> int:
+def simulate(
+    files: tuple[str, ...],
+    fmt: str,
+    output: str | None,
+    html_dir: str | None,
+    robot_ref: str | None,
+    rate_hz: float | None,
+    locks: tuple[str, ...],
+    log_dir: str | None,
+) -> int:
     """Replay programmes at the controller rate with the paper's online supervisor."""
     from pathlib import Path
 

@@ -35,10 +35,24 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
     help="How the actuators brake: each as fast as it can (independent, default) or synchronised (phase).",
 )
 @click.option("--exhaustive", is_flag=True, help="Follow every stop cycle by cycle (no screen; slower).")
-@click.option("--propose", "propose_dir", type=click.Path(file_okay=False), help="Write an adjusted, re-validated trajectory per unsafe input into DIR.")
-@click.option("--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw), overriding the files'.")
+@click.option(
+    "--propose",
+    "propose_dir",
+    type=click.Path(file_okay=False),
+    help="Write an adjusted, re-validated trajectory per unsafe input into DIR.",
+)
+@click.option(
+    "--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw), overriding the files'."
+)
 @click.option("--no-escape", is_flag=True, help="Skip the escape computed for each finding.")
-@click.option("-j", "--jobs", type=click.IntRange(min=1, max=64), default=1, show_default=True, help="Files validated in parallel.")
+@click.option(
+    "-j",
+    "--jobs",
+    type=click.IntRange(min=1, max=64),
+    default=1,
+    show_default=True,
+    help="Files validated in parallel.",
+)
 @html_option
 def validate(
     files: tuple[str, ...],

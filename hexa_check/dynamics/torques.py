@@ -112,21 +112,25 @@ def actuator_torques(
     for k in np.flatnonzero(legs.status == kernels.STATUS_OK):
         q = configuration(robot, model, legs, int(k))
         pin.computeJointJacobians(model, data, q)
-        J_c = np.vstack([
-            pin.getFrameJacobian(model, data, f1, world)[:3] - pin.getFrameJacobian(model, data, f2, world)[:3]
-            for f1, f2 in pairs
-        ])
+        J_c = np.vstack(
+            [
+                pin.getFrameJacobian(model, data, f1, world)[:3] - pin.getFrameJacobian(model, data, f2, world)[:3]
+                for f1, f2 in pairs
+            ]
+        )
         A = np.vstack([select, J_c])
         condition[k] = np.linalg.cond(A)
         if not condition[k] <= MAX_CONDITION:
             continue
         v = np.linalg.solve(A, np.concatenate([velocity[k], np.zeros(15)]))
         pin.forwardKinematics(model, data, q, v, zero)
-        drift = np.concatenate([
-            pin.getFrameClassicalAcceleration(model, data, f1, world).linear
-            - pin.getFrameClassicalAcceleration(model, data, f2, world).linear
-            for f1, f2 in pairs
-        ])
+        drift = np.concatenate(
+            [
+                pin.getFrameClassicalAcceleration(model, data, f1, world).linear
+                - pin.getFrameClassicalAcceleration(model, data, f2, world).linear
+                for f1, f2 in pairs
+            ]
+        )
         a = np.linalg.solve(A, np.concatenate([acceleration[k], -drift]))
         tree = np.column_stack([pin.rnea(model, data, q, v, a), pin.computeGeneralizedGravity(model, data, q)])
         multipliers = np.linalg.solve(A.T, tree)
@@ -198,23 +202,27 @@ def torque_summary(result: TorqueResult, bands_m: tuple[float, ...] = (0.029, 0.
     for j in range(6):
         for start, stop in _runs(result.over_limit[:, j]):
             values = absolute[start:stop, j][finite[start:stop, j]]
-            spans.append({
-                "actuator": j + 1,
-                "start_s": float(result.times[start]),
-                "end_s": float(result.times[stop - 1]),
-                "peak_abs": float(values.max()) if values.size == stop - start else None,
-            })
+            spans.append(
+                {
+                    "actuator": j + 1,
+                    "start_s": float(result.times[start]),
+                    "end_s": float(result.times[stop - 1]),
+                    "peak_abs": float(values.max()) if values.size == stop - start else None,
+                }
+            )
     edges = [-np.inf, *sorted(bands_m), np.inf]
     by_index = []
     for lo, hi in itertools.pairwise(edges):
         rows = (result.index >= lo) & (result.index < hi) & result.valid
-        by_index.append({
-            "index_from_m": None if np.isinf(lo) else float(lo),
-            "index_to_m": None if np.isinf(hi) else float(hi),
-            "samples": int(rows.sum()),
-            "max_abs": float(absolute[rows].max()) if rows.any() else None,
-            "gravity_max_abs": float(np.abs(result.gravity_torques[rows]).max()) if rows.any() else None,
-        })
+        by_index.append(
+            {
+                "index_from_m": None if np.isinf(lo) else float(lo),
+                "index_to_m": None if np.isinf(hi) else float(hi),
+                "samples": int(rows.sum()),
+                "max_abs": float(absolute[rows].max()) if rows.any() else None,
+                "gravity_max_abs": float(np.abs(result.gravity_torques[rows]).max()) if rows.any() else None,
+            }
+        )
     return {
         "unit": "N m",
         "limits": None if result.torque_limits is None else result.torque_limits.tolist(),

@@ -141,4 +141,3 @@ def direct_from_guesses(
         out_sign,
     )
     return DirectSolution(poses, status, np.full(n, np.nan), out_sign)
-

@@ -160,7 +160,23 @@ def _finite_row(qrow):  # type: ignore[no-untyped-def]
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
 def direct_kernel(  # type: ignore[no-untyped-def]
-    joints, guesses, restart, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_residual
+    joints,
+    guesses,
+    restart,
+    A,
+    U,
+    E1,
+    E2,
+    a,
+    l,
+    c,
+    branch,
+    tol_m,
+    max_iter,
+    jump_m,
+    out_poses,
+    out_status,
+    out_residual,
 ):
     """Direct kinematics of every row of ``joints`` (N, 6) [rad], warm-started sample to sample.
 
@@ -222,7 +238,23 @@ def direct_kernel(  # type: ignore[no-untyped-def]
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
 def direct_rows_kernel(  # type: ignore[no-untyped-def]
-    joints, guesses, guess_signs, A, U, E1, E2, a, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_sign
+    joints,
+    guesses,
+    guess_signs,
+    A,
+    U,
+    E1,
+    E2,
+    a,
+    l,
+    c,
+    branch,
+    tol_m,
+    max_iter,
+    jump_m,
+    out_poses,
+    out_status,
+    out_sign,
 ):
     """Direct kinematics of each row of ``joints`` (N, 6) from its own guess (N, 6), independently.
 

@@ -342,7 +342,16 @@ def index_detail_kernel(  # type: ignore[no-untyped-def]
         o = ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
         g = np.zeros(6)
         for i in range(6):
-            c0, c1, c2, s0, s1, s2, cq, sq = legs[i, 0], legs[i, 1], legs[i, 2], legs[i, 3], legs[i, 4], legs[i, 5], legs[i, 6], legs[i, 7]
+            c0, c1, c2, s0, s1, s2, cq, sq = (
+                legs[i, 0],
+                legs[i, 1],
+                legs[i, 2],
+                legs[i, 3],
+                legs[i, 4],
+                legs[i, 5],
+                legs[i, 6],
+                legs[i, 7],
+            )
             m0 = c1 * s2 - c2 * s1
             m1 = c2 * s0 - c0 * s2
             m2 = c0 * s1 - c1 * s0

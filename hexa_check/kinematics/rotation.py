@@ -12,7 +12,7 @@ def rpy_to_matrix(rpy: ArrayLike) -> NDArray[np.float64]:
     cr, sr = np.cos(rpy[..., 0]), np.sin(rpy[..., 0])
     cp, sp = np.cos(rpy[..., 1]), np.sin(rpy[..., 1])
     cy, sy = np.cos(rpy[..., 2]), np.sin(rpy[..., 2])
-    R = np.empty(rpy.shape[:-1] + (3, 3))
+    R = np.empty((*rpy.shape[:-1], 3, 3))
     R[..., 0, 0] = cy * cp
     R[..., 0, 1] = cy * sp * sr - sy * cr
     R[..., 0, 2] = cy * sp * cr + sy * sr
@@ -43,7 +43,7 @@ def angular_velocity_basis(rpy: ArrayLike) -> NDArray[np.float64]:
     rpy = np.asarray(rpy, dtype=float)
     cp, sp = np.cos(rpy[..., 1]), np.sin(rpy[..., 1])
     cy, sy = np.cos(rpy[..., 2]), np.sin(rpy[..., 2])
-    E = np.zeros(rpy.shape[:-1] + (3, 3))
+    E = np.zeros((*rpy.shape[:-1], 3, 3))
     E[..., 0, 0], E[..., 1, 0], E[..., 2, 0] = cy * cp, sy * cp, -sp
     E[..., 0, 1], E[..., 1, 1] = -sy, cy
     E[..., 2, 2] = 1.0

@@ -8,6 +8,7 @@ process may use); below ``MIN_ROWS`` rows a kernel runs on the calling thread.
 
 from __future__ import annotations
 
+import itertools
 import os
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
@@ -56,10 +57,8 @@ def run_rows(
     if restart is not None:
         restart[edges[:-1]] = True
     futures = [
-        _pool(workers).submit(
-            kernel, *(a[lo:hi] for a in rows_in), *args, *(o[lo:hi] for o in rows_out)
-        )
-        for lo, hi in zip(edges[:-1], edges[1:])
+        _pool(workers).submit(kernel, *(a[lo:hi] for a in rows_in), *args, *(o[lo:hi] for o in rows_out))
+        for lo, hi in itertools.pairwise(edges)
     ]
     for future in futures:
         future.result()

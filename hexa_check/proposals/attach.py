@@ -15,7 +15,9 @@ from hexa_check.validation import TrajectoryResult, ValidationOptions
 MAX_ESCAPES = 20  #: escapes computed per trajectory (the first findings)
 
 
-def attach(result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions) -> TrajectoryResult:
+def attach(
+    result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions
+) -> TrajectoryResult:
     """``result`` with an escape per finding and, with ``options.propose_dir``, proposals."""
     locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
     escapes = []
@@ -34,9 +36,11 @@ def attach(result: TrajectoryResult, robot: Robot, trajectory: Trajectory, optio
     return _propose(result, robot, trajectory, options)
 
 
-def _propose(result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions) -> TrajectoryResult:
+def _propose(
+    result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions
+) -> TrajectoryResult:
     from hexa_check.atomic import write_text_atomic
-    from hexa_check.proposals.propose import header, propose_for, proposal_path, robot_reference
+    from hexa_check.proposals.propose import header, proposal_path, propose_for, robot_reference
     from hexa_check.validation import validate_trajectory
 
     assert options.propose_dir is not None
@@ -46,7 +50,9 @@ def _propose(result: TrajectoryResult, robot: Robot, trajectory: Trajectory, opt
         return replace(result, proposals=tuple(proposals))
     inputs = {Path(p).resolve() for p in (*options.inputs, result.file)}
     target = proposal_path(out_dir, Path(result.file), inputs)
-    check = validate_trajectory(robot, adjusted, ValidationOptions(stop_model=result.stop_model, rate_hz=options.rate_hz))
+    check = validate_trajectory(
+        robot, adjusted, ValidationOptions(stop_model=result.stop_model, rate_hz=options.rate_hz)
+    )
     status = check.status
     text = dump_trajectory_yaml(
         replace(adjusted, name=f"{trajectory.name} (proposed)"),

@@ -27,7 +27,9 @@ class Proposal:
         return {"kind": self.kind, "file": self.file, "summary": self.summary}
 
 
-def propose_for(robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], stop_model: str | None) -> tuple[list[Proposal], Trajectory | None, list[str]]:
+def propose_for(
+    robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], stop_model: str | None
+) -> tuple[list[Proposal], Trajectory | None, list[str]]:
     """Per-finding proposals and the adjusted trajectory (None when nothing could be changed)."""
     from hexa_check.validation import ValidationOptions, validate_trajectory
 
@@ -37,10 +39,19 @@ def propose_for(robot: Robot, trajectory: Trajectory, samples: object, findings:
     for finding in findings:
         index = finding.step_index  # the move that led to the dip, or where the segment starts
         if finding.cause in ("unreachable", "joint_limit"):
-            proposals.append(Proposal("none", f"line {finding.line}: move the programmed pose back inside the workspace and joint limits"))
+            proposals.append(
+                Proposal(
+                    "none", f"line {finding.line}: move the programmed pose back inside the workspace and joint limits"
+                )
+            )
             continue
         if index in changes:
-            proposals.append(Proposal(_kind(changes[index], trajectory.steps[index]), f"line {trajectory.steps[index].line}: covered by the change above"))
+            proposals.append(
+                Proposal(
+                    _kind(changes[index], trajectory.steps[index]),
+                    f"line {trajectory.steps[index].line}: covered by the change above",
+                )
+            )
             continue
         if finding.cause == "index":
             reshape = find_reshape(robot, samples, index)  # type: ignore[arg-type]
@@ -53,7 +64,9 @@ def propose_for(robot: Robot, trajectory: Trajectory, samples: object, findings:
         else:
             slowdown = find_slowdown(robot, trajectory, index, stop_model)
             if slowdown is None:
-                proposals.append(Proposal("none", f"line {finding.line}: no speed reduction down to 2% makes this step safe"))
+                proposals.append(
+                    Proposal("none", f"line {finding.line}: no speed reduction down to 2% makes this step safe")
+                )
                 continue
             changes[index] = slowdown.step
             proposals.append(Proposal("slowdown", slowdown.summary))
@@ -119,4 +132,3 @@ def header(source: str, notes: list[str], status: str, findings: tuple[Finding, 
         f"Re-validated with hexa-check: {status}.",
     ]
     return "\n".join(lines)
-

@@ -73,11 +73,9 @@ def find_reshape(robot: Robot, samples: SampledTrajectory, index: int, margin_m:
         return Reshape(None, delta, low, _needed_text(robot, step, base, s, target, declared=True, reached=low))
     new_step = _as_samples(step, piece, path, delta, float(s[worst]))
     units = samples.trajectory.units
-    parts = [
-        f"{axis} {delta[i] / (units.length_to_m if i < 3 else units.angle_to_rad):+.3g} {units.length if i < 3 else units.angle}"
-        for i, axis in enumerate(POSE_AXES)
-        if abs(delta[i]) > 0
-    ]
+    scale = [units.length_to_m] * 3 + [units.angle_to_rad] * 3
+    names = [units.length] * 3 + [units.angle] * 3
+    parts = [f"{axis} {delta[i] / scale[i]:+.3g} {names[i]}" for i, axis in enumerate(POSE_AXES) if abs(delta[i]) > 0]
     summary = (
         f"line {step.line}: reshaped within free tolerances (peak offset {', '.join(parts)}); "
         f"lowest I on the step {low:.4f} m >= {target:.3f} m"
@@ -93,7 +91,9 @@ def _lowest(robot: Robot, poses: FloatArray) -> float:
     return float(index.min())
 
 
-def _grow(robot: Robot, base: FloatArray, weight: FloatArray, tolerance: FloatArray, target: float) -> tuple[FloatArray, float]:
+def _grow(
+    robot: Robot, base: FloatArray, weight: FloatArray, tolerance: FloatArray, target: float
+) -> tuple[FloatArray, float]:
     """Offset delta inside the tolerance box lifting min I to ``target`` (or as far as it gets)."""
     delta = np.zeros(6)
     low = _lowest(robot, base)
@@ -114,8 +114,8 @@ def _grow(robot: Robot, base: FloatArray, weight: FloatArray, tolerance: FloatAr
         if room <= 1e-12:
             break
 
-        def lowest_at(t: float, d: FloatArray = direction) -> float:
-            return _lowest(robot, base + weight[:, None] * (delta + t * d))
+        def lowest_at(t: float, d: FloatArray = direction, offset: FloatArray = delta) -> float:
+            return _lowest(robot, base + weight[:, None] * (offset + t * d))
 
         if lowest_at(room) < target:
             delta = delta + room * direction
@@ -142,7 +142,13 @@ def _room(delta: FloatArray, direction: FloatArray, tolerance: FloatArray) -> fl
 
 
 def _needed_text(
-    robot: Robot, step: Step, base: FloatArray, s: FloatArray, target: float, declared: bool, reached: float | None = None
+    robot: Robot,
+    step: Step,
+    base: FloatArray,
+    s: FloatArray,
+    target: float,
+    declared: bool,
+    reached: float | None = None,
 ) -> str:
     """What a reshape would need: the offsets with every axis free and generous tolerances."""
     generous = np.array([0.05, 0.05, 0.05, np.radians(15), np.radians(15), np.radians(15)])

@@ -79,13 +79,20 @@ def find_slowdown(robot: Robot, trajectory: Trajectory, index: int, stop_model: 
     factor = float(np.floor(low * 1000) / 1000)  # a round figure, on the safe side
     new = scaled_step(step, factor)
     what = _speed_text(step, new, trajectory)
-    return Slowdown(new, factor, f"line {step.line}: {what} ({factor * 100:.1f}% of the programmed speed) so that every stop ends clear")
+    return Slowdown(
+        new,
+        factor,
+        f"line {step.line}: {what} ({factor * 100:.1f}% of the programmed speed) so that every stop ends clear",
+    )
 
 
 def _speed_text(old: Step, new: Step, trajectory: Trajectory) -> str:
     units = trajectory.units
     if old.speed_mps is not None and new.speed_mps is not None:
-        return f"speed {old.speed_mps / units.length_to_m:.4g} -> {new.speed_mps / units.length_to_m:.4g} {units.length}/s"
+        return (
+            f"speed {old.speed_mps / units.length_to_m:.4g} -> {new.speed_mps / units.length_to_m:.4g} {units.length}/s"
+        )
     if old.angular_speed_rps is not None and new.angular_speed_rps is not None:
-        return f"angular speed {old.angular_speed_rps / units.angle_to_rad:.4g} -> {new.angular_speed_rps / units.angle_to_rad:.4g} {units.angle}/s"
+        k = units.angle_to_rad
+        return f"angular speed {old.angular_speed_rps / k:.4g} -> {new.angular_speed_rps / k:.4g} {units.angle}/s"
     return f"duration {old.duration_s:.4g} -> {new.duration_s:.4g} s"

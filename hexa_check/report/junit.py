@@ -15,7 +15,8 @@ def render_junit(results: Sequence[TrajectoryResult]) -> str:
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<testsuites name="hexa-check" tests="{len(results)}" failures="{failures}" errors="{errors}">',
-        f'  <testsuite name="hexa-check validate" tests="{len(results)}" failures="{failures}" errors="{errors}" time="0">',
+        f'  <testsuite name="hexa-check validate" tests="{len(results)}" failures="{failures}" '
+        f'errors="{errors}" time="0">',
     ]
     for result in results:
         name = quoteattr(result.file)
@@ -24,9 +25,10 @@ def render_junit(results: Sequence[TrajectoryResult]) -> str:
             first = result.findings[0]
             summary = f"{len(result.findings)} unsafe segment(s); first at line {first.line}: {first.cause}"
             body = "\n".join(
-                f"{result.file}:{f.line}: {f.cause}: {f.start_s:.3f}-{f.end_s:.3f} s: {f.message}" for f in result.findings
+                f"{result.file}:{f.line}: {f.cause}: {f.start_s:.3f}-{f.end_s:.3f} s: {f.message}"
+                for f in result.findings
             )
-            lines.append(f"      <failure message={quoteattr(summary)} type=\"unsafe\">{escape(body)}</failure>")
+            lines.append(f'      <failure message={quoteattr(summary)} type="unsafe">{escape(body)}</failure>')
         elif result.status == "error":
             lines.append(f'      <error message={quoteattr(result.error or "error")} type="input"/>')
         lines.append("    </testcase>")

@@ -52,14 +52,15 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
         )
         if result.events:
             console.print(
-                "  supervisor: "
-                + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]
+                "  supervisor: " + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]
             )
         if result.torques is not None:
             peaks = result.torques["max_abs"]  # type: ignore[index]
             bands = result.torques["by_index"]  # type: ignore[index]
             band_text = ", ".join(
-                f"{_band(b)}: {b['max_abs']:.1f}" for b in bands if b["max_abs"] is not None  # type: ignore[index]
+                f"{_band(b)}: {b['max_abs']:.1f}"
+                for b in bands
+                if b["max_abs"] is not None  # type: ignore[index]
             )
             console.print(
                 f"  torques: max |tau| {max(p for p in peaks if p is not None):.1f} N m; by I band {band_text} N m"
@@ -81,7 +82,11 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
         ):
             table.add_column(column, justify=justify)  # type: ignore[arg-type]
         for f in result.findings:
-            stop = "-" if f.latest_safe_stop_time_s is None else f"{f.latest_safe_stop_time_s * 1e3:.0f} / {_mm(f.latest_safe_stop_distance_m)}"
+            stop = (
+                "-"
+                if f.latest_safe_stop_time_s is None
+                else f"{f.latest_safe_stop_time_s * 1e3:.0f} / {_mm(f.latest_safe_stop_distance_m)}"
+            )
             table.add_row(
                 str(f.line),
                 f"[red]{f.cause}[/]",
@@ -94,20 +99,28 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             )
         console.print(table)
         for n, f in enumerate(result.findings):
-            console.print(f"  {escape(result.file)}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}")
+            console.print(
+                f"  {escape(result.file)}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}"
+            )
             way_out = result.escapes[n] if n < len(result.escapes) else None
             if way_out is not None:
                 moved = ", ".join(
                     f"{axis} {value * (1e3 if i < 3 else 57.29577951308232):+.1f}{'mm' if i < 3 else 'deg'}"
-                    for i, (axis, value) in enumerate(zip(("x", "y", "z", "roll", "pitch", "yaw"), way_out.displacement))  # type: ignore[attr-defined]
+                    for i, (axis, value) in enumerate(
+                        zip(("x", "y", "z", "roll", "pitch", "yaw"), way_out.displacement, strict=False)
+                    )  # type: ignore[attr-defined]
                     if abs(value) * (1e3 if i < 3 else 57.29577951308232) >= 0.05
                 )
                 verdict = "escape" if way_out.ok else "[red]no escape[/]"  # type: ignore[attr-defined]
-                console.print(f"      {verdict} {way_out.duration_s:.2f} s to I = {way_out.final_index:.4f} m: {moved or '-'}")  # type: ignore[attr-defined]
+                console.print(
+                    f"      {verdict} {way_out.duration_s:.2f} s to I = {way_out.final_index:.4f} m: {moved or '-'}"
+                )  # type: ignore[attr-defined]
             proposal = result.proposals[n] if n < len(result.proposals) else None
             if proposal is not None:
                 console.print(f"      proposal ({proposal.kind}): {escape(proposal.summary)}")  # type: ignore[attr-defined]
         if result.proposal_file:
-            console.print(f"  adjusted trajectory: {escape(result.proposal_file)} (re-validated: {result.proposal_status})")
+            console.print(
+                f"  adjusted trajectory: {escape(result.proposal_file)} (re-validated: {result.proposal_status})"
+            )
     console.print(summary_line(results))
     return buffer.getvalue()

@@ -136,10 +136,19 @@ def _geometry(doc: LocatedDict, units: Units, file: str) -> Geometry:
                 f"legs[{i}]",
                 required=["base_joint", "drive_axis", "arm_zero", "arm_length", "rod_length", "platform_joint"],
             )
-            A.append(np.array(as_vector(leg["base_joint"], 3, f"legs[{i}].base_joint", file, line_of(leg, "base_joint"))) * k)
+            A.append(
+                np.array(as_vector(leg["base_joint"], 3, f"legs[{i}].base_joint", file, line_of(leg, "base_joint"))) * k
+            )
             U.append(_unit(leg, "drive_axis", i, file))
             E1.append(_unit(leg, "arm_zero", i, file))
-            c.append(np.array(as_vector(leg["platform_joint"], 3, f"legs[{i}].platform_joint", file, line_of(leg, "platform_joint"))) * k)
+            c.append(
+                np.array(
+                    as_vector(
+                        leg["platform_joint"], 3, f"legs[{i}].platform_joint", file, line_of(leg, "platform_joint")
+                    )
+                )
+                * k
+            )
             arm.append(get_number(leg, "arm_length", f"legs[{i}]", minimum=0, strict_min=True) * k)
             rod.append(get_number(leg, "rod_length", f"legs[{i}]", minimum=0, strict_min=True) * k)
             if abs(float(U[-1] @ E1[-1])) > 1e-6:
@@ -254,9 +263,7 @@ def _joint_limits(limits: LocatedDict, units: Units, file: str) -> np.ndarray:
         raise InputError("limits.active_joint: expected [min, max] or six [min, max] pairs", file, line)
     out = np.array(pairs) * units.angle_to_rad
     if np.any(out[:, 0] >= out[:, 1]) or np.any(np.abs(out) > math.pi + 1e-12):
-        raise InputError(
-            "limits.active_joint: expected min < max, both within [-180, 180] deg", file, line
-        )
+        raise InputError("limits.active_joint: expected min < max, both within [-180, 180] deg", file, line)
     return out
 
 
@@ -314,12 +321,18 @@ def _body(block: Any, what: str, units: Units, file: str, line: int | None) -> B
     check_keys(body, what, required=["mass"], optional=["com", "inertia"])
     mass = get_number(body, "mass", what, minimum=0)
     k = units.length_to_m
-    com = np.array(as_vector(body["com"], 3, f"{what}.com", file, line_of(body, "com"))) * k if "com" in body else np.zeros(3)
+    com = (
+        np.array(as_vector(body["com"], 3, f"{what}.com", file, line_of(body, "com"))) * k
+        if "com" in body
+        else np.zeros(3)
+    )
     inertia = np.zeros((3, 3))
     if "inertia" in body:
         diag = as_vector(body["inertia"], 3, f"{what}.inertia", file, line_of(body, "inertia"))
         if min(diag) < 0:
-            raise InputError(f"{what}.inertia: expected non-negative [Ixx, Iyy, Izz] in kg m^2", file, line_of(body, "inertia"))
+            raise InputError(
+                f"{what}.inertia: expected non-negative [Ixx, Iyy, Izz] in kg m^2", file, line_of(body, "inertia")
+            )
         inertia = np.diag(diag)
     return BodyInertia(mass, _frozen(com), _frozen(inertia))
 
@@ -329,7 +342,11 @@ def _dynamics(doc: LocatedDict, actuators: LocatedDict, units: Units, file: str)
     if "torque" in actuators:
         raw = actuators["torque"]
         line = line_of(actuators, "torque")
-        vec = np.array(as_vector(raw, 6, "actuators.torque", file, line)) if isinstance(raw, list) else np.full(6, as_number(raw, "actuators.torque", file, line))
+        vec = (
+            np.array(as_vector(raw, 6, "actuators.torque", file, line))
+            if isinstance(raw, list)
+            else np.full(6, as_number(raw, "actuators.torque", file, line))
+        )
         if np.any(vec <= 0):
             raise InputError("actuators.torque: expected positive limits [N m]", file, line)
         torque = _frozen(vec)

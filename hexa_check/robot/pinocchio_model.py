@@ -52,7 +52,12 @@ def build_model(robot: Robot) -> tuple[pin.Model, list[pin.RigidConstraintModel]
         f1 = model.frames[model.getFrameId(rod_end)]
         f2 = model.frames[model.getFrameId(platform_joint)]
         rcm = pin.RigidConstraintModel(
-            pin.ContactType.CONTACT_3D, model, f1.parentJoint, f1.placement, f2.parentJoint, f2.placement,
+            pin.ContactType.CONTACT_3D,
+            model,
+            f1.parentJoint,
+            f1.placement,
+            f2.parentJoint,
+            f2.placement,
             pin.ReferenceFrame.LOCAL,
         )
         rcm.name = f"{rod_end}={platform_joint}"

@@ -117,8 +117,15 @@ def urdf_text(robot: Robot) -> str:
         lo, hi = robot.joint_limits[k]
         effort = 0.0 if torques is None else float(torques[k])
         lines += [
-            _joint(f"leg{i}_active", "base", f"leg{i}_arm", g.base_joints[k], matrix_to_urdf_rpy(F), "z",
-                   (lo, hi, effort, robot.motion_limits.velocity[k])),
+            _joint(
+                f"leg{i}_active",
+                "base",
+                f"leg{i}_arm",
+                g.base_joints[k],
+                matrix_to_urdf_rpy(F),
+                "z",
+                (lo, hi, effort, robot.motion_limits.velocity[k]),
+            ),
             _link(f"leg{i}_arm", arm_body, placeholder_com=(0.5 * g.arm_lengths[k], 0.0, 0.0)),
             _joint(f"leg{i}_u1", f"leg{i}_arm", f"leg{i}_cross", (g.arm_lengths[k], 0.0, 0.0), None, "z"),
             f'  <link name="leg{i}_cross"/>',
@@ -138,8 +145,10 @@ def urdf_text(robot: Robot) -> str:
         _link("platform", dyn.platform if dyn else None, placeholder_com=(0.0, 0.0, 0.0)),
     ]
     for k in range(6):
-        lines += [_joint(f"platform_joint{k + 1}_mount", "platform", f"platform_joint{k + 1}", c[k], None),
-                  f'  <link name="platform_joint{k + 1}"/>']
+        lines += [
+            _joint(f"platform_joint{k + 1}_mount", "platform", f"platform_joint{k + 1}", c[k], None),
+            f'  <link name="platform_joint{k + 1}"/>',
+        ]
     if dyn is not None and dyn.payload is not None:
         lines += [_joint("payload_mount", "platform", "payload", None, None), _link("payload", dyn.payload)]
     lines.append("</robot>")
@@ -199,13 +208,15 @@ def _link(name: str, body: BodyInertia | None, placeholder_com: ArrayLike = (0.0
     else:
         mass, com, inertia = body.mass, body.com, body.inertia
     I = np.asarray(inertia, dtype=float)
-    return "\n".join([
-        f'  <link name="{name}">',
-        "    <inertial>",
-        f'      <origin xyz="{_vec(com)}" rpy="0 0 0"/>',
-        f'      <mass value="{num(mass)}"/>',
-        f'      <inertia ixx="{num(I[0, 0])}" ixy="{num(I[0, 1])}" ixz="{num(I[0, 2])}" '
-        f'iyy="{num(I[1, 1])}" iyz="{num(I[1, 2])}" izz="{num(I[2, 2])}"/>',
-        "    </inertial>",
-        "  </link>",
-    ])
+    return "\n".join(
+        [
+            f'  <link name="{name}">',
+            "    <inertial>",
+            f'      <origin xyz="{_vec(com)}" rpy="0 0 0"/>',
+            f'      <mass value="{num(mass)}"/>',
+            f'      <inertia ixx="{num(I[0, 0])}" ixy="{num(I[0, 1])}" ixz="{num(I[0, 2])}" '
+            f'iyy="{num(I[1, 1])}" iyz="{num(I[1, 2])}" izz="{num(I[2, 2])}"/>',
+            "    </inertial>",
+            "  </link>",
+        ]
+    )

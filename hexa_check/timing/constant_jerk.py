@@ -23,7 +23,7 @@ def evaluate(
     starts = np.concatenate([[0.0], np.cumsum(durations)])
     state = np.empty((durations.size + 1, 3))
     state[0] = p, v, a
-    for k, (t, j) in enumerate(zip(durations, jerks)):
+    for k, (t, j) in enumerate(zip(durations, jerks, strict=False)):
         p, v, a = p + v * t + a * t * t / 2 + j * t**3 / 6, v + a * t + j * t * t / 2, a + j * t
         state[k + 1] = p, v, a
     phase = np.clip(np.searchsorted(starts, times, side="right") - 1, 0, durations.size)
@@ -42,7 +42,7 @@ def evaluate(
 def ruckig_phases(profile: Any) -> tuple[float, float, float, FloatArray, FloatArray]:
     """(p0, v0, a0, durations, jerks) of one axis of a Ruckig profile, brake pre-phase included."""
     brake = profile.brake
-    pre = [(t, j) for t, j in zip(brake.t, brake.j) if t > 0.0]
+    pre = [(t, j) for t, j in zip(brake.t, brake.j, strict=False) if t > 0.0]
     durations = np.array([t for t, _ in pre] + list(profile.t))
     jerks = np.array([j for _, j in pre] + list(profile.j))
     if brake.duration > 0.0:

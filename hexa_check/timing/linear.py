@@ -61,7 +61,9 @@ def time_linear_move(robot: Robot, path: LinearPath, step: Step) -> MoveTiming:
     d2 = np.abs(np.gradient(np.gradient(q, s, axis=0), s, axis=0)).max(axis=0) * 1.05 + 1e-12
     d3 = np.abs(np.gradient(np.gradient(np.gradient(q, s, axis=0), s, axis=0), s, axis=0)).max(axis=0) * 1.1 + 1e-12
     lim = robot.motion_limits
-    s_dot = min(programmed, float(np.min(lim.velocity / d1)) * 0.999, float(np.min(np.sqrt(RESERVE * lim.acceleration / d2))))
+    s_dot = min(
+        programmed, float(np.min(lim.velocity / d1)) * 0.999, float(np.min(np.sqrt(RESERVE * lim.acceleration / d2)))
+    )
     for _ in range(200):
         s_ddot = float(np.min((lim.acceleration - d2 * s_dot**2) / d1))
         s_dddot = float(np.min((lim.jerk - d3 * s_dot**3 - 3.0 * d2 * s_dot * s_ddot) / d1))

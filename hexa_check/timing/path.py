@@ -39,7 +39,7 @@ def _exp_so3(rotvecs: FloatArray) -> FloatArray:
     angle = np.linalg.norm(rotvecs, axis=-1)
     safe = np.where(angle > 0, angle, 1.0)
     k = rotvecs / safe[:, None]
-    K = np.zeros(rotvecs.shape[:-1] + (3, 3))
+    K = np.zeros((*rotvecs.shape[:-1], 3, 3))
     K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
     K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = k[:, 2], -k[:, 1], k[:, 0]
     s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]

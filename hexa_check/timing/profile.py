@@ -27,7 +27,9 @@ class PathProfile:
         return evaluate(np.asarray(t, dtype=float), *self.start, self.durations, self.jerks)
 
 
-def rest_to_rest(velocity: float, acceleration: float, jerk: float, minimum_duration: float | None = None) -> PathProfile:
+def rest_to_rest(
+    velocity: float, acceleration: float, jerk: float, minimum_duration: float | None = None
+) -> PathProfile:
     """Time-optimal s: 0 -> 1 with |ds/dt| <= velocity, |d2s| <= acceleration, |d3s| <= jerk.
 
     With ``minimum_duration`` [s] the move is stretched to last at least that long.
@@ -42,6 +44,8 @@ def rest_to_rest(velocity: float, acceleration: float, jerk: float, minimum_dura
         inp.minimum_duration = minimum_duration
     result = otg.calculate(inp, traj)
     if result not in (Result.Working, Result.Finished):
-        raise SolverError(f"Ruckig could not time a move ({result.name}; v={velocity:g}, a={acceleration:g}, j={jerk:g})")
+        raise SolverError(
+            f"Ruckig could not time a move ({result.name}; v={velocity:g}, a={acceleration:g}, j={jerk:g})"
+        )
     p, v, a, durations, jerks = ruckig_phases(traj.profiles[0][0])
     return PathProfile(float(traj.duration), durations, jerks, (p, v, a))
