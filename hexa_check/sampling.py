@@ -19,6 +19,7 @@ from hexa_check.kinematics.kernels import joint_derivatives_kernel
 from hexa_check.robot.model import Robot
 from hexa_check.timing.linear import MoveTiming, time_linear_move
 from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
+from hexa_check.timing.profile import PathProfile
 from hexa_check.trajectory.model import Step, Trajectory
 
 FloatArray = NDArray[np.float64]
@@ -44,7 +45,7 @@ class Piece:
     start_s: float
     duration_s: float
     path: LinearPath | SplinePath | HoldPath
-    profile: object | None  #: PathProfile of a linear move
+    profile: PathProfile | None  #: the path profile of a linear move
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,7 @@ class SampledTrajectory:
         with np.errstate(invalid="ignore"):
             fast = np.abs(self.joint_velocity) > lim.velocity * (1 + 1e-6)
             hard = np.abs(self.joint_acceleration) > lim.acceleration * (1 + 1e-3)
-        return (fast | hard).any(axis=1)
+        return np.asarray((fast | hard).any(axis=1), dtype=np.bool_)
 
 
 def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[LimitNote]]:
@@ -164,7 +165,8 @@ def _sample_piece(robot: Robot, piece: Piece, local_t: FloatArray) -> tuple[Floa
     if isinstance(piece.path, HoldPath):
         return piece.path.poses(local_t), np.zeros((n, 6)), np.zeros((n, 6))
     if isinstance(piece.path, LinearPath):
-        u, u_dot, u_ddot = piece.profile.evaluate(local_t)  # type: ignore[attr-defined]
+        assert piece.profile is not None  # every linear piece is timed
+        u, u_dot, u_ddot = piece.profile.evaluate(local_t)
         scale = max(piece.path.length_m, piece.path.angle_rad, 1e-9)
         du = min(POSE_STEP / scale, 1e-3)
     else:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -30,7 +32,8 @@ def torque_findings(
     result = actuator_torques(robot, np.where(finite[:, None], poses, robot.home_pose), times)
     summary = torque_summary(result)
     findings = []
-    for span in summary["over_limit_spans"]:  # type: ignore[union-attr]
+    spans: list[dict[str, Any]] = summary["over_limit_spans"]  # type: ignore[assignment]
+    for span in spans:
         start = int(np.searchsorted(times, span["start_s"]))
         end = int(np.searchsorted(times, span["end_s"]))
         peak = span["peak_abs"]

@@ -76,9 +76,9 @@ class RuckigStopper:
         traj = self.calculate(q, qd, qdd)
         duration = float(traj.duration)
         steps = int(np.floor(duration / period_s + 1e-9))
-        times = np.arange(steps + 1) * period_s
+        times = np.arange(steps + 1, dtype=np.float64) * period_s
         if duration - times[-1] > 1e-12:
-            times = np.append(times, duration)
+            times = np.append(times, duration).astype(np.float64)
         return StopPath(times, evaluate_profiles(traj, times), duration)
 
 

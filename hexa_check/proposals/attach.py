@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hexa_check.escape import escape
+from hexa_check.escape import EscapeResult, escape
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Trajectory, dump_trajectory_yaml
 from hexa_check.validation import TrajectoryResult, ValidationOptions
@@ -20,7 +20,7 @@ def attach(
 ) -> TrajectoryResult:
     """``result`` with an escape per finding and, with ``options.propose_dir``, proposals."""
     locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
-    escapes = []
+    escapes: list[EscapeResult | None] = []
     if options.escapes:
         for n, finding in enumerate(result.findings):
             if n >= MAX_ESCAPES:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 from collections.abc import Sequence
+from typing import Any
 
 from hexa_check.findings import CAUSE_TEXT
 from hexa_check.report.core import summary_line
@@ -55,13 +56,9 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
                 "  supervisor: " + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]
             )
         if result.torques is not None:
-            peaks = result.torques["max_abs"]  # type: ignore[index]
-            bands = result.torques["by_index"]  # type: ignore[index]
-            band_text = ", ".join(
-                f"{_band(b)}: {b['max_abs']:.1f}"
-                for b in bands
-                if b["max_abs"] is not None  # type: ignore[index]
-            )
+            torques: Any = result.torques
+            peaks, bands = torques["max_abs"], torques["by_index"]
+            band_text = ", ".join(f"{_band(b)}: {b['max_abs']:.1f}" for b in bands if b["max_abs"] is not None)
             console.print(
                 f"  torques: max |tau| {max(p for p in peaks if p is not None):.1f} N m; by I band {band_text} N m"
                 if any(p is not None for p in peaks)
