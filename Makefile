@@ -6,7 +6,7 @@ STAMP := $(VENV)/.installed
 FUZZ_SECONDS ?= 300
 
 .DEFAULT_GOAL := help
-.PHONY: help setup demo test bench lint fuzz mutation clean
+.PHONY: help setup browser demo test bench lint fuzz mutation clean
 
 help: ## Show this help
 	@grep -E '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  make %-8s %s\n", $$1, $$2}'
@@ -17,19 +17,22 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[test]"
 	@touch $(STAMP)
 
-setup: $(STAMP) ## Create .venv and install hexa-check with its test tools (and Chromium for the HTML tests)
-	@command -v chromium >/dev/null || (apt-get update && apt-get install -y chromium) \
+setup: $(STAMP) browser ## Create .venv, install hexa-check with its test tools, and Chromium for the HTML tests
+
+browser: ## Install Debian's Chromium when it is missing (the HTML report tests drive it)
+	@command -v chromium >/dev/null || (apt-get update -qq && apt-get install -y -qq chromium >/dev/null) \
 	 || echo "warning: could not install chromium (not root?); the browser tests will be skipped" >&2
 
 demo: $(STAMP) ## Validate the shipped example trajectories; reports in reports/
 	$(BIN)/hexa-check robot show --robot hexa
 	@$(BIN)/hexa-check inspect --pose 0 0 410 20 20 0 --units mm,deg; echo "  -> exit $$? (1: this pose is below the stop threshold)"
-	@$(BIN)/hexa-check validate trajectories/*.yaml; echo "  -> exit $$? (1: findings; the examples are unsafe on purpose but one)"
+	@$(BIN)/hexa-check validate trajectories/*.yaml --propose reports/proposals --html reports; \
+	 echo "  -> exit $$? (1: findings; the examples are unsafe on purpose but one)"
 	@$(BIN)/hexa-check validate trajectories/*.yaml --format json -o reports/validate.json; \
 	 $(BIN)/hexa-check validate trajectories/*.yaml --format junit -o reports/validate.junit.xml; \
-	 echo "reports written: reports/validate.json, reports/validate.junit.xml"
+	 echo "reports written: reports/index.html (open it in a browser), reports/validate.json, reports/validate.junit.xml, reports/proposals/"
 
-test: $(STAMP) ## Run the whole test suite
+test: $(STAMP) browser ## Run the whole test suite
 	$(BIN)/python -m pytest -q
 
 bench: $(STAMP) ## Benchmarks: index against the literal per-sample form, 10-minute validation
