@@ -18,6 +18,7 @@ from numba import njit
 from numpy.typing import NDArray
 
 from hexa_check.kinematics.kernels import _FAST, _inline
+from hexa_check.kinematics.threads import run_rows
 
 
 @_inline
@@ -102,5 +103,10 @@ def independent_stops(
     displacement = np.empty_like(v0)
     low = np.empty_like(v0)
     high = np.empty_like(v0)
-    stop_kernel(v0, a0, np.ascontiguousarray(a_max), np.ascontiguousarray(j_max), duration, displacement, low, high)
+    run_rows(
+        stop_kernel,
+        (v0, a0),
+        (np.ascontiguousarray(a_max), np.ascontiguousarray(j_max)),
+        (duration, displacement, low, high),
+    )
     return duration, displacement, low, high
