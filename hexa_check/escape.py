@@ -89,7 +89,7 @@ def escape(
     robot: Robot, start_pose: FloatArray, locks: tuple[str, ...] = (), rate_hz: float | None = None
 ) -> EscapeResult:
     """Escape from ``start_pose`` (at rest) until I >= the release threshold, then stop."""
-    from ruckig import ControlInterface, InputParameter, OutputParameter, Result, Ruckig
+    from ruckig import ControlInterface, InputParameter, OutputParameter, Result, Ruckig, RuckigError
 
     period = 1.0 / (rate_hz or robot.rate_hz)
     locked = np.array([axis in locks for axis in POSE_AXES])
@@ -138,7 +138,10 @@ def escape(
                 inp.target_velocity = (direction * scale).tolist()
         if braking:
             inp.target_velocity = [0.0] * 6
-        result = otg.update(inp, out)
+        try:
+            result = otg.update(inp, out)
+        except (ValueError, RuckigError) as exc:
+            return _result(False, f"Ruckig failed during the escape ({exc})", locks, times, poses, values, release)
         stopping = braking  # this update already aims at rest
         if result not in (Result.Working, Result.Finished):
             return _result(

@@ -41,6 +41,7 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
     text = read_text(path, "joint log")
     declared: str | None = None
     header: list[str] | None = None
+    header_line = 1
     time_scale = 1.0
     angle_scale: float | None = None
     rows: list[list[float]] = []
@@ -58,13 +59,21 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
             continue
         fields = [f for f in re.split(r"[,;\s]+", stripped) if f]
         if header is None:
+            header_line = number
             header, units = _header(fields, path, number)
             time_scale = TIME_UNITS_S[units[0] or "s"]
             column_unit = {u for u in units[1:] if u}
             if len(column_unit) > 1:
                 raise InputError("joint columns declare different units, expected one angle unit", path, number)
             if column_unit:
-                declared = declared or column_unit.pop()
+                column = column_unit.pop()
+                if declared and declared != column:
+                    raise InputError(
+                        f"units: the comment says {declared} but the columns say {column}, expected one angle unit",
+                        path,
+                        number,
+                    )
+                declared = column
             unit = declared or angle_unit
             if declared and angle_unit and declared != angle_unit:
                 raise InputError(f"the file declares {declared} but --units says {angle_unit}", path, number)
@@ -95,7 +104,7 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
     if header is None:
         raise InputError("empty joint log, expected a header t,q1,...,q6 and rows", path, 1)
     if len(rows) < 2:
-        raise InputError("expected at least two rows of samples", path, max(lines, default=1))
+        raise InputError("expected at least two rows of samples", path, max(lines, default=header_line))
     data = np.array(rows)
     assert angle_scale is not None
     return JointLog(str(path), data[:, 0].copy(), data[:, 1:] * angle_scale, np.array(lines))

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from hexa_check.errors import InputError
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics.inverse import LegLimits, leg_limits
 from hexa_check.kinematics.kernels import joint_derivatives_kernel
@@ -24,6 +25,7 @@ from hexa_check.trajectory.model import Step, Trajectory
 
 FloatArray = NDArray[np.float64]
 
+MAX_SAMPLES = 5_000_000  #: one validation holds at most this many samples (about 6 GB at the peak)
 POSE_STEP = 1e-5  #: finite-difference step along the path, in pose units [m or rad]
 TIME_STEP_S = 1e-4  #: finite-difference step of a samples segment [s]
 
@@ -83,8 +85,9 @@ class SampledTrajectory:
         """Samples whose joint velocity or acceleration exceed the motion limits, (N,)."""
         lim = self.robot.motion_limits
         with np.errstate(invalid="ignore"):
-            fast = np.abs(self.joint_velocity) > lim.velocity * (1 + 1e-6)
-            hard = np.abs(self.joint_acceleration) > lim.acceleration * (1 + 1e-3)
+            # written as "not within" so that NaN rates count as over the limits (fail closed)
+            fast = ~(np.abs(self.joint_velocity) <= lim.velocity * (1 + 1e-6))
+            hard = ~(np.abs(self.joint_acceleration) <= lim.acceleration * (1 + 1e-3))
         return np.asarray((fast | hard).any(axis=1), dtype=np.bool_)
 
 
@@ -102,7 +105,7 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
             # cycles repeat their moves: time each distinct move once
             key = (path.start.tobytes(), path.end.tobytes(), step.speed_mps, step.angular_speed_rps, step.duration_s)
             if key not in timings:
-                timings[key] = time_linear_move(robot, path, step)
+                timings[key] = time_linear_move(robot, path, step, trajectory.file)
             timing = timings[key]
             notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
             pieces.append(Piece(step, t, timing.profile.duration_s, path, timing.profile))
@@ -123,6 +126,15 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
     rate = rate_hz or trajectory.rate_hz or robot.rate_hz
     pieces, notes = time_steps(robot, trajectory)
     total = sum(p.duration_s for p in pieces)
+    if total * rate > MAX_SAMPLES:
+        limit_s = MAX_SAMPLES / rate
+        crossing = next(p for p in pieces if p.start_s + p.duration_s > limit_s)
+        raise InputError(
+            f"the programme lasts {total:.6g} s: {total * rate:.3g} samples at {rate:g} Hz, expected at most "
+            f"{MAX_SAMPLES:,} (split the programme or lower --rate)",
+            trajectory.file,
+            crossing.step.line,
+        )
     count = int(np.floor(total * rate + 1e-9)) + 1
     times = np.arange(count) / rate
     if total - times[-1] > 1e-9:

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from hexa_check.errors import HexaCheckError
+from hexa_check.errors import HexaCheckError, InputError
 from hexa_check.findings import Finding
 
 if TYPE_CHECKING:
@@ -38,6 +38,7 @@ class ValidationOptions:
     propose_dir: str | None = None  #: write an adjusted trajectory per unsafe input here
     locks: tuple[str, ...] | None = None  #: escape locks overriding the file's and the robot's
     inputs: tuple[str, ...] = ()  #: every input of the run (a proposal never overwrites one)
+    config: object | None = None  #: project configuration (thresholds override the robot's)
 
 
 @dataclass(frozen=True)
@@ -97,6 +98,10 @@ def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
     start = time.perf_counter()
     trajectory = load_trajectory(path)
     robot = load_robot(options.robot or trajectory.robot_path)
+    if options.config is not None:
+        from hexa_check.config import apply_thresholds
+
+        robot = apply_thresholds(robot, options.config)  # type: ignore[arg-type]
     result = validate_trajectory(robot, trajectory, options)
     seconds = {"load": time.perf_counter() - start - sum(result.seconds.values()), **result.seconds}
     result = replace(result, file=path, seconds=seconds)
@@ -121,7 +126,11 @@ def validate_trajectory(
     clock.append(time.perf_counter())
     model = options.stop_model or trajectory.stop_model or "independent"
     if model == "path":
-        raise HexaCheckError(f"{trajectory.file}: stop model 'path' is not available yet; use independent or phase")
+        raise InputError(
+            "stop model 'path' is not available yet, expected independent or phase",
+            trajectory.file,
+            trajectory.lines.get("stop_model"),
+        )
     braking = check_braking(samples, model, exhaustive=options.exhaustive)
     clock.append(time.perf_counter())
     threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)

@@ -83,22 +83,32 @@ def load_yaml_text(text: str, file: str) -> Any:
         line = mark.line + 1 if mark is not None else None
         problem = exc.problem or exc.context or "malformed YAML"
         raise InputError(f"malformed YAML: {problem}", file, line) from None
+    except yaml.reader.ReaderError as exc:  # a character YAML does not allow
+        line = text[: exc.position].count("\n") + 1
+        raise InputError(
+            f"{exc.reason} (character {exc.character!r}): control characters are not allowed in YAML", file, line
+        ) from None
     except yaml.YAMLError as exc:
         raise InputError(f"malformed YAML: {exc}", file) from None
     if node is None:
         raise InputError("empty document, expected a YAML mapping", file, 1)
-    size = _expanded_size(node, {})
+    size = _expanded_size(node, {}, file)
     if size > MAX_NODES:
         raise InputError(
             f"more than {MAX_NODES} YAML nodes once aliases are expanded (an alias bomb?), expected a bounded file",
             file,
             node.start_mark.line + 1,
         )
+    if not isinstance(node, yaml.MappingNode):
+        kind = "a list" if isinstance(node, yaml.SequenceNode) else f"the value {node.value!r}"
+        raise InputError(
+            f"expected a mapping (key: value lines) at the top of the file, got {kind}", file, node.start_mark.line + 1
+        )
     builder = _Builder(file, loader_cls(""))
     return builder.build(node, 0)
 
 
-def _expanded_size(node: Any, memo: dict[int, int], depth: int = 0) -> int:
+def _expanded_size(node: Any, memo: dict[int, int], file: str, depth: int = 0) -> int:
     """Node count of the document with every alias expanded, without expanding it (memoised)."""
     import yaml
 
@@ -106,12 +116,14 @@ def _expanded_size(node: Any, memo: dict[int, int], depth: int = 0) -> int:
     if key in memo:
         return memo[key]
     if depth > MAX_DEPTH:
-        raise InputError(f"nesting deeper than {MAX_DEPTH} levels", None, node.start_mark.line + 1)
+        raise InputError(f"nesting deeper than {MAX_DEPTH} levels", file, node.start_mark.line + 1)
     memo[key] = MAX_NODES + 1  # a node reached again while being counted: a cycle
     if isinstance(node, yaml.MappingNode):
-        total = 1 + sum(_expanded_size(k, memo, depth + 1) + _expanded_size(v, memo, depth + 1) for k, v in node.value)
+        total = 1 + sum(
+            _expanded_size(k, memo, file, depth + 1) + _expanded_size(v, memo, file, depth + 1) for k, v in node.value
+        )
     elif isinstance(node, yaml.SequenceNode):
-        total = 1 + sum(_expanded_size(item, memo, depth + 1) for item in node.value)
+        total = 1 + sum(_expanded_size(item, memo, file, depth + 1) for item in node.value)
     else:
         total = 1
     memo[key] = min(total, 10 * MAX_NODES)

@@ -59,13 +59,15 @@ class RuckigStopper:
 
     def calculate(self, q: FloatArray, qd: FloatArray, qdd: FloatArray) -> Any:
         """Ruckig's stop trajectory from joint state (q, qd, qdd) [rad, rad/s, rad/s^2]."""
+        from ruckig import RuckigError
+
         inp = self._inp
         inp.current_position = q.tolist()
         inp.current_velocity = qd.tolist()
         inp.current_acceleration = qdd.tolist()
         try:
             result = self._otg.calculate(inp, self._traj)
-        except ValueError as exc:  # a Result code the binding has no name for (e.g. -101)
+        except (ValueError, RuckigError) as exc:  # an unnamed Result code (e.g. -101), or an invalid input
             raise SolverError(f"Ruckig could not compute a stop ({exc}) from v={qd.round(4).tolist()}") from None
         if result not in self._working:
             raise SolverError(f"Ruckig could not compute a stop ({result.name}) from v={qd.round(4).tolist()}")

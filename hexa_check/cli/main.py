@@ -87,6 +87,11 @@ def cli() -> None:
     """
 
 
+def _shared(defaults: dict[str, Any]) -> dict[str, Any]:
+    """The configuration keys that simulate and replay share with validate."""
+    return {k: v for k, v in defaults.items() if k in ("fmt", "robot_ref", "rate_hz", "locks", "stop_model")}
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; return (and exit with) an :class:`ExitCode`."""
     code = run(argv)
@@ -96,7 +101,17 @@ def main(argv: list[str] | None = None) -> int:
 def run(argv: list[str] | None = None) -> int:
     """Run the command line and return the exit code without exiting (tests use this)."""
     try:
-        result: Any = cli.main(args=argv, prog_name="hexa-check", standalone_mode=False)
+        from hexa_check.config import config_defaults_for_validate, load_config
+
+        config = load_config()  # hexa-check.toml or [tool.hexa-check]; command-line options win
+        defaults = config_defaults_for_validate(config)
+        result: Any = cli.main(
+            args=argv,
+            prog_name="hexa-check",
+            standalone_mode=False,
+            default_map={"validate": defaults, "simulate": _shared(defaults), "replay": _shared(defaults)},
+            obj=config,
+        )
     except HexaCheckError as exc:  # "file:line: what is wrong, what was expected"
         click.echo(str(exc), err=True)
         return ExitCode.ERROR

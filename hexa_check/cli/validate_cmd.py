@@ -85,6 +85,7 @@ def validate(
         propose_dir=propose_dir,
         locks=lock_list or None,
         inputs=tuple(paths),
+        config=click.get_current_context().obj,
     )
     pages: list[str | None] | None = [None] * len(paths) if html_dir else None
     following = dict(zip(paths, [*paths[1:], ""], strict=True))  # the bar names the file in work

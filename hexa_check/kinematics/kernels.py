@@ -73,7 +73,7 @@ def _leg(i, pose, R, A, E1, E2, a, l, c, branch):  # type: ignore[no-untyped-def
     K = d0 * d0 + d1 * d1 + d2 * d2 + a[i] * a[i] - l[i] * l[i]
     h = math.sqrt(P * P + Q * Q)
     status = STATUS_OK
-    if not (h > 0.0 and abs(K) <= h):  # also catches NaN
+    if not (h > 0.0 and abs(K) <= h and h < math.inf):  # also catches NaN and overflow
         status = STATUS_UNREACHABLE
         h = 1.0
         K = 0.0

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hexa_check.errors import InputError, SolverError
 from hexa_check.kinematics.kernels import joints_kernel
 from hexa_check.robot.model import Robot
 from hexa_check.timing.path import LinearPath
@@ -24,6 +25,7 @@ from hexa_check.trajectory.model import Step
 GRID_STEP_M = 1e-3  #: path grid for the joint-derivative bounds: 1 mm ...
 GRID_STEP_RAD = np.radians(0.5)  #: ... or 0.5 deg, whichever is finer
 RESERVE = 0.8  #: share of the acceleration / jerk budget the cruise may use
+MAX_MOVE_S = 86_400.0  #: a move timed by its speed may last at most a day, as an explicit duration [s]
 
 
 @dataclass(frozen=True)
@@ -35,8 +37,8 @@ class MoveTiming:
     limit_messages: tuple[str, ...]  #: why the programme cannot be followed as written (empty: it can)
 
 
-def time_linear_move(robot: Robot, path: LinearPath, step: Step) -> MoveTiming:
-    """Time ``step`` (a linear move along ``path``) for ``robot``."""
+def time_linear_move(robot: Robot, path: LinearPath, step: Step, step_file: str | None = None) -> MoveTiming:
+    """Time ``step`` (a linear move along ``path``) for ``robot``; ``step_file`` names it in errors."""
     length, angle = path.length_m, path.angle_rad
     programmed = np.inf
     if step.speed_mps is not None and length > 0:
@@ -77,7 +79,17 @@ def time_linear_move(robot: Robot, path: LinearPath, step: Step) -> MoveTiming:
             f"(limit {np.degrees(lim.velocity[joint]):.0f} deg/s) or more acceleration than it has; "
             f"the robot can follow this path at {s_dot / programmed * 100:.0f}% of that speed"
         )
-    profile = rest_to_rest(s_dot, s_ddot, s_dddot, duration)
+    if 1.0 / s_dot > MAX_MOVE_S:
+        raise InputError(
+            f"this move would take {1.0 / s_dot:.3g} s at the programmed speed, expected at most {MAX_MOVE_S:.0f} s "
+            "(a speed in the wrong units?)",
+            step_file,
+            step.line,
+        )
+    try:
+        profile = rest_to_rest(s_dot, s_ddot, s_dddot, duration)
+    except SolverError as exc:
+        raise InputError(f"this move cannot be timed: {exc}", step_file, step.line) from None
     if duration is not None and profile.duration_s > duration * (1.0 + 1e-9) + 1e-9:
         messages.append(
             f"duration {duration:g} s is too short: within the joint limits this move takes {profile.duration_s:.3f} s"

@@ -34,7 +34,7 @@ def rest_to_rest(
 
     With ``minimum_duration`` [s] the move is stretched to last at least that long.
     """
-    from ruckig import InputParameter, Result, Ruckig, Trajectory
+    from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
 
     otg, inp, traj = Ruckig(1), InputParameter(1), Trajectory(1)
     inp.current_position, inp.current_velocity, inp.current_acceleration = [0.0], [0.0], [0.0]
@@ -42,7 +42,12 @@ def rest_to_rest(
     inp.max_velocity, inp.max_acceleration, inp.max_jerk = [velocity], [acceleration], [jerk]
     if minimum_duration is not None:
         inp.minimum_duration = minimum_duration
-    result = otg.calculate(inp, traj)
+    try:
+        result = otg.calculate(inp, traj)
+    except (ValueError, RuckigError) as exc:  # an unnamed Result code (e.g. -101), or an invalid input
+        raise SolverError(
+            f"Ruckig could not time a move ({exc}; v={velocity:g}, a={acceleration:g}, j={jerk:g})"
+        ) from None
     if result not in (Result.Working, Result.Finished):
         raise SolverError(
             f"Ruckig could not time a move ({result.name}; v={velocity:g}, a={acceleration:g}, j={jerk:g})"

@@ -1,5 +1,5 @@
-# malformed YAML: unclosed flow mapping
-# expect: 23: malformed YAML
+# malformed YAML: unclosed flow mapping (PyYAML notices it on the next line)
+# expect: 24: malformed YAML
 version: 1
 name: bad
 units: {length: m, angle: deg}

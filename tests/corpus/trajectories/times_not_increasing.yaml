@@ -1,5 +1,5 @@
 # sample times go back
-# expect: 10: expected strictly increasing times
+# expect: 9: expected strictly increasing times
 version: 1
 robot: hexa
 units: {length: mm, angle: deg}

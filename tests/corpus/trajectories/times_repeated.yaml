@@ -1,5 +1,5 @@
 # a sample time repeated
-# expect: 9: is not after the previous
+# expect: 8: is not after the previous
 version: 1
 robot: hexa
 units: {length: mm, angle: deg}

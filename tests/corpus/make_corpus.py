@@ -1,0 +1,489 @@
+"""Regenerate tests/corpus/: each text file starts with "# <what>" and "# expect: [FILE:]LINE: FRAGMENT".
+
+Run `.venv/bin/python tests/corpus/make_corpus.py` after editing the tables below; the corpus files are
+committed, so a test never depends on this script. Lines count the two header lines (bodies start on 3).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+root = Path(__file__).parent
+
+V, R, U, S, SEG = (
+    "version: 1",
+    "robot: hexa",
+    "units: {length: mm, angle: deg}",
+    "start: [0, 0, 420, 0, 0, 0]",
+    "segments:",
+)
+MOVE = "  - linear: {to: [10, 0, 420, 0, 0, 0], speed: 100}"
+
+
+def prog(*segments, head=(V, R, U, S, SEG), tail=()):
+    return "\n".join([*head, *segments, *tail])
+
+
+# name: (what, line or None, fragment, body)   -- body starts on line 3
+T = {
+    "malformed_unclosed_flow": (
+        "malformed YAML: a flow list never closed",
+        8,
+        "malformed YAML",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0, speed: 100}", "  - dwell: 1"),
+    ),
+    "malformed_tab_indent": ("malformed YAML: a tab used for indentation", 8, "malformed YAML", prog("\t- dwell: 1")),
+    "not_a_mapping": (
+        "a YAML list where the trajectory mapping belongs",
+        3,
+        "expected a mapping",
+        "- version: 1\n- robot: hexa",
+    ),
+    "scalar_document": ("a bare number as the whole document", 3, "expected a mapping", "42"),
+    "wrong_type_start": (
+        "start is a text, not six numbers",
+        6,
+        "start: expected a list of 6 numbers",
+        prog(MOVE, head=(V, R, U, "start: zero", SEG)),
+    ),
+    "wrong_type_units": (
+        "units is a text, not a mapping",
+        5,
+        "units: expected a mapping",
+        prog(MOVE, head=(V, R, "units: mm", S, SEG)),
+    ),
+    "wrong_type_segments": (
+        "segments is a mapping, not a list",
+        7,
+        "segments: expected a non-empty list",
+        "\n".join([V, R, U, S, "segments: {linear: {to: [10, 0, 420, 0, 0, 0], speed: 100}}"]),
+    ),
+    "wrong_type_bool_speed": (
+        "a boolean where the speed belongs",
+        8,
+        "expected a number, got a boolean",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], speed: true}"),
+    ),
+    "wrong_type_pose_length": (
+        "a pose with five numbers",
+        8,
+        "expected a list of 6 numbers, got 5 items",
+        prog("  - linear: {to: [10, 0, 420, 0, 0], speed: 100}"),
+    ),
+    "unknown_key_top": (
+        "misspelt top-level key",
+        7,
+        "did you mean 'segments'",
+        "\n".join([V, R, U, S, "segmets:", MOVE]),
+    ),
+    "unknown_key_linear": (
+        "misspelt speed",
+        8,
+        "did you mean 'speed'",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], sped: 100}"),
+    ),
+    "unknown_key_units": (
+        "misspelt length",
+        5,
+        "did you mean 'length'",
+        prog(MOVE, head=(V, R, "units: {lenght: mm, angle: deg}", S, SEG)),
+    ),
+    "unknown_segment_kind": ("misspelt segment kind", 8, "did you mean 'dwell'", prog("  - dwel: 1")),
+    "missing_version": ("no version key", 3, "missing key 'version'", "\n".join([R, U, S, SEG, MOVE])),
+    "missing_start": ("no start key", 3, "missing key 'start'", "\n".join([V, R, U, SEG, MOVE])),
+    "missing_to": ("a linear move without a target", 8, "missing key 'to'", prog("  - linear: {speed: 100}")),
+    "missing_timing": (
+        "a linear move without speed or duration",
+        8,
+        "no timing",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0]}"),
+    ),
+    "nan_start": (
+        "NaN in the start pose",
+        6,
+        "expected a finite number",
+        prog(MOVE, head=(V, R, U, "start: [0, 0, .nan, 0, 0, 0]", SEG)),
+    ),
+    "inf_target": (
+        "infinity in a target",
+        8,
+        "expected a finite number",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, .inf], duration: 1}"),
+    ),
+    "minus_inf_speed": (
+        "minus infinity as speed",
+        8,
+        "expected a finite number",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], speed: -.inf}"),
+    ),
+    "negative_speed": (
+        "negative speed",
+        8,
+        "expected a number > 0, got -5",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], speed: -5}"),
+    ),
+    "zero_duration": (
+        "zero duration",
+        8,
+        "expected a number > 0, got 0",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], duration: 0}"),
+    ),
+    "zero_dwell": ("zero dwell", 8, "expected a number > 0, got 0", prog("  - dwell: 0")),
+    "dwell_of_years": ("a dwell of ten years", 8, "expected a number <= 86400", prog("  - dwell: 3.2e+8")),
+    "rate_zero": ("controller rate 0", 9, "rate [Hz]: expected a number >= 1, got 0", prog(MOVE, tail=("rate: 0",))),
+    "rate_huge": (
+        "controller rate 1e9",
+        9,
+        "rate [Hz]: expected a number <= 100000",
+        prog(MOVE, tail=("rate: 1.0e+9",)),
+    ),
+    "rate_yaml11_text": (
+        "1e9 is text in YAML 1.1 (no dot): named as text, not taken as a number",
+        9,
+        "expected a number, got the text '1e9'",
+        prog(MOVE, tail=("rate: 1e9",)),
+    ),
+    "negative_margin": (
+        "negative index margin",
+        9,
+        "margin [mm]: expected a number >= 0",
+        prog(MOVE, tail=("margin: -1",)),
+    ),
+    "times_not_increasing": (
+        "sample times go back",
+        9,
+        "expected strictly increasing times",
+        prog(
+            "  - samples:",
+            "      times: [0, 0.5, 0.4]",
+            "      poses: [[0, 0, 420, 0, 0, 0], [1, 0, 420, 0, 0, 0], [2, 0, 420, 0, 0, 0]]",
+        ),
+    ),
+    "times_repeated": (
+        "a sample time repeated",
+        8,
+        "is not after the previous",
+        prog(
+            "  - samples: {times: [0, 0.1, 0.1], "
+            "poses: [[0, 0, 420, 0, 0, 0], [1, 0, 420, 0, 0, 0], [2, 0, 420, 0, 0, 0]]}"
+        ),
+    ),
+    "times_poses_count": (
+        "three times but two poses",
+        8,
+        "3 times but 2 poses",
+        prog("  - samples: {times: [0, 0.1, 0.2], poses: [[0, 0, 420, 0, 0, 0], [1, 0, 420, 0, 0, 0]]}"),
+    ),
+    "samples_jump": (
+        "first sample away from the current pose",
+        8,
+        "expected the first sample at the current pose",
+        prog("  - samples: {times: [0, 0.1], poses: [[50, 0, 420, 0, 0, 0], [51, 0, 420, 0, 0, 0]]}"),
+    ),
+    "samples_csv_bad_row": (
+        "a CSV samples file with a bad row: the error names the CSV file and its line",
+        "bad_rows.csv:5",
+        "pitch: expected a number, got 'x'",
+        prog("  - samples: {file: bad_rows.csv}"),
+    ),
+    "samples_csv_missing": (
+        "a samples CSV file that does not exist",
+        8,
+        "no such CSV file",
+        prog("  - samples: {file: nowhere.csv}"),
+    ),
+    "metres_under_mm": (
+        "poses in metres under units.length mm",
+        6,
+        "looks like metres",
+        prog(
+            "  - linear: {to: [0.01, 0, 0.42, 0, 0, 0], duration: 1}",
+            head=(V, R, U, "start: [0, 0, 0.42, 0, 0, 0]", SEG),
+        ),
+    ),
+    "mm_under_metres": (
+        "poses in millimetres under units.length m",
+        6,
+        "looks like millimetres",
+        prog(
+            "  - linear: {to: [10, 0, 420, 0, 0, 0], duration: 1}",
+            head=(V, R, "units: {length: m, angle: deg}", S, SEG),
+        ),
+    ),
+    "unknown_length_unit": (
+        "inch is no length unit",
+        5,
+        "units.length",
+        prog(MOVE, head=(V, R, "units: {length: inch, angle: deg}", S, SEG)),
+    ),
+    "unknown_robot": (
+        "a built-in robot that does not exist",
+        4,
+        "unknown robot 'hexa2'",
+        prog(MOVE, head=(V, "robot: hexa2", U, S, SEG)),
+    ),
+    "missing_robot_file": (
+        "a robot file that does not exist",
+        4,
+        "no such robot file",
+        prog(MOVE, head=(V, "robot: no_such_robot.yaml", U, S, SEG)),
+    ),
+    "bad_robot_file": (
+        "a robot file that is itself bad: the error names the robot file and its line",
+        "../robots/unknown_key.yaml:6",
+        "did you mean 'geometry'",
+        prog(MOVE, head=(V, "robot: ../robots/unknown_key.yaml", U, S, SEG)),
+    ),
+    "version_2": (
+        "a format version this hexa-check does not read",
+        3,
+        "version: expected 1",
+        prog(MOVE, head=("version: 2", R, U, S, SEG)),
+    ),
+    "duplicate_key": (
+        "start given twice",
+        7,
+        "duplicate key 'start' (first on line 6)",
+        "\n".join([V, R, U, S, "start: [0, 0, 430, 0, 0, 0]", SEG, MOVE]),
+    ),
+    "via_segment": (
+        "a via move (not in format 1)",
+        8,
+        "'via' moves are not supported",
+        prog("  - via: {to: [10, 0, 420, 0, 0, 0]}"),
+    ),
+    "two_kinds_in_one_item": (
+        "linear and dwell in one item",
+        9,
+        "two kinds in one item",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], speed: 100}", "    dwell: 1"),
+    ),
+    "zero_length_by_speed": (
+        "a move to where the robot already is, timed by speed",
+        8,
+        "zero length",
+        prog("  - linear: {to: [0, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
+    "lock_all_axes": (
+        "all six axes locked",
+        9,
+        "all six axes locked",
+        prog(MOVE, tail=("lock: [x, y, z, roll, pitch, yaw]",)),
+    ),
+    "lock_unknown_axis": ("an unknown lock axis", 9, "unknown axis 'height'", prog(MOVE, tail=("lock: [height]",))),
+    "merge_key": (
+        "YAML merge keys",
+        8,
+        "merge keys",
+        prog("  - linear: {<<: {speed: 100}, to: [10, 0, 420, 0, 0, 0]}"),
+    ),
+    "stop_model_unknown": (
+        "an unknown stop model",
+        9,
+        "stop_model: expected one of",
+        prog(MOVE, tail=("stop_model: fastest",)),
+    ),
+    "empty_segments": ("an empty segment list", 7, "got an empty list", "\n".join([V, R, U, S, "segments: []"])),
+    "not_utf8": ("Latin-1 text", 4, "not UTF-8", None),
+}
+
+J = "t,q1,q2,q3,q4,q5,q6"
+ROW0, ROW1 = "0.000,10,20,30,40,50,60", "0.001,10.1,20,30,40,50,60"
+L = {
+    "no_header": ("rows without a header", 4, "header: cannot read column", "\n".join(["# units: deg", ROW0, ROW1])),
+    "wrong_header": (
+        "a header with the wrong columns",
+        4,
+        "header: expected columns t,q1,q2,q3,q4,q5,q6",
+        "\n".join(["# units: deg", "t,a1,a2,a3,a4,a5,a6", ROW0, ROW1]),
+    ),
+    "short_row": (
+        "a row with six values",
+        6,
+        "expected 7 values",
+        "\n".join(["# units: deg", J, ROW0, "0.001,1,2,3,4,5"]),
+    ),
+    "text_value": (
+        "a word among the numbers",
+        6,
+        "expected numbers",
+        "\n".join(["# units: deg", J, ROW0, "0.001,1,2,3,4,5,six"]),
+    ),
+    "nan_value": (
+        "NaN joint angle",
+        6,
+        "expected finite numbers",
+        "\n".join(["# units: deg", J, ROW0, "0.001,nan,2,3,4,5,6"]),
+    ),
+    "inf_value": (
+        "infinite joint angle",
+        6,
+        "expected finite numbers",
+        "\n".join(["# units: deg", J, ROW0, "0.001,inf,2,3,4,5,6"]),
+    ),
+    "overflow_value": (
+        "a number too large for a double",
+        6,
+        "expected finite numbers",
+        "\n".join(["# units: deg", J, ROW0, "0.001,1e999,2,3,4,5,6"]),
+    ),
+    "time_goes_back": (
+        "time goes back",
+        7,
+        "does not increase",
+        "\n".join(["# units: deg", J, ROW0, ROW1, "0.0005,1,2,3,4,5,6"]),
+    ),
+    "time_repeated": ("time repeated", 6, "does not increase", "\n".join(["# units: deg", J, ROW0, ROW0])),
+    "no_unit": ("no angle unit anywhere", 4, "no angle unit", "\n".join(["# a log", J, ROW0, ROW1])),
+    "unknown_unit_comment": (
+        "grad is no angle unit",
+        3,
+        "not an angle unit",
+        "\n".join(["# units: grad", J, ROW0, ROW1]),
+    ),
+    "mixed_column_units": (
+        "deg and rad columns",
+        3,
+        "different units",
+        "\n".join(["t[s],q1[deg],q2[rad],q3[deg],q4[deg],q5[deg],q6[deg]", ROW0, ROW1]),
+    ),
+    "time_unit_hours": (
+        "time in hours",
+        3,
+        "time unit 'h'",
+        "\n".join(["t[h],q1[deg],q2[deg],q3[deg],q4[deg],q5[deg],q6[deg]", ROW0, ROW1]),
+    ),
+    "one_row": ("a single sample", 5, "at least two rows", "\n".join(["# units: deg", J, ROW0])),
+    "header_only": ("a header and no rows", 4, "at least two rows", "\n".join(["# units: deg", J])),
+    "comments_only": ("only comments", 1, "empty joint log", "\n".join(["# nothing", "# here"])),
+    "unit_comment_contradicts_columns": (
+        "'# units: rad' but the columns say deg",
+        4,
+        "units",
+        "\n".join(["# units: rad", "t[s],q1[deg],q2[deg],q3[deg],q4[deg],q5[deg],q6[deg]", ROW0, ROW1]),
+    ),
+}
+
+
+def write(folder, name, what, line, fragment, body, ext):
+    path = root / folder / f"{name}.{ext}"
+    where = "-" if line is None else line
+    path.write_text(f"# {what}\n# expect: {where}: {fragment}\n{body}\n", encoding="utf-8")
+
+
+for name, (what, line, frag, body) in T.items():
+    if body is None:
+        continue
+    write("trajectories", name, what, line, frag, body, "yaml")
+# not UTF-8: body written as Latin-1 bytes
+(root / "trajectories" / "not_utf8.yaml").write_bytes(
+    ("# Latin-1 text\n# expect: 4: not UTF-8\n" + prog(MOVE, head=(V, "name: caf\xe9", R, U, S, SEG)) + "\n").encode(
+        "latin-1"
+    )
+)
+(root / "trajectories" / "bad_rows.csv").write_text(
+    "# samples for samples_csv_bad_row.yaml (line 5 is bad)\nt,x,y,z,roll,pitch,yaw\n"
+    "0,0,0,420,0,0,0\n0.1,1,0,420,0,0,0\n0.2,2,0,420,0,x,0\n",
+    encoding="utf-8",
+)
+for name, (what, line, frag, body) in L.items():
+    write("joint_logs", name, what, line, frag, body, "csv")
+
+BASE = """version: 1
+name: bad
+units: {length: m, angle: deg}
+geometry:
+  paired_layout:
+    base_radius: 0.2
+    base_pair_spacing: 0.1
+    platform_radius: 0.1
+    platform_pair_spacing: 0.1
+    platform_rotation: 60
+    first_pair_angle: -90
+  arm_length: 0.3
+  rod_length: 0.4
+elbow_branch: -1
+home: [0, 0, 0.4, 0, 0, 0]
+limits:
+  active_joint: [-30, 100]
+  universal_cone: 70
+  spherical_cone: 70
+actuators:
+  motion: {velocity: 180, acceleration: 1800, jerk: 60000}
+  braking: {velocity: 180, acceleration: 3600, jerk: 120000}
+controller: {rate_hz: 1000}
+supervision:
+  stop_threshold: 0.029
+  release_threshold: 0.031""".splitlines()
+
+
+def robot(replace=None, drop=()):
+    """BASE with file line -> new text (file lines count the two header lines)."""
+    lines = list(BASE)
+    for file_line, text in (replace or {}).items():
+        lines[file_line - 3] = text
+    for file_line in sorted(drop, reverse=True):
+        del lines[file_line - 3]
+    return "\n".join(lines)
+
+
+RB = {
+    "valid": ("a valid robot file (the control case)", None, None, robot()),
+    "malformed": (
+        "malformed YAML: unclosed flow mapping (PyYAML notices it on the next line)",
+        24,
+        "malformed YAML",
+        robot({23: "  motion: {velocity: 180, acceleration: 1800, jerk: 60000"}),
+    ),
+    "unknown_key": ("misspelt geometry", 6, "did you mean 'geometry'", robot({6: "geometery:"})),
+    "missing_actuators": ("no actuators", 3, "missing key 'actuators'", robot(drop=(22, 23, 24))),
+    "nan_arm": ("NaN arm length", 14, "expected a finite number", robot({14: "  arm_length: .nan"})),
+    "inf_rod": ("infinite rod length", 15, "expected a finite number", robot({15: "  rod_length: .inf"})),
+    "negative_rod": ("negative rod length", 15, "expected a number > 0", robot({15: "  rod_length: -0.4"})),
+    "zero_velocity_limit": (
+        "zero velocity limit",
+        23,
+        "expected positive values",
+        robot({23: "  motion: {velocity: 0, acceleration: 1800, jerk: 60000}"}),
+    ),
+    "wrong_type_limit": (
+        "a text where a number belongs",
+        23,
+        "expected a number",
+        robot({23: "  motion: {velocity: fast, acceleration: 1800, jerk: 60000}"}),
+    ),
+    "elbow_branch_zero": ("elbow branch 0", 16, "elbow_branch: expected 1 or -1", robot({16: "elbow_branch: 0"})),
+    "limits_reversed": (
+        "active joint limits reversed",
+        19,
+        "expected min < max",
+        robot({19: "  active_joint: [100, -30]"}),
+    ),
+    "home_unreachable": (
+        "home pose out of reach",
+        17,
+        "home pose is not reachable",
+        robot({17: "home: [0, 0, 2.0, 0, 0, 0]"}),
+    ),
+    "release_below_stop": (
+        "release threshold under the stop threshold",
+        28,
+        "expected more than stop_threshold",
+        robot({28: "  release_threshold: 0.02"}),
+    ),
+    "inch_units": (
+        "inch is no length unit",
+        5,
+        "unknown length unit 'inch'",
+        robot({5: "units: {length: inch, angle: deg}"}),
+    ),
+    "rate_zero": ("controller rate 0", 25, "expected a number >= 1", robot({25: "controller: {rate_hz: 0}"})),
+    "version_2": ("robot format version 2", 3, "version: expected 1", robot({3: "version: 2"})),
+    "cone_zero": ("zero cone half-angle", 20, "cone half-angle", robot({20: "  universal_cone: 0"})),
+    "not_a_mapping": ("a list instead of the robot mapping", 3, "expected a mapping", "- version: 1\n- name: bad"),
+}
+for name, (what, line, frag, body) in RB.items():
+    if line is None and frag is None:
+        (root / "robots" / f"{name}.yaml").write_text(f"# {what}\n# expect: valid\n{body}\n", encoding="utf-8")
+        continue
+    write("robots", name, what, line, frag, body, "yaml")
