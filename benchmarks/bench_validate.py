@@ -16,17 +16,9 @@ from pathlib import Path
 
 import yaml
 
-CYCLE = [  # one pick-and-place cycle in mm/deg, about 4.6 s
-    {"linear": {"to": [-60, 40, 420, 0, 0, 0], "speed": 250}},
-    {"linear": {"to": [-60, 40, 500, 0, 0, 0], "speed": 120}},
-    {"dwell": 0.3},
-    {"linear": {"to": [-60, 40, 420, 0, 0, 0], "speed": 120}},
-    {"linear": {"to": [60, -30, 430, 0, 0, 30], "speed": 250, "angular_speed": 90}},
-    {"linear": {"to": [60, -30, 500, 0, 0, 30], "speed": 120}},
-    {"dwell": 0.3},
-    {"linear": {"to": [60, -30, 430, 0, 0, 30], "speed": 120}},
-    {"linear": {"to": [0, 0, 420, 0, 0, 0], "speed": 250, "angular_speed": 90}},
-]
+ROOT = Path(__file__).resolve().parents[1]
+#: one pick-and-place cycle (mm/deg, about 4.6 s): the segments of the shipped example
+CYCLE = yaml.safe_load((ROOT / "trajectories" / "pick_place_safe.yaml").read_text())["segments"]
 TARGET_S = 600.0
 
 

@@ -67,6 +67,15 @@ class Config:
         """(file, line) of ``key`` in the configuration file, for error messages."""
         return self.file, self.lines.get(key)
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Picklable (``--jobs`` sends the options to worker processes): the lines as a dict."""
+        values = {f: getattr(self, f) for f in self.__dataclass_fields__ if f != "lines"}
+        return (_rebuild, (values, dict(self.lines)))
+
+
+def _rebuild(values: dict[str, Any], lines: dict[str, int]) -> Config:
+    return Config(**values, lines=MappingProxyType(lines))
+
 
 # --- finding and reading ----------------------------------------------------------------------
 

@@ -29,17 +29,8 @@ ROOT = Path(__file__).resolve().parents[1]
 SHIPPED = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "trajectories").glob("*.yaml"))
 DATA = re.compile(r'<script type="application/json" id="hc-data">(.*?)</script>', re.S)
 
-CYCLE = [  # the 10-minute benchmark's pick-and-place cycle (benchmarks/bench_validate.py), mm/deg, 4.6 s
-    {"linear": {"to": [-60, 40, 420, 0, 0, 0], "speed": 250}},
-    {"linear": {"to": [-60, 40, 500, 0, 0, 0], "speed": 120}},
-    {"dwell": 0.3},
-    {"linear": {"to": [-60, 40, 420, 0, 0, 0], "speed": 120}},
-    {"linear": {"to": [60, -30, 430, 0, 0, 30], "speed": 250, "angular_speed": 90}},
-    {"linear": {"to": [60, -30, 500, 0, 0, 30], "speed": 120}},
-    {"dwell": 0.3},
-    {"linear": {"to": [60, -30, 430, 0, 0, 30], "speed": 120}},
-    {"linear": {"to": [0, 0, 420, 0, 0, 0], "speed": 250, "angular_speed": 90}},
-]
+#: the pick-and-place cycle of the shipped example (also the 10-minute benchmark's), mm/deg, 4.6 s
+CYCLE = yaml.safe_load((ROOT / "trajectories" / "pick_place_safe.yaml").read_text())["segments"]
 TILT = [  # into the singular region and back: one index finding each time
     {"linear": {"to": [0, 0, 430, 20, 20, 0], "speed": 50, "angular_speed": 30}},
     {"linear": {"to": [0, 0, 420, 0, 0, 0], "speed": 50, "angular_speed": 30}},
