@@ -63,7 +63,7 @@ def test_z_carries_a_large_part_of_the_gradient(robot) -> None:  # type: ignore[
     ("pose", "reason"),
     [
         (TILTED, "the gradient of I vanishes"),  # yaw = 0 is a symmetry: d I / d yaw = 0 there
-        (TILTED + [0.02, 0.01, 0, 0, 0, 0], "I stops rising"),  # a local maximum in yaw
+        ([*TILTED, 0.02, 0.01, 0, 0, 0, 0], "I stops rising"),  # a local maximum in yaw
     ],
 )
 def test_no_escape_names_the_lock_to_lift(robot, pose, reason) -> None:  # type: ignore[no-untyped-def]
@@ -77,12 +77,17 @@ def test_no_escape_names_the_lock_to_lift(robot, pose, reason) -> None:  # type:
 
 
 def test_escape_cli_json_and_exit_codes(capsys) -> None:  # type: ignore[no-untyped-def]
-    assert run(["escape", "--pose", "0", "0", "410", "20", "20", "0", "--units", "mm,deg", "--lock", "z", "--json"]) == 0
+    assert (
+        run(["escape", "--pose", "0", "0", "410", "20", "20", "0", "--units", "mm,deg", "--lock", "z", "--json"]) == 0
+    )
     data = json.loads(capsys.readouterr().out)
     assert set(data) >= {"duration_s", "final_pose", "final_index", "displacement", "path"}
     assert len(data["displacement"]) == 6 and data["displacement"][2] == 0.0
     assert data["final_index"] >= 0.031
-    assert run(["escape", "--pose", "0", "0", "410", "20", "20", "0", "--units", "mm,deg", "--lock", "x,y,z,roll,pitch"]) == 1
+    assert (
+        run(["escape", "--pose", "0", "0", "410", "20", "20", "0", "--units", "mm,deg", "--lock", "x,y,z,roll,pitch"])
+        == 1
+    )
 
 
 @pytest.fixture(scope="module")
@@ -92,12 +97,14 @@ def proposals(tmp_path_factory):  # type: ignore[no-untyped-def]
     shutil.copytree(ROOT / "trajectories", inputs)
     before = {p.name: p.read_bytes() for p in inputs.glob("*.yaml")}
     report = folder / "report.json"
-    code = run(["validate", str(inputs / "*.yaml"), "--propose", str(folder / "out"), "--format", "json", "-o", str(report)])
+    code = run(
+        ["validate", str(inputs / "*.yaml"), "--propose", str(folder / "out"), "--format", "json", "-o", str(report)]
+    )
     return folder, code, json.loads(report.read_text()), before, inputs
 
 
 def test_every_proposed_file_revalidates_safe(proposals) -> None:  # type: ignore[no-untyped-def]
-    folder, code, report, before, inputs = proposals
+    folder, code, _report, before, inputs = proposals
     assert code == 1
     written = sorted((folder / "out").glob("*.yaml"))
     assert [p.name for p in written] == [

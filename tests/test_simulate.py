@@ -97,7 +97,7 @@ def test_sim_backend_is_a_backend() -> None:
 def _write_log(path: Path, times: np.ndarray, joints: np.ndarray, unit: str = "deg") -> None:
     scale = 180 / np.pi if unit == "deg" else 1.0
     rows = [f"# units: {unit}", "t,q1,q2,q3,q4,q5,q6"]
-    rows += [",".join(repr(float(v)) for v in (t, *(q * scale))) for t, q in zip(times, joints)]
+    rows += [",".join(repr(float(v)) for v in (t, *(q * scale))) for t, q in zip(times, joints, strict=False)]
     path.write_text("\n".join(rows) + "\n")
 
 
@@ -110,7 +110,7 @@ def test_replaying_a_joint_log_reproduces_validate(tmp_path, name: str) -> None:
     replayed = replay_file(str(log))
     assert replayed.status == validated.status
     assert [f.cause for f in replayed.findings] == [f.cause for f in validated.findings]
-    for a, b in zip(replayed.findings, validated.findings):
+    for a, b in zip(replayed.findings, validated.findings, strict=False):
         assert abs(a.start_s - b.start_s) <= 2e-3 and abs(a.end_s - b.end_s) <= 2e-3
         assert a.line >= 3  # a line of the log file
     assert np.nanmax(np.abs(replayed.sampled.poses - samples.poses)) < 1e-9
