@@ -63,7 +63,7 @@ def test_z_carries_a_large_part_of_the_gradient(robot) -> None:  # type: ignore[
     ("pose", "reason"),
     [
         (TILTED, "the gradient of I vanishes"),  # yaw = 0 is a symmetry: d I / d yaw = 0 there
-        ([*TILTED, 0.02, 0.01, 0, 0, 0, 0], "I stops rising"),  # a local maximum in yaw
+        (TILTED + np.array([0.02, 0.01, 0, 0, 0, 0]), "I stops rising"),  # a local maximum in yaw
     ],
 )
 def test_no_escape_names_the_lock_to_lift(robot, pose, reason) -> None:  # type: ignore[no-untyped-def]
