@@ -78,7 +78,7 @@ def check_braking(samples: SampledTrajectory, model: str = "independent", exhaus
     else:
         duration, end_joints, lowest, highest = _ruckig_ends(stopper, q, qd, qdd)
     travel = np.abs(end_joints - q).max(axis=1)
-    moving = np.asarray((qd != 0).any(axis=1) | (qdd != 0).any(axis=1), dtype=np.bool_)  # NaN counts as moving
+    moving = np.asarray((np.abs(qd) > 0).any(axis=1) | (np.abs(qdd) > 0).any(axis=1), dtype=np.bool_)
     # standstill poses: direct kinematics along the sequence of stop ends (warm-started, one
     # sequence per piece of the programme), starting from the trip sample's pose
     restart = np.ones(n, dtype=np.bool_)

@@ -21,6 +21,7 @@ from hexa_check.timing.constant_jerk import evaluate, ruckig_phases
 FloatArray = NDArray[np.float64]
 
 STOP_MODELS = ("independent", "phase")
+MAX_STOP_S = 10.0  #: a stop longer than this is not followed: the sample is unsafe (fail closed) [s]
 #: no velocity limit binds a stop: the robot already moves and only decelerates
 _STOP_VELOCITY_CAP = 1e3
 
@@ -77,6 +78,8 @@ class RuckigStopper:
         """The stop from (q, qd, qdd), sampled every ``period_s`` and at its end."""
         traj = self.calculate(q, qd, qdd)
         duration = float(traj.duration)
+        if duration > MAX_STOP_S:  # an absurd actuator state: no stop to follow, fail closed
+            raise SolverError(f"a stop from v={qd.round(4).tolist()} would take {duration:.3g} s")
         steps = int(np.floor(duration / period_s + 1e-9))
         times = np.arange(steps + 1, dtype=np.float64) * period_s
         if duration - times[-1] > 1e-12:
