@@ -39,7 +39,6 @@ class DirectSolution:
     poses: FloatArray  #: shape (N, 6) [m, rad]; NaN where not converged
     status: NDArray[np.int8]  #: DK_* per sample, shape (N,)
     residual_m: FloatArray  #: max leg-length residual at the solution, shape (N,) [m]
-    det_sign: FloatArray | None = None  #: sign of det of the pose Jacobian (assembly mode), (N,)
 
     @property
     def ok(self) -> NDArray[np.bool_]:
@@ -105,39 +104,3 @@ def direct_sequences(
         restart=restart,
     )
     return DirectSolution(poses, status, residual)
-
-
-def direct_from_guesses(
-    robot: Robot,
-    joints: NDArray[np.float64],
-    guesses: NDArray[np.float64],
-    reference_signs: NDArray[np.float64] | None = None,
-    tol_m: float = 1e-12,
-    max_iter: int = 30,
-    jump_m: float = 0.2,
-) -> DirectSolution:
-    """Direct kinematics of each row from its own guess, independently (no warm start).
-
-    A solution farther than ``jump_m`` from its guess, or whose det J sign differs from
-    ``reference_signs`` (when given, non-zero), is a branch jump.
-    """
-    from hexa_check.kinematics.direct_kernel import direct_rows_kernel
-
-    n = joints.shape[0]
-    poses = np.empty((n, 6))
-    status = np.empty(n, dtype=np.int8)
-    signs = np.zeros(n) if reference_signs is None else np.ascontiguousarray(reference_signs, dtype=np.float64)
-    out_sign = np.empty(n)
-    direct_rows_kernel(
-        np.ascontiguousarray(joints, dtype=np.float64),
-        np.ascontiguousarray(guesses, dtype=np.float64),
-        signs,
-        *robot.geometry,
-        tol_m,
-        max_iter,
-        jump_m,
-        poses,
-        status,
-        out_sign,
-    )
-    return DirectSolution(poses, status, np.full(n, np.nan), out_sign)
