@@ -66,11 +66,11 @@ def read_text(path: str | Path, what: str = "file") -> str:
 
 def load_yaml(path: str | Path, what: str = "YAML file") -> Any:
     """Load one YAML document from ``path`` into located dicts and lists."""
-    return load_yaml_text(read_text(path, what), str(path))
+    return load_yaml_text(read_text(path, what), str(path), what)
 
 
-def load_yaml_text(text: str, file: str) -> Any:
-    """Load one YAML document from ``text``; ``file`` names it in errors."""
+def load_yaml_text(text: str, file: str, what: str = "YAML file") -> Any:
+    """Load one YAML document from ``text``; ``file`` names it in errors, ``what`` says what it should be."""
     import yaml
 
     loader_cls = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -102,7 +102,9 @@ def load_yaml_text(text: str, file: str) -> Any:
     if not isinstance(node, yaml.MappingNode):
         kind = "a list" if isinstance(node, yaml.SequenceNode) else f"the value {node.value!r}"
         raise InputError(
-            f"expected a mapping (key: value lines) at the top of the file, got {kind}", file, node.start_mark.line + 1
+            f"{what}: expected a mapping, got {kind} (the top level must be key: value lines)",
+            file,
+            node.start_mark.line + 1,
         )
     builder = _Builder(file, loader_cls(""))
     return builder.build(node, 0)

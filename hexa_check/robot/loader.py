@@ -39,7 +39,7 @@ def load_robot(name_or_path: str | Path) -> Robot:
         return _CACHE[key]
     if key in BUILTIN_ROBOTS:
         text = resources.files("hexa_check.robot.builtin").joinpath(f"{key}.yaml").read_text("utf-8")
-        robot = parse_robot(load_yaml_text(text, f"builtin:{key}"), f"builtin:{key}")
+        robot = parse_robot(load_yaml_text(text, f"builtin:{key}", "robot file"), f"builtin:{key}")
     else:
         path = Path(key)
         if not path.exists() and not key.endswith((".yaml", ".yml")) and "/" not in key:
