@@ -15,6 +15,7 @@ $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e ".[test]"
+	@$(BIN)/python -m compileall -q hexa_check >/dev/null  # byte-code once: the shell may forbid writing it at import
 	@touch $(STAMP)
 
 setup: $(STAMP) browser ## Create .venv, install hexa-check with its test tools, and Chromium for the HTML tests
@@ -36,6 +37,7 @@ test: $(STAMP) browser ## Run the whole test suite
 	$(BIN)/python -m pytest -q
 
 bench: $(STAMP) ## Benchmarks: index against the literal per-sample form, 10-minute validation
+	@$(BIN)/python -m compileall -q hexa_check >/dev/null
 	$(BIN)/python benchmarks/bench_index.py
 	$(BIN)/python benchmarks/bench_validate.py
 

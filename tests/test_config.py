@@ -265,6 +265,8 @@ def test_click_default_map_wiring_and_command_line_override(project: Path) -> No
     )  # fmt: skip
     plain = validate.make_context("validate", ["a.yaml"]).params
     assert (plain["fmt"], plain["rate_hz"], plain["exhaustive"]) == ("terminal", None, False)
+    screened = validate.make_context("validate", ["a.yaml", "--screened"], default_map=defaults).params
+    assert screened["exhaustive"] is False  # the command line turns the configuration's `exhaustive = true` off
 
 
 def test_group_level_default_map(project: Path) -> None:

@@ -34,7 +34,11 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
     default=None,
     help="How the actuators brake: each as fast as it can (independent, default) or synchronised (phase).",
 )
-@click.option("--exhaustive", is_flag=True, help="Follow every stop cycle by cycle (no screen; slower).")
+@click.option(
+    "--exhaustive/--screened",
+    default=False,
+    help="Follow every stop cycle by cycle (no screen; slower). --screened (default) overrides `exhaustive = true` in the configuration.",
+)
 @click.option(
     "--propose",
     "propose_dir",
