@@ -18,6 +18,7 @@ from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics.inverse import LegLimits, leg_limits
 from hexa_check.kinematics.kernels import joint_derivatives_kernel
 from hexa_check.robot.model import Robot
+from hexa_check.timing.blend import BlendedPath, blend_pieces
 from hexa_check.timing.linear import MoveTiming, time_linear_move
 from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
 from hexa_check.timing.profile import PathProfile
@@ -46,8 +47,8 @@ class Piece:
     step: Step
     start_s: float
     duration_s: float
-    path: LinearPath | SplinePath | HoldPath
-    profile: PathProfile | None  #: the path profile of a linear move
+    path: LinearPath | SplinePath | HoldPath | BlendedPath  #: a blended move's window of its chain
+    profile: PathProfile | None  #: the path profile of a linear move (rest to rest)
 
 
 @dataclass(frozen=True)
@@ -92,7 +93,7 @@ class SampledTrajectory:
 
 
 def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[LimitNote]]:
-    """Time every step in order; each starts at rest where the one before ended."""
+    """Time every step in order; each starts where the one before ended, at rest unless that one blends."""
     pieces: list[Piece] = []
     notes: list[LimitNote] = []
     pose = np.asarray(trajectory.start, dtype=float)
@@ -118,6 +119,8 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
             pieces.append(Piece(step, t, float(step.times_s[-1] - step.times_s[0]), spline, None))
         t += pieces[-1].duration_s
         pose = np.asarray(step.end_pose(pose), dtype=float)
+    if any(step.blend_m for step in trajectory.steps):
+        pieces = blend_pieces(pieces, trajectory)
     return pieces, notes
 
 

@@ -37,7 +37,8 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
 @click.option(
     "--exhaustive/--screened",
     default=False,
-    help="Follow every stop cycle by cycle (no screen; slower). --screened (default) overrides `exhaustive = true` in the configuration.",
+    help="Follow every stop cycle by cycle (no screen; slower). --screened (default) overrides "
+    "`exhaustive = true` in the configuration.",
 )
 @click.option(
     "--propose",

@@ -57,8 +57,12 @@ def find_reshape(robot: Robot, samples: SampledTrajectory, index: int, margin_m:
     piece = samples.pieces[index]
     step = piece.step
     path = piece.path
-    if step.kind != "linear" or not isinstance(path, LinearPath):
+    if step.kind != "linear":
         return Reshape(None, np.zeros(6), np.nan, f"line {step.line}: only linear steps can be reshaped")
+    if not isinstance(path, LinearPath):  # one window of a blended chain
+        return Reshape(
+            None, np.zeros(6), np.nan, f"line {step.line}: blended moves are not reshaped; remove the blend to get one"
+        )
     target = robot.release_threshold_m + margin_m
     s = np.linspace(0.0, 1.0, GRID)
     base = path.poses(s)

@@ -1,8 +1,9 @@
 """The smallest speed reduction that makes every stop from a step safe.
 
-Steps start and end at rest, so a step can be checked on its own: a one-step trajectory from
-the pose the step starts at. The speed factor is found by bisection (largest factor whose
-step validates safe), then the whole adjusted trajectory is validated again.
+Steps start and end at rest (blends aside, see ``alone``), so a step can be checked on its
+own: a one-step trajectory from the pose the step starts at. The speed factor is found by
+bisection (largest factor whose step validates safe), then the whole adjusted trajectory is
+validated again.
 """
 
 from __future__ import annotations
@@ -53,8 +54,12 @@ def scaled_step(step: Step, factor: float) -> Step:
 
 
 def alone(trajectory: Trajectory, step: Step, start: np.ndarray) -> Trajectory:
-    """A trajectory holding only ``step``, from ``start``."""
-    return replace(trajectory, start=start, steps=(replace(step, index=0),))
+    """A trajectory holding only ``step``, from ``start``, ending at rest (its blend, if any, left out).
+
+    A blended step is so checked as if it stopped at its target; the whole adjusted trajectory,
+    blends included, is validated again before it is proposed.
+    """
+    return replace(trajectory, start=start, steps=(replace(step, index=0, blend_m=None),))
 
 
 def find_slowdown(robot: Robot, trajectory: Trajectory, index: int, stop_model: str | None = None) -> Slowdown | None:

@@ -92,7 +92,11 @@ def _defs() -> dict[str, Any]:
                     "additionalProperties": False,
                 },
                 "name": _text("Label of the move, used in reports."),
-                "blend": _number("Corner radius towards the next segment [file length unit].", minimum=0),
+                "blend": _number(
+                    "Round the corner into the next linear move: it starts when this one is this far from "
+                    "its target and the two motions add up [file length unit]; at most half of either move.",
+                    minimum=0,
+                ),
             },
             "required": ["to"],
             "additionalProperties": False,
