@@ -9,6 +9,7 @@ from numpy.typing import NDArray
 
 from hexa_check.braking.check import BrakingResult
 from hexa_check.kinematics import kernels
+from hexa_check.runs import true_runs
 from hexa_check.sampling import SampledTrajectory
 
 FloatArray = NDArray[np.float64]
@@ -72,7 +73,7 @@ def find_segments(samples: SampledTrajectory, braking: BrakingResult, threshold_
     unsafe = np.zeros(samples.times.size, dtype=bool)
     for mask in flags.values():
         unsafe |= mask
-    findings = [_finding(samples, braking, flags, threshold_m, start, end) for start, end in _runs(unsafe)]
+    findings = [_finding(samples, braking, flags, threshold_m, a, b - 1) for a, b in true_runs(unsafe)]
     findings.extend(_timing_findings(samples, braking, threshold_m))
     return sorted(findings, key=lambda f: (f.start_s, CAUSES.index(f.cause)))
 
@@ -85,13 +86,6 @@ def responsible_step(samples: SampledTrajectory, sample: int) -> int:
     while k > 0 and (pieces[k].step.kind == "dwell" or samples.times[sample] - pieces[k].start_s < samples.period_s):
         k -= 1
     return k
-
-
-def _runs(mask: NDArray[np.bool_]) -> list[tuple[int, int]]:
-    """(first, last) sample of each maximal run of True."""
-    padded = np.concatenate([[False], mask, [False]]).astype(np.int8)
-    edges = np.flatnonzero(np.diff(padded))
-    return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2], strict=False)]
 
 
 def _finding(

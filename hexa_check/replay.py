@@ -22,7 +22,7 @@ from hexa_check.sampling import Piece, SampledTrajectory
 from hexa_check.timing.path import SplinePath
 from hexa_check.trajectory.model import Step, Trajectory, frozen_array
 from hexa_check.units import SI
-from hexa_check.validation import TrajectoryResult, ValidationOptions, lowest_index
+from hexa_check.validation import TrajectoryResult, ValidationOptions, checked_result
 
 
 def samples_from_log(
@@ -107,21 +107,16 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
 
     torques, torque_list = torque_findings(robot, samples.times, samples.poses, log.lines, threshold)
     findings.extend(torque_list)
-    index_min, index_min_s = lowest_index(samples.index, samples.times)
-    return TrajectoryResult(
-        file=path,
-        status="unsafe" if findings else "safe",
-        name="joint log",
-        robot=robot.name,
-        samples=int(samples.times.size),
-        rate_hz=samples.rate_hz,
-        duration_s=samples.duration_s,
-        index_min=index_min,
-        index_min_s=index_min_s,
-        stop_threshold_m=threshold,
-        release_threshold_m=robot.release_threshold_m,
+    return checked_result(
+        path,
+        "joint log",
+        robot,
+        samples.times,
+        samples.index,
+        samples.rate_hz,
+        threshold,
+        tuple(findings),
         stop_model=options.stop_model or "independent",
-        findings=tuple(findings),
         seconds={"sample": sampled_at - start, "braking": braked_at - sampled_at},
         sampled=samples,
         braking=braking,

@@ -11,7 +11,7 @@ from hexa_check.findings import Finding
 from hexa_check.robot.model import Robot
 from hexa_check.supervisor import Supervisor
 from hexa_check.trajectory.model import Trajectory
-from hexa_check.validation import TrajectoryResult, ValidationOptions, lowest_index
+from hexa_check.validation import TrajectoryResult, ValidationOptions, checked_result
 
 
 def simulate_trajectory(
@@ -64,21 +64,16 @@ def simulate_trajectory(
     lines = _lines_of_cycles(samples, log["t"], run.trip_sample)
     torques, torque_list = torque_findings(robot, log["t"], log["pose"], lines, threshold)
     findings = findings + tuple(torque_list)
-    index_min, index_min_s = lowest_index(log["index"], log["t"])
-    result = TrajectoryResult(
-        file=trajectory.file,
-        status="unsafe" if run.tripped else "safe",
-        name=trajectory.name,
-        robot=robot.name,
-        samples=int(log["t"].size),
-        rate_hz=samples.rate_hz,
-        duration_s=float(log["t"][-1]) if log["t"].size else 0.0,
-        index_min=index_min,
-        index_min_s=index_min_s,
-        stop_threshold_m=threshold,
-        release_threshold_m=robot.release_threshold_m,
+    result = checked_result(
+        trajectory.file,
+        trajectory.name,
+        robot,
+        log["t"],
+        log["index"],
+        samples.rate_hz,
+        threshold,
+        findings,
         stop_model="independent",
-        findings=findings,
         escapes=(run.escape,) if findings else (),
         sampled=samples,
         events=run.events,

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -73,6 +73,40 @@ class TrajectoryResult:
     braking: BrakingResult | None = field(default=None, repr=False, compare=False)
 
 
+def checked_result(
+    file: str,
+    name: str,
+    robot: Robot,
+    times: np.ndarray,
+    index: np.ndarray,
+    rate_hz: float,
+    threshold_m: float,
+    findings: tuple[Finding, ...],
+    **details: Any,
+) -> TrajectoryResult:
+    """The verdict on a checked trajectory: unsafe with any finding, with the summary every command reports.
+
+    ``times`` [s] and ``index`` [m] are what was checked (samples, or the simulated cycles);
+    ``details`` are the remaining :class:`TrajectoryResult` fields.
+    """
+    index_min, index_min_s = lowest_index(index, times)
+    return TrajectoryResult(
+        file=file,
+        status="unsafe" if findings else "safe",
+        name=name,
+        robot=robot.name,
+        samples=int(times.size),
+        rate_hz=rate_hz,
+        duration_s=float(times[-1]) if times.size else 0.0,
+        index_min=index_min,
+        index_min_s=index_min_s,
+        stop_threshold_m=threshold_m,
+        release_threshold_m=robot.release_threshold_m,
+        findings=findings,
+        **details,
+    )
+
+
 def lowest_index(index: np.ndarray, times: np.ndarray) -> tuple[float | None, float | None]:
     """The lowest finite I [m] and its time [s] (None, None when no sample is evaluable)."""
     if not np.isfinite(index).any():
@@ -135,21 +169,16 @@ def validate_trajectory(
     clock.append(time.perf_counter())
     threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
     findings = tuple(find_segments(samples, braking, threshold))
-    index_min, index_min_s = lowest_index(samples.index, samples.times)
-    return TrajectoryResult(
-        file=trajectory.file,
-        status="unsafe" if findings else "safe",
-        name=trajectory.name,
-        robot=robot.name,
-        samples=int(samples.times.size),
-        rate_hz=samples.rate_hz,
-        duration_s=samples.duration_s,
-        index_min=index_min,
-        index_min_s=index_min_s,
-        stop_threshold_m=threshold,
-        release_threshold_m=robot.release_threshold_m,
+    return checked_result(
+        trajectory.file,
+        trajectory.name,
+        robot,
+        samples.times,
+        samples.index,
+        samples.rate_hz,
+        threshold,
+        findings,
         stop_model=model,
-        findings=findings,
         seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1]},
         sampled=samples,
         braking=braking,

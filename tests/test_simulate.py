@@ -134,3 +134,19 @@ def test_replay_cli(tmp_path) -> None:  # type: ignore[no-untyped-def]
     _write_log(log, validated.sampled.times, validated.sampled.joints, unit="rad")
     assert run(["replay", str(log)]) == 0
     assert run(["replay", str(log), "--units", "deg"]) == 2  # the file says rad
+
+
+def test_a_torque_finding_makes_a_simulated_run_unsafe(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    """No trip, but the motors cannot deliver the torque: the run is unsafe (exit 1), as in replay."""
+    weak = tmp_path / "weak.yaml"
+    text = (ROOT / "hexa_check" / "robot" / "builtin" / "hexa.yaml").read_text()
+    assert "  torque: 30\n" in text
+    weak.write_text(text.replace("  torque: 30\n", "  torque: 1\n"))
+    programme = tmp_path / "cycle.yaml"
+    programme.write_text(Path(SAFE).read_text())
+    assert run(["simulate", str(programme), "--robot", str(weak), "--format", "json"]) == 1
+    report = json.loads(capsys.readouterr().out)["trajectories"][0]
+    assert report["status"] == "unsafe"
+    assert {s["cause"] for s in report["segments"]} == {"torque"}
+    assert not any(e["state"] == "stop" for e in report["events"])  # the supervisor never tripped
+    assert run(["simulate", str(programme), "--format", "json"]) == 0  # 30 N m motors: safe

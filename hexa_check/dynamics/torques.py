@@ -35,6 +35,7 @@ from hexa_check.kinematics import kernels
 from hexa_check.kinematics.inverse import solve_legs
 from hexa_check.kinematics.poses import as_pose_array
 from hexa_check.robot.model import Robot
+from hexa_check.runs import true_runs
 
 if TYPE_CHECKING:
     from hexa_check.sampling import SampledTrajectory
@@ -200,7 +201,7 @@ def torque_summary(result: TorqueResult, bands_m: tuple[float, ...] = (0.029, 0.
     evaluated = np.asarray(finite.any(axis=0), dtype=bool)
     spans = []
     for j in range(6):
-        for start, stop in _runs(result.over_limit[:, j]):
+        for start, stop in true_runs(result.over_limit[:, j]):
             values = absolute[start:stop, j][finite[start:stop, j]]
             spans.append(
                 {
@@ -233,10 +234,3 @@ def torque_summary(result: TorqueResult, bands_m: tuple[float, ...] = (0.029, 0.
         "unevaluable_samples": int((~result.valid).sum()),
         "by_index": by_index,
     }
-
-
-def _runs(mask: NDArray[np.bool_]) -> list[tuple[int, int]]:
-    """[start, stop) row ranges where ``mask`` is True."""
-    padded = np.concatenate([[False], mask, [False]]).astype(np.int8)
-    edges = np.flatnonzero(np.diff(padded))
-    return list(zip(edges[::2].tolist(), edges[1::2].tolist(), strict=True))
