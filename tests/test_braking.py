@@ -278,3 +278,31 @@ def test_constructed_set_passes_close_to_the_threshold(constructed) -> None:  # 
     causes = {name: [f.cause for f in full.findings] for name, (_, full) in constructed.items()}
     assert causes["approach_400"] == ["braking"]
     assert causes["z_skim_80"] == []
+
+
+@pytest.mark.parametrize("model", ["independent", "phase"])
+@pytest.mark.parametrize("exhaustive", [False, True])
+def test_chunked_check_equals_one_chunk(monkeypatch, model: str, exhaustive: bool) -> None:  # type: ignore[no-untyped-def]
+    """Chunks of 97 samples (stops followed 5 at a time) give the stops of one chunk for the whole programme."""
+    from hexa_check.braking import check
+    from hexa_check.sampling import sample_trajectory
+    from hexa_check.trajectory import load_trajectory
+
+    trajectory = load_trajectory(ROOT / "trajectories" / "braking_fast_approach.yaml")
+    samples = sample_trajectory(load_robot("hexa"), trajectory)
+    assert samples.times.size > 10 * 97
+    whole = check.check_braking(samples, model, exhaustive)
+    monkeypatch.setattr(check, "CHUNK_SAMPLES", 97)
+    monkeypatch.setattr(check, "FOLLOW_ROWS", 5)
+    parts = check.check_braking(samples, model, exhaustive)
+    np.testing.assert_array_equal(parts.reason, whole.reason)
+    np.testing.assert_array_equal(parts.evaluated, whole.evaluated)
+    # stops were followed in several parts of FOLLOW_ROWS, and (independent) some are unsafe
+    assert int((whole.evaluated & (whole.duration_s > 0)).sum()) > 3 * 5
+    assert (whole.reason != check.STOP_CLEAR).any() or model == "phase"
+    for name in ("duration_s", "end_joints", "index_min_time_s", "joint_travel_rad"):
+        np.testing.assert_array_equal(getattr(parts, name), getattr(whole, name), err_msg=name)
+    # standstill poses restart from the trip pose at a chunk edge: the same solution to the
+    # direct kinematics' tolerance
+    for name, tol in (("end_poses", 1e-9), ("end_index", 1e-9), ("index_min", 1e-9), ("distance_m", 1e-9)):
+        np.testing.assert_allclose(getattr(parts, name), getattr(whole, name), atol=tol, rtol=0, err_msg=name)

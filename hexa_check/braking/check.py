@@ -27,6 +27,8 @@ from hexa_check.sampling import SampledTrajectory
 FloatArray = NDArray[np.float64]
 
 END_TOLERANCE_M = 1e-10  #: leg-length residual of the standstill poses [m]
+CHUNK_SAMPLES = 65_536  #: samples checked at once (bounds the working memory)
+FOLLOW_ROWS = 2_048  #: stops followed cycle by cycle at once
 
 STOP_CLEAR = 0
 STOP_INDEX = 1  #: the index falls below the stop threshold during the stop
@@ -64,61 +66,109 @@ class BrakingResult:
 
 
 def check_braking(samples: SampledTrajectory, model: str = "independent", exhaustive: bool = False) -> BrakingResult:
-    """Stops from every sample of ``samples`` under the robot's braking limits."""
+    """Stops from every sample of ``samples`` under the robot's braking limits.
+
+    Samples are checked in chunks of ``CHUNK_SAMPLES`` (the stops of different samples are
+    independent), so the working memory stays bounded however long the programme is.
+    """
+    n = samples.times.size
+    out = _empty_result(model, n)
+    slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)
+    stopper = RuckigStopper(samples.robot.braking_limits, model)
+    for first in range(0, n, CHUNK_SAMPLES):
+        _check_chunk(samples, stopper, exhaustive, slope, out, slice(first, min(first + CHUNK_SAMPLES, n)))
+    return out
+
+
+def _empty_result(model: str, n: int) -> BrakingResult:
+    """A result with its (N,) and (N, 6) arrays allocated, to be filled chunk by chunk."""
+    return BrakingResult(
+        model=model,
+        duration_s=np.empty(n),
+        end_joints=np.empty((n, 6)),
+        end_poses=np.empty((n, 6)),
+        end_index=np.empty(n),
+        index_min=np.empty(n),
+        index_min_time_s=np.zeros(n),
+        evaluated=np.empty(n, dtype=np.bool_),
+        reason=np.full(n, STOP_CLEAR, dtype=np.int8),
+        distance_m=np.empty(n),
+        joint_travel_rad=np.empty(n),
+    )
+
+
+def _check_chunk(
+    samples: SampledTrajectory,
+    stopper: RuckigStopper,
+    exhaustive: bool,
+    slope: FloatArray,
+    out: BrakingResult,
+    rows: slice,
+) -> None:
+    """The stops from the samples ``rows``, written into ``out`` (in place)."""
     robot = samples.robot
     lim = robot.braking_limits
-    q, qd, qdd = samples.joints, samples.joint_velocity, samples.joint_acceleration
-    n = q.shape[0]
-    stopper = RuckigStopper(lim, model)
-    if model == "independent":
+    q, qd, qdd = samples.joints[rows], samples.joint_velocity[rows], samples.joint_acceleration[rows]
+    poses, index = samples.poses[rows], samples.index[rows]
+    if stopper.model == "independent":
         axis_duration, displacement, low, high = independent_stops(qd, qdd, lim.acceleration, lim.jerk)
         duration = axis_duration.max(axis=1)
         end_joints = q + displacement
         lowest, highest = q + low, q + high
+        del axis_duration, displacement, low, high
     else:
         duration, end_joints, lowest, highest = _ruckig_ends(stopper, q, qd, qdd)
-    travel = np.abs(end_joints - q).max(axis=1)
+    out.joint_travel_rad[rows] = np.abs(end_joints - q).max(axis=1)
     moving = np.asarray((np.abs(qd) > 0).any(axis=1) | (np.abs(qdd) > 0).any(axis=1), dtype=np.bool_)
-    # standstill poses: direct kinematics along the sequence of stop ends (warm-started, one
-    # sequence per piece of the programme), starting from the trip sample's pose
-    restart = np.ones(n, dtype=np.bool_)
-    restart[1:] = (samples.step_of_sample[1:] != samples.step_of_sample[:-1]) | ~moving[:-1]
-    ends = direct_sequences(robot, end_joints, samples.poses, restart, tol_m=END_TOLERANCE_M, jump_m=0.05)
-    end_poses = np.where(moving[:, None], ends.poses, samples.poses)
-    end_trusted = (ends.status == DK_OK) | ~moving
-    end_index, end_status = index_with_status(robot, end_poses)
-    end_passive_ok = passive_joints_inside(robot, end_poses)  # active joints: end_joints below
     lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
     with np.errstate(invalid="ignore"):
         excursion_ok = ((lowest >= lo) & (highest <= hi)).all(axis=1)
-    slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)
-    estimate = hermite_minimum(samples.index, slope, end_index, duration)
+    del lowest, highest
+    # a sample at rest stops where it is: its standstill pose and index are its own
+    end_poses, end_index, estimate = poses.copy(), index.copy(), index.copy()
+    screened_ok = np.ones(moving.size, dtype=np.bool_)  # read for moving samples only
+    mv = np.flatnonzero(moving)
+    if mv.size:
+        # standstill poses: direct kinematics along the sequence of stop ends (warm-started,
+        # one sequence per run of moving samples within a step), from the trip sample's pose
+        step = samples.step_of_sample[rows][mv]
+        restart = np.ones(mv.size, dtype=np.bool_)
+        restart[1:] = (step[1:] != step[:-1]) | (np.diff(mv) != 1)
+        ends = direct_sequences(robot, end_joints[mv], poses[mv], restart, tol_m=END_TOLERANCE_M, jump_m=0.05)
+        moving_index, moving_status = index_with_status(robot, ends.poses)
+        passive_ok = passive_joints_inside(robot, ends.poses)  # active joints: the excursion above
+        end_poses[mv], end_index[mv] = ends.poses, moving_index
+        screened_ok[mv] = (
+            (ends.status == DK_OK) & (moving_status == kernels.STATUS_OK) & passive_ok & excursion_ok[mv]
+        )
+        estimate[mv] = hermite_minimum(index[mv], slope[rows][mv], moving_index, duration[mv])
     threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
-    screened_ok = end_trusted & (end_status == kernels.STATUS_OK) & end_passive_ok & excursion_ok
-    full = moving & (exhaustive | needs_full_stop(estimate, samples.index, end_index, threshold) | ~screened_ok)
-    reason = np.full(n, STOP_CLEAR, dtype=np.int8)
-    index_min = np.where(moving, estimate, samples.index)
-    index_min_time = np.zeros(n)
-    still_bad = ~moving & ~np.isfinite(samples.index)
+    full = moving & (exhaustive | needs_full_stop(estimate, index, end_index, threshold) | ~screened_ok)
+    reason = out.reason[rows]  # views into ``out``: _follow_stops writes through them
+    index_min = out.index_min[rows]
+    index_min[:] = estimate
+    still_bad = ~moving & ~np.isfinite(index)
     reason[still_bad] = STOP_UNREACHABLE
-    reason[~moving & np.isfinite(samples.index) & (samples.index < threshold)] = STOP_INDEX
-    rows = np.flatnonzero(full)
-    if rows.size:
-        _follow_stops(samples, stopper, rows, threshold, index_min, index_min_time, reason, end_poses, end_index)
-    distance = np.linalg.norm(end_poses[:, :3] - samples.poses[:, :3], axis=1)
-    return BrakingResult(
-        model=model,
-        duration_s=np.where(moving, duration, 0.0),
-        end_joints=end_joints,
-        end_poses=end_poses,
-        end_index=end_index,
-        index_min=index_min,
-        index_min_time_s=index_min_time,
-        evaluated=full | ~moving,
-        reason=reason,
-        distance_m=distance,
-        joint_travel_rad=travel,
-    )
+    reason[~moving & np.isfinite(index) & (index < threshold)] = STOP_INDEX
+    out.end_poses[rows] = end_poses
+    out.end_index[rows] = end_index
+    out.end_joints[rows] = end_joints
+    followed = np.flatnonzero(full)
+    for part in range(0, followed.size, FOLLOW_ROWS):
+        _follow_stops(
+            samples,
+            stopper,
+            followed[part : part + FOLLOW_ROWS] + rows.start,
+            threshold,
+            out.index_min,
+            out.index_min_time_s,
+            out.reason,
+            out.end_poses,
+            out.end_index,
+        )
+    out.duration_s[rows] = np.where(moving, duration, 0.0)
+    out.evaluated[rows] = full | ~moving
+    out.distance_m[rows] = np.linalg.norm(out.end_poses[rows, :3] - poses[:, :3], axis=1)
 
 
 def _ruckig_ends(

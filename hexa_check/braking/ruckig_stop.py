@@ -43,6 +43,7 @@ class RuckigStopper:
 
         if model not in STOP_MODELS:
             raise ValueError(f"stop model {model!r}: expected one of {STOP_MODELS}")
+        self.model = model  #: "independent" or "phase"
         self._otg = Ruckig(6)
         self._inp = InputParameter(6)
         self._traj = Trajectory(6)
