@@ -17,6 +17,7 @@ from hexa_check.errors import InputError
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics.inverse import LegLimits, leg_limits
 from hexa_check.kinematics.kernels import joint_derivatives_kernel
+from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
 from hexa_check.timing.blend import BlendedPath, blend_pieces
 from hexa_check.timing.linear import MoveTiming, time_linear_move
@@ -144,15 +145,7 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
         times = np.append(times, total)
     starts = np.array([p.start_s for p in pieces])
     which = np.clip(np.searchsorted(starts, times, side="right") - 1, 0, len(pieces) - 1).astype(np.int32)
-    n = times.size
-    poses = np.empty((n, 6))
-    qd = np.zeros((n, 6))
-    qdd = np.zeros((n, 6))
-    bounds = np.searchsorted(which, np.arange(len(pieces) + 1))  # samples are in time order
-    for k, piece in enumerate(pieces):
-        rows = slice(bounds[k], bounds[k + 1])
-        if bounds[k + 1] > bounds[k]:
-            poses[rows], qd[rows], qdd[rows] = _sample_piece(robot, piece, times[rows] - piece.start_s)
+    poses, qd, qdd = _poses_and_joint_rates(robot, pieces, times, which)
     limits = leg_limits(robot, poses)
     index, status = index_with_status(robot, poses)
     step_of_sample = np.array([pieces[k].step.index for k in range(len(pieces))], dtype=np.int32)[which]
@@ -174,31 +167,47 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
     )
 
 
-def _sample_piece(robot: Robot, piece: Piece, local_t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Poses, joint velocities and accelerations of one piece at local times [s]."""
+def _poses_and_joint_rates(
+    robot: Robot, pieces: list[Piece], times: FloatArray, which: NDArray[np.int32]
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Poses (N, 6) [m, rad], joint velocities [rad/s] and accelerations [rad/s^2] at ``times``.
+
+    Each piece gives its poses at u and u -/+ du; the IK differences of all pieces then run in
+    one call (on several threads for long programmes).
+    """
+    n = times.size
+    poses, minus, plus = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6))
+    du, u_dot, u_ddot = np.ones(n), np.zeros(n), np.zeros(n)
+    held = np.zeros(n, dtype=np.bool_)
+    bounds = np.searchsorted(which, np.arange(len(pieces) + 1))  # samples are in time order
+    for k, piece in enumerate(pieces):
+        rows = slice(bounds[k], bounds[k + 1])
+        if bounds[k + 1] == bounds[k]:
+            continue
+        local_t = times[rows] - piece.start_s
+        if isinstance(piece.path, HoldPath):
+            poses[rows] = minus[rows] = plus[rows] = piece.path.poses(local_t)
+            held[rows] = True
+            continue
+        u, u_dot[rows], u_ddot[rows], du[rows] = _path_parameter(piece, local_t)
+        m = u.size
+        around = piece.path.poses(np.concatenate([u, u - du[rows], u + du[rows]]))
+        poses[rows], minus[rows], plus[rows] = around[:m], around[m : 2 * m], around[2 * m :]
+    first, second = np.empty((n, 6)), np.empty((n, 6))
+    run_rows(joint_derivatives_kernel, (minus, plus, poses, du), robot.geometry, (first, second))
+    del minus, plus
+    qd = first * u_dot[:, None]
+    qdd = second * (u_dot**2)[:, None] + first * u_ddot[:, None]
+    qd[held], qdd[held] = 0.0, 0.0  # a held pose does not move, reachable or not
+    return poses, qd, qdd
+
+
+def _path_parameter(piece: Piece, local_t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """u, du/dt, d2u/dt2 at local times [s] of a moving piece, and the difference step du per row."""
     n = local_t.size
-    if isinstance(piece.path, HoldPath):
-        return piece.path.poses(local_t), np.zeros((n, 6)), np.zeros((n, 6))
     if isinstance(piece.path, LinearPath):
         assert piece.profile is not None  # every linear piece is timed
         u, u_dot, u_ddot = piece.profile.evaluate(local_t)
         scale = max(piece.path.length_m, piece.path.angle_rad, 1e-9)
-        du = min(POSE_STEP / scale, 1e-3)
-    else:
-        u, u_dot, u_ddot = local_t, np.ones(n), np.zeros(n)
-        du = TIME_STEP_S
-    poses = piece.path.poses(u)
-    first = np.empty((n, 6))
-    second = np.empty((n, 6))
-    joint_derivatives_kernel(
-        np.ascontiguousarray(piece.path.poses(u - du)),
-        np.ascontiguousarray(piece.path.poses(u + du)),
-        np.ascontiguousarray(poses),
-        du,
-        *robot.geometry,
-        first,
-        second,
-    )
-    qd = first * u_dot[:, None]
-    qdd = second * (u_dot**2)[:, None] + first * u_ddot[:, None]
-    return poses, qd, qdd
+        return u, u_dot, u_ddot, np.full(n, min(POSE_STEP / scale, 1e-3))
+    return local_t, np.ones(n), np.zeros(n), np.full(n, TIME_STEP_S)

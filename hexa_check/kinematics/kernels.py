@@ -529,7 +529,7 @@ def limits_kernel(  # type: ignore[no-untyped-def]
 
 @_kernel
 def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, U, E1, E2, a, l, c, branch, out_first, out_second):  # type: ignore[no-untyped-def]
-    """dq/du and d2q/du2 (N, 6) by central differences of the IK at u - du, u, u + du.
+    """dq/du and d2q/du2 (N, 6) by central differences of the IK at u - du, u, u + du (du (N,)).
 
     Differences are taken on (cos q, sin q), which needs no atan2 and no angle wrapping:
     q' = c s' - s c' and q'' = c s'' - s c'' for a unit vector (c, s).
@@ -550,7 +550,8 @@ def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, U, E1, E2, a
                 out_first[n, i] = np.nan
                 out_second[n, i] = np.nan
                 continue
-            dc, ds = (cp - cm) / (2.0 * du), (sp - sm) / (2.0 * du)
-            ddc, dds = (cp - 2.0 * c0 + cm) / (du * du), (sp - 2.0 * s0 + sm) / (du * du)
+            h = du[n]
+            dc, ds = (cp - cm) / (2.0 * h), (sp - sm) / (2.0 * h)
+            ddc, dds = (cp - 2.0 * c0 + cm) / (h * h), (sp - 2.0 * s0 + sm) / (h * h)
             out_first[n, i] = c0 * ds - s0 * dc
             out_second[n, i] = c0 * dds - s0 * ddc

@@ -7,6 +7,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from hexa_check.timing.compiled import constant_jerk_kernel
+
 FloatArray = NDArray[np.float64]
 
 
@@ -26,17 +28,11 @@ def evaluate(
     for k, (t, j) in enumerate(zip(durations, jerks, strict=False)):
         p, v, a = p + v * t + a * t * t / 2 + j * t**3 / 6, v + a * t + j * t * t / 2, a + j * t
         state[k + 1] = p, v, a
-    phase = np.clip(np.searchsorted(starts, times, side="right") - 1, 0, durations.size)
-    tau = times - starts[phase]
-    jerk = np.append(jerks, 0.0)[phase]
-    sp, sv, sa = state[phase, 0], state[phase, 1], state[phase, 2]
-    last = phase == durations.size
-    sa = np.where(last, 0.0, sa)
-    return (
-        sp + sv * tau + sa * tau * tau / 2 + jerk * tau**3 / 6,
-        sv + sa * tau + jerk * tau * tau / 2,
-        sa + jerk * tau,
-    )
+    shape = np.shape(times)
+    flat = np.ascontiguousarray(times, dtype=np.float64).ravel()
+    out = np.empty((3, flat.size))
+    constant_jerk_kernel(flat, starts, state, jerks, out[0], out[1], out[2])
+    return out[0].reshape(shape), out[1].reshape(shape), out[2].reshape(shape)
 
 
 def ruckig_phases(profile: Any) -> tuple[float, float, float, FloatArray, FloatArray]:

@@ -13,7 +13,7 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.kinematics.rotation import matrix_to_rpy, rpy_to_matrix
+from hexa_check.kinematics.rotation import rpy_to_matrix
 
 FloatArray = NDArray[np.float64]
 
@@ -70,15 +70,17 @@ class LinearPath:
 
     def poses(self, s: FloatArray) -> FloatArray:
         """Poses (M, 6) at path parameters s (M,) (extrapolates outside [0, 1])."""
-        s = np.asarray(s, dtype=float)
-        position = self.start[:3] + s[:, None] * (self.end[:3] - self.start[:3])
-        rotvec = self.rotvec
-        if not rotvec.any():  # pure translation: the orientation stays
-            return np.concatenate([position, np.broadcast_to(self.start[3:], (s.size, 3))], axis=1)
-        R = rpy_to_matrix(self.start[3:]) @ _exp_so3(s[:, None] * rotvec)
-        rpy = matrix_to_rpy(R)
-        rpy = _unwrap_towards(rpy, self.start[3:])
-        return np.concatenate([position, rpy], axis=1)
+        from hexa_check.timing.compiled import linear_poses_kernel
+
+        s = np.ascontiguousarray(s, dtype=np.float64)
+        out = np.empty((s.size, 6))
+        linear_poses_kernel(s, self.start, self.end, self._start_matrix, self.rotvec, out)
+        return out
+
+    @cached_property
+    def _start_matrix(self) -> FloatArray:
+        """R at the start (3, 3)."""
+        return rpy_to_matrix(self.start[3:])
 
 
 def _unwrap_towards(rpy: FloatArray, reference: FloatArray) -> FloatArray:
