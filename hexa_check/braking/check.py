@@ -122,7 +122,7 @@ def _check_chunk(
     moving = np.asarray((np.abs(qd) > 0).any(axis=1) | (np.abs(qdd) > 0).any(axis=1), dtype=np.bool_)
     lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
     with np.errstate(invalid="ignore"):
-        excursion_ok = ((lowest >= lo) & (highest <= hi)).all(axis=1)
+        excursion_ok = np.asarray(((lowest >= lo) & (highest <= hi)).all(axis=1), dtype=np.bool_)
     del lowest, highest
     # a sample at rest stops where it is: its standstill pose and index are its own
     end_poses, end_index, estimate = poses.copy(), index.copy(), index.copy()

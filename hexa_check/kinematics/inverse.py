@@ -118,17 +118,11 @@ def leg_limits(robot: Robot, poses: ArrayLike) -> LegLimits:
 
 def passive_joints_inside(robot: Robot, poses: ArrayLike) -> NDArray[np.bool_]:
     """Reachable with every passive joint inside its cone (active joints not checked), (N,)."""
-    poses = as_pose_array(poses)
-    within = np.empty(poses.shape[0], dtype=np.bool_)
-    args = (
-        *robot.geometry,
-        np.ascontiguousarray(robot.universal_cone_axes),
-        float(np.cos(robot.universal_cone_half_angle)),
-        np.ascontiguousarray(robot.spherical_cone_axes),
-        float(np.cos(robot.spherical_cone_half_angle)),
-    )
-    run_rows(kernels.cones_kernel, (poses,), args, (within,))
-    return within
+    limits = leg_limits(robot, poses)
+    with np.errstate(invalid="ignore"):  # NaN cosines (unreachable) compare False
+        universal = (limits.universal_cos >= np.cos(robot.universal_cone_half_angle)).all(axis=1)
+        spherical = (limits.spherical_cos >= np.cos(robot.spherical_cone_half_angle)).all(axis=1)
+    return np.asarray(limits.reachable & universal & spherical, dtype=np.bool_)
 
 
 def solve_legs(robot: Robot, poses: ArrayLike) -> LegSolution:

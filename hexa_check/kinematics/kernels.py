@@ -415,26 +415,6 @@ def leg_kernel(poses, A, U, E1, E2, a, l, c, branch, out_q, out_elbows, out_join
             out_rods[n, :, :] = np.nan
 
 
-@_kernel
-def joints_kernel(poses, A, U, E1, E2, a, l, c, branch, out_q, out_status):  # type: ignore[no-untyped-def]
-    """Joint angles q (N, 6) [rad, in (-pi, pi]] only; NaN where unreachable."""
-    for n in range(poses.shape[0]):
-        pose = poses[n]
-        if not _pose_finite(pose):
-            out_status[n] = STATUS_NOT_FINITE
-            out_q[n, :] = np.nan
-            continue
-        R = _rotation(pose[3], pose[4], pose[5])
-        status = STATUS_OK
-        for i in range(6):
-            st, c0, c1, c2, s0, s1, s2, cq, sq = _leg(i, pose, R, A, E1, E2, a, l, c, branch)
-            status = max(status, st)
-            out_q[n, i] = math.atan2(sq, cq)
-        out_status[n] = status
-        if status == STATUS_UNREACHABLE:
-            out_q[n, :] = np.nan
-
-
 @_inline
 def _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes):  # type: ignore[no-untyped-def]
     """Cosines of rod i's angles from its universal-joint and spherical-joint cone axes.
@@ -457,26 +437,6 @@ def _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes):  # type:
         + (R[2] * s0 + R[5] * s1 + R[8] * s2) * s_axes[i, 2]
     )
     return uc, sc
-
-
-@_kernel
-def cones_kernel(poses, A, U, E1, E2, a, l, c, branch, u_axes, u_cos, s_axes, s_cos, out_within):  # type: ignore[no-untyped-def]
-    """Reachable (no leg singularity) with every passive joint inside its cone, (N,) bool.
-
-    The active joints are not checked here (callers that know q check them directly).
-    """
-    for n in range(poses.shape[0]):
-        pose = poses[n]
-        if not _pose_finite(pose):
-            out_within[n] = False
-            continue
-        R = _rotation(pose[3], pose[4], pose[5])
-        inside = True
-        for i in range(6):
-            st, c0, c1, c2, s0, s1, s2, cq, sq = _leg(i, pose, R, A, E1, E2, a, l, c, branch)
-            uc, sc = _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes)
-            inside = inside and st == STATUS_OK and uc >= u_cos and sc >= s_cos
-        out_within[n] = inside
 
 
 @_kernel

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hexa_check.errors import InputError, SolverError
-from hexa_check.kinematics.kernels import joints_kernel
+from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.robot.model import Robot
 from hexa_check.timing.path import LinearPath
 from hexa_check.timing.profile import PathProfile, rest_to_rest
@@ -50,9 +50,7 @@ def time_linear_move(robot: Robot, path: LinearPath, step: Step, step_file: str 
         return MoveTiming(rest_to_rest(2.0 / duration, 8.0 / duration**2, 64.0 / duration**3, duration), duration, ())
     n = int(np.clip(np.ceil(max(length / GRID_STEP_M, angle / GRID_STEP_RAD)), 50, 4000)) + 1
     s = np.linspace(0.0, 1.0, n)
-    q = np.empty((n, 6))
-    status = np.empty(n, dtype=np.int8)
-    joints_kernel(path.poses(s), *robot.geometry, q, status)
+    q = leg_limits(robot, path.poses(s)).joints
     messages: list[str] = []
     if not np.all(np.isfinite(q)):
         # unreachable on the way: time by the programme alone; sampling reports the poses
