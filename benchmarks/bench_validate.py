@@ -36,23 +36,28 @@ def programme(path: Path) -> None:
     path.write_text(yaml.safe_dump(doc, sort_keys=False))
 
 
+COLD_RUNS = 5  #: fresh processes timed; the machine's noise shows in the spread
+
+
 def main() -> None:
     exe = os.path.join(os.path.dirname(sys.executable), "hexa-check")
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "bench_10min.yaml"
         programme(path)
-        start = time.perf_counter()
-        proc = subprocess.run(
-            [exe, "validate", str(path), "--format", "json", "-o", str(Path(tmp) / "out.json")],
-            capture_output=True,
-            text=True,
-        )
-        wall = time.perf_counter() - start
+        walls = []
+        for _ in range(COLD_RUNS):
+            start = time.perf_counter()
+            proc = subprocess.run(
+                [exe, "validate", str(path), "--format", "json", "-o", str(Path(tmp) / "out.json")],
+                capture_output=True,
+                text=True,
+            )
+            walls.append(time.perf_counter() - start)
         peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
         import json
 
         report = json.loads((Path(tmp) / "out.json").read_text())["trajectories"][0]
-        # in-process: sampling the index alone versus sampling plus braking
+        # in-process: sampling the index alone versus sampling plus braking (best of three)
         from hexa_check.braking.check import check_braking
         from hexa_check.robot.loader import load_robot
         from hexa_check.sampling import sample_trajectory
@@ -60,23 +65,31 @@ def main() -> None:
 
         robot = load_robot("hexa")
         trajectory = load_trajectory(path)
-        sample_trajectory(robot, trajectory)  # warm
-        t0 = time.perf_counter()
-        samples = sample_trajectory(robot, trajectory)
-        t1 = time.perf_counter()
-        braking = check_braking(samples)
-        t2 = time.perf_counter()
+        sampling, braking_s = [], []
+        for _ in range(3):
+            t0 = time.perf_counter()
+            samples = sample_trajectory(robot, trajectory)
+            t1 = time.perf_counter()
+            braking = check_braking(samples)
+            t2 = time.perf_counter()
+            sampling.append(t1 - t0)
+            braking_s.append(t2 - t1)
+    sample_s, brake_s = min(sampling), min(braking_s)
+    walls.sort()
     print("hexa-check validate benchmark: 10-minute programme at 1 kHz")
     print(
         f"  programme          {report['duration_s']:.0f} s, {report['samples']} samples, "
         f"status {report['status']} (exit {proc.returncode})"
     )
-    print(f"  cold-start wall    {wall:6.2f} s        target <= 3 s")
+    print(
+        f"  cold-start wall    {walls[len(walls) // 2]:6.2f} s median of {COLD_RUNS} "
+        f"(min {walls[0]:.2f}, max {walls[-1]:.2f})   target <= 3 s"
+    )
     print(f"  peak RSS           {peak:6.0f} MiB      target <= 1024 MiB")
-    print(f"  sampling I alone   {t1 - t0:6.2f} s (warm)")
+    print(f"  sampling I alone   {sample_s:6.2f} s (warm, best of 3)")
     followed = int((braking.evaluated & (braking.duration_s > 0)).sum())
-    print(f"  braking check      {t2 - t1:6.2f} s (warm), {followed} stops followed cycle by cycle")
-    print(f"  braking overhead   {(t2 - t0) / (t1 - t0):6.2f}x sampling alone   target <= 3x")
+    print(f"  braking check      {brake_s:6.2f} s (warm, best of 3), {followed} stops followed cycle by cycle")
+    print(f"  braking overhead   {(sample_s + brake_s) / sample_s:6.2f}x sampling alone   target <= 3x")
 
 
 if __name__ == "__main__":
