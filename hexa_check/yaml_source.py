@@ -9,13 +9,21 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
 from hexa_check.errors import InputError
 
-MAX_FILE_BYTES = 64 * 1024 * 1024
+MAX_FILE_BYTES = 64 * 1024 * 1024  #: any input file (CSV sample files and joint logs)
+#: a YAML file: reading YAML costs about 4 us and 400 bytes of memory per node
+MAX_YAML_BYTES = 8 * 1024 * 1024
+_INT_TAG = "tag:yaml.org,2002:int"
+_FLOAT_TAG = "tag:yaml.org,2002:float"
+_NUMBER_TAGS = (_INT_TAG, _FLOAT_TAG)
+#: decimal integers without a leading zero (YAML 1.1 reads 017 as octal) and decimal floats
+_PLAIN_DECIMAL = re.compile(r"[-+]?(?:0|[1-9][0-9]*)|[-+]?[0-9]+\.[0-9]*(?:[eE][-+]?[0-9]+)?")
 MAX_NODES = 5_000_000
 MAX_DEPTH = 64
 
@@ -65,7 +73,17 @@ def read_text(path: str | Path, what: str = "file") -> str:
 
 
 def load_yaml(path: str | Path, what: str = "YAML file") -> Any:
-    """Load one YAML document from ``path`` into located dicts and lists."""
+    """Load one YAML document from ``path`` into located dicts and lists (at most MAX_YAML_BYTES)."""
+    try:
+        size = Path(path).stat().st_size
+    except OSError:
+        size = 0  # read_text says what is wrong with the path
+    if size > MAX_YAML_BYTES:
+        hint = " (long sample lists belong in a CSV file: samples: {file: poses.csv})" if "trajectory" in what else ""
+        raise InputError(
+            f"{what} is {size / 2**20:.1f} MiB of YAML, expected at most {MAX_YAML_BYTES // 2**20} MiB{hint}",
+            path,
+        )
     return load_yaml_text(read_text(path, what), str(path), what)
 
 
@@ -92,7 +110,8 @@ def load_yaml_text(text: str, file: str, what: str = "YAML file") -> Any:
         raise InputError(f"malformed YAML: {exc}", file) from None
     if node is None:
         raise InputError("empty document, expected a YAML mapping", file, 1)
-    size = _expanded_size(node, {}, file)
+    # aliases need anchors: without one, the builder's own count bounds the document
+    size = _expanded_size(node, {}, file) if "&" in text else 0
     if size > MAX_NODES:
         raise InputError(
             f"more than {MAX_NODES} YAML nodes once aliases are expanded (an alias bomb?), expected a bounded file",
@@ -176,6 +195,12 @@ class _Builder:
                 seq.append(self.build(item, depth + 1))
                 seq.item_lines.append(item.start_mark.line + 1)
             return seq
+        if node.tag in _NUMBER_TAGS and _PLAIN_DECIMAL.fullmatch(node.value):
+            # the common case, a decimal number: what PyYAML's constructor returns, 20x faster
+            try:
+                return int(node.value) if node.tag == _INT_TAG else float(node.value)
+            except ValueError:  # e.g. !!int 1.5: the constructor says what is wrong
+                pass
         try:
             return self.loader.construct_object(node, deep=True)
         except Exception as exc:  # a constructor error is a malformed scalar

@@ -257,7 +257,7 @@ def _make(kind: str, folder: Path, name: str) -> tuple[Path, int | None, str]:
         with path.open("wb") as handle:  # 70 MB, sparse: the size check must not read it
             handle.write(b"version: 1\n")
             handle.truncate(70 * 2**20)
-        return path, None, "expected at most 64 MiB"
+        return path, None, "expected at most 8 MiB" if name.endswith(".yaml") else "expected at most 64 MiB"
     if kind == "alias_bomb":
         path.write_text(_alias_bomb())
         return path, 1, "alias"
@@ -551,3 +551,18 @@ def test_path_stop_model_names_its_line(tmp_path: Path, capsys: pytest.CaptureFi
     captured = capsys.readouterr()
     assert code == ExitCode.ERROR
     _assert_one_located(captured.out + captured.err, path, 7, "stop model 'path'")
+
+
+def test_a_yaml_trajectory_over_8_mib_points_to_csv_samples(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """YAML costs about 4 us per node: 9 MiB is refused at once, with the way out (a CSV sample file)."""
+    path = tmp_path / "long.yaml"
+    with path.open("wb") as handle:  # sparse: the size check must not read it
+        handle.write(b"version: 1\n")
+        handle.truncate(9 * 2**20)
+    code, seconds = _run_timed(["validate", str(path)])
+    assert code == ExitCode.ERROR and seconds < QUICK_S
+    err = capsys.readouterr().err.strip()
+    assert err == (
+        f"{path}: trajectory file is 9.0 MiB of YAML, expected at most 8 MiB "
+        "(long sample lists belong in a CSV file: samples: {file: poses.csv})"
+    )
