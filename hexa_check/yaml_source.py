@@ -17,7 +17,7 @@ from typing import Any
 from hexa_check.errors import InputError
 
 MAX_FILE_BYTES = 64 * 1024 * 1024  #: any input file (CSV sample files and joint logs)
-#: a YAML file: reading YAML costs about 4 us and 400 bytes of memory per node
+#: a YAML file: reading YAML costs about 6 us and 400 bytes of memory per number
 MAX_YAML_BYTES = 8 * 1024 * 1024
 _INT_TAG = "tag:yaml.org,2002:int"
 _FLOAT_TAG = "tag:yaml.org,2002:float"

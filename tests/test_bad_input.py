@@ -554,7 +554,7 @@ def test_path_stop_model_names_its_line(tmp_path: Path, capsys: pytest.CaptureFi
 
 
 def test_a_yaml_trajectory_over_8_mib_points_to_csv_samples(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """YAML costs about 4 us per node: 9 MiB is refused at once, with the way out (a CSV sample file)."""
+    """YAML costs about 6 us per number: 9 MiB is refused at once, with the way out (a CSV sample file)."""
     path = tmp_path / "long.yaml"
     with path.open("wb") as handle:  # sparse: the size check must not read it
         handle.write(b"version: 1\n")
