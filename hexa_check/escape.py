@@ -46,6 +46,11 @@ class EscapeResult:
     release_threshold_m: float
 
     @property
+    def needed(self) -> bool:
+        """Whether the start pose is below the release threshold (else there is nothing to escape)."""
+        return not (self.index.size and self.index[0] >= self.release_threshold_m)
+
+    @property
     def duration_s(self) -> float:
         """Escape duration, start to rest [s]."""
         return float(self.times[-1]) if self.times.size else 0.0

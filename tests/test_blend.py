@@ -126,6 +126,10 @@ def test_a_blend_the_joints_cannot_follow_is_a_limits_finding(tmp_path: Path, ca
 
     report = json.loads(capsys.readouterr().out)["trajectories"][0]
     assert [s["cause"] for s in report["segments"]] == ["limits"]
+    # the platform stays far from the singular region: the report says no escape is needed
+    assert run(["validate", str(blended), "--format", "terminal"]) == 1
+    out = capsys.readouterr().out
+    assert "no escape needed: the robot stops at I = 0.0" in out and "escape 0.00 s" not in out
 
 
 @pytest.mark.parametrize(

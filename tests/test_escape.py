@@ -173,3 +173,15 @@ def test_reshape_changes_only_free_axes_within_tolerance(proposals) -> None:  # 
     assert np.abs(offset[-1]).max() > 1e-3
     steps = np.abs(np.diff(step.poses, axis=0)).max(axis=1)
     assert steps[0] < 0.05 * steps.max() and steps[-1] < 0.05 * steps.max()  # starts and ends at rest
+
+
+def test_an_escape_from_a_pose_above_release_is_not_needed() -> None:
+    """A stop that ends above the release threshold needs no escape; reports say so instead of 'escape 0 s'."""
+    from hexa_check.escape import escape
+    from hexa_check.robot.loader import load_robot
+
+    robot = load_robot("hexa")
+    clear = escape(robot, np.array([0.0, 0.0, 0.42, 0.0, 0.0, 0.0]), ("z",), 1000.0)
+    assert clear.ok and not clear.needed and clear.index[0] >= robot.release_threshold_m
+    low = escape(robot, np.array([0.0, 0.0, 0.41, np.radians(20), np.radians(20), 0.0]), (), 1000.0)
+    assert low.index[0] < robot.stop_threshold_m and low.needed

@@ -100,7 +100,12 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
                 f"  {escape(result.file)}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}"
             )
             way_out = result.escapes[n] if n < len(result.escapes) else None
-            if way_out is not None:
+            if way_out is not None and not way_out.needed:  # type: ignore[attr-defined]
+                console.print(
+                    f"      no escape needed: the robot stops at I = {way_out.index[0]:.4f} m, at or above the "
+                    f"release threshold ({result.release_threshold_m:.3f} m)"
+                )  # type: ignore[attr-defined]
+            elif way_out is not None:
                 moved = ", ".join(
                     f"{axis} {value * (1e3 if i < 3 else 57.29577951308232):+.1f}{'mm' if i < 3 else 'deg'}"
                     for i, (axis, value) in enumerate(

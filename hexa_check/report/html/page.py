@@ -111,6 +111,11 @@ def _findings(result: TrajectoryResult) -> str:
 
 def _escape_text(way_out: Any) -> str:
     """One escape (an EscapeResult): verdict, time, final I, displacement [mm, deg], message."""
+    if not way_out.needed:
+        return (
+            f"no escape needed: the robot stops at I = {mm(way_out.index[0], 2)} mm, at or above the release "
+            f"threshold ({mm(way_out.release_threshold_m, 1)} mm)"
+        )
     moved = ", ".join(
         f"{axis} {value * (1e3 if i < 3 else 180 / math.pi):+.1f} {'mm' if i < 3 else 'deg'}"
         for i, (axis, value) in enumerate(zip(POSE_AXES, way_out.displacement, strict=True))

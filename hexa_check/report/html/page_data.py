@@ -154,7 +154,7 @@ def _escapes(result: TrajectoryResult) -> list[dict[str, Any]]:
     digits = time_digits(result.rate_hz or 1000.0)
     for n, way_out in enumerate(result.escapes[:MAX_ESCAPE_PLOTS]):
         escape: Any = way_out
-        if escape is None or not escape.times.size:
+        if escape is None or not escape.times.size or not escape.needed:
             continue
         times, poses = escape.times, escape.poses
         keep = np.unique(np.linspace(0, times.size - 1, min(times.size, ESCAPE_POINTS)).astype(int))
