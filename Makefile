@@ -44,7 +44,7 @@ bench: $(STAMP) ## Benchmarks: index against the literal per-sample form, 10-min
 fuzz: $(STAMP) ## Fuzz the trajectory, robot and joint-log loaders for FUZZ_SECONDS (default 300)
 	$(BIN)/python fuzz/fuzz_loaders.py $(FUZZ_SECONDS)
 
-mutation: $(STAMP) ## Mutation testing (mutmut 2, scratch copy) of index, braking, findings, gate
+mutation: $(STAMP) ## Mutation testing (mutmut 2, scratch copy) of index, braking, findings, runs, gate
 	@$(BIN)/python -c "import mutmut" 2>/dev/null || $(BIN)/python -m pip install --quiet -e ".[mutation]"
 	$(BIN)/python tools/mutation/run.py
 

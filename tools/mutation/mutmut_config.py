@@ -17,6 +17,7 @@ SELECTIONS: dict[str, tuple[bool, str]] = {
     # module: (run without the JIT, pytest arguments)
     "hexa_check/gate.py": (False, "tests/test_mutation_targets.py -k test_gate_"),
     "hexa_check/findings.py": (False, "tests/test_mutation_targets.py -k test_findings_"),
+    "hexa_check/runs.py": (False, "tests/test_runs.py tests/test_mutation_targets.py -k test_findings_"),
     "hexa_check/braking/screen.py": (
         False,
         "tests/test_mutation_targets.py -k test_screen_ "

@@ -4,7 +4,7 @@ mutmut 2 rewrites the file it mutates in place, so it runs in a copy (``--workdi
 new temporary folder): the work tree, its ``__pycache__`` and the numba kernel cache are never
 touched (NUMBA_CACHE_DIR points into the copy, PYTHONDONTWRITEBYTECODE is set). Usage::
 
-    python tools/mutation/run.py                      # the five modules of docs/mutation.md, 2 jobs
+    python tools/mutation/run.py                      # the six modules of docs/mutation.md, 2 jobs
     python tools/mutation/run.py --paths hexa_check/gate.py --max-minutes 5
 
 Prints killed / survived / timeout / skipped, the kill rate (killed, timed out or slow, over tested),
