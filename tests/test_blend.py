@@ -201,3 +201,68 @@ def test_a_proposal_keeps_the_blend(tmp_path: Path) -> None:
     assert proposed.steps[1].speed_mps < 0.3
     assert run(["validate", str(written)]) == 0
     assert path.read_text() == text  # the input is untouched
+
+
+def _superposed(chain: BlendedPath, t: np.ndarray) -> np.ndarray:
+    """Every move of the chain summed at chain times t: the definition, without shortcuts."""
+    from hexa_check.kinematics.rotation import matrix_to_rpy, rpy_to_matrix
+    from hexa_check.timing.path import _exp_so3
+
+    first = chain.moves[0].path.start
+    position = np.broadcast_to(first[:3], (t.size, 3)).copy()
+    R = np.broadcast_to(rpy_to_matrix(first[3:]), (t.size, 3, 3))
+    for move in chain.moves:
+        local = np.clip(t - move.start_s, 0.0, move.profile.duration_s)
+        s = np.where(local >= move.profile.duration_s, 1.0, move.profile.evaluate(local)[0])
+        position += s[:, None] * (move.path.end[:3] - move.path.start[:3])
+        R = R @ _exp_so3(s[:, None] * move.path.rotvec)
+    return np.concatenate([position, matrix_to_rpy(R)], axis=1)
+
+
+def test_windows_equal_the_full_superposition(both) -> None:  # type: ignore[no-untyped-def]
+    """Each window evaluates only the moves under way; the sum over every move gives the same poses."""
+    from hexa_check.kinematics.rotation import rpy_to_matrix
+
+    blended, _ = both
+    rng = np.random.default_rng(7)
+    for piece in blended.pieces[:3]:
+        window = piece.path
+        assert isinstance(window, BlendedPath)
+        u = np.sort(rng.uniform(-1e-3, piece.duration_s + 1e-3, 400))
+        got = window.poses(u)
+        expected = _superposed(window, u + window.offset_s)
+        np.testing.assert_allclose(got[:, :3], expected[:, :3], atol=1e-15)
+        np.testing.assert_allclose(rpy_to_matrix(got[:, 3:]), rpy_to_matrix(expected[:, 3:]), atol=1e-12)
+
+
+def test_a_long_blended_chain_costs_per_window_not_per_move(tmp_path: Path, robot) -> None:  # type: ignore[no-untyped-def]
+    """A zig-zag of 300 blended moves (a glue bead, say) samples like 300 separate moves."""
+    import time
+
+    zig = "".join(
+        f"  - linear: {{to: [{(k % 2) * 40 - 20}, {k * 0.5 - 75:.1f}, 430, 0, 0, {(k % 3) - 1}], speed: 200, blend: 5}}\n"
+        for k in range(300)
+    )
+    zig = zig[: zig.rindex(", blend: 5")] + "}\n"  # the last move stops
+    start = time.perf_counter()
+    samples = sample_trajectory(robot, load_trajectory(_write(tmp_path, zig + "  - dwell: 0.1\n")))
+    seconds = time.perf_counter() - start
+    assert all(isinstance(p.path, BlendedPath) for p in samples.pieces[:300])
+    assert len(samples.pieces[0].path.moves) == 300  # one chain
+    assert seconds < 30.0  # was quadratic in the chain length; about 1 s now
+    assert np.all(np.isfinite(samples.joint_velocity))
+
+
+def test_yaw_across_180_degrees_stays_continuous(tmp_path: Path, robot) -> None:  # type: ignore[no-untyped-def]
+    """170 deg to -170 deg is a 20 deg turn, also when blended: the sampled yaw has no 360 deg jump."""
+    body = (
+        "  - linear: {to: [40, 0, 430, 0, 0, 170], speed: 100, angular_speed: 60, blend: 10}\n"
+        "  - linear: {to: [40, 40, 430, 0, 0, -170], speed: 100, angular_speed: 60}\n"
+    )
+    text = body.replace("start: [0, 0, 420, 0, 0, 0]", "")
+    path = tmp_path / "yaw.yaml"
+    path.write_text(HEAD.replace("start: [0, 0, 420, 0, 0, 0]", "start: [0, 0, 430, 0, 0, 160]") + text)
+    samples = sample_trajectory(robot, load_trajectory(path))
+    yaw = np.degrees(samples.poses[:, 5])
+    assert np.abs(np.diff(yaw)).max() < 1.0  # deg per sample
+    assert abs(((yaw[-1] + 180) % 360) - 180 - (-170)) < 1e-9

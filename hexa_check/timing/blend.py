@@ -51,31 +51,44 @@ class BlendedPath:
     """Superposed linear moves; u is the time from ``offset_s`` on the chain's clock [s]."""
 
     moves: tuple[BlendedMove, ...]
+    ends_s: FloatArray  #: when each move ends on the chain's clock, (moves,) [s]
+    turns: FloatArray  #: roll-pitch-yaw change of each move (its own slerp, unwrapped), (moves, 3) [rad]
     offset_s: float = 0.0  #: chain time of u = 0 (the start of the step this window belongs to) [s]
 
-    def progress(self, t: FloatArray) -> FloatArray:
-        """s_i at chain times t, shape (M, moves): 0 before a move starts, 1 after it ends."""
-        out = np.empty((t.size, len(self.moves)))
-        for i, move in enumerate(self.moves):
-            local = np.clip(t - move.start_s, 0.0, move.profile.duration_s)
-            s, _, _ = move.profile.evaluate(local)
-            out[:, i] = np.where(local >= move.profile.duration_s, 1.0, s)
-        return out
+    @classmethod
+    def chain(cls, moves: tuple[BlendedMove, ...]) -> BlendedPath:
+        """The chain of ``moves`` (windows are copies with another ``offset_s``)."""
+        ends = np.array([move.start_s + move.profile.duration_s for move in moves])
+        turns = np.array([move.path.poses(np.ones(1))[0, 3:] - move.path.start[3:] for move in moves])
+        return cls(moves, ends, turns)
 
     def poses(self, u: FloatArray) -> FloatArray:
-        """Poses (M, 6) [m, rad] at times u (M,) [s] from the window's start."""
+        """Poses (M, 6) [m, rad] at times u (M,) [s] from the window's start.
+
+        Only the moves under way between the earliest and latest of these times are evaluated:
+        the moves before them have ended (the pose starts from the via point where the first
+        unfinished one begins), the moves after them have not begun.
+        """
         t = np.asarray(u, dtype=float) + self.offset_s
-        s = self.progress(t)
-        first = self.moves[0].path
-        position = first.start[:3] + sum(
-            s[:, i, None] * (move.path.end[:3] - move.path.start[:3]) for i, move in enumerate(self.moves)
-        )
-        R = np.broadcast_to(rpy_to_matrix(first.start[3:]), (t.size, 3, 3))
-        reference = np.broadcast_to(first.start[3:], (t.size, 3)).copy()
-        for i, move in enumerate(self.moves):
+        if t.size == 0:
+            return np.empty((0, 6))
+        unfinished = np.flatnonzero(self.ends_s > t.min())
+        first = int(unfinished[0]) if unfinished.size else len(self.moves) - 1  # all before it have ended
+        base = self.moves[first].path.start
+        position = np.broadcast_to(base[:3], (t.size, 3)).copy()
+        R = np.broadcast_to(rpy_to_matrix(base[3:]), (t.size, 3, 3))
+        reference = np.broadcast_to(base[3:], (t.size, 3)).copy()
+        for i in range(first, len(self.moves)):
+            move = self.moves[i]
+            if move.start_s >= t.max():  # not begun at any of these times, nor any after it
+                break
+            local = np.clip(t - move.start_s, 0.0, move.profile.duration_s)
+            s, _, _ = move.profile.evaluate(local)
+            s = np.where(local >= move.profile.duration_s, 1.0, s)
+            position += s[:, None] * (move.path.end[:3] - move.path.start[:3])
             if move.path.rotvec.any():
-                R = R @ _exp_so3(s[:, i, None] * move.path.rotvec)
-            reference += s[:, i, None] * (move.path.end[3:] - move.path.start[3:])
+                R = R @ _exp_so3(s[:, None] * move.path.rotvec)
+            reference += s[:, None] * self.turns[i]
         rpy = _unwrap_towards(matrix_to_rpy(R), reference)
         return np.concatenate([position, rpy], axis=1)
 
@@ -118,7 +131,7 @@ def blend_pieces(pieces: list[Piece], trajectory: Trajectory) -> list[Piece]:
                 radius = piece.step.blend_m or 0.0
                 starts.append(starts[-1] + handover_time(piece.path, piece.profile, radius))
         end = starts[-1] + chain[-1].duration_s
-        path = BlendedPath(tuple(moves))
+        path = BlendedPath.chain(tuple(moves))
         bounds = [*starts, end]
         for j, piece in enumerate(chain):
             window = replace(path, offset_s=bounds[j])
