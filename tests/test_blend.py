@@ -240,7 +240,8 @@ def test_a_long_blended_chain_costs_per_window_not_per_move(tmp_path: Path, robo
     import time
 
     zig = "".join(
-        f"  - linear: {{to: [{(k % 2) * 40 - 20}, {k * 0.5 - 75:.1f}, 430, 0, 0, {(k % 3) - 1}], speed: 200, blend: 5}}\n"
+        f"  - linear: {{to: [{(k % 2) * 40 - 20}, {k * 0.5 - 75:.1f}, 430, 0, 0, {(k % 3) - 1}], "
+        "speed: 200, blend: 5}\n"
         for k in range(300)
     )
     zig = zig[: zig.rindex(", blend: 5")] + "}\n"  # the last move stops

@@ -39,7 +39,10 @@ def _toppra_duration(robot, q: np.ndarray, s: np.ndarray) -> float:  # type: ign
         constraint.JointAccelerationConstraint(np.column_stack([-lim.acceleration, lim.acceleration])),
     ]
     instance = algo.TOPPRA(
-        constraints, ta.SplineInterpolator(s, q), gridpoints=np.linspace(0, 1, 801), parametrizer="ParametrizeConstAccel"
+        constraints,
+        ta.SplineInterpolator(s, q),
+        gridpoints=np.linspace(0, 1, 801),
+        parametrizer="ParametrizeConstAccel",
     )
     trajectory = instance.compute_trajectory(0, 0)
     assert trajectory is not None, "TOPP-RA found no parametrisation"

@@ -11,7 +11,8 @@ from hexa_check.yaml_source import load_yaml_text
 EDGE_CASES = [
     "0", "-0", "+7", "017", "0x1f", "0b101", "0o17", "1_000", "1.5", "-0.0", "+.5", ".5", "1e3", "1.0e3",
     "1.0E-3", "1.e+5", "3.", "-3.25e-2", ".inf", "-.inf", ".nan", "1:30", "1:30.5", "00.1", "007",
-    "1_000.5", "12345678901234567890", "1.7976931348623157e309", "4.9e-324", "'12'", '"1.5"', "~", "yes", '!!int "12"', '!!float "1"', "!!float 3",
+    "1_000.5", "12345678901234567890", "1.7976931348623157e309", "4.9e-324", "'12'", '"1.5"', "~", "yes",
+    '!!int "12"', '!!float "1"', "!!float 3",
 ]  # fmt: skip
 
 
@@ -47,6 +48,6 @@ def test_a_tagged_number_that_is_not_one_is_a_located_error() -> None:
 
     from hexa_check.errors import InputError
 
-    with pytest.raises(InputError, match="cannot read value '1.5'") as info:
+    with pytest.raises(InputError, match=r"cannot read value '1\.5'") as info:
         load_yaml_text("a: 1\nb: !!int 1.5\n", "x.yaml")
     assert info.value.line == 2
