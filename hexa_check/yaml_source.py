@@ -44,14 +44,19 @@ class LocatedList(list):  # type: ignore[type-arg]
     item_lines: list[int]
 
 
-def read_text(path: str | Path, what: str = "file") -> str:
-    """Read a UTF-8 text file with the size bound, as an :class:`InputError` on failure."""
+def read_text(
+    path: str | Path, what: str = "file", max_bytes: int = MAX_FILE_BYTES, of: str = "", advice: str = ""
+) -> str:
+    """Read a UTF-8 text file of at most ``max_bytes``, as an :class:`InputError` on failure.
+
+    ``of`` and ``advice`` complete the message of a file over the bound (" of YAML", " (use ...)").
+    """
     path = Path(path)
     try:
         size = path.stat().st_size
-        if size > MAX_FILE_BYTES:
+        if size > max_bytes:
             raise InputError(
-                f"{what} is {size / 2**20:.0f} MiB, expected at most {MAX_FILE_BYTES // 2**20} MiB",
+                f"{what} is {size / 2**20:.1f} MiB{of}, expected at most {max_bytes // 2**20} MiB{advice}",
                 path,
             )
         raw = path.read_bytes()
@@ -74,17 +79,9 @@ def read_text(path: str | Path, what: str = "file") -> str:
 
 def load_yaml(path: str | Path, what: str = "YAML file") -> Any:
     """Load one YAML document from ``path`` into located dicts and lists (at most MAX_YAML_BYTES)."""
-    try:
-        size = Path(path).stat().st_size
-    except OSError:
-        size = 0  # read_text says what is wrong with the path
-    if size > MAX_YAML_BYTES:
-        hint = " (long sample lists belong in a CSV file: samples: {file: poses.csv})" if "trajectory" in what else ""
-        raise InputError(
-            f"{what} is {size / 2**20:.1f} MiB of YAML, expected at most {MAX_YAML_BYTES // 2**20} MiB{hint}",
-            path,
-        )
-    return load_yaml_text(read_text(path, what), str(path), what)
+    advice = " (long sample lists belong in a CSV file: samples: {file: poses.csv})" if "trajectory" in what else ""
+    text = read_text(path, what, MAX_YAML_BYTES, of=" of YAML", advice=advice)
+    return load_yaml_text(text, str(path), what)
 
 
 def load_yaml_text(text: str, file: str, what: str = "YAML file") -> Any:

@@ -124,8 +124,11 @@ def _check_chunk(
     with np.errstate(invalid="ignore"):
         excursion_ok = np.asarray(((lowest >= lo) & (highest <= hi)).all(axis=1), dtype=np.bool_)
     del lowest, highest
-    # a sample at rest stops where it is: its standstill pose and index are its own
-    end_poses, end_index, estimate = poses.copy(), index.copy(), index.copy()
+    # views into ``out`` (written in place, also by _follow_stops below); a sample at rest
+    # stops where it is: its standstill pose and index are its own
+    end_poses, end_index, estimate = out.end_poses[rows], out.end_index[rows], out.index_min[rows]
+    end_poses[:], end_index[:], estimate[:] = poses, index, index
+    out.end_joints[rows] = end_joints
     screened_ok = np.ones(moving.size, dtype=np.bool_)  # read for moving samples only
     mv = np.flatnonzero(moving)
     if mv.size:
@@ -144,15 +147,9 @@ def _check_chunk(
         estimate[mv] = hermite_minimum(index[mv], slope[rows][mv], moving_index, duration[mv])
     threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
     full = moving & (exhaustive | needs_full_stop(estimate, index, end_index, threshold) | ~screened_ok)
-    reason = out.reason[rows]  # views into ``out``: _follow_stops writes through them
-    index_min = out.index_min[rows]
-    index_min[:] = estimate
-    still_bad = ~moving & ~np.isfinite(index)
-    reason[still_bad] = STOP_UNREACHABLE
+    reason = out.reason[rows]
+    reason[~moving & ~np.isfinite(index)] = STOP_UNREACHABLE
     reason[~moving & np.isfinite(index) & (index < threshold)] = STOP_INDEX
-    out.end_poses[rows] = end_poses
-    out.end_index[rows] = end_index
-    out.end_joints[rows] = end_joints
     followed = np.flatnonzero(full)
     for part in range(0, followed.size, FOLLOW_ROWS):
         _follow_stops(

@@ -12,7 +12,7 @@ import math
 import numpy as np
 from numba import njit
 
-from hexa_check.kinematics.kernels import _FAST, STATUS_UNREACHABLE, _inline, _leg, _rotation
+from hexa_check.kinematics.kernels import _FAST, STATUS_UNREACHABLE, _inline, _leg, _pose_finite, _rotation
 
 DK_OK = 0
 DK_NOT_CONVERGED = 5  #: Newton did not reach the tolerance in the allowed iterations
@@ -150,14 +150,6 @@ def _newton(qrow, p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, c
     return DK_NOT_CONVERGED, det, residual
 
 
-@_inline
-def _finite_row(qrow):  # type: ignore[no-untyped-def]
-    finite = True
-    for i in range(6):
-        finite = finite and math.isfinite(qrow[i])
-    return finite
-
-
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
 def direct_kernel(  # type: ignore[no-untyped-def]
     joints,
@@ -196,7 +188,7 @@ def direct_kernel(  # type: ignore[no-untyped-def]
         if restart[n]:
             n_ok = 0
             prev_sign = 0.0
-        if not _finite_row(joints[n]):
+        if not _pose_finite(joints[n]):  # six finite joint angles
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_FINITE
             out_residual[n] = np.nan
