@@ -86,8 +86,13 @@ def test_contour_points_lie_on_the_level() -> None:
     )  # linear interpolation on a circle
     length = np.hypot(segments[:, 2] - segments[:, 0], segments[:, 3] - segments[:, 1]).sum()
     assert length == pytest.approx(2 * np.pi * 0.5, rel=0.01)
-    smap.index[30, 40] = np.nan  # cells touching an unknown corner draw nothing
-    assert contour_segments(smap, 0.5).shape[0] <= segments.shape[0]
+    # a corner on the contour (u = 0.5, v = 0) made unknown: the four cells touching it draw nothing
+    assert (u[60], v[30]) == (pytest.approx(0.5), pytest.approx(0.0))
+    smap.index[30, 60] = np.nan
+    holed = contour_segments(smap, 0.5).reshape(-1, 2)
+    near = (np.abs(holed[:, 0] - 0.5) < u[1] - u[0] - 1e-12) & (np.abs(holed[:, 1]) < v[1] - v[0] - 1e-12)
+    assert not near.any()
+    assert holed.shape[0] < ends.shape[0]
 
 
 def test_png_encoder_round_trip() -> None:

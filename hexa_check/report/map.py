@@ -2,7 +2,7 @@
 
 Each grid cell is one pose; I and the limit state come from the vectorised kernels
 (:func:`hexa_check.index.measure.index_with_status`, :func:`hexa_check.kinematics.inverse.leg_limits`).
-Contours of I are found by marching squares on the grid.
+Contours of I come from contourpy (marching squares) on the grid.
 """
 
 from __future__ import annotations
@@ -118,37 +118,18 @@ def slice_around(
 
 
 def contour_segments(smap: SliceMap, level_m: float) -> FloatArray:
-    """Line segments (K, 4) [u0, v0, u1, v1] (SI) where I crosses ``level_m`` (marching squares;
-    cells with an unreachable corner are skipped; saddles are split the simple way)."""
-    f = smap.index - level_m
-    a, b, c, d = f[:-1, :-1], f[:-1, 1:], f[1:, 1:], f[1:, :-1]  # corners: (u, v), (u+1, v), (u+1, v+1), (u, v+1)
-    ok = np.isfinite(a) & np.isfinite(b) & np.isfinite(c) & np.isfinite(d)
-    du, dv = np.diff(smap.u), np.diff(smap.v)
-    u0, v0 = np.meshgrid(smap.u[:-1], smap.v[:-1])
-    uu, vv = np.meshgrid(du, dv)
+    """Line segments (K, 4) [u0, v0, u1, v1] (SI) where I crosses ``level_m``.
 
-    def cross(p: FloatArray, q: FloatArray) -> FloatArray:
-        with np.errstate(invalid="ignore", divide="ignore"):
-            return np.clip(p / (p - q), 0.0, 1.0)
+    Drawn by contourpy (marching squares, the algorithm matplotlib uses too), so the SVG, HTML
+    and PNG maps show the same lines. Cells with an unreachable (NaN) corner draw nothing.
+    """
+    import contourpy
 
-    # the crossing point on each of the four edges: bottom (a-b), right (b-c), top (d-c), left (a-d)
-    edges = [
-        (u0 + cross(a, b) * uu, v0, (a > 0) != (b > 0)),
-        (u0 + uu, v0 + cross(b, c) * vv, (b > 0) != (c > 0)),
-        (u0 + cross(d, c) * uu, v0 + vv, (d > 0) != (c > 0)),
-        (u0, v0 + cross(a, d) * vv, (a > 0) != (d > 0)),
-    ]
-    points = [(np.broadcast_to(x, a.shape), np.broadcast_to(y, a.shape), m & ok) for x, y, m in edges]
-    count = sum(m.astype(int) for _, _, m in points)
-    segments = []
-    for first, second in ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)):
-        pair = points[first][2] & points[second][2]
-        # two crossings: the one segment joining them; four (a saddle): bottom-right and top-left
-        pair &= (count == 2) | ((count == 4) & ((first, second) in ((0, 1), (2, 3))))
-        segments.append(
-            np.stack(
-                [points[first][0][pair], points[first][1][pair], points[second][0][pair], points[second][1][pair]],
-                axis=1,
-            )
-        )
-    return np.concatenate(segments) if segments else np.empty((0, 4))
+    index = np.ma.masked_invalid(smap.index)
+    generator = contourpy.contour_generator(
+        smap.u, smap.v, index, line_type=contourpy.LineType.Separate, corner_mask=False
+    )
+    lines = [np.asarray(line, dtype=float) for line in generator.lines(level_m) if len(line) > 1]
+    if not lines:
+        return np.empty((0, 4))
+    return np.concatenate([np.hstack([line[:-1], line[1:]]) for line in lines])

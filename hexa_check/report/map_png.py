@@ -7,7 +7,7 @@ import io
 import numpy as np
 
 from hexa_check.report.index_colours import RELEASE_CONTOUR, STOP_CONTOUR, index_stops, map_rgb
-from hexa_check.report.map import OUTSIDE_LIMITS, SliceMap
+from hexa_check.report.map import OUTSIDE_LIMITS, SliceMap, contour_segments
 from hexa_check.report.map_display import INDEX_TOP_M, axis_label, axis_scale, fixed_text
 from hexa_check.units import Units
 
@@ -18,6 +18,7 @@ def render_map_png(smap: SliceMap, units: Units, title: str = "") -> bytes:
 
     matplotlib.use("Agg", force=True)
     from matplotlib.cm import ScalarMappable
+    from matplotlib.collections import LineCollection
     from matplotlib.colors import ListedColormap, Normalize
     from matplotlib.figure import Figure
     from matplotlib.patches import Patch
@@ -30,14 +31,13 @@ def render_map_png(smap: SliceMap, units: Units, title: str = "") -> bytes:
     axes.imshow(
         map_rgb(smap.index, smap.category, stops), origin="lower", extent=extent, aspect="auto", interpolation="nearest"
     )
-    grid_u, grid_v = np.meshgrid(smap.u * u_k, smap.v * v_k)
-    finite = smap.index[np.isfinite(smap.index)]
     for level, colour, width in (
         (smap.release_threshold_m, RELEASE_CONTOUR, 0.8),
         (smap.stop_threshold_m, STOP_CONTOUR, 1.3),
     ):
-        if finite.size and finite.min() < level < finite.max():
-            axes.contour(grid_u, grid_v, smap.index, levels=[level], colors=colour, linewidths=width)
+        segments = contour_segments(smap, level) * np.array([u_k, v_k, u_k, v_k])
+        if segments.size:  # the same lines as the SVG and HTML maps
+            axes.add_collection(LineCollection(segments.reshape(-1, 2, 2), colors=colour, linewidths=width))
     fu, fv = smap.fixed_pose[smap.axes[0]] * u_k, smap.fixed_pose[smap.axes[1]] * v_k
     if extent[0] <= fu <= extent[1] and extent[2] <= fv <= extent[3]:
         axes.plot([fu], [fv], marker="+", color="black", markersize=12, mew=2)
