@@ -144,7 +144,7 @@ def parse_config(values: Mapping[str, Any], text: str, path: str | Path, table: 
             raise fail("exhaustive", f"expected true or false, got {values['exhaustive']!r}")
         settings["exhaustive"] = values["exhaustive"]
     if "locks" in values:
-        settings["locks"] = _locks(values["locks"], fail)
+        settings["locks"] = _locks(values["locks"], path, lines.get("locks"))
     for key in ("stop_threshold", "release_threshold"):
         if key in values:
             settings[f"{key}_m"] = _threshold(values[key], key, fail)
@@ -244,23 +244,10 @@ def _choice(value: Any, key: str, choices: tuple[str, ...], fail: Any) -> str:
     return value
 
 
-def _locks(value: Any, fail: Any) -> tuple[str, ...]:
-    if isinstance(value, str):
-        value = [value]
-    if not isinstance(value, list):
-        raise fail("locks", f"expected a list of axes out of {', '.join(AXES)}, got {value!r}")
-    for i, axis in enumerate(value):
-        if not isinstance(axis, str) or axis not in AXES:
-            hint = difflib.get_close_matches(axis, AXES, n=1) if isinstance(axis, str) else []
-            suggestion = f"; did you mean {hint[0]!r}?" if hint else ""
-            raise fail(
-                "locks", f"unknown axis {axis!r} at position {i + 1}, expected one of {', '.join(AXES)}{suggestion}"
-            )
-        if axis in value[:i]:
-            raise fail("locks", f"axis {axis!r} listed twice; expected each axis at most once")
-    if len(value) == len(AXES):
-        raise fail("locks", "all six axes locked; an escape could not move, expected at most five")
-    return tuple(value)
+def _locks(value: Any, path: Path, line: int | None) -> tuple[str, ...]:
+    from hexa_check.locks import parse_locks
+
+    return parse_locks(value, str(path), line, key="locks")
 
 
 # --- TOML text: reading, parsing, where a key stands -----------------------------------------

@@ -51,6 +51,7 @@ class Finding:
     latest_safe_stop_distance_m: float | None  #: its platform travel, trip to standstill [m]
     latest_safe_stop_pose: FloatArray | None  #: its standstill pose (6,) [m, rad]
     message: str
+    stop_models: tuple[str, ...] = ()  #: the stop models whose stops fail in the segment (braking findings)
 
     @property
     def worst_pose_sample(self) -> int:

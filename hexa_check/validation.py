@@ -11,12 +11,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from hexa_check.errors import HexaCheckError, InputError
+from hexa_check.errors import HexaCheckError
 from hexa_check.findings import Finding
 
 if TYPE_CHECKING:
     from hexa_check.braking.check import BrakingResult
     from hexa_check.escape import EscapeResult
+    from hexa_check.policy import Policy
     from hexa_check.proposals.propose import Proposal
     from hexa_check.robot.model import Robot
     from hexa_check.sampling import SampledTrajectory
@@ -31,14 +32,16 @@ class ValidationOptions:
     """What to check and how; None means "from the trajectory file, else the robot"."""
 
     robot: str | None = None  #: robot name or path overriding the file's
-    rate_hz: float | None = None
-    stop_model: str | None = None  #: "independent" (default) or "phase"
+    rate_hz: float | None = None  #: ``--rate`` [Hz]; never below the robot's controller rate
+    stop_model: str | None = None  #: ``--stop-model``: check only these ("a+b"); dropping one is a warning
     exhaustive: bool = False  #: follow every stop cycle by cycle (no screen)
     escapes: bool = True  #: compute the escape of every finding
     propose_dir: str | None = None  #: write an adjusted trajectory per unsafe input here
     locks: tuple[str, ...] | None = None  #: escape locks overriding the file's and the robot's
     inputs: tuple[str, ...] = ()  #: every input of the run (a proposal never overwrites one)
-    config: object | None = None  #: project configuration (thresholds override the robot's)
+    config: object | None = None  #: project configuration (may raise thresholds, add stop models)
+    stop_threshold_m: float | None = None  #: ``--stop-threshold`` [m] (below the robot's: a policy warning)
+    release_threshold_m: float | None = None  #: ``--release-threshold`` [m]
 
 
 @dataclass(frozen=True)
@@ -48,7 +51,8 @@ class TrajectoryResult:
     file: str
     status: str  #: "safe", "unsafe" or "error"
     name: str = ""
-    robot: str = ""
+    robot: str = ""  #: the robot file's path, or ``builtin:NAME``
+    robot_sha256: str = ""  #: SHA-256 of the robot file
     samples: int = 0
     rate_hz: float = 0.0
     duration_s: float = 0.0
@@ -71,6 +75,8 @@ class TrajectoryResult:
     seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]
     sampled: SampledTrajectory | None = field(default=None, repr=False, compare=False)
     braking: BrakingResult | None = field(default=None, repr=False, compare=False)
+    policy: Policy | None = None  #: what was checked, and where each setting came from (validate)
+    stop_models: tuple[str, ...] = ()  #: every stop model checked
 
 
 def checked_result(
@@ -94,7 +100,8 @@ def checked_result(
         file=file,
         status="unsafe" if findings else "safe",
         name=name,
-        robot=robot.name,
+        robot=robot.file,
+        robot_sha256=robot.sha256,
         samples=int(times.size),
         rate_hz=rate_hz,
         duration_s=float(times[-1]) if times.size else 0.0,
@@ -132,11 +139,11 @@ def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
     start = time.perf_counter()
     trajectory = load_trajectory(path)
     robot = load_robot(options.robot or trajectory.robot_path)
-    if options.config is not None:
-        from hexa_check.config import apply_thresholds
-
-        robot = apply_thresholds(robot, options.config)  # type: ignore[arg-type]
     result = validate_trajectory(robot, trajectory, options)
+    if result.policy is not None:
+        from hexa_check.policy import policy_robot
+
+        robot = policy_robot(robot, result.policy)  # escapes and proposals use the checked thresholds
     seconds = {"load": time.perf_counter() - start - sum(result.seconds.values()), **result.seconds}
     result = replace(result, file=path, seconds=seconds)
     if result.findings and (options.escapes or options.propose_dir):
@@ -149,26 +156,38 @@ def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
 def validate_trajectory(
     robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None
 ) -> TrajectoryResult:
-    """Sample ``trajectory`` for ``robot``, check braking from every sample, find unsafe segments."""
+    """Sample ``trajectory`` for ``robot``, check braking from every sample, find unsafe segments.
+
+    The policy (:func:`hexa_check.policy.resolve_policy`) sets the rate, the thresholds, the
+    stop models (each checked; a sample is unsafe if any model's stop fails) and the reaction
+    time (:func:`hexa_check.braking.reaction.with_reaction`).
+    """
     from hexa_check.braking.check import check_braking
+    from hexa_check.braking.combine import combine_stops, failing_models
+    from hexa_check.braking.reaction import with_reaction
     from hexa_check.findings import find_segments
+    from hexa_check.policy import policy_robot, resolve_policy
     from hexa_check.sampling import sample_trajectory
 
     options = options or ValidationOptions()
+    policy = resolve_policy(robot, trajectory, options)
+    robot = policy_robot(robot, policy)
     clock = [time.perf_counter()]
-    samples = sample_trajectory(robot, trajectory, options.rate_hz)
+    samples = sample_trajectory(robot, trajectory, policy.rate_hz)
     clock.append(time.perf_counter())
-    model = options.stop_model or trajectory.stop_model or "independent"
-    if model == "path":
-        raise InputError(
-            "stop model 'path' is not available yet, expected independent or phase",
-            trajectory.file,
-            trajectory.lines.get("stop_model"),
+    threshold = policy.threshold_m
+    per_model = [
+        with_reaction(
+            check_braking(samples, model, exhaustive=policy.exhaustive), samples, threshold, policy.reaction_samples
         )
-    braking = check_braking(samples, model, exhaustive=options.exhaustive)
+        for model in policy.stop_models
+    ]
+    braking, _ = combine_stops(per_model)
     clock.append(time.perf_counter())
-    threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
-    findings = tuple(find_segments(samples, braking, threshold))
+    findings = tuple(
+        replace(f, stop_models=failing_models(per_model, f.start_sample, f.end_sample)) if f.cause == "braking" else f
+        for f in find_segments(samples, braking, threshold)
+    )
     return checked_result(
         trajectory.file,
         trajectory.name,
@@ -178,7 +197,9 @@ def validate_trajectory(
         samples.rate_hz,
         threshold,
         findings,
-        stop_model=model,
+        stop_model="+".join(policy.stop_models),
+        stop_models=policy.stop_models,
+        policy=policy,
         seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1]},
         sampled=samples,
         braking=braking,

@@ -125,11 +125,16 @@ def test_junit_parses_with_one_testcase_per_trajectory(results: list[TrajectoryR
 
 def test_github_lines_are_annotations(results: list[TrajectoryResult]) -> None:
     lines = render_github(results).splitlines()
-    assert len(lines) == 2  # the index finding and the bad file; nothing for the safe one
-    for line in lines:
+    errors = [line for line in lines if line.startswith("::error")]
+    notices = [line for line in lines if line.startswith("::notice")]
+    assert len(errors) == 2  # the index finding and the bad file; nothing for the safe one
+    assert len(notices) == 2  # the policy of each checked trajectory; none for the bad file
+    assert len(lines) == 4
+    for line in errors:
         assert GITHUB_LINE.match(line), line
-    assert lines[0].startswith("::error file=tests/data/golden_index.yaml,line=8,title=hexa-check index::")
-    assert lines[1].startswith("::error file=tests/data/golden_error.yaml,line=8,title=hexa-check input error::")
+    assert errors[0].startswith("::error file=tests/data/golden_index.yaml,line=8,title=hexa-check index::")
+    assert errors[1].startswith("::error file=tests/data/golden_error.yaml,line=8,title=hexa-check input error::")
+    assert notices[0].startswith("::notice file=tests/data/golden_safe.yaml,title=hexa-check policy::robot builtin:hexa")
 
 
 def test_json_report_shape(results: list[TrajectoryResult]) -> None:

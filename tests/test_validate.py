@@ -179,12 +179,15 @@ def test_segment_start_lies_one_stop_above_the_threshold(vertical_runs, hexa_rob
     sampled = result.sampled
     k = finding.start_sample - 1  # the latest safe trip
     assert finding.latest_safe_trip_s == pytest.approx(float(sampled.times[k]), abs=1e-12)
-    qd, qdd = sampled.joint_velocity[k], sampled.joint_acceleration[k]
+    b = k + result.policy.reaction_samples  # the stop begins one reaction time after the trip
+    assert result.policy.reaction_samples == 1  # default: one controller period
+    qd, qdd = sampled.joint_velocity[b], sampled.joint_acceleration[b]
     np.testing.assert_allclose(qd, qd[0], rtol=1e-6)  # on the z axis all joints move alike
     np.testing.assert_allclose(qdd, qdd[0], rtol=1e-4, atol=1e-6)
     lim = hexa_robot.braking_limits
     dq = stop_displacement_1d(float(qd[0]), float(qdd[0]), float(lim.acceleration[0]), float(lim.jerk[0]))
-    closed_form_m = abs(dq * _dz_dq(hexa_robot, float(sampled.poses[k, 2])))
+    reaction_m = abs(sampled.poses[b, 2] - sampled.poses[k, 2])  # the programme runs on meanwhile
+    closed_form_m = reaction_m + abs(dq * _dz_dq(hexa_robot, float(sampled.poses[b, 2])))
     assert finding.latest_safe_stop_distance_m == pytest.approx(closed_form_m, rel=0.05)
     # the stop stays on the z axis and ends (just) above the z where I = 0.029 m
     end = finding.latest_safe_stop_pose

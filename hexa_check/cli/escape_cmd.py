@@ -43,14 +43,15 @@ def escape(
     """Drive out along grad I (locked axes zeroed) until I reaches the release threshold."""
     from hexa_check.errors import InputError
     from hexa_check.escape import escape as run_escape
-    from hexa_check.robot.loader import load_robot, parse_locks
+    from hexa_check.locks import parse_lock_option
+    from hexa_check.robot.loader import load_robot
     from hexa_check.units import parse_units_option
 
     if pose is None:
         raise InputError("--pose X Y Z ROLL PITCH YAW is required")
     units = parse_units_option(units_text)
     robot = load_robot(robot_ref)
-    lock_list = parse_locks([a.strip() for item in locks for a in item.split(",") if a.strip()], None, None)
+    lock_list = parse_lock_option(locks)
     result = run_escape(robot, np.array(units.pose_to_si(list(pose))), lock_list or robot.escape_locks, rate_hz)
     if as_json:
         click.echo(json.dumps(result.as_json(), indent=2))

@@ -40,12 +40,12 @@ def simulate(
 
     from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.cli.validate_cmd import expand_paths
-    from hexa_check.robot.loader import parse_locks
+    from hexa_check.locks import parse_lock_option
     from hexa_check.simulation import simulate_file
     from hexa_check.validation import ValidationOptions
 
     paths = expand_paths(files)
-    lock_list = parse_locks([a.strip() for item in locks for a in item.split(",") if a.strip()], None, None)
+    lock_list = parse_lock_option(locks)
     options = ValidationOptions(robot=robot_ref, rate_hz=rate_hz, locks=lock_list or None)
     results = [simulate_file(p, options) for p in paths]
     if log_dir:

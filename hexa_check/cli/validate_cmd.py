@@ -27,12 +27,35 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
 @click.argument("files", nargs=-1, required=True)
 @report_options
 @click.option("--robot", "robot_ref", default=None, metavar="NAME|PATH", help="Robot overriding the files' own.")
-@click.option("--rate", "rate_hz", type=click.FloatRange(min=1.0, max=100_000.0), help="Controller rate override [Hz].")
+@click.option(
+    "--rate",
+    "rate_hz",
+    type=click.FloatRange(min=1.0, max=100_000.0),
+    help="Sampling rate [Hz]: at least the robot's controller rate (higher samples more finely).",
+)
 @click.option(
     "--stop-model",
     type=click.Choice(["independent", "phase"]),
     default=None,
-    help="How the actuators brake: each as fast as it can (independent, default) or synchronised (phase).",
+    help="Check only this stop model (each actuator as fast as it can: independent; synchronised: phase). "
+    "Without it every model of the robot, the programme and the configuration is checked; dropping one "
+    "is printed as a warning.",
+)
+@click.option(
+    "--stop-threshold",
+    "stop_threshold_m",
+    type=click.FloatRange(min=0.0, min_open=True, max=1.0, max_open=True),
+    default=None,
+    metavar="M",
+    help="Stop threshold [m] for this run. Below the robot's own it is printed as a warning in every report.",
+)
+@click.option(
+    "--release-threshold",
+    "release_threshold_m",
+    type=click.FloatRange(min=0.0, min_open=True, max=1.0, max_open=True),
+    default=None,
+    metavar="M",
+    help="Release threshold [m] for this run (escapes). Below the robot's own: a warning in every report.",
 )
 @click.option(
     "--exhaustive/--screened",
@@ -66,6 +89,8 @@ def validate(
     robot_ref: str | None,
     rate_hz: float | None,
     stop_model: str | None,
+    stop_threshold_m: float | None,
+    release_threshold_m: float | None,
     exhaustive: bool,
     propose_dir: str | None,
     locks: tuple[str, ...],
@@ -76,21 +101,30 @@ def validate(
     """Validate trajectory files: index along the path, braking from every sample, limits."""
     from hexa_check.cli.progress import progress_steps
     from hexa_check.cli.report_options import finish_report, write_html
-    from hexa_check.robot.loader import parse_locks
+    from hexa_check.locks import parse_lock_option
     from hexa_check.validation import ValidationOptions
 
     paths = expand_paths(files)
-    lock_list = parse_locks([a.strip() for item in locks for a in item.split(",") if a.strip()], None, None)
+    context = click.get_current_context()
+    # the configuration's rate and stop model reach the policy through the config itself (located,
+    # and a stop model there adds to the robot's instead of replacing them): not as options
+    if context.get_parameter_source("rate_hz") == click.core.ParameterSource.DEFAULT_MAP:
+        rate_hz = None
+    if context.get_parameter_source("stop_model") == click.core.ParameterSource.DEFAULT_MAP:
+        stop_model = None
+    lock_list = parse_lock_option(locks)
     options = ValidationOptions(
         robot=robot_ref,
         rate_hz=rate_hz,
         stop_model=stop_model,
+        stop_threshold_m=stop_threshold_m,
+        release_threshold_m=release_threshold_m,
         exhaustive=exhaustive,
         escapes=not no_escape,
         propose_dir=propose_dir,
         locks=lock_list or None,
         inputs=tuple(paths),
-        config=click.get_current_context().obj,
+        config=context.obj,
     )
     pages: list[str | None] | None = [None] * len(paths) if html_dir else None
     following = dict(zip(paths, [*paths[1:], ""], strict=True))  # the bar names the file in work

@@ -23,6 +23,11 @@ def render_github(results: Sequence[TrajectoryResult]) -> str:
         if result.status == "error":
             line = f",line={result.error_line}" if result.error_line else ""
             out.append(f"::error file={file}{line},title=hexa-check input error::{_escape_data(result.error or '')}")
+        if result.policy is not None:
+            policy = result.policy
+            out.append(f"::notice file={file},title=hexa-check policy::{_escape_data(policy.summary())}")
+            for warning in policy.warnings:
+                out.append(f"::warning file={file},title=hexa-check policy weakened::{_escape_data(warning)}")
         for f in result.findings:
             title = _escape_property(f"hexa-check {f.cause}")
             text = _escape_data(f"{f.start_s:.3f}-{f.end_s:.3f} s: {f.message}")

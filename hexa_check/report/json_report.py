@@ -42,6 +42,7 @@ def finding_json(finding: Finding) -> dict[str, Any]:
         "line": finding.line,
         "lines": list(finding.lines),
         "message": finding.message,
+        "stop_models": list(finding.stop_models),
     }
 
 
@@ -56,6 +57,7 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
         {
             "name": result.name,
             "robot": result.robot,
+            "robot_sha256": result.robot_sha256,
             "samples": result.samples,
             "rate_hz": result.rate_hz,
             "duration_s": result.duration_s,
@@ -64,10 +66,13 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
             "stop_threshold_m": result.stop_threshold_m,
             "release_threshold_m": result.release_threshold_m,
             "stop_model": result.stop_model,
+            "stop_models": list(result.stop_models),
             "segments": [_segment(result, n) for n in range(len(result.findings))],
         }
     )
     out["kind"] = result.kind
+    if result.policy is not None:
+        out["policy"] = result.policy.as_json()
     if result.torques is not None:
         out["torques"] = result.torques
     if result.events:

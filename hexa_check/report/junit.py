@@ -8,6 +8,28 @@ from xml.sax.saxutils import escape, quoteattr
 from hexa_check.validation import TrajectoryResult
 
 
+def _properties(result: TrajectoryResult) -> list[str]:
+    """The policy as <properties> of the test case: what the gate checked, and any warning."""
+    if result.policy is None:
+        return []
+    policy = result.policy
+    values: list[tuple[str, object]] = [
+        ("policy", policy.summary()),
+        ("robot", policy.robot_file),
+        ("robot_sha256", policy.robot_sha256),
+        ("rate_hz", f"{policy.rate_hz:g}"),
+        ("stop_threshold_m", f"{policy.stop_threshold_m:g}"),
+        ("release_threshold_m", f"{policy.release_threshold_m:g}"),
+        ("margin_m", f"{policy.margin_m:g}"),
+        ("stop_models", "+".join(policy.stop_models)),
+        ("reaction_time_s", f"{policy.reaction_time_s:g}"),
+        ("config_file", policy.config_file or ""),
+        *(("warning", w) for w in policy.warnings),
+    ]
+    rows = [f"        <property name={quoteattr(k)} value={quoteattr(str(v))}/>" for k, v in values]
+    return ["      <properties>", *rows, "      </properties>"]
+
+
 def render_junit(results: Sequence[TrajectoryResult]) -> str:
     """The JUnit XML text (time attributes are 0: reports stay reproducible)."""
     failures = sum(r.status == "unsafe" for r in results)
@@ -21,6 +43,7 @@ def render_junit(results: Sequence[TrajectoryResult]) -> str:
     for result in results:
         name = quoteattr(result.file)
         lines.append(f'    <testcase classname="hexa-check" name={name} file={name} time="0">')
+        lines += _properties(result)
         if result.status == "unsafe":
             first = result.findings[0]
             summary = f"{len(result.findings)} unsafe segment(s); first at line {first.line}: {first.cause}"

@@ -51,6 +51,11 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             + (f" at {result.index_min_s:.3f} s" if result.index_min_s is not None else "")
             + f"  (stop {result.stop_threshold_m:.3f} m, {result.stop_model} stops)"
         )
+        if result.policy is not None:
+            policy: Any = result.policy
+            console.print(f"  policy: {escape(policy.summary())}")
+            for warning in policy.warnings:
+                console.print(f"  [bold yellow]warning[/]: {escape(warning)}")
         if result.events:
             console.print(
                 "  supervisor: " + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]
@@ -96,8 +101,10 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             )
         console.print(table)
         for n, f in enumerate(result.findings):
+            models = f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else ""
             console.print(
                 f"  {escape(result.file)}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}"
+                + escape(models)
             )
             way_out = result.escapes[n] if n < len(result.escapes) else None
             if way_out is not None and not way_out.needed:  # type: ignore[attr-defined]

@@ -6,7 +6,9 @@ for a complete example and README.md, "Robot files", for every key.
 
 from __future__ import annotations
 
+import hashlib
 import math
+from dataclasses import replace
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -14,7 +16,8 @@ from typing import Any
 import numpy as np
 
 from hexa_check.errors import InputError
-from hexa_check.robot.model import POSE_AXES, AxisLimits, BodyInertia, Dynamics, Geometry, Robot
+from hexa_check.locks import parse_locks as _parse_locks
+from hexa_check.robot.model import AxisLimits, BodyInertia, Dynamics, Geometry, Robot
 from hexa_check.units import Units, make_units
 from hexa_check.yaml_source import (
     LocatedDict,
@@ -40,6 +43,7 @@ def load_robot(name_or_path: str | Path) -> Robot:
     if key in BUILTIN_ROBOTS:
         text = resources.files("hexa_check.robot.builtin").joinpath(f"{key}.yaml").read_text("utf-8")
         robot = parse_robot(load_yaml_text(text, f"builtin:{key}", "robot file"), f"builtin:{key}")
+        robot = replace(robot, sha256=hashlib.sha256(text.encode("utf-8")).hexdigest())
     else:
         path = Path(key)
         if not path.exists() and not key.endswith((".yaml", ".yml")) and "/" not in key:
@@ -48,8 +52,22 @@ def load_robot(name_or_path: str | Path) -> Robot:
                 "or the path of a robot file"
             )
         robot = parse_robot(load_yaml(path, "robot file"), str(path))
+        robot = replace(robot, sha256=_file_digest(path))
     _CACHE[key] = robot
     return robot
+
+
+def _file_digest(path: Path) -> str:
+    """SHA-256 of the robot file just parsed (read once more, within the YAML size bound)."""
+    from hexa_check.yaml_source import MAX_YAML_BYTES
+
+    digest = hashlib.sha256()
+    try:
+        with path.open("rb") as handle:
+            digest.update(handle.read(MAX_YAML_BYTES + 1))
+    except OSError as exc:
+        raise InputError(f"cannot read robot file: {exc.strerror}", path) from None
+    return digest.hexdigest()
 
 
 def parse_robot(doc: Any, file: str) -> Robot:
@@ -78,9 +96,12 @@ def parse_robot(doc: Any, file: str) -> Robot:
     motion = _axis_limits(actuators, "motion", units, file)
     braking = _axis_limits(actuators, "braking", units, file)
     controller = require_mapping(doc.get("controller", {}), "controller", file, line_of(doc, "controller"))
-    check_keys(controller, "controller", required=[], optional=["rate_hz"])
+    check_keys(controller, "controller", required=[], optional=["rate_hz", "stops"])
     rate_hz = get_number(controller, "rate_hz", "controller", minimum=1.0, maximum=100_000.0, default=1000.0)
+    stop_models = _stop_models(controller, file)
     stop, release, lin_speed, ang_speed, locks = _supervision(doc, units, file)
+    check_thresholds_plausible(geometry, units, stop, release, file, doc)
+    reaction = _reaction_time(doc, rate_hz, file)
     robot = Robot(
         name=str(doc["name"]),
         source=str(doc.get("source", "")),
@@ -103,6 +124,8 @@ def parse_robot(doc: Any, file: str) -> Robot:
         description=str(doc.get("description", "")),
         dynamics=_dynamics(doc, actuators, units, file),
         line_of={k: v for k, v in doc.key_lines.items()},
+        stop_models=stop_models,
+        reaction_time_s=reaction,
     )
     return _with_cone_axes_from_home(robot, doc, file)
 
@@ -286,7 +309,9 @@ def _axis_limits(actuators: LocatedDict, key: str, units: Units, file: str) -> A
 
 def _supervision(doc: LocatedDict, units: Units, file: str) -> tuple[float, float, float, float, tuple[str, ...]]:
     sup = require_mapping(doc.get("supervision", {}), "supervision", file, line_of(doc, "supervision"))
-    check_keys(sup, "supervision", required=[], optional=["stop_threshold", "release_threshold", "escape"])
+    check_keys(
+        sup, "supervision", required=[], optional=["stop_threshold", "release_threshold", "reaction_time_s", "escape"]
+    )
     k = units.length_to_m
     stop = get_number(sup, "stop_threshold", "supervision", minimum=0, strict_min=True, default=0.029 / k) * k
     release = get_number(sup, "release_threshold", "supervision", minimum=0, strict_min=True, default=0.031 / k) * k
@@ -300,20 +325,79 @@ def _supervision(doc: LocatedDict, units: Units, file: str) -> tuple[float, floa
     check_keys(esc, "supervision.escape", required=[], optional=["linear_speed", "angular_speed", "lock"])
     lin = get_number(esc, "linear_speed", "escape", minimum=0, strict_min=True, default=0.01 / k) * k
     ang = get_number(esc, "angular_speed", "escape", minimum=0, strict_min=True, default=0.1 / units.angle_to_rad)
-    locks = parse_locks(esc.get("lock", []), file, line_of(esc, "lock"))
+    raw_locks = esc.get("lock", [])
+    item_lines = [line_of(raw_locks, i) for i in range(len(raw_locks))] if isinstance(raw_locks, list) else None
+    locks = _parse_locks(raw_locks, file, line_of(esc, "lock"), key="supervision.escape.lock", item_lines=item_lines)
     return stop, release, lin, ang * units.angle_to_rad, locks
 
 
-def parse_locks(value: Any, file: str | None, line: int | None) -> tuple[str, ...]:
-    """Pose components to lock during escape: a list of names out of x y z roll pitch yaw."""
+STOP_MODELS = ("independent", "phase")  #: stop models a robot file may list under controller.stops
+MAX_REACTION_S = 1.0  #: a supervisor reacting more slowly than this is a unit slip (ms written as s)
+#: Thresholds below this fraction of the shortest rod are a unit slip (see README, "Robot files").
+MIN_THRESHOLD_PER_ROD = 1e-3
+
+
+def _stop_models(controller: LocatedDict, file: str) -> tuple[str, ...]:
+    """``controller.stops``: the stop models the robot's controller may perform, all checked."""
+    if "stops" not in controller:
+        return ("independent",)
+    value, line = controller["stops"], line_of(controller, "stops")
     if isinstance(value, str):
-        value = [v.strip() for v in value.split(",") if v.strip()]
-    if not isinstance(value, list):
-        raise InputError(f"lock: expected a list of axes out of {', '.join(POSE_AXES)}", file, line)
-    for axis in value:
-        if axis not in POSE_AXES:
-            raise InputError(f"lock: unknown axis {axis!r}, expected one of {', '.join(POSE_AXES)}", file, line)
+        value = [value]
+    if not isinstance(value, list) or not value:
+        raise InputError(f"controller.stops: expected a non-empty list out of {', '.join(STOP_MODELS)}", file, line)
+    for i, model in enumerate(value):
+        where = line_of(value, i) or line
+        if model == "path":
+            raise InputError(
+                "controller.stops: stop model 'path' is not available yet, expected independent or phase", file, where
+            )
+        if not isinstance(model, str) or model not in STOP_MODELS:
+            raise InputError(
+                f"controller.stops[{i}]: unknown stop model {model!r}, expected one of {', '.join(STOP_MODELS)}",
+                file,
+                where,
+            )
     return tuple(dict.fromkeys(value))
+
+
+def _reaction_time(doc: LocatedDict, rate_hz: float, file: str) -> float | None:
+    """``supervision.reaction_time_s`` [s] (None: one controller period, the earliest possible)."""
+    sup = doc.get("supervision", {})
+    if not isinstance(sup, LocatedDict) or "reaction_time_s" not in sup:
+        return None
+    return get_number(sup, "reaction_time_s", "supervision", minimum=0.0, maximum=MAX_REACTION_S)
+
+
+def check_thresholds_plausible(
+    geometry: Geometry, units: Units, stop_m: float, release_m: float, file: str, doc: LocatedDict
+) -> None:
+    """Refuse index thresholds too small for the robot's size: a unit slip, not a policy.
+
+    I is a length that scales with the robot (DOMAIN.md): the built-in Hexa has I = 0.059 m at
+    home with 0.4 m rods, so a threshold below 1/1000 of the shortest rod (0.4 mm there) would
+    let the platform within a hair of the singular set, and is what a metre figure copied into
+    a millimetre file gives (0.029 mm = 29 um).
+    """
+    floor_m = MIN_THRESHOLD_PER_ROD * float(np.min(geometry.rod_lengths))
+    sup = doc.get("supervision", {})
+    k = units.length_to_m
+    for key, value in (("stop_threshold", stop_m), ("release_threshold", release_m)):
+        if value >= floor_m:
+            continue
+        line = line_of(sup, key) if isinstance(sup, LocatedDict) and key in sup else line_of(doc, "supervision")
+        hint = (
+            f"; thresholds are in the file's length unit ({units.length}): did you mean {value / k / k:g}?"
+            if units.length != "m" and value / k < 1.0
+            else ""
+        )
+        raise InputError(
+            f"supervision.{key}: {value / k:g} {units.length} ({value * 1e6:.3g} um) is implausibly small for a robot "
+            f"with {float(np.min(geometry.rod_lengths)) / k:g} {units.length} rods, expected at least "
+            f"{floor_m / k:g} {units.length} (1/1000 of the shortest rod){hint}",
+            file,
+            line,
+        )
 
 
 def _body(block: Any, what: str, units: Units, file: str, line: int | None) -> BodyInertia:

@@ -84,6 +84,14 @@ class Robot:
     description: str = ""
     dynamics: Dynamics | None = None
     line_of: dict[str, int] = field(default_factory=dict, compare=False, repr=False)
+    stop_models: tuple[str, ...] = ("independent",)  #: ``controller.stops``: stop models always checked
+    reaction_time_s: float | None = None  #: ``supervision.reaction_time_s`` [s]; None: one controller period
+    sha256: str = ""  #: SHA-256 of the robot file's bytes (built-ins: of their shipped text)
+
+    @property
+    def reaction_s(self) -> float:
+        """Time from the trip sample to the start of the stop [s] (default: one controller period)."""
+        return self.period_s if self.reaction_time_s is None else self.reaction_time_s
 
     @property
     def period_s(self) -> float:
@@ -113,6 +121,9 @@ class Robot:
             "stop_threshold": self.stop_threshold_m,
             "release_threshold": self.release_threshold_m,
             "rate_hz": self.rate_hz,
+            "stop_models": list(self.stop_models),
+            "reaction_time_s": self.reaction_s,
+            "sha256": self.sha256,
             "escape": {
                 "linear_speed": self.escape_linear_speed,
                 "angular_speed": self.escape_angular_speed,

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from hexa_check.errors import InputError
+from hexa_check.locks import parse_locks
 from hexa_check.robot.loader import BUILTIN_ROBOTS
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.model import FloatArray, Step, Trajectory, frozen_array, frozen_mapping
@@ -142,19 +143,11 @@ def _choice(doc: LocatedDict, key: str, choices: tuple[str, ...], file: str) -> 
 
 def _locks(doc: LocatedDict, file: str) -> tuple[str, ...]:
     value = doc["lock"]
-    line = line_of(doc, "lock")
     if not isinstance(value, list):
-        raise InputError(f"lock: expected a list of axes out of {', '.join(spec.AXES)}, got {value!r}", file, line)
-    for i, axis in enumerate(value):
-        item_line = line_of(value, i) or line
-        if axis not in spec.AXES or not isinstance(axis, str):
-            axes = ", ".join(spec.AXES)
-            raise InputError(f"lock[{i}]: unknown axis {axis!r}, expected one of {axes}", file, item_line)
-        if axis in value[:i]:
-            raise InputError(f"lock[{i}]: axis {axis!r} listed twice; expected each axis at most once", file, item_line)
-    if len(value) == len(spec.AXES):
-        raise InputError("lock: all six axes locked; an escape could not move, expected at most five", file, line)
-    return tuple(value)
+        axes = ", ".join(spec.AXES)
+        raise InputError(f"lock: expected a list of axes out of {axes}, got {value!r}", file, line_of(doc, "lock"))
+    item_lines = [line_of(value, i) for i in range(len(value))]
+    return parse_locks(value, file, line_of(doc, "lock"), key="lock", item_lines=item_lines)
 
 
 def _check_unit_hints(units: Units, start: FloatArray, steps: tuple[Step, ...], file: str, line: int) -> None:

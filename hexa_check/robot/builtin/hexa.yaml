@@ -41,10 +41,19 @@ actuators:
   # Peak torque per actuator [N m] (always N m, whatever `units` says): a 400 W servo (about
   # 3.8 N m peak) behind a 10:1 gearbox gives about 38 N m; 30 N m leaves a margin. Our choice.
   torque: 30
-controller: {rate_hz: 1000}
+# The controller's rate sets the floor of the gate: validate never samples more coarsely.
+# stops: the stop models the controller may perform; every one listed is checked (a programme or
+# a configuration may add more, never remove one).
+controller: {rate_hz: 1000, stops: [independent]}
 supervision:
+  # Thresholds in the file's length unit; below 1/1000 of the shortest rod is refused as a unit slip.
   stop_threshold: 0.029
   release_threshold: 0.031
+  # Seconds from the controller cycle that sees I below stop_threshold to the start of the stop
+  # (ISO 13855: stopping time = reaction + braking). The programme runs on meanwhile. Default:
+  # one controller period, the earliest a supervisor can react (it commands the stop at the next
+  # cycle); give your controller's figure, including the drive's reaction.
+  reaction_time_s: 0.001
   escape: {linear_speed: 0.02, angular_speed: 12, lock: []}   # m/s, deg/s
 # Masses [kg], centres of mass [file length unit, m here; body frame] and principal inertias about the
 # centre of mass [kg m^2] (always kg and kg m^2). No published figures: our estimates for a robot of this size.

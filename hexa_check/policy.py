@@ -1,0 +1,270 @@
+"""The gate's policy: what one validation checks, where each setting came from, what weakened it.
+
+The robot file sets the floor: its controller rate, its thresholds, its stop models and its
+reaction time. A trajectory file or a project configuration may only make the check stricter
+(a higher rate, higher thresholds, more stop models, a margin). Weakening it takes an explicit
+command-line option (``--stop-threshold``/``--release-threshold`` below the robot's,
+``--stop-model`` dropping a model), and then the policy carries a warning that every report
+prints. Anything else that would weaken the check is an :class:`InputError` at its line.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
+
+from hexa_check.errors import InputError
+
+if TYPE_CHECKING:
+    from hexa_check.robot.model import Robot
+    from hexa_check.trajectory.model import Trajectory
+    from hexa_check.validation import ValidationOptions
+
+ROBOT = "robot"  #: source: the robot file
+COMMAND_LINE = "command line"
+RATE_TOLERANCE = 1e-9  #: relative: a rate this close to the robot's counts as equal
+
+
+@dataclass(frozen=True)
+class Policy:
+    """What a validation checks (SI) and where each setting came from.
+
+    ``sources`` maps a setting name to ``"robot"``, ``"command line"`` or ``"FILE:LINE"`` (the
+    trajectory file or the configuration that set it).
+    """
+
+    robot_file: str  #: the robot file's path, or ``builtin:NAME``
+    robot_name: str
+    robot_sha256: str  #: SHA-256 of the robot file's bytes
+    rate_hz: float  #: sampling rate [Hz], never below the robot's controller rate
+    robot_rate_hz: float  #: the robot's controller rate [Hz]
+    stop_threshold_m: float  #: [m], without the margin
+    release_threshold_m: float  #: [m]
+    margin_m: float  #: extra index margin added to the stop threshold [m]
+    stop_models: tuple[str, ...]  #: every stop model checked; unsafe if any fails
+    reaction_time_s: float  #: trip sample to the start of the stop [s]
+    reaction_samples: int  #: the same, in whole sampling periods (rounded up)
+    exhaustive: bool  #: every stop followed cycle by cycle
+    config_file: str | None  #: the project configuration that set any of these
+    sources: tuple[tuple[str, str], ...]  #: (setting, where it came from)
+    warnings: tuple[str, ...] = ()  #: ways this run checks less than the robot's own policy
+
+    @property
+    def threshold_m(self) -> float:
+        """The stop threshold the verdict uses: stop threshold plus margin [m]."""
+        return self.stop_threshold_m + self.margin_m
+
+    @property
+    def robot_ref(self) -> str:
+        """``builtin:hexa`` or the path, with the short hash: how reports name the robot."""
+        return f"{self.robot_file} (sha256 {self.robot_sha256[:12]})"
+
+    def source(self, key: str) -> str:
+        """Where ``key`` came from (``robot`` when not set elsewhere)."""
+        return dict(self.sources).get(key, ROBOT)
+
+    def as_json(self) -> dict[str, Any]:
+        """The policy as JSON (SI units)."""
+        return {
+            "robot": self.robot_file,
+            "robot_name": self.robot_name,
+            "robot_sha256": self.robot_sha256,
+            "rate_hz": self.rate_hz,
+            "robot_rate_hz": self.robot_rate_hz,
+            "stop_threshold_m": self.stop_threshold_m,
+            "release_threshold_m": self.release_threshold_m,
+            "margin_m": self.margin_m,
+            "stop_models": list(self.stop_models),
+            "reaction_time_s": self.reaction_time_s,
+            "reaction_samples": self.reaction_samples,
+            "exhaustive": self.exhaustive,
+            "config_file": self.config_file,
+            "sources": dict(self.sources),
+            "warnings": list(self.warnings),
+        }
+
+    def summary(self) -> str:
+        """One line for the terminal header, JUnit and GitHub notices."""
+
+        def src(key: str) -> str:
+            where = self.source(key)
+            return "" if where == ROBOT else f" [{where}]"
+
+        return (
+            f"robot {self.robot_ref}; stop {self.stop_threshold_m:g} m{src('stop_threshold')}, "
+            f"release {self.release_threshold_m:g} m{src('release_threshold')}, margin {self.margin_m:g} m"
+            f"{src('margin')}; rate {self.rate_hz:g} Hz{src('rate')}; stops {'+'.join(self.stop_models)}"
+            f"{src('stop_models')}; reaction {self.reaction_time_s * 1e3:g} ms ({self.reaction_samples} sample"
+            + ("" if self.reaction_samples == 1 else "s")
+            + ")"
+            + ("; exhaustive" if self.exhaustive else "")
+            + (f"; config {self.config_file}" if self.config_file else "")
+        )
+
+
+def reaction_samples(reaction_time_s: float, period_s: float) -> int:
+    """Whole sampling periods from the trip sample to the start of the stop (rounded up)."""
+    if reaction_time_s <= 0.0:
+        return 0
+    return max(1, math.ceil(reaction_time_s / period_s - 1e-9))
+
+
+def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOptions) -> Policy:
+    """The policy for validating ``trajectory`` on ``robot`` under ``options``.
+
+    Raises :class:`InputError` at the line of any file setting that would weaken the check
+    (a rate below the robot's controller rate, a threshold below the robot's).
+    """
+    config: Any = options.config
+    sources: dict[str, str] = {}
+    warnings: list[str] = []
+    used_config = False
+
+    def at(file: str | None, line: int | None) -> str:
+        return f"{file}:{line}" if line is not None else str(file)
+
+    # --- rate: never below the robot's controller rate --------------------------------------
+    floor = robot.rate_hz
+    rate = floor
+    asked: list[tuple[float | None, str, str | None, int | None]] = [
+        (trajectory.rate_hz, "rate", trajectory.file, trajectory.lines.get("rate")),
+    ]
+    if config is not None:
+        asked.append((config.rate_hz, "rate", config.file, config.lines.get("rate")))
+    asked.append((options.rate_hz, "--rate", None, None))
+    for value, key, file, line in asked:  # later entries take precedence
+        if value is None:
+            continue
+        if value < floor * (1.0 - RATE_TOLERANCE):
+            shown = f"--rate {value:g}" if key == "--rate" else f"rate: {value:g} Hz"
+            raise InputError(
+                f"{shown} is below the controller rate of robot {robot.file} ({floor:g} Hz): the gate samples at "
+                f"least as often as the controller checks; expected {floor:g} Hz or more",
+                file,
+                line,
+            )
+        rate = value
+        sources["rate"] = COMMAND_LINE if file is None else at(file, line)
+        used_config |= config is not None and file == config.file and file is not None
+    # --- thresholds: a file may raise them, only the command line may lower them ------------
+    stop, release = robot.stop_threshold_m, robot.release_threshold_m
+    if config is not None:
+        for key in ("stop_threshold", "release_threshold"):
+            value = getattr(config, f"{key}_m")
+            if value is None:
+                continue
+            own = getattr(robot, f"{key}_m")
+            file, line = config.file, config.lines.get(key)
+            if value < own:
+                flag = "--" + key.replace("_", "-")
+                raise InputError(
+                    f"{key}: {value:g} m is below robot {robot.file}'s {own:g} m; a file may only raise it, "
+                    f"expected at least {own:g} m (lower it for one run with {flag} on the command line)",
+                    file,
+                    line,
+                )
+            if key == "stop_threshold":
+                stop = value
+            else:
+                release = value
+            sources[key] = at(file, line)
+            used_config = True
+    for key in ("stop_threshold", "release_threshold"):
+        value = getattr(options, f"{key}_m")
+        if value is None:
+            continue
+        own = getattr(robot, f"{key}_m")
+        flag = "--" + key.replace("_", "-")
+        if value < own:
+            warnings.append(
+                f"{flag} {value:g} m is below robot {robot.file}'s {key.replace('_', ' ')} {own:g} m: "
+                "this run checks less than the robot's policy"
+            )
+        if key == "stop_threshold":
+            stop = value
+        else:
+            release = value
+        sources[key] = COMMAND_LINE
+    _check_threshold_size(robot, stop, release)
+    if not release > stop:
+        raise InputError(
+            f"release threshold {release:g} m must be more than the stop threshold {stop:g} m (hysteresis); "
+            f"robot {robot.file} has {robot.stop_threshold_m:g} / {robot.release_threshold_m:g} m"
+        )
+    margin = trajectory.margin_m or 0.0
+    if trajectory.margin_m is not None:
+        sources["margin"] = at(trajectory.file, trajectory.lines.get("margin"))
+    # --- stop models: the robot's always, more from the file or the config ------------------
+    models = list(robot.stop_models)
+    extra: list[tuple[str | None, str]] = [
+        (trajectory.stop_model, at(trajectory.file, trajectory.lines.get("stop_model")))
+    ]
+    if config is not None and config.stop_model is not None:
+        extra.append((config.stop_model, at(config.file, config.lines.get("stop_model"))))
+    for model, where in extra:
+        if model is None:
+            continue
+        if model == "path":
+            file, _, line = where.rpartition(":")
+            raise InputError(
+                "stop model 'path' is not available yet, expected independent or phase",
+                file or where,
+                int(line) if line.isdigit() else None,
+            )
+        if model not in models:
+            models.append(model)
+            sources["stop_models"] = where
+            used_config |= config is not None and where.startswith(str(config.file))
+    if options.stop_model:
+        chosen = tuple(dict.fromkeys(options.stop_model.split("+")))
+        dropped = [m for m in models if m not in chosen]
+        if dropped:
+            warnings.append(
+                f"--stop-model {options.stop_model}: only {'+'.join(chosen)} stops are checked, not the "
+                f"{'+'.join(dropped)} stops the robot or the programme asks for"
+            )
+        models = list(chosen)
+        sources["stop_models"] = COMMAND_LINE
+    exhaustive = bool(options.exhaustive)
+    if exhaustive and config is not None and config.exhaustive and config.file:
+        sources["exhaustive"] = at(config.file, config.lines.get("exhaustive"))
+    period = 1.0 / rate
+    return Policy(
+        robot_file=robot.file,
+        robot_name=robot.name,
+        robot_sha256=robot.sha256,
+        rate_hz=float(rate),
+        robot_rate_hz=float(floor),
+        stop_threshold_m=float(stop),
+        release_threshold_m=float(release),
+        margin_m=float(margin),
+        stop_models=tuple(models),
+        reaction_time_s=float(robot.reaction_s),
+        reaction_samples=reaction_samples(robot.reaction_s, period),
+        exhaustive=exhaustive,
+        config_file=str(config.file) if used_config and config is not None and config.file else None,
+        sources=tuple(sorted(sources.items())),
+        warnings=tuple(warnings),
+    )
+
+
+def _check_threshold_size(robot: Robot, stop_m: float, release_m: float) -> None:
+    """Thresholds from any source obey the robot loader's size rule (a unit slip otherwise)."""
+    from hexa_check.robot.loader import MIN_THRESHOLD_PER_ROD
+
+    floor_m = MIN_THRESHOLD_PER_ROD * float(min(robot.geometry.rod_lengths))
+    for key, value in (("stop threshold", stop_m), ("release threshold", release_m)):
+        if value < floor_m:
+            raise InputError(
+                f"{key} {value:g} m is implausibly small for robot {robot.file} (shortest rod "
+                f"{float(min(robot.geometry.rod_lengths)):g} m), expected at least {floor_m:g} m "
+                "(1/1000 of the shortest rod); thresholds are in metres"
+            )
+
+
+def policy_robot(robot: Robot, policy: Policy) -> Robot:
+    """``robot`` with the policy's thresholds [m] (what braking, escapes and proposals read)."""
+    if (robot.stop_threshold_m, robot.release_threshold_m) == (policy.stop_threshold_m, policy.release_threshold_m):
+        return robot
+    return replace(robot, stop_threshold_m=policy.stop_threshold_m, release_threshold_m=policy.release_threshold_m)
