@@ -204,7 +204,7 @@ def test_valid_programme_with_unreachable_pose_is_a_finding(tmp_path: Path, caps
     """Out of reach inside a valid programme: exit 1 with an 'unreachable' finding, not a crash."""
     path = tmp_path / "deep.yaml"
     text = GOOD_TRAJECTORY.replace("[10, 0, 420, 0, 0, 0], speed: 100", "[0, 0, 900, 0, 0, 0], duration: 1")
-    path.write_text(text + "rate: 100\n")
+    path.write_text(text)
     code = run(["validate", str(path)])
     captured = capsys.readouterr()
     _assert_clean(captured.out, captured.err)
@@ -213,7 +213,7 @@ def test_valid_programme_with_unreachable_pose_is_a_finding(tmp_path: Path, caps
     assert result.status == "unsafe"
     assert [f.cause for f in result.findings][:1] == ["unreachable"]
     assert result.findings[0].line == 6
-    assert result.samples == 101
+    assert result.samples == 1001  # the robot's 1 kHz: a file cannot sample more coarsely
 
 
 def test_valid_programme_outside_joint_limits_is_a_finding(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

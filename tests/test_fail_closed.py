@@ -291,7 +291,9 @@ def degenerate_robots(tmp_path_factory: pytest.TempPathFactory, robot: Robot) ->
     paths = {}
     for name, platform in docs.items():
         path = folder / f"{name}.yaml"
-        path.write_text(yaml.safe_dump(_legs_robot_doc(robot, platform, name), sort_keys=False))
+        doc = _legs_robot_doc(robot, platform, name)
+        doc["controller"] = {"rate_hz": 100}  # the programmes below sample at 100 Hz: the robot's own rate
+        path.write_text(yaml.safe_dump(doc, sort_keys=False))
         paths[name] = path
     return paths
 

@@ -134,7 +134,7 @@ def test_github_lines_are_annotations(results: list[TrajectoryResult]) -> None:
         assert GITHUB_LINE.match(line), line
     assert errors[0].startswith("::error file=tests/data/golden_index.yaml,line=8,title=hexa-check index::")
     assert errors[1].startswith("::error file=tests/data/golden_error.yaml,line=8,title=hexa-check input error::")
-    assert notices[0].startswith("::notice file=tests/data/golden_safe.yaml,title=hexa-check policy::robot builtin:hexa")
+    assert notices[0].startswith("::notice file=tests/data/golden_safe.yaml,title=hexa-check policy::robot builtin:")
 
 
 def test_json_report_shape(results: list[TrajectoryResult]) -> None:

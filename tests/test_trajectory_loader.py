@@ -320,8 +320,12 @@ def assert_same_si(a: Trajectory, b: Trajectory, atol: float = 1e-12) -> None:
 
 @pytest.mark.parametrize("units", ["{length: mm, angle: deg}", "{length: cm, angle: rad}"])
 def test_load_dump_load_gives_the_same_si_data(tmp_path: Path, units: str) -> None:
-    write(tmp_path, CSV, "moves.csv")
-    first = load_trajectory(write(tmp_path, RICH.replace("{length: mm, angle: deg}", units)))
+    csv, rich = CSV, RICH.replace("{length: mm, angle: deg}", units)
+    if "rad" in units:  # angles within +-2 pi rad (degree figures under rad are refused)
+        csv = csv.replace(", 7\n", ", 0.12\n")
+        rich = rich.replace("0, 20, 0]", "0, 0.35, 0]").replace(", 7]", ", 0.12]")
+    write(tmp_path, csv, "moves.csv")
+    first = load_trajectory(write(tmp_path, rich))
     dumped = dump_trajectory_yaml(first, "adjusted by hexa-check\nsecond line")
     assert dumped.startswith("# adjusted by hexa-check\n# second line\nversion: 1\n")
     second = load_trajectory(write(tmp_path, dumped, "again.yaml"))
@@ -332,8 +336,9 @@ def test_load_dump_load_gives_the_same_si_data(tmp_path: Path, units: str) -> No
 def test_round_trip_in_metres_and_radians(tmp_path: Path) -> None:
     text = EXAMPLE.replace("length: mm, angle: deg", "length: m, angle: rad").replace("500", "0.5")
     text = text.replace("520", "0.52").replace("[40,", "[0.04,").replace("speed: 100", "speed: 0.1")
+    text = text.replace("0, 20, 0]", "0, 0.35, 0]")
     first = load_trajectory(write(tmp_path, text))
-    assert first.steps[2].speed_mps == 0.1 and first.steps[0].target is not None and first.steps[0].target[4] == 20.0
+    assert first.steps[2].speed_mps == 0.1 and first.steps[0].target is not None and first.steps[0].target[4] == 0.35
     second = load_trajectory(write(tmp_path, dump_trajectory_yaml(first, ""), "again.yaml"))
     assert_same_si(first, second)
 

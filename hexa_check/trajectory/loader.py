@@ -25,6 +25,7 @@ from hexa_check.errors import InputError
 from hexa_check.locks import parse_locks
 from hexa_check.robot.loader import BUILTIN_ROBOTS
 from hexa_check.trajectory import spec
+from hexa_check.trajectory.angles import check_pose_angles
 from hexa_check.trajectory.model import FloatArray, Step, Trajectory, frozen_array, frozen_mapping
 from hexa_check.trajectory.segments import parse_steps, text_value
 from hexa_check.units import Units, make_units
@@ -61,6 +62,7 @@ def parse_trajectory(doc: Any, file: str) -> Trajectory:
     robot_ref, robot_path = _robot(doc, file)
     start_line = line_of(doc, "start") or doc.line
     start = frozen_array(units.pose_to_si(as_vector(doc["start"], 6, "start", file, start_line)))
+    check_pose_angles(start, units, "start", file, start_line)
     steps = parse_steps(doc, units, start, file)
     _check_unit_hints(units, start, steps, file, start_line)
     k = units.length_to_m

@@ -17,6 +17,7 @@ from typing import NamedTuple
 import numpy as np
 
 from hexa_check.errors import InputError
+from hexa_check.trajectory.angles import check_pose_rows
 from hexa_check.trajectory.model import FloatArray, frozen_array, pose_from_si
 from hexa_check.trajectory.spec import (
     CSV_COLUMNS,
@@ -176,6 +177,7 @@ def _validated(located: _Located, what: str, units: Units, current: FloatArray, 
             located.time_lines[-1],
         )
     poses = np.array([units.pose_to_si(p) for p in located.poses])
+    check_pose_rows(poses, units, f"{what}.poses", file, located.pose_lines)
     gap = np.abs(poses[0] - current)
     if gap[:3].max() > SAME_POSE_TOL_M or gap[3:].max() > SAME_POSE_TOL_RAD:
         raise InputError(

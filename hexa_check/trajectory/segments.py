@@ -13,6 +13,7 @@ import numpy as np
 
 from hexa_check.errors import InputError
 from hexa_check.trajectory import spec
+from hexa_check.trajectory.angles import check_pose_angles, check_rotation
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array, frozen_mapping
 from hexa_check.trajectory.samples import parse_samples
 from hexa_check.units import Units
@@ -108,6 +109,8 @@ def _linear(block: LocatedDict, where: str, index: int, line: int, units: Units,
     k, r = units.length_to_m, units.angle_to_rad
     to_line = line_of(block, "to")
     target = frozen_array(units.pose_to_si(as_vector(block["to"], 6, f"{where}.to", file, to_line)))
+    check_pose_angles(target, units, f"{where}.to", file, to_line)
+    check_rotation(current, target, units, f"{where}.to", file, to_line)
     has = {key: key in block for key in ("speed", "duration", "angular_speed")}
     if has["duration"] and (has["speed"] or has["angular_speed"]):
         other = "speed" if has["speed"] else "angular_speed"
