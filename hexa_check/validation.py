@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from hexa_check.errors import HexaCheckError
+from hexa_check.errors import HexaCheckError, InputError
 from hexa_check.findings import Finding
 
 if TYPE_CHECKING:
@@ -139,6 +139,7 @@ def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
     start = time.perf_counter()
     trajectory = load_trajectory(path)
     robot = load_robot(options.robot or trajectory.robot_path)
+    _check_start_units(robot, trajectory)
     result = validate_trajectory(robot, trajectory, options)
     if result.policy is not None:
         from hexa_check.policy import policy_robot
@@ -151,6 +152,30 @@ def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
 
         result = attach(result, robot, trajectory, options)
     return result
+
+
+def _check_start_units(robot: Robot, trajectory: Trajectory) -> None:
+    """A start out of reach that other units would reach is a unit slip: an error at the start line."""
+    from hexa_check.kinematics import kernels
+    from hexa_check.kinematics.inverse import solve_legs
+    from hexa_check.unit_hint import reachable_units
+
+    if solve_legs(robot, trajectory.start).status[0] == kernels.STATUS_OK:
+        return
+    units = trajectory.units
+    scale = [units.length_to_m] * 3 + [units.angle_to_rad] * 3
+    written = [float(v) / k for v, k in zip(trajectory.start, scale, strict=True)]
+    other = reachable_units(robot, written, units)
+    if other is None:
+        return
+    shown = ", ".join(f"{v:g}" for v in written)
+    raise InputError(
+        f"start: [{shown}] in {units.length},{units.angle} is out of reach of robot {robot.file}, but read as "
+        f"{other.length},{other.angle} it is reachable; expected units: {{length: {other.length}, angle: "
+        f"{other.angle}}} (or positions in {units.length} and angles in {units.angle})",
+        trajectory.file,
+        trajectory.start_line,
+    )
 
 
 def validate_trajectory(

@@ -52,4 +52,13 @@ def inspect(
         from hexa_check.cli.inspect_view import render_reports
 
         render_reports(reports, robot, units)
+        if pose is not None and not reports[0].reachable:
+            from hexa_check.unit_hint import reachable_units
+
+            other = reachable_units(robot, list(pose), units)
+            if other is not None:
+                click.echo(
+                    f"hint: the pose is read in {units.length},{units.angle}; as {other.length},{other.angle} it "
+                    f"is reachable: try --units {other.length},{other.angle}"
+                )
     return ExitCode.SAFE if all(r.safe for r in reports) else ExitCode.FINDINGS

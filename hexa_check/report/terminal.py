@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -47,7 +48,12 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             continue
         console.print(
             f"[{style}]{label:6}[/] [bold]{escape(result.file)}[/]  {result.duration_s:.2f} s, "
-            f"{result.samples} samples at {result.rate_hz:g} Hz, lowest I {_m(result.index_min)} m"
+            f"{result.samples} samples at {result.rate_hz:g} Hz, "
+            + (
+                "lowest I not evaluable (no sample reachable)"
+                if result.index_min is None
+                else f"lowest I {_m(result.index_min)} m"
+            )
             + (f" at {result.index_min_s:.3f} s" if result.index_min_s is not None else "")
             + f"  (stop {result.stop_threshold_m:.3f} m, {result.stop_model} stops)"
         )
@@ -121,9 +127,12 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
                     if abs(value) * (1e3 if i < 3 else 57.29577951308232) >= 0.05
                 )
                 verdict = "escape" if way_out.ok else "[red]no escape[/]"  # type: ignore[attr-defined]
-                console.print(
-                    f"      {verdict} {way_out.duration_s:.2f} s to I = {way_out.final_index:.4f} m: {moved or '-'}"
-                )  # type: ignore[attr-defined]
+                if not math.isfinite(way_out.final_index):  # type: ignore[attr-defined]
+                    console.print(f"      {verdict}: {escape(way_out.message)}")  # type: ignore[attr-defined]
+                else:
+                    console.print(
+                        f"      {verdict} {way_out.duration_s:.2f} s to I = {way_out.final_index:.4f} m: {moved or '-'}"
+                    )  # type: ignore[attr-defined]
             proposal = result.proposals[n] if n < len(result.proposals) else None
             if proposal is not None:
                 console.print(f"      proposal ({proposal.kind}): {escape(proposal.summary)}")  # type: ignore[attr-defined]

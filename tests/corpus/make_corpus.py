@@ -283,6 +283,58 @@ T = {
         "stop_model: expected one of",
         prog(MOVE, tail=("stop_model: fastest",)),
     ),
+    # --- the gate's policy and units (issue 11) ---
+    "rate_below_robot": (
+        "a programme rate below the robot's controller rate (1 kHz): sampling more coarsely weakens the gate",
+        9,
+        "rate: 1 Hz is below the controller rate of robot builtin:hexa (1000 Hz)",
+        prog(MOVE, tail=("rate: 1",)),
+    ),
+    "angle_degrees_under_rad": (
+        "pitch 31.4 under angle: rad (degrees written as radians; it would wrap to -0.9 deg)",
+        8,
+        "pitch 31.4 rad is beyond +-2 pi rad",
+        prog(
+            "  - linear: {to: [10, 0, 420, 0, 31.4, 0], speed: 100}",
+            head=(V, R, "units: {length: mm, angle: rad}", S, SEG),
+        ),
+    ),
+    "angle_beyond_full_turn": (
+        "a start roll of 400 deg",
+        6,
+        "roll 400 deg is beyond +-360 deg",
+        prog(MOVE, head=(V, R, U, "start: [0, 0, 420, 400, 0, 0]", SEG)),
+    ),
+    "samples_angle_beyond_turn": (
+        "a samples pose with pitch 400 deg",
+        8,
+        "poses[1]: pitch 400 deg is beyond +-360 deg",
+        prog("  - samples: {times: [0, 0.1], poses: [[0, 0, 420, 0, 0, 0], [0, 0, 420, 0, 400, 0]]}"),
+    ),
+    "full_turn_by_duration": (
+        "a full yaw turn with a duration (the slerp would hold still for 2 s)",
+        8,
+        "yaw changes by 360 deg in one move (a full turn)",
+        prog("  - linear: {to: [0, 0, 420, 0, 0, 360], duration: 2}"),
+    ),
+    "full_turn_by_angular_speed": (
+        "a full yaw turn timed by angular_speed (was a two-line Ruckig message with a jerk of -1.7e16)",
+        8,
+        "split the move into 4 linear moves",
+        prog("  - linear: {to: [0, 0, 420, 0, 0, 360], angular_speed: 30}"),
+    ),
+    "half_turn_roll": (
+        "a 180 deg roll in one move (either way round is as short)",
+        8,
+        "roll changes by 180 deg in one move (180 deg or more)",
+        prog("  - linear: {to: [0, 0, 420, 180, 0, 0], duration: 2}"),
+    ),
+    "start_in_wrong_length_unit": (
+        "units.length cm with millimetre figures: the start is out of reach, as mm it is reachable",
+        6,
+        "read as mm,deg it is reachable",
+        prog(MOVE, head=(V, R, "units: {length: cm, angle: deg}", S, SEG)),
+    ),
     "empty_segments": ("an empty segment list", 7, "got an empty list", "\n".join([V, R, U, S, "segments: []"])),
     "not_utf8": ("Latin-1 text", 4, "not UTF-8", None),
 }
@@ -481,6 +533,66 @@ RB = {
     "version_2": ("robot format version 2", 3, "version: expected 1", robot({3: "version: 2"})),
     "cone_zero": ("zero cone half-angle", 20, "cone half-angle", robot({20: "  universal_cone: 0"})),
     "not_a_mapping": ("a list instead of the robot mapping", 3, "expected a mapping", "- version: 1\n- name: bad"),
+    # --- the gate's policy (issue 11) ---
+    "threshold_metres_in_mm_file": (
+        "a robot in mm with the thresholds copied from the metre file (0.029 mm = 29 um)",
+        27,
+        "implausibly small for a robot with 400 mm rods",
+        robot(
+            {
+                5: "units: {length: mm, angle: deg}",
+                8: "    base_radius: 200",
+                9: "    base_pair_spacing: 100",
+                10: "    platform_radius: 100",
+                11: "    platform_pair_spacing: 100",
+                14: "  arm_length: 300",
+                15: "  rod_length: 400",
+                17: "home: [0, 0, 400, 0, 0, 0]",
+            }
+        ),
+    ),
+    "threshold_tiny": (
+        "a stop threshold of 1 um (below 1/1000 of the rod length)",
+        27,
+        "expected at least 0.0004 m",
+        robot({27: "  stop_threshold: 0.000001"}),
+    ),
+    "lock_all_six": (
+        "escape locks on all six axes",
+        29,
+        "all six axes locked",
+        robot({28: "  release_threshold: 0.031\n  escape: {lock: [x, y, z, roll, pitch, yaw]}"}),
+    ),
+    "lock_twice": (
+        "an escape lock listed twice",
+        29,
+        "axis 'z' listed twice",
+        robot({28: "  release_threshold: 0.031\n  escape: {lock: [z, z]}"}),
+    ),
+    "stops_path": (
+        "controller.stops lists path (not available yet)",
+        25,
+        "stop model 'path' is not available yet",
+        robot({25: "controller: {rate_hz: 1000, stops: [path]}"}),
+    ),
+    "stops_unknown": (
+        "controller.stops lists an unknown model",
+        25,
+        "unknown stop model 'fastest'",
+        robot({25: "controller: {rate_hz: 1000, stops: [fastest]}"}),
+    ),
+    "reaction_negative": (
+        "a negative reaction time",
+        29,
+        "expected a number >= 0",
+        robot({28: "  release_threshold: 0.031\n  reaction_time_s: -0.001"}),
+    ),
+    "reaction_in_ms": (
+        "a reaction time written in milliseconds (20 s)",
+        29,
+        "expected a number <= 1",
+        robot({28: "  release_threshold: 0.031\n  reaction_time_s: 20"}),
+    ),
 }
 for name, (what, line, frag, body) in RB.items():
     if line is None and frag is None:
