@@ -197,25 +197,20 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
         sources["margin"] = at(trajectory.file, trajectory.lines.get("margin"))
     # --- stop models: the robot's always, more from the file or the config ------------------
     models = list(robot.stop_models)
-    extra: list[tuple[str | None, str]] = [
-        (trajectory.stop_model, at(trajectory.file, trajectory.lines.get("stop_model")))
+    extra: list[tuple[str | None, str | None, int | None]] = [
+        (trajectory.stop_model, trajectory.file, trajectory.lines.get("stop_model"))
     ]
     if config is not None and config.stop_model is not None:
-        extra.append((config.stop_model, at(config.file, config.lines.get("stop_model"))))
-    for model, where in extra:
+        extra.append((config.stop_model, config.file, config.lines.get("stop_model")))
+    for model, file, line in extra:
         if model is None:
             continue
         if model == "path":
-            file, _, line = where.rpartition(":")
-            raise InputError(
-                "stop model 'path' is not available yet, expected independent or phase",
-                file or where,
-                int(line) if line.isdigit() else None,
-            )
+            raise InputError("stop model 'path' is not available yet, expected independent or phase", file, line)
         if model not in models:
             models.append(model)
-            sources["stop_models"] = where
-            used_config |= config is not None and where.startswith(str(config.file))
+            sources["stop_models"] = at(file, line)
+            used_config |= config is not None and file is not None and file == config.file
     if options.stop_model:
         chosen = tuple(dict.fromkeys(options.stop_model.split("+")))
         dropped = [m for m in models if m not in chosen]

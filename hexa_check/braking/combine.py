@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import fields, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -28,7 +29,7 @@ def combine_stops(results: Sequence[BrakingResult]) -> tuple[BrakingResult, NDAr
     worst_unsafe = np.argmin(np.where(unsafe, low, np.inf), axis=0)
     choice = np.where(unsafe.any(axis=0), worst_unsafe, np.argmin(low, axis=0)).astype(np.intp)
     rows = np.arange(n)
-    values: dict[str, object] = {}
+    values: dict[str, Any] = {}
     for f in fields(results[0]):
         first = getattr(results[0], f.name)
         if isinstance(first, np.ndarray) and first.shape[:1] == (n,):

@@ -14,6 +14,7 @@ safe trip all account for the reaction time. ``r = 0`` returns the stops unchang
 from __future__ import annotations
 
 from dataclasses import fields, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -65,7 +66,7 @@ def with_reaction(
     reason[clear & outside] = STOP_JOINT_LIMIT
     reason[clear & unreachable] = STOP_UNREACHABLE
     known = {"reason", "index_min", "index_min_time_s", "duration_s", "distance_m", "joint_travel_rad"}
-    shifted: dict[str, object] = {}
+    shifted: dict[str, Any] = {}
     for f in fields(braking):
         value = getattr(braking, f.name)
         if f.name not in known and isinstance(value, np.ndarray) and value.shape[:1] == (n,):
