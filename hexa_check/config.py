@@ -5,13 +5,13 @@ Searched from the current directory upwards: in each folder ``hexa-check.toml`` 
 ruff does); the first found wins, none found is an empty :class:`Config`. Keys (all optional)::
 
     robot = "robots/cell3.yaml"     # built-in name or robot file (relative: to the config file)
-    rate = 2000                     # controller rate [Hz], 1 .. 100000
-    stop_model = "phase"            # independent | phase
+    rate = 2000                     # sampling rate [Hz], 1 .. 100000; never below the robot's controller rate
+    stop_model = "phase"            # independent | phase, checked in addition to the robot's stop models
     locks = ["z"]                   # escape locks, out of x y z roll pitch yaw (at most five)
     format = "junit"                # terminal | json | junit | github
     exhaustive = false              # follow every stop cycle by cycle
-    stop_threshold = 0.030          # [m], overrides the robot's
-    release_threshold = 0.032       # [m], overrides the robot's; more than stop_threshold
+    stop_threshold = 0.030          # [m], may raise the robot's (below it: an error, see policy.py)
+    release_threshold = 0.032       # [m], may raise the robot's; more than stop_threshold
 
 Command-line options override the file: :func:`config_defaults_for_validate` gives the values
 as click's ``default_map`` for ``hexa-check validate``. Every error is an
@@ -163,7 +163,8 @@ def config_defaults_for_validate(config: Config) -> dict[str, Any]:
     """The settings as click's ``default_map`` of ``hexa-check validate`` (parameter names).
 
     Only keys that are set appear, so the command's own defaults stay for the rest and every
-    option given on the command line wins. Thresholds are not options: see :func:`apply_thresholds`.
+    option given on the command line wins. Thresholds are not options: :mod:`hexa_check.policy` reads
+    them (and the rate and stop model, located) from the :class:`Config` itself.
     """
     mapping = {
         "fmt": config.format,
