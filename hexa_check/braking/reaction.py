@@ -41,24 +41,21 @@ def with_reaction(
     r = int(reaction_samples)
     if r <= 0 or n == 0:
         return braking
-    rows = np.arange(n)
-    later = np.minimum(rows + r, n - 1)
     status = samples.index_status
     evaluable = (status == kernels.STATUS_OK) | (status == kernels.STATUS_TRANSLATIONAL)
     path = np.where(evaluable & np.isfinite(samples.index), samples.index, -np.inf)
     path_min, path_at = _forward_min(path, r)
     unreachable = _forward_any(~evaluable, r)
     outside = _forward_any(evaluable & ~samples.limits.within_limits & (status == kernels.STATUS_OK), r)
-    stop_min = braking.index_min[later]
+    stop_min = _ahead(braking.index_min, r)
     path_low = np.where(np.isfinite(path_min), path_min, np.nan)
     with np.errstate(invalid="ignore"):
         path_lower = ~(stop_min <= path_low)  # NaN in either: the path's (unresolved) value
     index_min = np.where(path_lower, path_low, stop_min)
     times = samples.times
-    index_min_time = np.where(
-        path_lower, times[path_at] - times, times[later] - times + braking.index_min_time_s[later]
-    )
-    reason = braking.reason[later].copy()
+    elapsed = _ahead(times, r) - times  # the reaction actually elapsed (less near the end) [s]
+    index_min_time = np.where(path_lower, times[path_at] - times, elapsed + _ahead(braking.index_min_time_s, r))
+    reason = _ahead(braking.reason, r)
     clear = reason == STOP_CLEAR
     with np.errstate(invalid="ignore"):
         low = ~(path_min >= threshold_m)
@@ -70,18 +67,44 @@ def with_reaction(
     for f in fields(braking):
         value = getattr(braking, f.name)
         if f.name not in known and isinstance(value, np.ndarray) and value.shape[:1] == (n,):
-            shifted[f.name] = value[later]
-    end_poses = braking.end_poses[later]
+            shifted[f.name] = _ahead(value, r)
+    end_poses = shifted["end_poses"]
     return replace(
         braking,
         **shifted,
         reason=reason,
         index_min=index_min,
         index_min_time_s=index_min_time,
-        duration_s=times[later] - times + braking.duration_s[later],
-        distance_m=np.linalg.norm(end_poses[:, :3] - samples.poses[:, :3], axis=1),
-        joint_travel_rad=np.abs(braking.end_joints[later] - samples.joints).max(axis=1),
+        duration_s=elapsed + _ahead(braking.duration_s, r),
+        distance_m=_row_norm(end_poses[:, :3] - samples.poses[:, :3]),
+        joint_travel_rad=_row_max_abs(shifted["end_joints"] - samples.joints),
     )
+
+
+def _row_norm(rows: FloatArray) -> FloatArray:
+    """Euclidean norm of each row, (N, k) -> (N,) (column by column: faster than a narrow axis-1 reduce)."""
+    total = np.zeros(rows.shape[0])
+    for j in range(rows.shape[1]):
+        total += rows[:, j] * rows[:, j]
+    return np.sqrt(total)
+
+
+def _row_max_abs(rows: FloatArray) -> FloatArray:
+    """max |rows[k]| per row, (N, k) -> (N,); NaN propagates (fail closed)."""
+    out = np.abs(rows[:, 0])
+    for j in range(1, rows.shape[1]):
+        np.maximum(out, np.abs(rows[:, j]), out=out)
+    return out
+
+
+def _ahead(values: np.ndarray, r: int) -> np.ndarray:
+    """Row min(k + r, N - 1) of ``values`` for every k (a copy; the last row repeats at the end)."""
+    out = np.empty_like(values)
+    n = values.shape[0]
+    r = min(r, n - 1)
+    out[: n - r] = values[r:]
+    out[n - r :] = values[n - 1]
+    return out
 
 
 def _forward_min(values: FloatArray, r: int) -> tuple[FloatArray, NDArray[np.intp]]:
