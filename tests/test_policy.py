@@ -352,6 +352,11 @@ def test_thresholds_copied_from_a_metre_file_into_a_mm_robot_are_refused(
     )
     code, out, _ = _run(capsys, "robot", "show", "--robot", str(path), "--json")
     assert code == ExitCode.SAFE and json.loads(out)["stop_threshold"] == pytest.approx(0.029)
+    metre = tmp_path / "m.yaml"  # the reverse slip: a metre file with millimetre figures
+    metre_text = BUILTIN.read_text("utf-8").replace("stop_threshold: 0.029", "stop_threshold: 29")
+    metre.write_text(metre_text.replace("release_threshold: 0.031", "release_threshold: 31"))
+    code, _, err = _run(capsys, "robot", "show", "--robot", str(metre))
+    assert code == ExitCode.ERROR and "supervision.stop_threshold: 29 m is implausibly large" in err
 
 
 # --- which robot, and the policy in every output -------------------------------------------------
@@ -410,6 +415,7 @@ segments:
         ("deg", "[0, 0, 420, 0, 0, 360]", "duration: 2", "yaw changes by 360 deg in one move (a full turn)"),
         ("deg", "[0, 0, 420, 0, 0, 360]", "angular_speed: 30", "split the move into 4 linear moves"),
         ("deg", "[0, 0, 420, 0, 0, -200]", "duration: 2", "yaw changes by -200 deg in one move (180 deg or more)"),
+        ("deg", "[0, 0, 420, 0, 0, 180]", "duration: 2", "rotates by a half turn (180 deg)"),
     ],
 )  # fmt: skip
 def test_wrapped_or_ambiguous_angles_are_errors(
@@ -422,6 +428,16 @@ def test_wrapped_or_ambiguous_angles_are_errors(
     assert len(err.splitlines()) == 1 and err.startswith(f"{path}:6: segments[0].linear.to: ")
     assert fragment in err
     assert "Ruckig" not in err
+
+
+def test_an_orientation_across_180_deg_is_the_short_turn(tmp_path: Path) -> None:
+    """170 deg to -170 deg written as orientations (within (-180, 180]) is the 20 deg turn, not an error."""
+    from hexa_check.trajectory import load_trajectory
+
+    path = tmp_path / "wrap.yaml"
+    text = PROGRAMME.format(angle="deg", to="[0, 0, 420, 0, 0, -170]", timing="duration: 2")
+    path.write_text(text.replace("start: [0, 0, 420, 0, 0, 0]", "start: [0, 0, 420, 0, 0, 170]"))
+    assert load_trajectory(path).steps[0].target[5] == pytest.approx(np.radians(-170))
 
 
 def test_a_turn_under_180_deg_still_passes(tmp_path: Path) -> None:

@@ -382,10 +382,19 @@ def check_thresholds_plausible(
     floor_m = MIN_THRESHOLD_PER_ROD * float(np.min(geometry.rod_lengths))
     sup = doc.get("supervision", {})
     k = units.length_to_m
+    rod_m = float(np.min(geometry.rod_lengths))
     for key, value in (("stop_threshold", stop_m), ("release_threshold", release_m)):
+        line = line_of(sup, key) if isinstance(sup, LocatedDict) and key in sup else line_of(doc, "supervision")
+        if value >= rod_m:  # I stays well below the rod length (0.15 of it at the built-in robot's home)
+            raise InputError(
+                f"supervision.{key}: {value / k:g} {units.length} is implausibly large for a robot with "
+                f"{rod_m / k:g} {units.length} rods, expected less than the shortest rod; thresholds are in the "
+                f"file's length unit ({units.length})",
+                file,
+                line,
+            )
         if value >= floor_m:
             continue
-        line = line_of(sup, key) if isinstance(sup, LocatedDict) and key in sup else line_of(doc, "supervision")
         hint = (
             f"; thresholds are in the file's length unit ({units.length}): did you mean {value / k / k:g}?"
             if units.length != "m" and value / k < 1.0

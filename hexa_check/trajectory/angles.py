@@ -64,10 +64,20 @@ def check_pose_rows(poses: FloatArray, units: Units, what: str, file: str, lines
 def check_rotation(
     current: FloatArray, target: FloatArray, units: Units, what: str, file: str, line: int | None
 ) -> None:
-    """Refuse a linear move whose programmed rotation is ambiguous (>= 180 deg about one axis)."""
+    """Refuse a linear move whose programmed rotation is ambiguous.
+
+    Angles are orientations, and a move turns the shortest way (170 deg to -170 deg is a
+    20 deg turn). A move is refused when that way is not what the file says: a change of
+    180 deg or more about one axis written with an angle outside (-180, 180] deg (counting
+    turns: ``yaw: 360`` is a full turn, ``yaw: 200`` from 0 a turn the long way), or a
+    rotation of exactly a half turn (both ways as short).
+    """
+    from hexa_check.kinematics.rotation import rpy_to_matrix
+
     delta = np.asarray(target[3:], dtype=float) - np.asarray(current[3:], dtype=float)
-    for axis, change in zip(spec.AXES[3:], delta, strict=True):
-        if abs(float(change)) < HALF_TURN_RAD - TOLERANCE_RAD:
+    for axis, change, ends in zip(spec.AXES[3:], delta, zip(current[3:], target[3:], strict=True), strict=True):
+        counted = any(not -HALF_TURN_RAD < float(v) <= HALF_TURN_RAD + TOLERANCE_RAD for v in ends)
+        if abs(float(change)) < HALF_TURN_RAD - TOLERANCE_RAD or not counted:
             continue
         written = float(change) / units.angle_to_rad
         turns = abs(float(change)) / FULL_TURN_RAD
@@ -77,6 +87,16 @@ def check_rotation(
             f"{what}: {axis} changes by {written:g} {units.angle} in one move ({kind}); the orientation is "
             f"interpolated the shortest way, so this rotation is ambiguous; split the move into {parts} linear "
             f"moves of at most {written / parts:g} {units.angle} of {axis} each (each under 180 deg)",
+            file,
+            line,
+        )
+    relative = rpy_to_matrix(np.asarray(current[3:], dtype=float)).T @ rpy_to_matrix(
+        np.asarray(target[3:], dtype=float)
+    )
+    if (float(np.trace(relative)) - 1.0) / 2.0 <= -1.0 + 1e-12:
+        raise InputError(
+            f"{what}: the move rotates by a half turn (180 deg), which is as short either way round; split it into "
+            "two linear moves of 90 deg each, the first towards the side to turn",
             file,
             line,
         )

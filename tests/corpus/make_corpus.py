@@ -326,7 +326,7 @@ T = {
     "half_turn_roll": (
         "a 180 deg roll in one move (either way round is as short)",
         8,
-        "roll changes by 180 deg in one move (180 deg or more)",
+        "the move rotates by a half turn (180 deg)",
         prog("  - linear: {to: [0, 0, 420, 180, 0, 0], duration: 2}"),
     ),
     "start_in_wrong_length_unit": (
@@ -556,6 +556,12 @@ RB = {
         27,
         "expected at least 0.0004 m",
         robot({27: "  stop_threshold: 0.000001"}),
+    ),
+    "threshold_mm_in_metre_file": (
+        "a metre robot with thresholds written in mm (29 m)",
+        27,
+        "implausibly large for a robot with 0.4 m rods",
+        robot({27: "  stop_threshold: 29", 28: "  release_threshold: 31"}),
     ),
     "lock_all_six": (
         "escape locks on all six axes",

@@ -1,5 +1,5 @@
 # a 180 deg roll in one move (either way round is as short)
-# expect: 8: roll changes by 180 deg in one move (180 deg or more)
+# expect: 8: the move rotates by a half turn (180 deg)
 version: 1
 robot: hexa
 units: {length: mm, angle: deg}
