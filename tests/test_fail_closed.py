@@ -291,9 +291,7 @@ def degenerate_robots(tmp_path_factory: pytest.TempPathFactory, robot: Robot) ->
     paths = {}
     for name, platform in docs.items():
         path = folder / f"{name}.yaml"
-        doc = _legs_robot_doc(robot, platform, name)
-        doc["controller"] = {"rate_hz": 100}  # the programmes below sample at 100 Hz: the robot's own rate
-        path.write_text(yaml.safe_dump(doc, sort_keys=False))
+        path.write_text(yaml.safe_dump(_legs_robot_doc(robot, platform, name), sort_keys=False))
         paths[name] = path
     return paths
 
@@ -329,8 +327,7 @@ def test_degenerate_robot_programme_is_never_safe(
                 "version": 1,
                 "robot": str(degenerate_robots[name]),
                 "units": {"length": "mm", "angle": "deg"},
-                "rate": 100,
-                "start": home_mm,
+                "start": home_mm,  # sampled at the robot's 1 kHz (a programme cannot ask for less)
                 "segments": [{"linear": {"to": target, "duration": duration}}],
             },
             sort_keys=False,
