@@ -92,7 +92,7 @@ class Policy:
             return "" if where == ROBOT else f" [{where}]"
 
         return (
-            f"robot {self.robot_ref}; stop {self.stop_threshold_m:g} m{src('stop_threshold')}, "
+            f"robot {self.robot_ref}{src('robot')}; stop {self.stop_threshold_m:g} m{src('stop_threshold')}, "
             f"release {self.release_threshold_m:g} m{src('release_threshold')}, margin {self.margin_m:g} m"
             f"{src('margin')}; rate {self.rate_hz:g} Hz{src('rate')}; stops {'+'.join(self.stop_models)}"
             f"{src('stop_models')}; reaction {self.reaction_time_s * 1e3:g} ms ({self.reaction_samples} sample"
@@ -124,6 +124,12 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
     def at(file: str | None, line: int | None) -> str:
         return f"{file}:{line}" if line is not None else str(file)
 
+    if options.robot is not None:  # the robot replaced: by the configuration or the command line
+        if config is not None and config.robot is not None and str(config.robot) == str(options.robot):
+            sources["robot"] = at(config.file, config.lines.get("robot"))
+            used_config = True
+        else:
+            sources["robot"] = COMMAND_LINE
     # --- rate: never below the robot's controller rate --------------------------------------
     floor = robot.rate_hz
     rate = floor

@@ -511,3 +511,22 @@ def test_lock_sources_share_one_parser_and_message(tmp_path: Path) -> None:
     robot = _robot_file(tmp_path, "six.yaml", supervision__escape__lock=["x", "y", "z", "roll", "pitch", "yaw"])
     with pytest.raises(InputError, match=r"supervision\.escape\.lock: all six axes locked"):
         load_robot(str(robot))
+
+
+def test_a_robot_set_by_the_config_is_named_with_its_source(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    robot = _robot_file(tmp_path, "cell.yaml")
+    (tmp_path / "hexa-check.toml").write_text('robot = "cell.yaml"\n', encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
+    _, out, _ = _run(capsys, "validate", str(SINGULAR), "--no-escape")
+    header = next(line for line in out.splitlines() if line.startswith("  policy: "))
+    assert f"robot {robot} (sha256 " in header and f"[{tmp_path / 'hexa-check.toml'}:1]" in header
+    assert f"config {tmp_path / 'hexa-check.toml'}" in header
+
+
+def test_parallel_jobs_carry_the_policy(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = _run(capsys, "validate", str(SINGULAR), str(FAST), "-j", "2", "--no-escape", "--format", "json")
+    assert code == ExitCode.FINDINGS
+    reports = json.loads(out)["trajectories"]
+    assert [r["policy"]["robot"] for r in reports] == ["builtin:hexa", "builtin:hexa"]
