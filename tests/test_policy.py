@@ -472,6 +472,24 @@ def test_no_dash_or_nan_figures_in_the_terminal_header() -> None:
     assert "lowest I not evaluable" in text and "lowest I - m" not in text and "nan" not in text
 
 
+def test_an_escape_from_an_unresolved_pose_says_why_instead_of_nan(tmp_path: Path) -> None:
+    from hexa_check.escape import escape
+    from hexa_check.report.terminal import render_terminal
+    from hexa_check.robot.loader import load_robot
+
+    way_out = escape(load_robot("hexa"), np.array([0.0, 0.0, 4.2, 0.0, 0.0, 0.0]))
+    assert not way_out.ok and not math.isfinite(way_out.final_index)
+    path = tmp_path / "deep.yaml"
+    path.write_text(PROGRAMME.format(angle="deg", to="[0, 0, 900, 0, 0, 0]", timing="duration: 1"))
+    result = validate_file(str(path), None)
+    assert result.findings and result.findings[0].cause == "unreachable"
+    from dataclasses import replace
+
+    text = render_terminal([replace(result, escapes=(way_out,) * len(result.findings))], plain=True)
+    assert "nan" not in text
+    assert "no escape: the start pose cannot be evaluated" in text
+
+
 @pytest.mark.parametrize(
     "args",
     [
