@@ -141,7 +141,9 @@ def _check_chunk(
         moving_index, moving_status = index_with_status(robot, ends.poses)
         passive_ok = passive_joints_inside(robot, ends.poses)  # active joints: the excursion above
         end_poses[mv], end_index[mv] = ends.poses, moving_index
-        screened_ok[mv] = (ends.status == DK_OK) & (moving_status == kernels.STATUS_OK) & passive_ok & excursion_ok[mv]
+        screened_ok[mv] = (
+            (ends.status == DK_OK) & (moving_status == kernels.STATUS_OK) & passive_ok & excursion_ok[mv]
+        )
         estimate[mv] = hermite_minimum(index[mv], slope[rows][mv], moving_index, duration[mv])
     threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
     full = moving & (exhaustive | needs_full_stop(estimate, index, end_index, threshold) | ~screened_ok)
