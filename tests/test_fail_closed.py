@@ -327,8 +327,7 @@ def test_degenerate_robot_programme_is_never_safe(
                 "version": 1,
                 "robot": str(degenerate_robots[name]),
                 "units": {"length": "mm", "angle": "deg"},
-                "rate": 100,
-                "start": home_mm,
+                "start": home_mm,  # sampled at the robot's 1 kHz (a programme cannot ask for less)
                 "segments": [{"linear": {"to": target, "duration": duration}}],
             },
             sort_keys=False,

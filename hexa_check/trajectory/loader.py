@@ -22,8 +22,10 @@ from typing import Any
 import numpy as np
 
 from hexa_check.errors import InputError
+from hexa_check.locks import parse_locks
 from hexa_check.robot.loader import BUILTIN_ROBOTS
 from hexa_check.trajectory import spec
+from hexa_check.trajectory.angles import check_pose_angles
 from hexa_check.trajectory.model import FloatArray, Step, Trajectory, frozen_array, frozen_mapping
 from hexa_check.trajectory.segments import parse_steps, text_value
 from hexa_check.units import Units, make_units
@@ -60,6 +62,7 @@ def parse_trajectory(doc: Any, file: str) -> Trajectory:
     robot_ref, robot_path = _robot(doc, file)
     start_line = line_of(doc, "start") or doc.line
     start = frozen_array(units.pose_to_si(as_vector(doc["start"], 6, "start", file, start_line)))
+    check_pose_angles(start, units, "start", file, start_line)
     steps = parse_steps(doc, units, start, file)
     _check_unit_hints(units, start, steps, file, start_line)
     k = units.length_to_m
@@ -142,19 +145,11 @@ def _choice(doc: LocatedDict, key: str, choices: tuple[str, ...], file: str) -> 
 
 def _locks(doc: LocatedDict, file: str) -> tuple[str, ...]:
     value = doc["lock"]
-    line = line_of(doc, "lock")
     if not isinstance(value, list):
-        raise InputError(f"lock: expected a list of axes out of {', '.join(spec.AXES)}, got {value!r}", file, line)
-    for i, axis in enumerate(value):
-        item_line = line_of(value, i) or line
-        if axis not in spec.AXES or not isinstance(axis, str):
-            axes = ", ".join(spec.AXES)
-            raise InputError(f"lock[{i}]: unknown axis {axis!r}, expected one of {axes}", file, item_line)
-        if axis in value[:i]:
-            raise InputError(f"lock[{i}]: axis {axis!r} listed twice; expected each axis at most once", file, item_line)
-    if len(value) == len(spec.AXES):
-        raise InputError("lock: all six axes locked; an escape could not move, expected at most five", file, line)
-    return tuple(value)
+        axes = ", ".join(spec.AXES)
+        raise InputError(f"lock: expected a list of axes out of {axes}, got {value!r}", file, line_of(doc, "lock"))
+    item_lines = [line_of(value, i) for i in range(len(value))]
+    return parse_locks(value, file, line_of(doc, "lock"), key="lock", item_lines=item_lines)
 
 
 def _check_unit_hints(units: Units, start: FloatArray, steps: tuple[Step, ...], file: str, line: int) -> None:
