@@ -15,8 +15,8 @@ from hexa_check.sampling import SampledTrajectory
 FloatArray = NDArray[np.float64]
 
 #: causes in order of precedence: a run is named after the first one present in it
-#: ("torque" findings come from simulate and replay, separately from the runs)
-CAUSES = ("unreachable", "joint_limit", "index", "limits", "braking", "torque")
+#: ("torque" and "tracking" findings come from simulate and replay, separately from the runs)
+CAUSES = ("unreachable", "joint_limit", "index", "limits", "braking", "torque", "tracking")
 
 CAUSE_TEXT = {
     "unreachable": "pose not reachable (or a leg singularity)",
@@ -25,6 +25,7 @@ CAUSE_TEXT = {
     "limits": "joint velocity or acceleration beyond the motion limits",
     "braking": "a stop started here would not end clear",
     "torque": "actuator torque beyond the motor limit",
+    "tracking": "the simulated robot does not follow the commanded motion within tolerance",
 }
 
 

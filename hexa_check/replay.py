@@ -82,6 +82,11 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
         start = time.perf_counter()
         robot = load_robot(options.robot or "hexa")
         log = read_joint_log(path, angle_unit)
+        physics = None
+        if (options.backend or "kinematic") == "mujoco":
+            from hexa_check.physics.replay import simulate_log
+
+            log, physics = simulate_log(robot, log)
         samples, failed = samples_from_log(robot, log)
         sampled_at = time.perf_counter()
         braking = check_braking(samples, options.stop_model or "independent", exhaustive=options.exhaustive)
@@ -103,10 +108,20 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
                 f"(log line {log.lines[first]})",
             )
         findings.append(finding)
-    from hexa_check.torque_check import torque_findings
+    if physics is None:
+        from hexa_check.simulation import kinematic_physics
+        from hexa_check.torque_check import torque_findings
 
-    torques, torque_list = torque_findings(robot, samples.times, samples.poses, log.lines, threshold)
-    findings.extend(torque_list)
+        torques, torque_list = torque_findings(robot, samples.times, samples.poses, log.lines, threshold)
+        findings.extend(torque_list)
+        physics_json = kinematic_physics(torques)
+    else:  # the simulated robot: MuJoCo's torques, tracking against the log
+        from hexa_check.physics.analysis import physics_findings
+
+        torques = None
+        findings.extend(physics_findings(robot, physics, samples.times, samples.poses, log.lines, threshold))
+        findings.sort(key=lambda f: f.start_s)
+        physics_json = physics.as_json()
     return checked_result(
         path,
         "joint log",
@@ -122,4 +137,6 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
         braking=braking,
         kind="replay",
         torques=torques,
+        backend=options.backend or "kinematic",
+        physics=physics_json,
     )

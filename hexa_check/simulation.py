@@ -6,29 +6,46 @@ from dataclasses import replace
 
 import numpy as np
 
+from typing import TYPE_CHECKING, Any
+
+from hexa_check.backends.base import Backend
 from hexa_check.backends.sim import SimBackend
+from hexa_check.errors import HexaCheckError
 from hexa_check.findings import Finding
 from hexa_check.robot.model import Robot
-from hexa_check.supervisor import Supervisor
+from hexa_check.supervisor import SupervisedRun, Supervisor
 from hexa_check.trajectory.model import Trajectory
 from hexa_check.validation import TrajectoryResult, ValidationOptions, checked_result
 
+if TYPE_CHECKING:
+    from hexa_check.sampling import SampledTrajectory
+
+#: ``--backend`` choices: ideal tracking (the default), or MuJoCo physics.
+BACKENDS = ("kinematic", "mujoco")
+
 
 def simulate_trajectory(
-    robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None
+    robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None, model_options: Any = None
 ) -> TrajectoryResult:
-    """Run ``trajectory`` on the simulated Hexa under the paper's supervisor."""
+    """Run ``trajectory`` on the simulated Hexa under the paper's supervisor.
+
+    ``model_options`` (a :class:`hexa_check.physics.mjcf.ModelOptions`) overrides the MuJoCo model's
+    time step, servo gains or torque clamp; unused by the kinematic backend.
+    """
     from hexa_check.sampling import sample_trajectory
 
     options = options or ValidationOptions()
     samples = sample_trajectory(robot, trajectory, options.rate_hz)
     locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
-    backend = SimBackend(samples.period_s)
+    backend_name = options.backend or "kinematic"
+    backend = make_backend(robot, backend_name, samples.period_s, model_options)
     threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
     run = Supervisor(robot, backend, tuple(locks), threshold).run(
         samples.times, samples.joints, samples.joint_velocity, samples.joint_acceleration, samples.poses[0]
     )
     log = run.log
+    lines = _lines_of_cycles(samples, log["t"], run.trip_sample)
+    physics, physics_list = _physics(robot, backend, samples, run, lines, threshold)
     findings: tuple[Finding, ...] = ()
     if run.tripped and run.trip_sample is not None:
         k = run.trip_sample
@@ -61,9 +78,12 @@ def simulate_trajectory(
         )
     from hexa_check.torque_check import torque_findings
 
-    lines = _lines_of_cycles(samples, log["t"], run.trip_sample)
-    torques, torque_list = torque_findings(robot, log["t"], log["pose"], lines, threshold)
-    findings = findings + tuple(torque_list)
+    if physics is None:  # ideal tracking: torques from Pinocchio's inverse dynamics of the logged motion
+        torques, torque_list = torque_findings(robot, log["t"], log["pose"], lines, threshold)
+        physics = kinematic_physics(torques)
+    else:  # MuJoCo's own torques and saturation replace the Pinocchio estimate
+        torques, torque_list = None, []
+    findings = findings + tuple(torque_list) + tuple(physics_list)
     result = checked_result(
         trajectory.file,
         trajectory.name,
@@ -80,8 +100,58 @@ def simulate_trajectory(
         log=log,
         kind="simulate",
         torques=torques,
+        backend=backend_name,
+        physics=physics,
     )
     return result
+
+
+def make_backend(robot: Robot, name: str, period_s: float, model_options: Any = None) -> Backend:
+    """The backend called ``name``: "kinematic" (ideal tracking) or "mujoco" (physics, ``model_options``)."""
+    if name == "kinematic":
+        return SimBackend(period_s)
+    if name == "mujoco":
+        from hexa_check.backends.mujoco_backend import MujocoBackend, compiled_model
+
+        return MujocoBackend(robot, period_s, compiled_model(robot, model_options))
+    raise HexaCheckError(f"backend {name!r}: expected one of {', '.join(BACKENDS)}")
+
+
+def kinematic_physics(torques: dict[str, object] | None) -> dict[str, object]:
+    """The physics fields of an ideal (kinematic) run: no tracking or closure error; Pinocchio's torques."""
+    peaks = None if torques is None else torques["max_abs"]
+    return {"tracking_error_max_m": 0.0, "loop_closure_error_max_m": 0.0, "torque_max_nm": peaks}
+
+
+def _physics(
+    robot: Robot, backend: Backend, samples: SampledTrajectory, run: SupervisedRun, lines: np.ndarray, threshold: float
+) -> tuple[dict[str, object] | None, list[Finding]]:
+    """Physics digest and findings of a MuJoCo run (None, [] for the kinematic backend)."""
+    from hexa_check.backends.mujoco_backend import MujocoBackend
+
+    if not isinstance(backend, MujocoBackend):
+        return None, []
+    from hexa_check.braking.ruckig_stop import RuckigStopper
+    from hexa_check.physics.analysis import analyse, physics_findings
+
+    kinematic_stop = None
+    if run.trip_sample is not None:
+        k = run.trip_sample
+        stop = RuckigStopper(robot.braking_limits, "independent").stop(
+            samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k], samples.period_s
+        )
+        kinematic_stop = (stop.times, stop.joints)
+    arrays = backend.log.arrays()
+    result = analyse(robot, run.log, arrays, backend.compiled.torque_limits, backend.compiled.timestep_s, kinematic_stop)
+    run.log.update(
+        tracking_error_m=result.tracking_error_m,
+        closure_error_m=result.closure_error_m,
+        torque_nm=result.torques,
+        setpoints=arrays["setpoints"],
+        platform_positions=arrays["platform_positions"],
+    )
+    findings = physics_findings(robot, result, run.log["t"], run.log["pose"], lines, threshold)
+    return result.as_json(), findings
 
 
 def _lines_of_cycles(samples: object, times: np.ndarray, trip: int | None) -> np.ndarray:

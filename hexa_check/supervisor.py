@@ -111,6 +111,12 @@ class Supervisor:
         inside = bool(leg_limits(self.robot, pose[None, :]).within_limits[0])
         return pose, float(index[0]), bool(status[0] == kernels.STATUS_OK) and inside
 
+    def _commanded_pose(self, setpoint: FloatArray, measured_pose: FloatArray) -> FloatArray:
+        """Pose of the last setpoint (the escape continues the command, as an interpolator does); the
+        measured pose where it cannot be solved. The two coincide when the backend tracks ideally."""
+        solution = direct_kinematics(self.robot, setpoint[None, :], guess=measured_pose)
+        return solution.poses[0] if solution.status[0] == DK_OK else measured_pose
+
     def run(
         self,
         times: FloatArray,
@@ -159,11 +165,21 @@ class Supervisor:
             pose, index, _ = self._observe(measured, pose)
             log.add(t + float(tau), "stop", index, pose.copy(), measured.copy())
         t += stop.duration_s
-        events.append(Event(t, "escape", index, pose.copy(), f"at rest after a {stop.duration_s * 1e3:.0f} ms stop"))
+        settled = 0
+        while settled < self.backend.max_settle_cycles and self.backend.moving():
+            settled += 1  # a physical robot lags its setpoints: hold the last one until it stands still
+            measured = self.backend.cycle(stop.joints[-1])
+            pose, index, _ = self._observe(measured, pose)
+            log.add(t + settled * period, "stop", index, pose.copy(), measured.copy())
+        t += settled * period
+        note = f"at rest after a {stop.duration_s * 1e3:.0f} ms stop"
+        if settled:
+            note += f" (+{settled * period * 1e3:.0f} ms to standstill)"
+        events.append(Event(t, "escape", index, pose.copy(), note))
         if not np.all(np.isfinite(pose)):
             events.append(Event(t, "hold", index, pose.copy(), "no escape: the standstill pose cannot be resolved"))
             return None
-        result = escape(self.robot, pose, self.locks, 1.0 / period)
+        result = escape(self.robot, self._commanded_pose(stop.joints[-1], pose), self.locks, 1.0 / period)
         legs_q = leg_limits(self.robot, result.poses).joints
         for tau, setpoint in zip(result.times[1:], legs_q[1:], strict=False):
             measured = self.backend.cycle(setpoint)

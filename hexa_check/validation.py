@@ -39,6 +39,7 @@ class ValidationOptions:
     locks: tuple[str, ...] | None = None  #: escape locks overriding the file's and the robot's
     inputs: tuple[str, ...] = ()  #: every input of the run (a proposal never overwrites one)
     config: object | None = None  #: project configuration (thresholds override the robot's)
+    backend: str | None = None  #: simulate/replay: "kinematic" (default) or "mujoco" (physics)
 
 
 @dataclass(frozen=True)
@@ -66,6 +67,8 @@ class TrajectoryResult:
     log: dict[str, np.ndarray] | None = field(default=None, repr=False, compare=False)  #: per-cycle log (simulate)
     kind: str = "validate"  #: "validate", "simulate" or "replay"
     torques: dict[str, object] | None = None  #: torque summary (simulate, replay; robots with masses)
+    backend: str = "kinematic"  #: simulate, replay: "kinematic" or "mujoco"
+    physics: dict[str, object] | None = None  #: simulate, replay: tracking, closure, torque peaks, the real stop
     error: str | None = None  #: one line, for status "error"
     error_line: int | None = None
     seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]

@@ -20,12 +20,16 @@ class Backend(Protocol):
 
     name: str
     period_s: float  #: controller period [s]
+    max_settle_cycles: int  #: cycles the supervisor waits for standstill after a stop (0: none)
 
     def start(self, joints: FloatArray) -> FloatArray:
         """Begin at rest at ``joints`` (6,) [rad]; return the measured joints."""
 
     def cycle(self, setpoint: FloatArray) -> FloatArray:
         """Send one cycle's joint setpoint (6,) [rad]; return the measured joints (6,) [rad]."""
+
+    def moving(self) -> bool:
+        """Whether the robot still moves although its setpoints have come to rest (standstill monitor)."""
 
     def close(self) -> None:
         """Release the robot (power stays as the controller decides)."""

@@ -17,6 +17,7 @@ class SimBackend:
     """A backend whose measured joints are the commanded ones."""
 
     name = "sim"
+    max_settle_cycles = 0  #: the setpoints are followed exactly: at rest when they are
 
     def __init__(self, period_s: float):
         self.period_s = period_s
@@ -31,6 +32,10 @@ class SimBackend:
         """Follow ``setpoint`` [rad] exactly."""
         self._joints = np.array(setpoint, dtype=float)
         return self._joints.copy()
+
+    def moving(self) -> bool:
+        """Never: the joints are the setpoints."""
+        return False
 
     def close(self) -> None:
         """Nothing to release in simulation."""

@@ -15,6 +15,7 @@ column (q1[deg]) or in a comment line '# units: deg', or given with --units.
 Examples:
   hexa-check replay robot_log.csv --units deg
   hexa-check replay logs/*.csv --format junit -o reports/replay.xml
+  hexa-check replay robot_log.csv --units deg --backend mujoco
 
 Exit codes: 0 safe, 1 findings, 2 input, usage or internal error."""
 )
@@ -34,6 +35,13 @@ Exit codes: 0 safe, 1 findings, 2 input, usage or internal error."""
 @click.option(
     "--stop-model", type=click.Choice(["independent", "phase"]), default=None, help="How the actuators brake."
 )
+@click.option(
+    "--backend",
+    type=click.Choice(["kinematic", "mujoco"]),
+    default="kinematic",
+    show_default=True,
+    help="mujoco: drive a simulated robot with the log as servo targets, audit and compare what it does.",
+)
 def replay(
     files: tuple[str, ...],
     angle_unit: str | None,
@@ -42,6 +50,7 @@ def replay(
     html_dir: str | None,
     robot_ref: str | None,
     stop_model: str | None,
+    backend: str,
 ) -> int:
     """Direct kinematics of every logged cycle, the index, braking: findings as in validate."""
     from hexa_check.cli.report_options import finish_report, write_html
@@ -49,7 +58,7 @@ def replay(
     from hexa_check.replay import replay_file
     from hexa_check.validation import ValidationOptions
 
-    options = ValidationOptions(robot=robot_ref, stop_model=stop_model)
+    options = ValidationOptions(robot=robot_ref, stop_model=stop_model, backend=backend)
     results = [replay_file(p, options, angle_unit) for p in expand_paths(files)]
     write_html(results, html_dir)
     return finish_report(results, fmt, output)

@@ -93,5 +93,25 @@ def urdf(robot_ref: str, output: str | None) -> int:
     return ExitCode.SAFE
 
 
+@robot.command(epilog="Example:\n\n  hexa-check robot mjcf -o hexa.xml")
+@robot_option
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE instead of stdout.")
+@click.option("--payload/--no-payload", default=True, show_default=True, help="Weld the file's payload to the platform.")
+def mjcf(robot_ref: str, output: str | None, payload: bool) -> int:
+    """Export the MuJoCo model (MJCF): arm hinges, universal joints, free platform, six connect loops, servos."""
+    from hexa_check.physics.mjcf import ModelOptions, mjcf_text
+    from hexa_check.robot.loader import load_robot
+
+    text = mjcf_text(load_robot(robot_ref), ModelOptions(payload=payload))
+    if output:
+        from hexa_check.atomic import write_text_atomic
+
+        write_text_atomic(output, text)
+        click.echo(f"wrote {output}", err=True)
+    else:
+        click.echo(text, nl=False)
+    return ExitCode.SAFE
+
+
 def _vec(v: np.ndarray, digits: int = 4) -> str:
     return "[" + " ".join(f"{x:.{digits}g}" for x in v) + "]"

@@ -13,9 +13,12 @@ Examples:
   hexa-check simulate trajectories/fig3_escape.yaml
   hexa-check simulate 'trajectories/*.yaml' --format json -o reports/simulate.json --log-dir reports/logs
   hexa-check simulate programme.yaml --lock z
+  hexa-check simulate trajectories/fig3_escape.yaml --backend mujoco
 
 The supervisor runs while I >= the stop threshold, stops the robot (Ruckig) at the first
 cycle below it, drives it out along grad I until the release threshold, then holds.
+With --backend mujoco the robot is simulated in MuJoCo (arm servos, masses, torque limits):
+the report adds tracking error, loop-closure error, torques and the realised stop.
 Exit codes: 0 no trip, 1 a trip (unsafe), 2 input, usage or internal error."""
 )
 @click.argument("files", nargs=-1, required=True)
@@ -25,6 +28,13 @@ Exit codes: 0 no trip, 1 a trip (unsafe), 2 input, usage or internal error."""
 @click.option("--rate", "rate_hz", type=click.FloatRange(min=1.0, max=100_000.0), help="Controller rate override [Hz].")
 @click.option("--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw).")
 @click.option("--log-dir", type=click.Path(file_okay=False), help="Write each run's per-cycle log (CSV and NPZ) here.")
+@click.option(
+    "--backend",
+    type=click.Choice(["kinematic", "mujoco"]),
+    default="kinematic",
+    show_default=True,
+    help="kinematic: ideal tracking; mujoco: physics (servos, torque limits, masses; 0.25 ms steps).",
+)
 def simulate(
     files: tuple[str, ...],
     fmt: str,
@@ -34,6 +44,7 @@ def simulate(
     rate_hz: float | None,
     locks: tuple[str, ...],
     log_dir: str | None,
+    backend: str,
 ) -> int:
     """Replay programmes at the controller rate with the paper's online supervisor."""
     from pathlib import Path
@@ -46,7 +57,7 @@ def simulate(
 
     paths = expand_paths(files)
     lock_list = parse_locks([a.strip() for item in locks for a in item.split(",") if a.strip()], None, None)
-    options = ValidationOptions(robot=robot_ref, rate_hz=rate_hz, locks=lock_list or None)
+    options = ValidationOptions(robot=robot_ref, rate_hz=rate_hz, locks=lock_list or None, backend=backend)
     results = [simulate_file(p, options) for p in paths]
     if log_dir:
         from hexa_check.sim_log import write_log

@@ -68,6 +68,8 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
         }
     )
     out["kind"] = result.kind
+    if result.kind in ("simulate", "replay"):
+        out.update(physics_json(result))
     if result.torques is not None:
         out["torques"] = result.torques
     if result.events:
@@ -75,6 +77,19 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
     if result.proposal_file is not None:
         out["proposal_file"] = result.proposal_file
         out["proposal_status"] = result.proposal_status
+    return out
+
+
+def physics_json(result: TrajectoryResult) -> dict[str, Any]:
+    """Backend fields of a simulate or replay result: ``backend``, ``tracking_error_max_m``,
+    ``loop_closure_error_max_m``, ``torque_max_nm`` (6 or None), and with MuJoCo the ``physics``
+    details (joint tracking, saturation, the realised stop next to the kinematic one)."""
+    physics: dict[str, Any] = dict(result.physics or {})
+    out: dict[str, Any] = {"backend": result.backend}
+    for key in ("tracking_error_max_m", "loop_closure_error_max_m", "torque_max_nm"):
+        out[key] = physics.pop(key, None)
+    if result.backend != "kinematic":
+        out["physics"] = physics
     return out
 
 

@@ -30,6 +30,31 @@ def _band(band: dict) -> str:  # type: ignore[type-arg]
     return f"{lo:g} <= I < {hi:g}"
 
 
+def physics_lines(result: TrajectoryResult) -> list[str]:
+    """The physics backend's figures as text lines (terminal and HTML)."""
+    p: Any = result.physics
+    limits = [v for v in p["torque_limits_nm"] if v is not None]
+    limit = f" (limit {min(limits):g} N m)" if limits else " (no limit)"
+    lines = [
+        f"physics ({result.backend}, {p['physics_timestep_s'] * 1e3:g} ms steps): tracking max "
+        f"{p['tracking_error_max_m'] * 1e3:.3f} mm (tolerance {p['tracking_tolerance_m'] * 1e3:.2f} mm), joints max "
+        f"{p['joint_tracking_error_max_rad'] * 1e3:.3f} mrad, loop closure max {p['loop_closure_error_max_m'] * 1e3:.4f} mm",
+        "torque max [N m] " + " ".join(f"{v:.1f}" for v in p["torque_max_nm"]) + limit
+        + f", saturated in {p['saturated_cycles']} cycles",
+    ]  # fmt: skip
+    stop = p.get("stop")
+    if stop is not None:
+        real, kin = stop["realised"], stop["kinematic"]
+        text = f"stop: realised {real['duration_s'] * 1e3:.0f} ms / {real['distance_m'] * 1e3:.2f} mm, lowest I {_m(real['index_min'])} m"
+        if kin is not None:
+            text += (
+                f"; kinematic {kin['duration_s'] * 1e3:.0f} ms / {kin['distance_m'] * 1e3:.2f} mm, "
+                f"lowest I {_m(kin['index_min'])} m"
+            )
+        lines.append(text)
+    return lines
+
+
 def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
     """Print the report (colour on a terminal); with ``plain``, return it as text instead."""
     from rich.console import Console
@@ -55,6 +80,9 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             console.print(
                 "  supervisor: " + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]
             )
+        if result.backend != "kinematic" and result.physics:
+            for text in physics_lines(result):
+                console.print("  " + escape(text))
         if result.torques is not None:
             torques: Any = result.torques
             peaks, bands = torques["max_abs"], torques["by_index"]

@@ -15,6 +15,7 @@ import numpy as np
 
 from hexa_check.errors import InputError
 from hexa_check.robot.model import POSE_AXES, AxisLimits, BodyInertia, Dynamics, Geometry, Robot
+from hexa_check.robot.servo import parse_servo
 from hexa_check.units import Units, make_units
 from hexa_check.yaml_source import (
     LocatedDict,
@@ -74,7 +75,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
     universal = _half_angle(limits, "universal_cone", units, file)
     spherical = _half_angle(limits, "spherical_cone", units, file)
     actuators = require_mapping(doc["actuators"], "actuators", file, line_of(doc, "actuators"))
-    check_keys(actuators, "actuators", required=["motion", "braking"], optional=["torque"])
+    check_keys(actuators, "actuators", required=["motion", "braking"], optional=["torque", "servo"])
     motion = _axis_limits(actuators, "motion", units, file)
     braking = _axis_limits(actuators, "braking", units, file)
     controller = require_mapping(doc.get("controller", {}), "controller", file, line_of(doc, "controller"))
@@ -102,6 +103,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         escape_locks=locks,
         description=str(doc.get("description", "")),
         dynamics=_dynamics(doc, actuators, units, file),
+        servo=parse_servo(actuators, units.length_to_m, file),
         line_of={k: v for k, v in doc.key_lines.items()},
     )
     return _with_cone_axes_from_home(robot, doc, file)

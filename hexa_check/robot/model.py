@@ -14,6 +14,8 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
+from hexa_check.robot.servo import Servo
+
 FloatArray = NDArray[np.float64]
 
 
@@ -83,6 +85,7 @@ class Robot:
     escape_locks: tuple[str, ...] = ()  #: pose components locked during escape, e.g. ("z",)
     description: str = ""
     dynamics: Dynamics | None = None
+    servo: Servo = field(default_factory=Servo)  #: arm position servos (physics backends)
     line_of: dict[str, int] = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -119,6 +122,12 @@ class Robot:
                 "lock": list(self.escape_locks),
             },
             "dynamics": None if self.dynamics is None else _dynamics_json(self.dynamics),
+            "servo": {
+                "stiffness": self.servo.stiffness,
+                "damping": self.servo.damping,
+                "tracking_tolerance": self.servo.tracking_tolerance_m,
+                "feedforward": self.servo.feedforward,
+            },
             "units": {"length": "m", "angle": "rad", "time": "s"},
         }
 

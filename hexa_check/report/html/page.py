@@ -70,6 +70,11 @@ def _summary(result: TrajectoryResult) -> str:
     kind = getattr(result, "kind", "validate")
     if kind != "validate":
         rows.insert(0, ("run", escape(str(kind))))
+        rows.insert(1, ("backend", escape(result.backend)))
+    if kind != "validate" and result.backend != "kinematic" and result.physics:
+        from hexa_check.report.terminal import physics_lines
+
+        rows.append(("physics", "<br>".join(escape(text) for text in physics_lines(result))))
     if result.proposal_file:
         status = badge(result.proposal_status or "error")
         rows.append(("proposal", f"{file_link(result.proposal_file)} (re-validated: {status})"))

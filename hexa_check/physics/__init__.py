@@ -1,0 +1,1 @@
+"""Physics simulation of the Hexa: the MJCF model and its servo parameters (MuJoCo backend)."""

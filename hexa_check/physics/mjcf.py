@@ -1,0 +1,217 @@
+"""MJCF (MuJoCo XML) model of the Hexa, generated from the robot file.
+
+The tree mirrors :mod:`hexa_check.robot.urdf` (DOMAIN.md, "The robot"), closed the MuJoCo way:
+
+- per leg a body ``leg{i}_arm`` at A_i with frame F_i = [e1_i, e2_i, u_i] and a hinge
+  ``leg{i}_active`` about its local z (the drive axis): the MuJoCo angle is q_i itself;
+- a body ``leg{i}_rod`` at the elbow (local x = a_i) with the universal joint as two hinges,
+  ``leg{i}_u1`` about the arm's z and ``leg{i}_u2`` about the cross's y (the URDF's R-U-S
+  convention: rod frame = arm frame Rz(a1) Ry(a2), x along the rod). The body frame is the rod
+  frame at the home pose, so both hinge angles are zero there; the site ``leg{i}_rod_end`` sits
+  at local x = l_i;
+- the platform a free body (``platform``, freejoint) with sites ``platform_joint{i}`` at c_i;
+  the payload, when used, is a child body welded to it;
+- the six spherical joints as ``connect`` equalities between ``leg{i}_rod_end`` and
+  ``platform_joint{i}`` (site form: no reliance on the reference configuration). 6 legs x 3
+  tree DOF + 6 platform DOF - 6 x 3 closure rows = the 6 actuated DOF: no redundant rows.
+
+Constraint softness: ``solref`` = (2 timesteps, damping ratio 1), the stiffest MuJoCo accepts
+without disabling its safety clamp, and ``solimp`` = (0.9999, 0.9999, 0.001): impedance 0.9999
+at any violation, i.e. the constraint force is 99.99 % of the force that removes the violation
+in one time constant. The closure error this leaves is measured along every run (JSON
+``loop_closure_error_max_m``; tests: below 1e-4 m on every shipped programme).
+
+Servos: a ``position`` actuator (kp), a ``velocity`` actuator (kd) and a ``motor`` (the torque
+feed-forward) per arm, driven by the backend; the joint's ``actuatorfrcrange`` clamps their sum to
+``actuators.torque`` (no clamp when the file has none). Gravity is 9.81 m/s^2 along +z: +z
+points from the base towards the platform (down for the hanging robot, DOMAIN.md). The
+integrator is ``implicitfast`` (velocity-dependent forces, here the kd term, implicit).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from hexa_check.errors import HexaCheckError
+from hexa_check.robot.model import BodyInertia, Robot
+
+FloatArray = NDArray[np.float64]
+
+#: Physics time step [s]: 4 steps per 1 kHz controller cycle.
+TIMESTEP_S = 0.00025
+GRAVITY_M_S2 = 9.81
+#: Connect equalities: solref (time constant [s] as a multiple of the step, damping ratio) and solimp.
+SOLREF_STEPS = 2.0
+SOLREF_DAMPING = 1.0
+SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
+
+
+@dataclass(frozen=True)
+class ModelOptions:
+    """Choices of the generated model."""
+
+    payload: bool = True  #: weld the robot file's payload (if any) to the platform
+    timestep_s: float = TIMESTEP_S  #: physics step [s]
+    stiffness: float | None = None  #: servo kp [N m/rad]; None: the robot file's (actuators.servo)
+    damping: float | None = None  #: servo kd [N m s/rad]; None: the robot file's
+    torque_limit_nm: float | None = None  #: override of actuators.torque [N m] (inf: no clamp)
+
+
+def rod_frame_offsets(robot: Robot) -> tuple[FloatArray, FloatArray]:
+    """Universal angles (a1, a2) [rad], each shape (6,), at the home pose: rod = arm Rz(a1) Ry(a2)."""
+    from hexa_check.kinematics.inverse import arm_frames, solve_legs
+
+    legs = solve_legs(robot, robot.home_pose)
+    return _universal_angles(legs.rods[0], arm_frames(robot, legs.elbows))
+
+
+def _universal_angles(rods: FloatArray, frames: tuple[FloatArray, ...]) -> tuple[FloatArray, FloatArray]:
+    """(a1, a2) [rad] of rod directions ``rods`` (6, 3) in arm frames (x, y, z), each (1, 6, 3)."""
+    x, y, z = (f[0] for f in frames)
+    d = np.stack([np.sum(rods * x, -1), np.sum(rods * y, -1), np.sum(rods * z, -1)], -1)
+    return np.arctan2(d[:, 1], d[:, 0]), -np.arcsin(np.clip(d[:, 2], -1.0, 1.0))
+
+
+def mjcf_text(robot: Robot, options: ModelOptions | None = None) -> str:
+    """The MJCF (XML text) of ``robot``, SI units. Raises HexaCheckError without ``dynamics``."""
+    from hexa_check.kinematics.rotation import rpy_to_matrix
+
+    options = options or ModelOptions()
+    dyn = robot.dynamics
+    if dyn is None:
+        raise HexaCheckError(
+            f"{robot.file}: the robot file has no 'dynamics' block (masses and inertias); "
+            "a physics model needs one, see robot/builtin/hexa.yaml"
+        )
+    g = robot.geometry
+    kp = robot.servo.stiffness if options.stiffness is None else options.stiffness
+    kd = robot.servo.damping if options.damping is None else options.damping
+    limits = _torque_limits(robot, options)
+    a1, a2 = rod_frame_offsets(robot)
+    solref = f"{_n(SOLREF_STEPS * options.timestep_s)} {_n(SOLREF_DAMPING)}"
+    payload = dyn.payload if options.payload else None
+    lines = [
+        f"<mujoco model={_q(robot.name)}>",
+        "  <!-- hexa-check MJCF export (hexa_check/physics/mjcf.py): SI units; +z from the base towards the",
+        f"       platform, gravity along +z. Robot file: {_comment(robot.file)}. Payload: "
+        f"{'welded' if payload is not None else 'none'}. Servo kp {_n(kp)} N m/rad, kd {_n(kd)} N m s/rad. -->",
+        '  <compiler angle="radian" autolimits="true"/>',
+        f'  <option timestep="{_n(options.timestep_s)}" gravity="0 0 {_n(GRAVITY_M_S2)}" integrator="implicitfast"'
+        ' cone="elliptic" jacobian="dense"/>',
+        "  <worldbody>",
+    ]
+    for k in range(6):
+        i = k + 1
+        F = np.column_stack([g.arm_zero[k], g.arm_normal[k], g.drive_axes[k]])
+        R_rod = _rz(a1[k]) @ _ry(a2[k])
+        axis_u1 = _ry(a2[k]).T @ np.array([0.0, 0.0, 1.0])
+        frc = "" if limits is None else f' actuatorfrcrange="{_n(-limits[k])} {_n(limits[k])}"'
+        lines += [
+            f'    <body name="leg{i}_arm" pos="{_v(g.base_joints[k])}" quat="{_v(_quat(F))}">',
+            f'      <joint name="leg{i}_active" type="hinge" axis="0 0 1"{frc}/>',
+            f"      {_inertial(dyn.arm)}",
+            f'      <body name="leg{i}_rod" pos="{_n(g.arm_lengths[k])} 0 0" quat="{_v(_quat(R_rod))}">',
+            f'        <joint name="leg{i}_u1" type="hinge" axis="{_v(axis_u1)}"/>',
+            f'        <joint name="leg{i}_u2" type="hinge" axis="0 1 0"/>',
+            f"        {_inertial(dyn.rod)}",
+            f'        <site name="leg{i}_rod_end" pos="{_n(g.rod_lengths[k])} 0 0"/>',
+            "      </body>",
+            "    </body>",
+        ]
+    home = robot.home_pose
+    lines += [
+        f'    <body name="platform" pos="{_v(home[:3])}" quat="{_v(_quat(rpy_to_matrix(home[3:])))}">',
+        '      <freejoint name="platform"/>',
+        f"      {_inertial(dyn.platform)}",
+    ]
+    lines += [f'      <site name="platform_joint{k + 1}" pos="{_v(g.platform_joints[k])}"/>' for k in range(6)]
+    if payload is not None:
+        lines += ['      <body name="payload">', f"        {_inertial(payload)}", "      </body>"]
+    lines += ["    </body>", "  </worldbody>", "  <equality>"]
+    lines += [
+        f'    <connect name="closure{i}" site1="leg{i}_rod_end" site2="platform_joint{i}" solref="{solref}" '
+        f'solimp="{_v(SOLIMP)}"/>'
+        for i in range(1, 7)
+    ]
+    lines += ["  </equality>", "  <actuator>"]
+    lines += [f'    <position name="servo{i}_kp" joint="leg{i}_active" kp="{_n(kp)}"/>' for i in range(1, 7)]
+    lines += [f'    <velocity name="servo{i}_kd" joint="leg{i}_active" kv="{_n(kd)}"/>' for i in range(1, 7)]
+    lines += [f'    <motor name="servo{i}_ff" joint="leg{i}_active"/>' for i in range(1, 7)]
+    lines += ["  </actuator>", "</mujoco>"]
+    return "\n".join(lines) + "\n"
+
+
+def write_mjcf(robot: Robot, path: str | Path, options: ModelOptions | None = None) -> Path:
+    """Write :func:`mjcf_text` to ``path`` atomically."""
+    from hexa_check.atomic import write_text_atomic
+
+    return write_text_atomic(path, mjcf_text(robot, options))
+
+
+def _torque_limits(robot: Robot, options: ModelOptions) -> FloatArray | None:
+    if options.torque_limit_nm is not None:
+        return None if math.isinf(options.torque_limit_nm) else np.full(6, options.torque_limit_nm)
+    dyn = robot.dynamics
+    return None if dyn is None or dyn.torque_limits is None else np.asarray(dyn.torque_limits)
+
+
+def _inertial(body: BodyInertia) -> str:
+    """An <inertial> with the full inertia about the centre of mass (body frame) [kg, m, kg m^2]."""
+    I = np.asarray(body.inertia, dtype=float)
+    full = (I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2])
+    mass = max(body.mass, 1e-9)
+    if min(full[:3]) <= 0.0:  # MuJoCo needs a positive-definite inertia: a point mass gets a tiny one
+        full = tuple(max(v, 1e-9) if n < 3 else v for n, v in enumerate(full))
+    return f'<inertial pos="{_v(body.com)}" mass="{_n(mass)}" fullinertia="{_v(full)}"/>'
+
+
+def _rz(angle: float) -> FloatArray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _ry(angle: float) -> FloatArray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def _quat(R: ArrayLike) -> FloatArray:
+    """Unit quaternion (w, x, y, z) of a rotation matrix (Shepperd's method)."""
+    R = np.asarray(R, dtype=float)
+    w2 = np.array([1 + R[0, 0] + R[1, 1] + R[2, 2], 1 + R[0, 0] - R[1, 1] - R[2, 2],
+                   1 - R[0, 0] + R[1, 1] - R[2, 2], 1 - R[0, 0] - R[1, 1] + R[2, 2]])  # fmt: skip
+    k = int(np.argmax(w2))
+    r = 0.5 * math.sqrt(max(w2[k], 0.0))
+    if k == 0:
+        q = [r, (R[2, 1] - R[1, 2]) / (4 * r), (R[0, 2] - R[2, 0]) / (4 * r), (R[1, 0] - R[0, 1]) / (4 * r)]
+    elif k == 1:
+        q = [(R[2, 1] - R[1, 2]) / (4 * r), r, (R[0, 1] + R[1, 0]) / (4 * r), (R[0, 2] + R[2, 0]) / (4 * r)]
+    elif k == 2:
+        q = [(R[0, 2] - R[2, 0]) / (4 * r), (R[0, 1] + R[1, 0]) / (4 * r), r, (R[1, 2] + R[2, 1]) / (4 * r)]
+    else:
+        q = [(R[1, 0] - R[0, 1]) / (4 * r), (R[0, 2] + R[2, 0]) / (4 * r), (R[1, 2] + R[2, 1]) / (4 * r), r]
+    out = np.array(q)
+    return out / np.linalg.norm(out)
+
+
+def _n(x: float) -> str:
+    return repr(float(x))
+
+
+def _v(values: ArrayLike) -> str:
+    return " ".join(_n(v) for v in np.asarray(values, dtype=float).reshape(-1))
+
+
+def _q(text: str) -> str:
+    from xml.sax.saxutils import quoteattr
+
+    return quoteattr(text)
+
+
+def _comment(text: str) -> str:
+    return " ".join(text.split()).replace("--", "- -")

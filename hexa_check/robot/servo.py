@@ -1,0 +1,56 @@
+"""Position-servo parameters of the arm drives (``actuators.servo`` in the robot file), for physics backends.
+
+The servo law on each active joint is a PD on the interpolated setpoint plus a model-based torque
+feed-forward (the closed-loop inverse dynamics of the reference acceleration, gravity included,
+as controllers of parallel robots use): tau = clamp(tau_ff + kp (q_ref - q) + kd (qd_ref - qd),
+-tau_max, tau_max), with tau_max from ``actuators.torque``; ``feedforward: false`` drops tau_ff. The defaults are our choice for the built-in robot (0.3 m arms, 30 N m):
+kp = 3000 N m/rad holds the static gravity load (about 2 N m) within 0.7 mrad (0.2 mm at the
+elbow); kd = 30 N m s/rad damps the arm (about 0.02 kg m^2 about its drive axis with its share
+of rod and platform) at about critical damping, sqrt(kp / J) = 390 rad/s.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from hexa_check.errors import InputError
+
+DEFAULT_STIFFNESS_NM_PER_RAD = 3000.0
+DEFAULT_DAMPING_NMS_PER_RAD = 30.0
+#: Platform tracking error [m] beyond which a physics run reports a ``tracking`` finding.
+DEFAULT_TRACKING_TOLERANCE_M = 0.001
+
+
+@dataclass(frozen=True)
+class Servo:
+    """PD position servo of every arm drive (SI)."""
+
+    stiffness: float = DEFAULT_STIFFNESS_NM_PER_RAD  #: kp [N m/rad]
+    damping: float = DEFAULT_DAMPING_NMS_PER_RAD  #: kd [N m s/rad], on the velocity error
+    tracking_tolerance_m: float = DEFAULT_TRACKING_TOLERANCE_M  #: platform position error allowed [m]
+    feedforward: bool = True  #: add the model's torque feed-forward to the PD
+
+
+def parse_servo(actuators: Any, length_to_m: float, file: str) -> Servo:
+    """``actuators.servo`` of a robot file: {stiffness [N m/rad], damping [N m s/rad],
+    tracking_tolerance [file length unit], feedforward [bool]}, each optional; defaults when the block is absent."""
+    from hexa_check.yaml_source import check_keys, get_number, line_of, require_mapping
+
+    if "servo" not in actuators:
+        return Servo()
+    block = require_mapping(actuators["servo"], "actuators.servo", file, line_of(actuators, "servo"))
+    check_keys(block, "actuators.servo", required=[], optional=["stiffness", "damping", "tracking_tolerance", "feedforward"])
+    stiffness = get_number(block, "stiffness", "actuators.servo", minimum=0, strict_min=True,
+                           default=DEFAULT_STIFFNESS_NM_PER_RAD)  # fmt: skip
+    damping = get_number(block, "damping", "actuators.servo", minimum=0, default=DEFAULT_DAMPING_NMS_PER_RAD)
+    tolerance = get_number(block, "tracking_tolerance", "actuators.servo", minimum=0, strict_min=True,
+                           default=DEFAULT_TRACKING_TOLERANCE_M / length_to_m)  # fmt: skip
+    feedforward = block.get("feedforward", True)
+    if not isinstance(feedforward, bool):
+        raise InputError(
+            f"actuators.servo.feedforward: expected true or false, got {feedforward!r}",
+            file,
+            line_of(block, "feedforward"),
+        )
+    return Servo(float(stiffness), float(damping), float(tolerance) * length_to_m, feedforward)
