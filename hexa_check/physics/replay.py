@@ -1,7 +1,7 @@
 """``replay --backend mujoco``: drive the simulated Hexa with a recorded joint log as servo targets.
 
-Each logged row is one controller cycle's setpoint (the log's period, which must be even: a
-controller logs at its cycle); the MuJoCo backend follows them with its servos. The *simulated*
+Each logged row is one controller cycle's setpoint (the log's period, which must be even within
+1 %: a controller logs at its cycle; only the last interval may be shorter); the MuJoCo backend follows them with its servos. The *simulated*
 joints are then audited like a log from the robot, and compared with the log: the tracking
 error (platform and joints), torques, saturation and loop closure of the simulation.
 """
@@ -28,7 +28,10 @@ def simulate_log(robot: Robot, log: JointLog, model_options: Any = None) -> tupl
 
     steps = np.diff(log.times)
     period = float(np.median(steps))
-    uneven = np.flatnonzero(np.abs(steps - period) > EVEN_TOLERANCE * period)
+    off = np.abs(steps - period) > EVEN_TOLERANCE * period
+    if off.size and steps[-1] < period:
+        off[-1] = False  # a last, shorter interval (the log ends mid-cycle) runs as a full cycle
+    uneven = np.flatnonzero(off)
     if uneven.size:
         row = int(uneven[0]) + 1
         raise InputError(
