@@ -152,8 +152,8 @@ def test_loop_closure_error_below_the_bound(default_runs, name: str) -> None:  #
 # --- torques against Pinocchio's closed-loop inverse dynamics ----------------------------------
 
 
-@pytest.mark.parametrize("feedforward", [True, False])
-def test_torques_agree_with_pinocchio_along_a_slow_programme(hexa, feedforward: bool) -> None:  # type: ignore[no-untyped-def]
+@pytest.mark.parametrize(("feedforward", "bound"), [(True, 0.005), (False, 0.015)])
+def test_torques_agree_with_pinocchio_along_a_slow_programme(hexa, feedforward: bool, bound: float) -> None:  # type: ignore[no-untyped-def]
     """fig3_escape's slow tilt (run phase): MuJoCo's servo torques vs Pinocchio, gravity included in both.
 
     Without feed-forward the torques are the PD's reaction alone, so the agreement is physics, not
@@ -172,7 +172,7 @@ def test_torques_agree_with_pinocchio_along_a_slow_programme(hexa, feedforward: 
     error = np.abs(simulated - reference).max()
     scale = np.abs(reference).max()
     assert scale > 1.5  # N m: gravity dominates this slow programme
-    assert error < 0.02 * scale  # measured: 0.1 % with feed-forward, 0.3 % without (see README)
+    assert error < bound * scale  # measured: 0.05 % of the 4.3 N m peak with feed-forward, 0.8 % without
 
 
 def test_static_torque_under_payload_grows_as_the_index_falls(hexa) -> None:  # type: ignore[no-untyped-def]

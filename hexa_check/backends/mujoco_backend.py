@@ -64,7 +64,7 @@ class PhysicsLog:
             "torque_peaks": np.array(self.torque_peaks).reshape(-1, 6),
             "saturated": np.array(self.saturated, dtype=bool).reshape(-1, 6),
             "platform_positions": np.array(self.platform_positions).reshape(-1, 3),
-            "platform_rotations": np.array(self.platform_rotations).reshape(-1, 3, 3),
+            "platform_rotations": np.array(self.platform_rotations).reshape(-1, 3, 3),  # from xmat rows (9,)
             "closure_errors": np.array(self.closure_errors),
         }
 
@@ -153,6 +153,15 @@ class MujocoBackend:
         self._closed = np.zeros_like(self._mass)  #: A = [S_a; J_c], its J_c rows refreshed each cycle
         self._closed[:6] = self.compiled.select
         self.max_settle_cycles = int(math.ceil(MAX_SETTLE_S / period_s))
+        data, c = self.data, self.compiled
+        # views into MjData, bound once (each attribute access builds a new numpy wrapper)
+        self._ctrl, self._qpos, self._qvel = data.ctrl, data.qpos, data.qvel
+        self._torque = data.qfrc_actuator[c.active_dofs]  # a view when the arm dofs are evenly spaced
+        self._kp_ctrl = data.ctrl[:6] if c.kp_first else None  # kp actuators are ctrl[0:6] in generated models
+        self._platform_x = data.xpos[c.platform_body]
+        self._platform_r = data.xmat[c.platform_body]
+        self._sites = data.site_xpos
+        self._badqacc = data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
 
     def start(self, joints: FloatArray) -> FloatArray:
         """Place the robot at rest at ``joints`` (6,) [rad], let it settle under gravity; return the arms."""
@@ -171,35 +180,34 @@ class MujocoBackend:
     def cycle(self, setpoint: FloatArray) -> FloatArray:
         """Run one controller cycle towards ``setpoint`` (6,) [rad]; return the simulated arm angles."""
         mujoco, model, data, c = self._mujoco, self.compiled.model, self.data, self.compiled
-        target = np.asarray(setpoint, dtype=float)
-        if not np.all(np.isfinite(target)):
+        target = np.array(setpoint, dtype=float)
+        if not np.isfinite(target).all():
             raise HexaCheckError("mujoco backend: a joint setpoint is not finite")
         previous = self._setpoint
         n = self.steps_per_cycle
         velocity = (target - previous) / self.period_s
-        data.ctrl[c.kd_act] = velocity
+        ctrl = self._ctrl
+        ctrl[c.kd_act] = velocity
         if self.robot.servo.feedforward:
-            data.ctrl[c.ff_act] = self._feedforward((velocity - self._velocity) / self.period_s)
+            ctrl[c.ff_act] = self._feedforward((velocity - self._velocity) / self.period_s)
         self._velocity = velocity
         peaks = np.zeros(6)
-        torque = data.qfrc_actuator[c.active_dofs]  # a view when the arm dofs are evenly spaced
+        torque, kp_ctrl = self._torque, self._kp_ctrl
         ramps = previous + c.ramp_fractions[n][:, None] * (target - previous)
-        ctrl = data.ctrl[:6] if c.kp_first else None  # the kp actuators are ctrl[0:6] in generated models
         for step in range(n):
-            if ctrl is not None:
-                ctrl[:] = ramps[step]
+            if kp_ctrl is not None:
+                kp_ctrl[:] = ramps[step]
             else:
-                data.ctrl[c.kp_act] = ramps[step]
+                ctrl[c.kp_act] = ramps[step]
             mujoco.mj_step(model, data)
             np.maximum(peaks, np.abs(torque), out=peaks)
-        saturated = peaks >= c.torque_limits * (1.0 - 1e-9)
-        self._setpoint = target.copy()
-        if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number > 0 or not np.all(np.isfinite(data.qpos)):
+        self._setpoint = target
+        if self._badqacc.number > 0 or not np.isfinite(self._qpos).all():
             raise HexaCheckError(
                 f"mujoco backend: the simulation went unstable at t = {data.time:.4f} s (servo gains too stiff for "
                 f"the {self.compiled.timestep_s * 1e3:g} ms physics step?)"
             )
-        return self._record(target, peaks, saturated)
+        return self._record(target, peaks, peaks >= c.torque_limits * (1.0 - 1e-9))
 
     def _feedforward(self, acceleration: FloatArray) -> FloatArray:
         """Actuator torques (6,) [N m] that give the arms ``acceleration`` (6,) [rad/s^2] at the current state.
@@ -235,25 +243,25 @@ class MujocoBackend:
 
     def moving(self) -> bool:
         """Whether any arm still moves faster than :data:`STANDSTILL_RAD_S`."""
-        return bool(np.max(np.abs(self.data.qvel[self.compiled.active_dof])) > STANDSTILL_RAD_S)
+        return bool(np.max(np.abs(self._qvel[self.compiled.active_dof])) > STANDSTILL_RAD_S)
 
     def close(self) -> None:
         """Nothing to release: the simulation stays readable in ``log``."""
 
     def _record(self, setpoint: FloatArray, peaks: FloatArray, saturated: NDArray[np.bool_]) -> FloatArray:
-        data, c, log = self.data, self.compiled, self.log
-        joints = data.qpos[c.active_qpos].copy()
-        log.setpoints.append(setpoint.copy())
+        c, log = self.compiled, self.log
+        joints = self._qpos[c.active_qpos]  # fancy indexing: copies
+        log.setpoints.append(setpoint)
         log.joints.append(joints)
-        log.joint_rates.append(data.qvel[c.active_dof].copy())
-        log.torques.append(data.qfrc_actuator[c.active_dof].copy())
-        log.torque_peaks.append(peaks.copy())
-        log.saturated.append(saturated.copy())
-        log.platform_positions.append(data.xpos[c.platform_body].copy())
-        log.platform_rotations.append(data.xmat[c.platform_body].reshape(3, 3).copy())
-        gaps = data.site_xpos[c.rod_sites] - data.site_xpos[c.platform_sites]
-        log.closure_errors.append(float(np.sqrt(np.max(np.sum(gaps * gaps, axis=1)))))
-        return joints
+        log.joint_rates.append(self._qvel[c.active_dof])
+        log.torques.append(np.array(self._torque))
+        log.torque_peaks.append(peaks)
+        log.saturated.append(saturated)
+        log.platform_positions.append(self._platform_x.copy())
+        log.platform_rotations.append(self._platform_r.copy())
+        gaps = self._sites[c.rod_sites] - self._sites[c.platform_sites]
+        log.closure_errors.append(float(np.sqrt(np.max(np.einsum("ij,ij->i", gaps, gaps)))))
+        return joints.copy()
 
     def _place(self, joints: FloatArray) -> None:
         """qpos of the closed-form assembly at ``joints``, at rest; then forward kinematics."""

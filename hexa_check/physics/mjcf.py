@@ -99,10 +99,13 @@ def mjcf_text(robot: Robot, options: ModelOptions | None = None) -> str:
         f"<mujoco model={_q(robot.name)}>",
         "  <!-- hexa-check MJCF export (hexa_check/physics/mjcf.py): SI units; +z from the base towards the",
         f"       platform, gravity along +z. Robot file: {_comment(robot.file)}. Payload: "
-        f"{'welded' if payload is not None else 'none'}. Servo kp {_n(kp)} N m/rad, kd {_n(kd)} N m s/rad. -->",
+        f"{'welded' if payload is not None else 'none'}. Servo kp {_n(kp)} N m/rad, kd {_n(kd)} N m s/rad;",
+        "       servo{i}_ff carries the torque feed-forward hexa-check computes each cycle (0 when used alone). -->",
         '  <compiler angle="radian" autolimits="true"/>',
         f'  <option timestep="{_n(options.timestep_s)}" gravity="0 0 {_n(GRAVITY_M_S2)}" integrator="implicitfast"'
-        ' cone="elliptic" jacobian="dense"/>',
+        ' jacobian="dense">',
+        '    <flag contact="disable" limit="disable" frictionloss="disable"/>  <!-- none in this model -->',
+        "  </option>",
         "  <worldbody>",
     ]
     for k in range(6):
