@@ -24,11 +24,13 @@ browser: ## Install Debian's Chromium when it is missing (the HTML report tests 
 	@command -v chromium >/dev/null || (apt-get update -qq && apt-get install -y -qq chromium >/dev/null) \
 	 || echo "warning: could not install chromium (not root?); the browser tests will be skipped" >&2
 
-demo: $(STAMP) ## Validate the shipped example trajectories; reports in reports/
+demo: $(STAMP) ## Validate the shipped example trajectories, simulate one in MuJoCo; reports in reports/
 	$(BIN)/hexa-check robot show --robot hexa
 	@$(BIN)/hexa-check inspect --pose 0 0 410 20 20 0 --units mm,deg; echo "  -> exit $$? (1: this pose is below the stop threshold)"
 	@$(BIN)/hexa-check validate trajectories/*.yaml --propose reports/proposals --html reports; \
 	 echo "  -> exit $$? (1: findings; the examples are unsafe on purpose but one)"
+	@$(BIN)/hexa-check simulate trajectories/fig3_escape.yaml --backend mujoco --html reports/mujoco; \
+	 echo "  -> exit $$? (1: the supervisor trips; physics figures above, page in reports/mujoco/)"
 	@$(BIN)/hexa-check validate trajectories/*.yaml --format json -o reports/validate.json; \
 	 $(BIN)/hexa-check validate trajectories/*.yaml --format junit -o reports/validate.junit.xml; \
 	 echo "reports written: reports/index.html (open it in a browser), reports/validate.json, reports/validate.junit.xml, reports/proposals/"
@@ -36,10 +38,11 @@ demo: $(STAMP) ## Validate the shipped example trajectories; reports in reports/
 test: $(STAMP) browser ## Run the whole test suite
 	$(BIN)/python -m pytest -q
 
-bench: $(STAMP) ## Benchmarks: index against the literal per-sample form, 10-minute validation
+bench: $(STAMP) ## Benchmarks: index against the literal per-sample form, 10-minute validation, MuJoCo backend
 	@$(BIN)/python -m compileall -q hexa_check >/dev/null
 	$(BIN)/python benchmarks/bench_index.py
 	$(BIN)/python benchmarks/bench_validate.py
+	$(BIN)/python benchmarks/bench_mujoco.py
 
 fuzz: $(STAMP) ## Fuzz the trajectory, robot and joint-log loaders for FUZZ_SECONDS (default 300)
 	$(BIN)/python fuzz/fuzz_loaders.py $(FUZZ_SECONDS)

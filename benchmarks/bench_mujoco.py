@@ -30,7 +30,8 @@ def main() -> None:
     robot = load_robot("hexa")
     start = time.perf_counter()
     compiled_model(robot)
-    print(f"MuJoCo model compiled in {(time.perf_counter() - start) * 1e3:.0f} ms; physics step {TIMESTEP_S * 1e3:g} ms")
+    compiled_ms = (time.perf_counter() - start) * 1e3
+    print(f"MuJoCo model compiled in {compiled_ms:.0f} ms; physics step {TIMESTEP_S * 1e3:g} ms")
     print(f"{'programme':24} {'sim [s]':>8} {'loop x':>8} {'simulate x':>11} {'kinematic x':>12}")
     ratios = []
     for name in PROGRAMMES:

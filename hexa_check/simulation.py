@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-
-from typing import TYPE_CHECKING, Any
 
 from hexa_check.backends.base import Backend
 from hexa_check.backends.sim import SimBackend
@@ -142,7 +141,8 @@ def _physics(
         )
         kinematic_stop = (stop.times, stop.joints)
     arrays = backend.log.arrays()
-    result = analyse(robot, run.log, arrays, backend.compiled.torque_limits, backend.compiled.timestep_s, kinematic_stop)
+    compiled = backend.compiled
+    result = analyse(robot, run.log, arrays, compiled.torque_limits, compiled.timestep_s, kinematic_stop)
     run.log.update(
         tracking_error_m=result.tracking_error_m,
         closure_error_m=result.closure_error_m,

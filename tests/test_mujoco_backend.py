@@ -126,7 +126,7 @@ def test_stiff_servos_match_the_kinematic_backend(stiff_runs, name: str) -> None
     if trips[0]:
         assert abs(_stop_distance(k) - _stop_distance(m)) < 0.5e-3
     # cycle by cycle while running and stopping: the pose the supervisor sees, and MuJoCo's platform
-    rows = np.flatnonzero((k["state"] <= STOP))
+    rows = np.flatnonzero(k["state"] <= STOP)
     assert np.max(np.linalg.norm(k["pose"][rows, :3] - m["pose"][rows, :3], axis=1)) < 0.5e-3
     assert np.max(np.linalg.norm(k["pose"][rows, :3] - m["platform_positions"][rows], axis=1)) < 0.5e-3
     assert np.linalg.norm(k["pose"][-1, :3] - m["pose"][-1, :3]) < 0.5e-3  # where it holds
@@ -176,7 +176,7 @@ def test_torques_agree_with_pinocchio_along_a_slow_programme(hexa, feedforward: 
 
 
 def test_static_torque_under_payload_grows_as_the_index_falls(hexa) -> None:  # type: ignore[no-untyped-def]
-    """Held at rest (PD only, no feed-forward) at poses along fig3's tilt: |tau| max grows as I falls, like Pinocchio."""
+    """Held at rest (PD only, no feed-forward) along fig3's tilt: |tau| max grows as I falls, like Pinocchio."""
     robot = replace(hexa, servo=Servo(3e4, 100.0, 1e-3, feedforward=False))
     tilt = np.radians(np.linspace(2.0, 22.0, 8))
     poses = np.column_stack([np.zeros(8), np.zeros(8), np.linspace(0.43, 0.408, 8), tilt, tilt, np.zeros(8)])

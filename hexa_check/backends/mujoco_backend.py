@@ -152,7 +152,7 @@ class MujocoBackend:
         self._mass = np.zeros((self.compiled.model.nv, self.compiled.model.nv))
         self._closed = np.zeros_like(self._mass)  #: A = [S_a; J_c], its J_c rows refreshed each cycle
         self._closed[:6] = self.compiled.select
-        self.max_settle_cycles = int(math.ceil(MAX_SETTLE_S / period_s))
+        self.max_settle_cycles = math.ceil(MAX_SETTLE_S / period_s)
         data, c = self.data, self.compiled
         # views into MjData, bound once (each attribute access builds a new numpy wrapper)
         self._ctrl, self._qpos, self._qvel = data.ctrl, data.qpos, data.qvel
@@ -213,12 +213,12 @@ class MujocoBackend:
         """Actuator torques (6,) [N m] that give the arms ``acceleration`` (6,) [rad/s^2] at the current state.
 
         The closed-loop inverse dynamics of :mod:`hexa_check.dynamics.torques`, with MuJoCo's own
-        matrices at the measured state (as the last physics step computed them, one step old): A = [S_a; J_c] (J_c the 18 connect rows), tree acceleration
-        a from A a = [acceleration; 0], then A^T [tau; lambda] = M a + bias (gravity, Coriolis and
-        centrifugal forces). The closure's velocity-product term J_c_dot v is left out: it needs
-        the measured rates differentiated (noise fed back into the drive) and is small here
-        (rod centripetal v^2 / l: 0.2 m/s^2 at 0.3 m/s, against 9.81 m/s^2 of gravity); the PD
-        takes it up.
+        matrices at the measured state (as the last physics step computed them, one step old):
+        A = [S_a; J_c] (J_c the 18 connect rows), tree acceleration a from A a = [acceleration; 0],
+        then A^T [tau; lambda] = M a + bias (gravity, Coriolis and centrifugal forces). The closure's
+        velocity-product term J_c_dot v is left out: it needs the measured rates differentiated
+        (noise fed back into the drive) and is small here (rod centripetal v^2 / l: 0.2 m/s^2 at
+        0.3 m/s, against 9.81 m/s^2 of gravity); the PD takes it up.
         """
         from scipy.linalg.lapack import dgetrf, dgetrs
 
@@ -268,8 +268,8 @@ class MujocoBackend:
         from hexa_check.kinematics import kernels
         from hexa_check.kinematics.direct import DK_OK, direct_kinematics
         from hexa_check.kinematics.inverse import arm_frames, solve_legs
-        from hexa_check.physics.mjcf import _quat, _universal_angles
         from hexa_check.kinematics.rotation import rpy_to_matrix
+        from hexa_check.physics.mjcf import _quat, _universal_angles
 
         robot, c, data = self.robot, self.compiled, self.data
         solution = direct_kinematics(robot, joints[None, :], guess=robot.home_pose)

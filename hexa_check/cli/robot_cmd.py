@@ -96,7 +96,9 @@ def urdf(robot_ref: str, output: str | None) -> int:
 @robot.command(epilog="Example:\n\n  hexa-check robot mjcf -o hexa.xml")
 @robot_option
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE instead of stdout.")
-@click.option("--payload/--no-payload", default=True, show_default=True, help="Weld the file's payload to the platform.")
+@click.option(
+    "--payload/--no-payload", default=True, show_default=True, help="Weld the file's payload to the platform."
+)
 def mjcf(robot_ref: str, output: str | None, payload: bool) -> int:
     """Export the MuJoCo model (MJCF): arm hinges, universal joints, free platform, six connect loops, servos."""
     from hexa_check.physics.mjcf import ModelOptions, mjcf_text

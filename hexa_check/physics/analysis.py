@@ -153,7 +153,12 @@ def kinematic_figures(robot: Robot, times: FloatArray, joints: FloatArray, start
 
 
 def physics_findings(
-    robot: Robot, result: PhysicsResult, times: FloatArray, poses: FloatArray, lines: NDArray[np.int64], threshold_m: float
+    robot: Robot,
+    result: PhysicsResult,
+    times: FloatArray,
+    poses: FloatArray,
+    lines: NDArray[np.int64],
+    threshold_m: float,
 ) -> list[Finding]:
     """``tracking`` and ``torque`` findings of a physics run, located at the lines of their cycles."""
     out = []
@@ -165,7 +170,7 @@ def physics_findings(
                 "tracking", times, poses, start, stop - 1, int(lines[start]), 0, threshold_m,
                 f"the simulated platform is {result.tracking_error_m[worst] * 1e3:.2f} mm from the commanded pose "
                 f"at t = {times[worst]:.3f} s (tolerance {tolerance * 1e3:.2f} mm, actuators.servo.tracking_tolerance)",
-            )  # fmt: skip
+            )
         )
     for j in range(6):
         for start, stop in true_runs(result.saturated[:, j]):
@@ -174,7 +179,7 @@ def physics_findings(
                     "torque", times, poses, start, stop - 1, int(lines[start]), 0, threshold_m,
                     f"actuator {j + 1} saturates at its {result.torque_limits[j]:.1f} N m limit in the physics "
                     f"simulation from t = {times[start]:.3f} s to {times[stop - 1]:.3f} s",
-                )  # fmt: skip
+                )
             )
     real, kin = result.stop_realised, result.stop_kinematic
     if real is not None and kin is not None and real.index_min is not None:
@@ -190,7 +195,7 @@ def physics_findings(
                     f"the kinematic stop takes {kin.duration_s * 1e3:.0f} ms and {kin.distance_m * 1e3:.1f} mm and "
                     f"stays clear (I >= {kin.index_min:.4f} m)"
                     + (": the drives saturate, they cannot brake as assumed" if cause == "torque" else ""),
-                )  # fmt: skip
+                )
             )
     return out
 

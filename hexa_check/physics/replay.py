@@ -1,9 +1,10 @@
 """``replay --backend mujoco``: drive the simulated Hexa with a recorded joint log as servo targets.
 
 Each logged row is one controller cycle's setpoint (the log's period, which must be even within
-1 %: a controller logs at its cycle; only the last interval may be shorter); the MuJoCo backend follows them with its servos. The *simulated*
-joints are then audited like a log from the robot, and compared with the log: the tracking
-error (platform and joints), torques, saturation and loop closure of the simulation.
+1 %: a controller logs at its cycle; only the last interval may be shorter); the MuJoCo backend
+follows them with its servos. The *simulated* joints are then audited like a log from the robot,
+and compared with the log: the tracking error (platform and joints), torques, saturation and loop
+closure of the simulation.
 """
 
 from __future__ import annotations
@@ -45,7 +46,7 @@ def simulate_log(robot: Robot, log: JointLog, model_options: Any = None) -> tupl
     measured += [backend.cycle(q) for q in log.joints[1:]]
     joints = np.array(measured)
     poses = direct_kinematics(robot, joints).poses
-    cycles = {"t": log.times, "state": np.zeros(log.times.size, dtype=np.int8), "pose": poses,
+    cycles: dict[str, np.ndarray] = {"t": log.times, "state": np.zeros(log.times.size, dtype=np.int8), "pose": poses,
               "index": np.full(log.times.size, np.nan)}  # fmt: skip
     physics = analyse(robot, cycles, backend.log.arrays(), backend.compiled.torque_limits, backend.compiled.timestep_s)
     return JointLog(log.file, log.times, joints, log.lines), physics

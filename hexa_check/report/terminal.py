@@ -38,14 +38,18 @@ def physics_lines(result: TrajectoryResult) -> list[str]:
     lines = [
         f"physics ({result.backend}, {p['physics_timestep_s'] * 1e3:g} ms steps): tracking max "
         f"{p['tracking_error_max_m'] * 1e3:.3f} mm (tolerance {p['tracking_tolerance_m'] * 1e3:.2f} mm), joints max "
-        f"{p['joint_tracking_error_max_rad'] * 1e3:.3f} mrad, loop closure max {p['loop_closure_error_max_m'] * 1e3:.4f} mm",
+        f"{p['joint_tracking_error_max_rad'] * 1e3:.3f} mrad, "
+        f"loop closure max {p['loop_closure_error_max_m'] * 1e3:.4f} mm",
         "torque max [N m] " + " ".join(f"{v:.1f}" for v in p["torque_max_nm"]) + limit
         + f", saturated in {p['saturated_cycles']} cycles",
     ]  # fmt: skip
     stop = p.get("stop")
     if stop is not None:
         real, kin = stop["realised"], stop["kinematic"]
-        text = f"stop: realised {real['duration_s'] * 1e3:.0f} ms / {real['distance_m'] * 1e3:.2f} mm, lowest I {_m(real['index_min'])} m"
+        text = (
+            f"stop: realised {real['duration_s'] * 1e3:.0f} ms / {real['distance_m'] * 1e3:.2f} mm, "
+            f"lowest I {_m(real['index_min'])} m"
+        )
         if kin is not None:
             text += (
                 f"; kinematic {kin['duration_s'] * 1e3:.0f} ms / {kin['distance_m'] * 1e3:.2f} mm, "

@@ -3,7 +3,8 @@
 The servo law on each active joint is a PD on the interpolated setpoint plus a model-based torque
 feed-forward (the closed-loop inverse dynamics of the reference acceleration, gravity included,
 as controllers of parallel robots use): tau = clamp(tau_ff + kp (q_ref - q) + kd (qd_ref - qd),
--tau_max, tau_max), with tau_max from ``actuators.torque``; ``feedforward: false`` drops tau_ff. The defaults are our choice for the built-in robot (0.3 m arms, 30 N m):
+-tau_max, tau_max), with tau_max from ``actuators.torque``; ``feedforward: false`` drops tau_ff.
+The defaults are our choice for the built-in robot (0.3 m arms, 30 N m):
 kp = 3000 N m/rad holds the static gravity load (about 2 N m) within 0.7 mrad (0.2 mm at the
 elbow); kd = 30 N m s/rad damps the arm (about 0.02 kg m^2 about its drive axis with its share
 of rod and platform) at about critical damping, sqrt(kp / J) = 390 rad/s.
@@ -40,7 +41,8 @@ def parse_servo(actuators: Any, length_to_m: float, file: str) -> Servo:
     if "servo" not in actuators:
         return Servo()
     block = require_mapping(actuators["servo"], "actuators.servo", file, line_of(actuators, "servo"))
-    check_keys(block, "actuators.servo", required=[], optional=["stiffness", "damping", "tracking_tolerance", "feedforward"])
+    keys = ["stiffness", "damping", "tracking_tolerance", "feedforward"]
+    check_keys(block, "actuators.servo", required=[], optional=keys)
     stiffness = get_number(block, "stiffness", "actuators.servo", minimum=0, strict_min=True,
                            default=DEFAULT_STIFFNESS_NM_PER_RAD)  # fmt: skip
     damping = get_number(block, "damping", "actuators.servo", minimum=0, default=DEFAULT_DAMPING_NMS_PER_RAD)
