@@ -4,6 +4,8 @@ Each programme runs in-process under the supervisor with ``--backend mujoco`` (t
 once beforehand, numba kernels warm): best of three runs, for the supervised loop alone (physics
 and the supervisor's per-cycle direct kinematics and index) and for the whole ``simulate`` call
 (sampling, loop, physics analysis and findings). The kinematic backend is timed the same way.
+The machine is shared: the loop is also timed in CPU seconds of this process (``process_time``),
+which other processes' load changes much less than the wall clock.
 """
 
 from __future__ import annotations
@@ -32,20 +34,21 @@ def main() -> None:
     compiled_model(robot)
     compiled_ms = (time.perf_counter() - start) * 1e3
     print(f"MuJoCo model compiled in {compiled_ms:.0f} ms; physics step {TIMESTEP_S * 1e3:g} ms")
-    print(f"{'programme':24} {'sim [s]':>8} {'loop x':>8} {'simulate x':>11} {'kinematic x':>12}")
+    print(f"{'programme':24} {'sim [s]':>8} {'loop x':>8} {'loop x CPU':>11} {'simulate x':>11} {'kinematic x':>12}")
     ratios = []
     for name in PROGRAMMES:
         trajectory = load_trajectory(str(ROOT / "trajectories" / f"{name}.yaml"))
         simulate_trajectory(robot, trajectory, ValidationOptions(backend="mujoco"))  # warm-up
         samples = sample_trajectory(robot, trajectory)
-        loop, whole, kinematic, simulated = [], [], [], 0.0
+        loop, cpu, whole, kinematic, simulated = [], [], [], [], 0.0
         for _ in range(REPEATS):
             backend = make_backend(robot, "mujoco", samples.period_s)
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             run = Supervisor(robot, backend, robot.escape_locks).run(
                 samples.times, samples.joints, samples.joint_velocity, samples.joint_acceleration, samples.poses[0]
             )
             loop.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
             simulated = float(run.log["t"][-1])
             t0 = time.perf_counter()
             simulate_trajectory(robot, trajectory, ValidationOptions(backend="mujoco"))
@@ -55,7 +58,8 @@ def main() -> None:
             kinematic.append(time.perf_counter() - t0)
         ratios.append(simulated / min(whole))
         print(
-            f"{name:24} {simulated:8.2f} {simulated / min(loop):7.1f}x {simulated / min(whole):10.1f}x "
+            f"{name:24} {simulated:8.2f} {simulated / min(loop):7.1f}x {simulated / min(cpu):10.1f}x "
+            f"{simulated / min(whole):10.1f}x "
             f"{simulated / min(kinematic):11.1f}x"
         )
     verdict = "meets" if min(ratios) >= TARGET else "MISSES"

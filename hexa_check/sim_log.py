@@ -16,10 +16,16 @@ def write_log(log: dict[str, np.ndarray], stem: Path) -> list[Path]:
     columns = ["t_s", "state", "index_m", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"] + [
         f"q{i}_rad" for i in range(1, 7)
     ]
+    physics = "tracking_error_m" in log  # a MuJoCo run: its per-cycle figures too
+    if physics:
+        columns += ["tracking_error_m", "closure_error_m"] + [f"tau{i}_nm" for i in range(1, 7)]
     lines = [",".join(columns)]
     for k in range(log["t"].size):
         values = [f"{log['t'][k]:.6f}", STATES[int(log["state"][k])], f"{log['index'][k]:.9g}"]
         values += [f"{v:.9g}" for v in log["pose"][k]] + [f"{v:.9g}" for v in log["joints"][k]]
+        if physics:
+            values += [f"{log['tracking_error_m'][k]:.9g}", f"{log['closure_error_m'][k]:.9g}"]
+            values += [f"{v:.9g}" for v in log["torque_nm"][k]]
         lines.append(",".join(values))
     csv_path = write_text_atomic(stem.parent / f"{stem.name}.csv", "\n".join(lines) + "\n")
     buffer = io.BytesIO()

@@ -268,6 +268,36 @@ def test_simulate_json_fields(tmp_path: Path) -> None:
     assert len(kin["torque_max_nm"]) == 6 and "physics" not in kin
 
 
+def test_log_dir_has_the_physics_columns(tmp_path: Path) -> None:
+    path = str(ROOT / "trajectories" / "fig3_escape.yaml")
+    assert run(["simulate", path, "--backend", "mujoco", "--log-dir", str(tmp_path), "--format", "json"]) == 1
+    rows = (tmp_path / "fig3_escape.sim.csv").read_text().splitlines()
+    header = rows[0].split(",")
+    assert header[-8:] == ["tracking_error_m", "closure_error_m"] + [f"tau{i}_nm" for i in range(1, 7)]
+    last = dict(zip(header, rows[-1].split(","), strict=True))
+    assert 0.0 <= float(last["closure_error_m"]) < CLOSURE_BOUND_M and abs(float(last["tau1_nm"])) < 30.0
+    npz = np.load(tmp_path / "fig3_escape.sim.npz")
+    assert npz["tracking_error_m"].shape == (len(rows) - 1,) and npz["torque_nm"].shape == (len(rows) - 1, 6)
+
+
+@pytest.mark.parametrize(
+    ("servo", "expected"),
+    [
+        ("{stiffness: -5}", "actuators.servo.stiffness"),
+        ("{feedforward: 1}", "actuators.servo.feedforward: expected true or false"),
+        ("{stifness: 5}", "stifness"),
+    ],
+)
+def test_bad_servo_block_is_an_input_error(tmp_path: Path, capsys, servo: str, expected: str) -> None:  # type: ignore[no-untyped-def]
+    text = (ROOT / "hexa_check" / "robot" / "builtin" / "hexa.yaml").read_text()
+    robot = tmp_path / "robot.yaml"
+    robot.write_text(text.replace("  torque: 30\n", f"  torque: 30\n  servo: {servo}\n"))
+    assert run(["robot", "mjcf", "--robot", str(robot)]) == 2
+    err = capsys.readouterr().err
+    line = text.splitlines().index("  torque: 30") + 2
+    assert err.startswith(f"{robot}:{line}:") and expected in err and "Traceback" not in err
+
+
 def test_terminal_and_html_show_the_physics(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     path = str(ROOT / "tests" / "data" / "torque_limited_stop.yaml")
     assert run(["simulate", path, "--backend", "mujoco", "--html", str(tmp_path)]) == 1

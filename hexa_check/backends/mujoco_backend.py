@@ -6,7 +6,7 @@ interpolation; reference velocity = the setpoint difference / T), steps MuJoCo
 ``round(T / timestep)`` times (timestep 0.25 ms by default: 4 steps per 1 kHz cycle) and returns
 the simulated arm angles (the encoders). It records per cycle what a physics check needs:
 setpoint, measured angles and rates, actuator torques (``qfrc_actuator`` of the arm hinges, the
-clamped sum of the kp and kd actuators, at the cycle's last step; the peak over every step is
+clamped sum of the kp, kd and feed-forward actuators, at the cycle's last step; the peak over every step is
 kept separately), whether a drive sat at its torque limit, MuJoCo's platform pose and the
 largest loop-closure gap |rod end - platform joint|.
 
