@@ -2,9 +2,9 @@
 
 Each logged row is one controller cycle's setpoint (the log's period, which must be even within
 1 %: a controller logs at its cycle; only the last interval may be shorter); the MuJoCo backend
-follows them with its servos. The *simulated* joints are then audited like a log from the robot,
-and compared with the log: the tracking error (platform and joints), torques, saturation and loop
-closure of the simulation.
+follows them with its servos, starting at rest at the first row. The *simulated* joints are then
+audited like a log from the robot, and compared with the log: the tracking error (platform and
+joints), torques, saturation and loop closure of the simulation.
 """
 
 from __future__ import annotations
