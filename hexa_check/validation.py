@@ -42,6 +42,7 @@ class ValidationOptions:
     config: object | None = None  #: project configuration (may raise thresholds, add stop models)
     stop_threshold_m: float | None = None  #: ``--stop-threshold`` [m] (below the robot's: a policy warning)
     release_threshold_m: float | None = None  #: ``--release-threshold`` [m]
+    backend: str | None = None  #: simulate/replay: "kinematic" (default) or "mujoco" (physics)
 
 
 @dataclass(frozen=True)
@@ -70,6 +71,8 @@ class TrajectoryResult:
     log: dict[str, np.ndarray] | None = field(default=None, repr=False, compare=False)  #: per-cycle log (simulate)
     kind: str = "validate"  #: "validate", "simulate" or "replay"
     torques: dict[str, object] | None = None  #: torque summary (simulate, replay; robots with masses)
+    backend: str = "kinematic"  #: simulate, replay: "kinematic" or "mujoco"
+    physics: dict[str, object] | None = None  #: simulate, replay: tracking, closure, torque peaks, the real stop
     error: str | None = None  #: one line, for status "error"
     error_line: int | None = None
     seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]

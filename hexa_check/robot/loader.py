@@ -18,6 +18,7 @@ import numpy as np
 from hexa_check.errors import InputError
 from hexa_check.locks import parse_locks as _parse_locks
 from hexa_check.robot.model import AxisLimits, BodyInertia, Dynamics, Geometry, Robot
+from hexa_check.robot.servo import parse_servo
 from hexa_check.units import Units, make_units
 from hexa_check.yaml_source import (
     LocatedDict,
@@ -92,7 +93,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
     universal = _half_angle(limits, "universal_cone", units, file)
     spherical = _half_angle(limits, "spherical_cone", units, file)
     actuators = require_mapping(doc["actuators"], "actuators", file, line_of(doc, "actuators"))
-    check_keys(actuators, "actuators", required=["motion", "braking"], optional=["torque"])
+    check_keys(actuators, "actuators", required=["motion", "braking"], optional=["torque", "servo"])
     motion = _axis_limits(actuators, "motion", units, file)
     braking = _axis_limits(actuators, "braking", units, file)
     controller = require_mapping(doc.get("controller", {}), "controller", file, line_of(doc, "controller"))
@@ -123,6 +124,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         escape_locks=locks,
         description=str(doc.get("description", "")),
         dynamics=_dynamics(doc, actuators, units, file),
+        servo=parse_servo(actuators, units.length_to_m, file),
         line_of={k: v for k, v in doc.key_lines.items()},
         stop_models=stop_models,
         reaction_time_s=reaction,
