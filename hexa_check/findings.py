@@ -3,20 +3,24 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.braking.check import BrakingResult
+from hexa_check.braking.check import STOP_CLEAR, STOP_UNCERTIFIED, BrakingResult
 from hexa_check.kinematics import kernels
 from hexa_check.runs import true_runs
 from hexa_check.sampling import SampledTrajectory
+
+if TYPE_CHECKING:
+    from hexa_check.certification import PathCertificate
 
 FloatArray = NDArray[np.float64]
 
 #: causes in order of precedence: a run is named after the first one present in it
 #: ("torque" findings come from simulate and replay, separately from the runs)
-CAUSES = ("unreachable", "joint_limit", "index", "limits", "braking", "torque")
+CAUSES = ("unreachable", "joint_limit", "index", "limits", "braking", "uncertified", "torque")
 
 CAUSE_TEXT = {
     "unreachable": "pose not reachable (or a leg singularity)",
@@ -24,6 +28,7 @@ CAUSE_TEXT = {
     "index": "index below the stop threshold on the path",
     "limits": "joint velocity or acceleration beyond the motion limits",
     "braking": "a stop started here would not end clear",
+    "uncertified": "clear at the samples, but not proven clear between them",
     "torque": "actuator torque beyond the motor limit",
 }
 
@@ -58,8 +63,18 @@ class Finding:
         return self.start_sample
 
 
-def find_segments(samples: SampledTrajectory, braking: BrakingResult, threshold_m: float) -> list[Finding]:
-    """All findings of a sampled trajectory, in time order."""
+def find_segments(
+    samples: SampledTrajectory,
+    braking: BrakingResult,
+    threshold_m: float,
+    certificate: PathCertificate | None = None,
+) -> list[Finding]:
+    """All findings of a sampled trajectory, in time order.
+
+    With ``certificate`` (hexa_check.certification), periods of the path that clear at their
+    samples but whose proven bound does not are ``uncertified``, as are stops clear at every
+    cycle but not proven clear between them.
+    """
     status = samples.index_status
     evaluable = (status == kernels.STATUS_OK) | (status == kernels.STATUS_TRANSLATIONAL)
     with np.errstate(invalid="ignore"):
@@ -68,12 +83,15 @@ def find_segments(samples: SampledTrajectory, braking: BrakingResult, threshold_
             "joint_limit": evaluable & ~samples.limits.within_limits & (status == kernels.STATUS_OK),
             "index": evaluable & ~(samples.index >= threshold_m),
             "limits": samples.over_motion_limits,
-            "braking": ~braking.safe,
+            "braking": (braking.reason != STOP_CLEAR) & (braking.reason != STOP_UNCERTIFIED),
+            "uncertified": braking.reason == STOP_UNCERTIFIED,
         }
+    if certificate is not None:
+        flags["uncertified"] = flags["uncertified"] | certificate.uncertified
     unsafe = np.zeros(samples.times.size, dtype=bool)
     for mask in flags.values():
         unsafe |= mask
-    findings = [_finding(samples, braking, flags, threshold_m, a, b - 1) for a, b in true_runs(unsafe)]
+    findings = [_finding(samples, braking, flags, threshold_m, a, b - 1, certificate) for a, b in true_runs(unsafe)]
     findings.extend(_timing_findings(samples, braking, threshold_m))
     return sorted(findings, key=lambda f: (f.start_s, CAUSES.index(f.cause)))
 
@@ -95,6 +113,7 @@ def _finding(
     threshold_m: float,
     start: int,
     end: int,
+    certificate: PathCertificate | None = None,
 ) -> Finding:
     window = slice(start, end + 1)
     cause = next(c for c in CAUSES if c in flags and flags[c][window].any())
@@ -110,6 +129,8 @@ def _finding(
     trip = start - 1 if start > 0 else None
     index_min = float(samples.index[worst]) if finite.any() else None
     message = _message(cause, samples, braking, start, worst, stop_worst, trip, threshold_m)
+    if cause == "uncertified":
+        message = _uncertified_message(samples, braking, certificate, start, end, threshold_m)
     return Finding(
         cause=cause,
         start_s=float(samples.times[start]),
@@ -171,6 +192,41 @@ def _message(
         stop_ms, stop_mm = braking.duration_s[trip] * 1e3, braking.distance_m[trip] * 1e3
         text += f"; latest safe trip at t = {t[trip]:.3f} s (stop {stop_ms:.0f} ms, {stop_mm:.1f} mm)"
     return text
+
+
+def _uncertified_message(
+    samples: SampledTrajectory,
+    braking: BrakingResult,
+    certificate: PathCertificate | None,
+    start: int,
+    end: int,
+    threshold_m: float,
+) -> str:
+    """What is not proven in an ``uncertified`` run, with the proven bound."""
+    t = samples.times
+    window = slice(start, end + 1)
+    stops = np.flatnonzero(braking.reason[window] == STOP_UNCERTIFIED) + start
+    if stops.size:
+        k = int(stops[np.argmin(braking.index_bound[stops])])
+        proven = braking.index_bound[k]
+        what = f"proven only above I = {proven:.4f} m" if np.isfinite(proven) else "not proven clear"
+        return (
+            f"a stop from t = {t[k]:.3f} s clears the stop threshold {threshold_m:.3f} m at every cycle, "
+            f"but between cycles it is {what} (or a passive cone is not proven clear)"
+        )
+    text = (
+        f"every sample from t = {t[start]:.3f} s to {t[end]:.3f} s clears the stop threshold "
+        f"{threshold_m:.3f} m and the joint limits, but between samples"
+    )
+    if certificate is None or certificate.index_bound.size == 0:
+        return text + " they are not proven clear"
+    first = min(start, certificate.index_bound.size - 1)
+    periods = slice(first, max(end, first + 1))
+    proven = float(np.min(certificate.index_bound[periods]))
+    if proven < threshold_m:
+        low = f"I = {proven:.4f} m" if np.isfinite(proven) else "no bound"
+        return text + f" I is proven only above {low} (controller rate {samples.rate_hz:g} Hz)"
+    return text + " a joint limit or passive cone is not proven clear"
 
 
 def plain_finding(

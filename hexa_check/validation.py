@@ -57,6 +57,8 @@ class TrajectoryResult:
     stop_threshold_m: float = 0.0
     release_threshold_m: float = 0.0
     stop_model: str = "independent"
+    certified: bool | None = None  #: the proven bounds clear every criterion between samples and through every stop
+    certified_margin_m: float | None = None  #: smallest proven I (path and stops) minus the stop threshold [m]
     findings: tuple[Finding, ...] = ()
     escapes: tuple[EscapeResult | None, ...] = ()  #: escape per finding (None: not computed)
     proposals: tuple[Proposal | None, ...] = ()  #: proposal per finding (empty without --propose)
@@ -151,6 +153,7 @@ def validate_trajectory(
 ) -> TrajectoryResult:
     """Sample ``trajectory`` for ``robot``, check braking from every sample, find unsafe segments."""
     from hexa_check.braking.check import check_braking
+    from hexa_check.certification import certified_margin, certify_path, is_certified
     from hexa_check.findings import find_segments
     from hexa_check.sampling import sample_trajectory
 
@@ -168,7 +171,10 @@ def validate_trajectory(
     braking = check_braking(samples, model, exhaustive=options.exhaustive)
     clock.append(time.perf_counter())
     threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
-    findings = tuple(find_segments(samples, braking, threshold))
+    certificate = certify_path(samples, threshold)
+    margin = certified_margin(certificate, braking.index_bound, threshold)
+    clock.append(time.perf_counter())
+    findings = tuple(find_segments(samples, braking, threshold, certificate))
     return checked_result(
         trajectory.file,
         trajectory.name,
@@ -179,7 +185,9 @@ def validate_trajectory(
         threshold,
         findings,
         stop_model=model,
-        seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1]},
+        certified=is_certified(certificate, margin) and not findings,
+        certified_margin_m=margin,
+        seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1], "certify": clock[3] - clock[2]},
         sampled=samples,
         braking=braking,
     )

@@ -3,8 +3,15 @@
 For each sample, the stop from the actuators' state there (velocity interface to rest, the
 robot's braking limits) is unsafe when any pose of it has I below the stop threshold, leaves
 reach or leaves the joint limits. Stops are found for all samples at once (closed form for
-the ``independent`` model, Ruckig per sample for ``phase``); those the screen cannot clear are
-computed with Ruckig and followed through direct kinematics at every controller cycle.
+the ``independent`` model, Ruckig per sample for ``phase``).
+
+The screen is sound: a stop is skipped (not followed) only where every criterion is proven
+clear over the whole stop, from the exact per-axis joint excursion and the certified bounds of
+hexa_check.index.bounds (how far I, the cone angles and the platform can move for that joint
+box). Every other stop is computed with Ruckig and followed through direct kinematics at every
+controller cycle, with a proven bound between cycles; the Hermite estimate of the screen only
+sends more stops to be followed. A followed stop's proven bound is the better of its cycle bound
+and the whole-stop bound, so ``--exhaustive`` gives the same reasons by construction.
 """
 
 from __future__ import annotations
@@ -15,13 +22,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.braking.closed_form import independent_stops
-from hexa_check.braking.ruckig_stop import RuckigStopper
+from hexa_check.braking.ruckig_stop import RuckigStopper, StopPath
 from hexa_check.braking.screen import hermite_minimum, needs_full_stop
 from hexa_check.errors import SolverError
+from hexa_check.index.bounds import drops_along_joints, period_minimum, pose_constants
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.direct import DK_OK, direct_sequences
 from hexa_check.kinematics.inverse import leg_limits, passive_joints_inside
+from hexa_check.robot.model import Robot
 from hexa_check.sampling import SampledTrajectory
 
 FloatArray = NDArray[np.float64]
@@ -34,12 +43,14 @@ STOP_CLEAR = 0
 STOP_INDEX = 1  #: the index falls below the stop threshold during the stop
 STOP_JOINT_LIMIT = 2  #: a joint leaves its range (or a passive joint its cone) during the stop
 STOP_UNREACHABLE = 3  #: direct kinematics fails or jumps branch during the stop
+STOP_UNCERTIFIED = 4  #: every cycle clears, but no proven bound between the cycles does
 
 STOP_REASON_TEXT = {
     STOP_CLEAR: "clear",
     STOP_INDEX: "index below the stop threshold during the stop",
     STOP_JOINT_LIMIT: "a joint leaves its limits during the stop",
     STOP_UNREACHABLE: "the platform pose during the stop cannot be resolved",
+    STOP_UNCERTIFIED: "the stop clears at every cycle but is not proven clear between them",
 }
 
 
@@ -58,6 +69,7 @@ class BrakingResult:
     reason: NDArray[np.int8]  #: (N,) STOP_* per sample
     distance_m: FloatArray  #: (N,) straight-line platform travel from trip to standstill [m]
     joint_travel_rad: FloatArray  #: (N,) largest joint travel during the stop [rad]
+    index_bound: FloatArray  #: (N,) proven lower bound of I over the whole stop [m] (-inf: none)
 
     @property
     def safe(self) -> NDArray[np.bool_]:
@@ -94,6 +106,7 @@ def _empty_result(model: str, n: int) -> BrakingResult:
         reason=np.full(n, STOP_CLEAR, dtype=np.int8),
         distance_m=np.empty(n),
         joint_travel_rad=np.empty(n),
+        index_bound=np.empty(n),
     )
 
 
@@ -123,6 +136,7 @@ def _check_chunk(
     lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
     with np.errstate(invalid="ignore"):
         excursion_ok = np.asarray(((lowest >= lo) & (highest <= hi)).all(axis=1), dtype=np.bool_)
+        box = np.maximum(q - lowest, highest - q)  # joint travel bound over the whole stop [rad]
     del lowest, highest
     # views into ``out`` (written in place, also by _follow_stops below); a sample at rest
     # stops where it is: its standstill pose and index are its own
@@ -130,6 +144,8 @@ def _check_chunk(
     end_poses[:], end_index[:], estimate[:] = poses, index, index
     out.end_joints[rows] = end_joints
     screened_ok = np.ones(moving.size, dtype=np.bool_)  # read for moving samples only
+    bound, cones_proven = out.index_bound[rows], np.zeros(moving.size, dtype=np.bool_)
+    bound[:] = index  # a sample at rest stays where it is
     mv = np.flatnonzero(moving)
     if mv.size:
         # standstill poses: direct kinematics along the sequence of stop ends (warm-started,
@@ -145,8 +161,12 @@ def _check_chunk(
             (ends.status == DK_OK) & (moving_status == kernels.STATUS_OK) & passive_ok & excursion_ok[mv]
         )
         estimate[mv] = hermite_minimum(index[mv], slope[rows][mv], moving_index, duration[mv])
+        bound[mv], cones_proven[mv] = _stop_proof(samples, rows, mv, box[mv])
     threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
-    full = moving & (exhaustive | needs_full_stop(estimate, index, end_index, threshold) | ~screened_ok)
+    with np.errstate(invalid="ignore"):
+        proven = screened_ok & (bound >= threshold) & cones_proven
+    # the Hermite estimate is no proof: it can only send more stops to be followed
+    full = moving & (exhaustive | needs_full_stop(estimate, index, end_index, threshold) | ~proven)
     reason = out.reason[rows]
     reason[~moving & ~np.isfinite(index)] = STOP_UNREACHABLE
     reason[~moving & np.isfinite(index) & (index < threshold)] = STOP_INDEX
@@ -162,10 +182,38 @@ def _check_chunk(
             out.reason,
             out.end_poses,
             out.end_index,
+            out.index_bound,
+            cones_proven[followed[part : part + FOLLOW_ROWS]],
+            excursion_ok[followed[part : part + FOLLOW_ROWS]],
         )
     out.duration_s[rows] = np.where(moving, duration, 0.0)
     out.evaluated[rows] = full | ~moving
     out.distance_m[rows] = np.linalg.norm(out.end_poses[rows, :3] - poses[:, :3], axis=1)
+
+
+def _stop_proof(
+    samples: SampledTrajectory, rows: slice, mv: NDArray[np.intp], box: FloatArray
+) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Proven lower bound of I [m] over each whole stop from the samples ``rows`` at ``mv``, and
+    whether every passive cone is proven clear over it, from the joint box (N, 6) [rad]."""
+    robot = samples.robot
+    picked = np.arange(rows.start, rows.stop)[mv]
+    base = pose_constants(robot, samples.poses[picked], samples.index[picked], _rows_of(samples.limits, picked))
+    drops = drops_along_joints(robot, base, box)
+    with np.errstate(invalid="ignore"):
+        cones = ((base.universal_margin - drops.universal >= 0) & (base.spherical_margin - drops.spherical >= 0)).all(
+            axis=1
+        )
+        lower = np.where(np.isfinite(drops.index), base.index - drops.index, -np.inf)
+    return np.where(np.isnan(lower), -np.inf, lower), np.asarray(cones, dtype=np.bool_)
+
+
+def _rows_of(limits: object, take: NDArray[np.intp]) -> object:
+    """The LegLimits rows ``take``."""
+    from hexa_check.kinematics.inverse import LegLimits
+
+    assert isinstance(limits, LegLimits)
+    return LegLimits(*(getattr(limits, f)[take] for f in limits.__dataclass_fields__))
 
 
 def _ruckig_ends(
@@ -201,8 +249,15 @@ def _follow_stops(
     reason: NDArray[np.int8],
     end_poses: FloatArray,
     end_index: FloatArray,
+    index_bound: FloatArray,
+    cones_proven: NDArray[np.bool_],
+    excursion_ok: NDArray[np.bool_],
 ) -> None:
-    """Compute the stops at ``rows`` with Ruckig and follow each cycle by cycle (in place)."""
+    """Compute the stops at ``rows`` with Ruckig and follow each cycle by cycle (in place).
+
+    ``index_bound`` holds each stop's whole-stop proven bound on entry and its best proven bound
+    on return; ``cones_proven`` and ``excursion_ok`` (one per row) are the whole-stop proofs.
+    """
     robot = samples.robot
     period = samples.period_s
     paths, failed = [], []
@@ -216,8 +271,10 @@ def _follow_stops(
     for k in failed:
         reason[k] = STOP_UNREACHABLE
         index_min[k] = np.nan
+        index_bound[k] = -np.inf
     if failed:
-        rows = np.array([k for k in rows if k not in set(failed)], dtype=np.intp)
+        keep = np.array([k not in set(failed) for k in rows], dtype=np.bool_)
+        rows, cones_proven, excursion_ok = rows[keep], cones_proven[keep], excursion_ok[keep]
     if rows.size == 0:
         return
     sizes = np.array([p.times.size for p in paths])
@@ -229,10 +286,12 @@ def _follow_stops(
     guesses = samples.poses[rows][owner]
     solution = direct_sequences(robot, joints, guesses, restart, jump_m=0.05)
     index, status = index_with_status(robot, solution.poses)
-    inside = leg_limits(robot, solution.poses).within_limits
+    limits = leg_limits(robot, solution.poses)
+    inside = limits.within_limits
     resolved = (solution.status == DK_OK) & (status == kernels.STATUS_OK)
     value = np.where(resolved, index, -np.inf)
     starts = np.concatenate([[0], np.cumsum(sizes)])
+    cycle_index, cycle_cones = _cycle_bounds(robot, paths, solution.poses, index, limits, starts)
     for j, k in enumerate(rows):
         a, b = starts[j], starts[j + 1]
         worst = a + int(np.argmin(value[a:b]))
@@ -240,11 +299,58 @@ def _follow_stops(
         index_min_time[k] = times[worst]
         end_poses[k] = solution.poses[b - 1]
         end_index[k] = index[b - 1]
+        index_bound[k] = max(index_bound[k], cycle_index[j])
         if not resolved[a:b].all():
             reason[k] = STOP_UNREACHABLE
-        elif not inside[a:b].all():
+        elif not (inside[a:b].all() and excursion_ok[j]):
             reason[k] = STOP_JOINT_LIMIT
         elif index[a:b].min() < threshold:
             reason[k] = STOP_INDEX
+        elif not (index_bound[k] >= threshold and (cones_proven[j] or cycle_cones[j])):
+            reason[k] = STOP_UNCERTIFIED
         else:
             reason[k] = STOP_CLEAR
+
+
+def _cycle_bounds(
+    robot: Robot,
+    paths: list[StopPath],
+    poses: FloatArray,
+    index: FloatArray,
+    limits: object,
+    starts: NDArray[np.intp],
+) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Per followed stop: the proven lower bound of I [m] over all its cycles and between them,
+    and whether every passive-cone margin is proven >= 0 there.
+
+    Between cycles j and j+1 (h apart) each joint travels at most h (|v_j| + |v_j+1| + A h) / 2,
+    A the stop's largest |acceleration| of that axis (exact over its constant-jerk phases).
+    """
+    base = pose_constants(robot, poses, index, limits)
+    travel = np.zeros((poses.shape[0], 6))
+    for j, p in enumerate(paths):
+        if p.velocities is None or p.acceleration_bound is None or p.times.size < 2:
+            travel[starts[j] : starts[j + 1]] = np.inf if p.times.size >= 2 else 0.0
+            continue
+        h = np.diff(p.times)[:, None]
+        speed = np.abs(p.velocities)
+        travel[starts[j] : starts[j + 1] - 1] = h * (speed[:-1] + speed[1:] + p.acceleration_bound * h) / 2
+    last = starts[1:] - 1  # a stop's last row ends it: no period after it
+    head = np.ones(poses.shape[0], dtype=np.bool_)
+    head[last] = False
+    first_rows = np.flatnonzero(head)
+    b0, b1 = base.subset(first_rows), base.subset(first_rows + 1)
+    d0 = drops_along_joints(robot, b0, travel[first_rows])
+    d1 = drops_along_joints(robot, b1, travel[first_rows])
+    period_index = period_minimum(b0.index, b1.index, d0.index, d1.index)
+    period_cones = np.minimum(
+        period_minimum(b0.universal_margin, b1.universal_margin, d0.universal, d1.universal),
+        period_minimum(b0.spherical_margin, b1.spherical_margin, d0.spherical, d1.spherical),
+    ).min(axis=1)
+    per_row_index = np.where(np.isfinite(index), index, -np.inf)
+    per_row_cones = np.full(poses.shape[0], np.inf)
+    per_row_index[first_rows] = np.minimum(per_row_index[first_rows], period_index)
+    per_row_cones[first_rows] = period_cones
+    stop_index = np.minimum.reduceat(per_row_index, starts[:-1])
+    stop_cones = np.minimum.reduceat(per_row_cones, starts[:-1])
+    return np.where(np.isnan(stop_index), -np.inf, stop_index), np.asarray(stop_cones >= 0, dtype=np.bool_)

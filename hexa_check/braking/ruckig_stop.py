@@ -33,6 +33,8 @@ class StopPath:
     times: FloatArray  #: (M,) [s], 0 .. duration, controller period apart plus the end
     joints: FloatArray  #: (M, 6) [rad]
     duration_s: float
+    velocities: FloatArray | None = None  #: (M, 6) [rad/s]
+    acceleration_bound: FloatArray | None = None  #: (6,) largest |joint acceleration| over the stop [rad/s^2]
 
 
 class RuckigStopper:
@@ -85,13 +87,24 @@ class RuckigStopper:
         times = np.arange(steps + 1, dtype=np.float64) * period_s
         if duration - times[-1] > 1e-12:
             times = np.append(times, duration).astype(np.float64)
-        return StopPath(times, evaluate_profiles(traj, times), duration)
+        joints, velocities, bound = profile_states(traj, times)
+        return StopPath(times, joints, duration, velocities, bound)
 
 
 def evaluate_profiles(traj: Any, times: FloatArray) -> FloatArray:
     """Joint positions (M, 6) of a Ruckig trajectory at ``times`` (M,) [s]."""
+    return profile_states(traj, times)[0]
+
+
+def profile_states(traj: Any, times: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Joint positions and velocities (M, 6) at ``times`` (M,) [s], and each axis's largest
+    |acceleration| over the whole trajectory (6,) [rad/s^2]: exact, the acceleration being
+    piecewise linear (its extremes lie at phase boundaries)."""
     out = np.empty((times.size, 6))
+    vel = np.empty((times.size, 6))
+    bound = np.empty(6)
     for axis in range(6):
         p, v, a, durations, jerks = ruckig_phases(traj.profiles[0][axis])
-        out[:, axis] = evaluate(times, p, v, a, durations, jerks)[0]
-    return out
+        out[:, axis], vel[:, axis], _ = evaluate(times, p, v, a, durations, jerks)
+        bound[axis] = np.abs(a + np.concatenate([[0.0], np.cumsum(jerks * durations)])).max()
+    return out, vel, bound

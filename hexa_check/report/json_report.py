@@ -64,6 +64,8 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
             "stop_threshold_m": result.stop_threshold_m,
             "release_threshold_m": result.release_threshold_m,
             "stop_model": result.stop_model,
+            "certified": result.certified,
+            "certified_margin_m": _num(result.certified_margin_m),
             "segments": [_segment(result, n) for n in range(len(result.findings))],
         }
     )

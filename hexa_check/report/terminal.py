@@ -13,6 +13,19 @@ from hexa_check.validation import TrajectoryResult
 STATUS_STYLE = {"safe": ("SAFE", "bold green"), "unsafe": ("UNSAFE", "bold red"), "error": ("ERROR", "bold magenta")}
 
 
+def certified_text(result: TrajectoryResult) -> str:
+    """One line on what the verdict rests on: the proven bound between samples and through stops."""
+    margin = result.certified_margin_m
+    if margin is None:
+        return "certified: no (some period or stop has no proven bound)"
+    lowest = margin + result.stop_threshold_m
+    word = "yes" if result.certified else "no"
+    return (
+        f"certified: {word}, proven I >= {lowest * 1e3:.2f} mm between samples and through every stop "
+        f"(margin {margin * 1e3:+.2f} mm)"
+    )
+
+
 def _mm(value: float | None) -> str:
     return "-" if value is None else f"{value * 1e3:.1f}"
 
@@ -51,6 +64,8 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             + (f" at {result.index_min_s:.3f} s" if result.index_min_s is not None else "")
             + f"  (stop {result.stop_threshold_m:.3f} m, {result.stop_model} stops)"
         )
+        if result.certified is not None:
+            console.print("  " + certified_text(result))
         if result.events:
             console.print(
                 "  supervisor: " + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]

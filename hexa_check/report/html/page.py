@@ -11,6 +11,7 @@ from hexa_check.findings import CAUSE_TEXT
 from hexa_check.report.html.jsonable import script_json
 from hexa_check.report.html.markup import badge, mm, seconds, shell
 from hexa_check.report.html.page_data import MAX_ESCAPE_PLOTS, page_data
+from hexa_check.report.terminal import certified_text
 from hexa_check.robot.model import POSE_AXES
 from hexa_check.validation import TrajectoryResult
 
@@ -65,6 +66,7 @@ def _summary(result: TrajectoryResult) -> str:
         ("lowest I", lowest),
         ("thresholds", f"stop {mm(result.stop_threshold_m, 1)} mm, release {mm(result.release_threshold_m, 1)} mm"),
         ("stop model", escape(result.stop_model)),
+        *([("certified", escape(certified_text(result)))] if result.certified is not None else []),
         ("findings", str(len(result.findings))),
     ]
     kind = getattr(result, "kind", "validate")

@@ -1,0 +1,80 @@
+"""The certified bound between samples: a proven lower bound of I (and of the joint-limit and
+passive-cone margins) over every controller period of the programmed path.
+
+Per period, the pose travels at most the path lengths of hexa_check.timing.envelope; from each
+end sample, hexa_check.index.bounds turns them into the largest fall of I, of each cone margin
+and of each joint margin; ``period_minimum`` combines the two ends. A period whose ends clear
+every criterion but whose proven bound does not is ``uncertified`` (a finding: the samples alone
+cannot show it safe). Stops are certified in hexa_check.braking.check.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.index.bounds import drops_along_poses, period_minimum, pose_constants
+from hexa_check.kinematics import kernels
+from hexa_check.sampling import SampledTrajectory
+from hexa_check.timing.envelope import period_lengths
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class PathCertificate:
+    """Proven bounds per controller period of the path; arrays (N-1,) unless said otherwise."""
+
+    index_bound: FloatArray  #: lowest I the period can reach [m] (-inf: not proven)
+    cone_bound: FloatArray  #: lowest passive-cone margin [rad] (-inf: not proven)
+    joint_bound: FloatArray  #: lowest active-joint margin [rad] (-inf: not proven)
+    uncertified: NDArray[np.bool_]  #: (N,) samples at the ends of a period that clear but is not proven
+
+
+def certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertificate:
+    """Proven bounds over every period of ``samples`` against ``threshold_m`` [m]."""
+    robot = samples.robot
+    n = samples.times.size
+    if n < 2:
+        empty = np.empty(0)
+        return PathCertificate(empty, empty, empty, np.zeros(n, dtype=np.bool_))
+    base = pose_constants(robot, samples.poses, samples.index, samples.limits)
+    length_x, length_rot = period_lengths(samples.pieces, samples.times)
+    first, second = base.subset(slice(0, n - 1)), base.subset(slice(1, n))
+    d0 = drops_along_poses(robot, first, length_x, length_rot)
+    d1 = drops_along_poses(robot, second, length_x, length_rot)
+    index_bound = period_minimum(first.index, second.index, d0.index, d1.index)
+    cone = np.minimum(
+        period_minimum(first.universal_margin, second.universal_margin, d0.universal, d1.universal),
+        period_minimum(first.spherical_margin, second.spherical_margin, d0.spherical, d1.spherical),
+    ).min(axis=1)
+    joint = period_minimum(first.joint_margin, second.joint_margin, d0.joints, d1.joints).min(axis=1)
+    with np.errstate(invalid="ignore"):
+        clear = (samples.index_status == kernels.STATUS_OK) & samples.limits.within_limits & (samples.index >= threshold_m)
+        period_clear = clear[:-1] & clear[1:]
+        weak = period_clear & ~((index_bound >= threshold_m) & (cone >= 0) & (joint >= 0))
+    uncertified = np.zeros(n, dtype=np.bool_)
+    uncertified[:-1] |= weak
+    uncertified[1:] |= weak
+    return PathCertificate(index_bound, cone, joint, uncertified)
+
+
+def certified_margin(path: PathCertificate, stop_bound: FloatArray, threshold_m: float) -> float | None:
+    """Smallest proven I over the path and every stop, minus ``threshold_m`` [m]; None when some
+    period or stop has no proven bound."""
+    parts = [b for b in (path.index_bound, stop_bound) if b.size]
+    if not parts:
+        return None
+    lowest = min(float(np.min(b)) for b in parts)
+    if not np.isfinite(lowest) or any(np.isnan(b).any() for b in parts):
+        return None
+    return lowest - threshold_m
+
+
+def is_certified(path: PathCertificate, margin_m: float | None) -> bool:
+    """The proven bounds clear every criterion over the whole path and every stop."""
+    if margin_m is None or margin_m < 0:
+        return False
+    return bool(path.cone_bound.size == 0 or ((path.cone_bound >= 0).all() and (path.joint_bound >= 0).all()))
