@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.index.bounds import drops_along_poses, period_minimum, pose_constants
+from hexa_check.index.bounds import GENERAL, PROPORTIONAL, pose_constants, pose_period_bounds
 from hexa_check.kinematics import kernels
 from hexa_check.sampling import SampledTrajectory
 from hexa_check.timing.envelope import period_lengths
@@ -41,18 +41,14 @@ def certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertific
         empty = np.empty(0)
         return PathCertificate(empty, empty, empty, np.zeros(n, dtype=np.bool_))
     base = pose_constants(robot, samples.poses, samples.index, samples.limits)
-    length_x, length_rot = period_lengths(samples.pieces, samples.times)
+    length_x, length_rot, straight = period_lengths(samples.pieces, samples.times)
     first, second = base.subset(slice(0, n - 1)), base.subset(slice(1, n))
-    d0 = drops_along_poses(robot, first, length_x, length_rot)
-    d1 = drops_along_poses(robot, second, length_x, length_rot)
-    index_bound = period_minimum(first.index, second.index, d0.index, d1.index)
-    cone = np.minimum(
-        period_minimum(first.universal_margin, second.universal_margin, d0.universal, d1.universal),
-        period_minimum(first.spherical_margin, second.spherical_margin, d0.spherical, d1.spherical),
-    ).min(axis=1)
-    joint = period_minimum(first.joint_margin, second.joint_margin, d0.joints, d1.joints).min(axis=1)
+    mode = np.where(straight, PROPORTIONAL, GENERAL).astype(np.int8)
+    index_bound, cone, joint = pose_period_bounds(robot, first, second, length_x, length_rot, mode)
     with np.errstate(invalid="ignore"):
-        clear = (samples.index_status == kernels.STATUS_OK) & samples.limits.within_limits & (samples.index >= threshold_m)
+        clear = (
+            (samples.index_status == kernels.STATUS_OK) & samples.limits.within_limits & (samples.index >= threshold_m)
+        )
         period_clear = clear[:-1] & clear[1:]
         weak = period_clear & ~((index_bound >= threshold_m) & (cone >= 0) & (joint >= 0))
     uncertified = np.zeros(n, dtype=np.bool_)

@@ -95,9 +95,10 @@ def test_fast_approach_is_a_braking_finding_and_slow_is_safe(tmp_path: Path) -> 
     fast = SHIPPED / "braking_fast_approach.yaml"
     result = validate_file(str(fast))
     assert result.status == "unsafe"
-    assert {f.cause for f in result.findings} == {"braking"}
+    assert [f.cause for f in result.findings] == ["braking", "uncertified"]
     assert result.index_min >= STOP_M
-    for finding in result.findings:
+    assert "between cycles it is proven only above" in result.findings[1].message
+    for finding in result.findings[:1]:
         assert finding.index_min >= STOP_M
         assert finding.stop_index_min < STOP_M
         assert finding.line == 12  # the 300 mm/s approach
@@ -106,8 +107,10 @@ def test_fast_approach_is_a_braking_finding_and_slow_is_safe(tmp_path: Path) -> 
     slow = tmp_path / "braking_slow_approach.yaml"
     slow.write_text(fast.read_text(encoding="utf-8").replace("speed: 300", "speed: 100"), encoding="utf-8")
     assert "speed: 300" not in slow.read_text(encoding="utf-8")
-    assert run(["validate", str(slow)]) == ExitCode.SAFE
-    assert validate_file(str(slow)).findings == ()
+    # at 100 mm/s no stop reaches the threshold, but the stops pass 0.2-0.9 mm above it: clear at
+    # every 1 kHz cycle, not proven clear between cycles
+    assert run(["validate", str(slow)]) == ExitCode.FINDINGS
+    assert {f.cause for f in validate_file(str(slow)).findings} == {"uncertified"}
 
 
 # --- fast vs slow through the same region: the closed-form stop on the z axis --------------------
@@ -177,22 +180,27 @@ def test_segment_start_lies_one_stop_above_the_threshold(vertical_runs, hexa_rob
     result = vertical_runs[speed]
     finding = result.findings[0]
     sampled = result.sampled
-    k = finding.start_sample - 1  # the latest safe trip
-    assert finding.latest_safe_trip_s == pytest.approx(float(sampled.times[k]), abs=1e-12)
+    # the first stop that truly reaches the threshold; the finding begins at or before it, at the
+    # first stop not proven clear between its cycles (the certified latest safe trip)
+    from hexa_check.braking.check import STOP_INDEX
+
+    k = int(np.flatnonzero(result.braking.reason == STOP_INDEX)[0]) - 1  # the latest trip that stays clear
+    assert finding.start_sample - 1 <= k
+    assert finding.latest_safe_trip_s == pytest.approx(float(sampled.times[finding.start_sample - 1]), abs=1e-12)
     qd, qdd = sampled.joint_velocity[k], sampled.joint_acceleration[k]
     np.testing.assert_allclose(qd, qd[0], rtol=1e-6)  # on the z axis all joints move alike
     np.testing.assert_allclose(qdd, qdd[0], rtol=1e-4, atol=1e-6)
     lim = hexa_robot.braking_limits
     dq = stop_displacement_1d(float(qd[0]), float(qdd[0]), float(lim.acceleration[0]), float(lim.jerk[0]))
     closed_form_m = abs(dq * _dz_dq(hexa_robot, float(sampled.poses[k, 2])))
-    assert finding.latest_safe_stop_distance_m == pytest.approx(closed_form_m, rel=0.05)
+    assert result.braking.distance_m[k] == pytest.approx(closed_form_m, rel=0.05)
     # the stop stays on the z axis and ends (just) above the z where I = 0.029 m
-    end = finding.latest_safe_stop_pose
+    end = result.braking.end_poses[k]
     np.testing.assert_allclose(end[[0, 1, 3, 4, 5]], 0.0, atol=1e-9)
     z_threshold = _z_at_threshold(hexa_robot)
     step_m = abs(sampled.poses[k, 2] - sampled.poses[k + 1, 2])  # one controller cycle of travel
     assert end[2] >= z_threshold - 1e-9
-    assert finding.start_pose[2] - z_threshold == pytest.approx(closed_form_m, rel=0.05, abs=step_m)
+    assert sampled.poses[k + 1, 2] - z_threshold == pytest.approx(closed_form_m, rel=0.05, abs=step_m)
 
 
 # --- other causes ------------------------------------------------------------------------------
@@ -279,7 +287,10 @@ def test_json_keys_for_several_files_and_a_glob(
             assert segment["start_s"] <= segment["end_s"] <= trajectory["duration_s"]
     tilt, braking = report["trajectories"][2], report["trajectories"][3]
     assert [(s["cause"], s["line"]) for s in tilt["segments"]] == [("index", FIRST_SEGMENT_LINE)]
-    assert [(s["cause"], s["line"]) for s in braking["segments"]] == [("braking", 12)]
+    # line 14 passes 0.9 mm above the threshold: its stops clear at every cycle, unproven between them
+    assert [(s["cause"], s["line"]) for s in braking["segments"]] == [("braking", 12), ("uncertified", 14)]
+    clear = report["trajectories"][1]
+    assert braking["certified"] is False and clear["certified"] is True and clear["certified_margin_m"] > 0
     assert braking["segments"][0]["latest_safe_trip_s"] < braking["segments"][0]["start_s"]
     assert braking["segments"][0]["stop_index_min"] < STOP_M <= braking["segments"][0]["index_min"]
 
@@ -317,7 +328,7 @@ def test_output_file_and_summary_on_stderr(
     captured = capsys.readouterr()
     assert code == ExitCode.FINDINGS
     assert captured.out == ""
-    assert captured.err == "3 trajectories: 1 safe, 2 unsafe (2 findings), 0 errors\n"
+    assert captured.err == "3 trajectories: 1 safe, 2 unsafe (3 findings), 0 errors\n"
     report = json.loads(out.read_text(encoding="utf-8"))
     assert [t["status"] for t in report["trajectories"]] == ["safe", "unsafe", "unsafe"]
 

@@ -24,8 +24,9 @@ from numpy.typing import NDArray
 from hexa_check.braking.closed_form import independent_stops
 from hexa_check.braking.ruckig_stop import RuckigStopper, StopPath
 from hexa_check.braking.screen import hermite_minimum, needs_full_stop
+from hexa_check.braking.windows import stop_windows
 from hexa_check.errors import SolverError
-from hexa_check.index.bounds import drops_along_joints, period_minimum, pose_constants
+from hexa_check.index.bounds import PROPORTIONAL, SINGLE_ENDED, joint_period_bounds, pose_constants
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.direct import DK_OK, direct_sequences
@@ -38,6 +39,9 @@ FloatArray = NDArray[np.float64]
 END_TOLERANCE_M = 1e-10  #: leg-length residual of the standstill poses [m]
 CHUNK_SAMPLES = 65_536  #: samples checked at once (bounds the working memory)
 FOLLOW_ROWS = 2_048  #: stops followed cycle by cycle at once
+WINDOW_BOX_RAD = 1e-3  #: joint travel per window the screen's proof starts from [rad]
+WINDOW_REFINE = 4  #: a failed proof is retried with this many times more windows
+WINDOW_MAX = 64  #: windows per stop at most; a stop not proven then is followed
 
 STOP_CLEAR = 0
 STOP_INDEX = 1  #: the index falls below the stop threshold during the stop
@@ -161,8 +165,12 @@ def _check_chunk(
             (ends.status == DK_OK) & (moving_status == kernels.STATUS_OK) & passive_ok & excursion_ok[mv]
         )
         estimate[mv] = hermite_minimum(index[mv], slope[rows][mv], moving_index, duration[mv])
-        bound[mv], cones_proven[mv] = _stop_proof(samples, rows, mv, box[mv])
     threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
+    if mv.size:
+        if stopper.model == "independent":
+            bound[mv], cones_proven[mv] = _window_proof(samples, rows, mv, box[mv], duration[mv], threshold)
+        else:
+            bound[mv], cones_proven[mv] = _stop_proof(samples, rows, mv, box[mv])
     with np.errstate(invalid="ignore"):
         proven = screened_ok & (bound >= threshold) & cones_proven
     # the Hermite estimate is no proof: it can only send more stops to be followed
@@ -199,13 +207,81 @@ def _stop_proof(
     robot = samples.robot
     picked = np.arange(rows.start, rows.stop)[mv]
     base = pose_constants(robot, samples.poses[picked], samples.index[picked], _rows_of(samples.limits, picked))
-    drops = drops_along_joints(robot, base, box)
+    lower, cone = joint_period_bounds(robot, base, base, box, box, SINGLE_ENDED)
+    return lower, np.asarray(cone >= 0, dtype=np.bool_)
+
+
+def _window_proof(
+    samples: SampledTrajectory,
+    rows: slice,
+    mv: NDArray[np.intp],
+    box: FloatArray,
+    duration: FloatArray,
+    threshold: float,
+) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Proven lower bound of I [m] over each whole independent-model stop, and whether every
+    passive cone is proven clear, window by window (hexa_check.braking.windows).
+
+    A stop is cut into K windows, K from its joint box (``WINDOW_BOX_RAD`` per window); where
+    the proof fails, K is multiplied by ``WINDOW_REFINE`` up to ``WINDOW_MAX``.
+    """
+    picked = np.arange(rows.start, rows.stop)[mv]
+    bound = np.full(mv.size, -np.inf)
+    cones = np.zeros(mv.size, dtype=np.bool_)
     with np.errstate(invalid="ignore"):
-        cones = ((base.universal_margin - drops.universal >= 0) & (base.spherical_margin - drops.spherical >= 0)).all(
-            axis=1
-        )
-        lower = np.where(np.isfinite(drops.index), base.index - drops.index, -np.inf)
-    return np.where(np.isnan(lower), -np.inf, lower), np.asarray(cones, dtype=np.bool_)
+        wanted = np.ceil(np.nan_to_num(box.max(axis=1), nan=np.inf, posinf=1e9) / WINDOW_BOX_RAD)
+    windows = np.clip(2 ** np.ceil(np.log2(np.maximum(wanted, 1.0))), 1, WINDOW_MAX).astype(np.int64)
+    todo = np.isfinite(duration)
+    while todo.any():
+        for k in np.unique(windows[todo]):
+            group = np.flatnonzero(todo & (windows == k))
+            b, c = _windows_bound(samples, picked[group], duration[group], int(k))
+            better = b > bound[group]
+            bound[group] = np.where(better, b, bound[group])
+            cones[group] |= c
+        done = (bound >= threshold) & cones
+        todo = todo & ~done & (windows < WINDOW_MAX)
+        windows = np.minimum(windows * WINDOW_REFINE, WINDOW_MAX)
+    return bound, cones
+
+
+def _windows_bound(
+    samples: SampledTrajectory, picked: NDArray[np.intp], duration: FloatArray, windows: int
+) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """The window-by-window proof for the stops from samples ``picked``, each cut into ``windows``."""
+    robot = samples.robot
+    lim = robot.braking_limits
+    n = picked.size
+    q0 = samples.joints[picked]
+    position, low, high = stop_windows(
+        samples.joint_velocity[picked],
+        samples.joint_acceleration[picked],
+        lim.acceleration,
+        lim.jerk,
+        duration,
+        windows,
+    )
+    joints = (q0[:, None, :] + position).reshape(-1, 6)
+    restart = np.zeros(n * (windows + 1), dtype=np.bool_)
+    restart[:: windows + 1] = True
+    guesses = np.repeat(samples.poses[picked], windows + 1, axis=0)
+    solution = direct_sequences(robot, joints, guesses, restart, jump_m=0.05)
+    index, status = index_with_status(robot, solution.poses)
+    limits = leg_limits(robot, solution.poses)
+    base = pose_constants(robot, solution.poses, index, limits)
+    resolved = ((solution.status == DK_OK) & (status == kernels.STATUS_OK)).reshape(n, windows + 1).all(axis=1)
+    at = np.arange(n * (windows + 1)).reshape(n, windows + 1)
+    starts, ends = at[:, :-1].ravel(), at[:, 1:].ravel()
+    x0, x1 = position[:, :-1, :].reshape(-1, 6), position[:, 1:, :].reshape(-1, 6)
+    lo, hi = low.reshape(-1, 6), high.reshape(-1, 6)
+    b0, b1 = base.subset(starts), base.subset(ends)
+    # joint boxes, not path lengths: each end's bound alone
+    box0, box1 = np.maximum(x0 - lo, hi - x0), np.maximum(x1 - lo, hi - x1)
+    lowest, cone = joint_period_bounds(robot, b0, b1, box0, box1, SINGLE_ENDED)
+    lowest = lowest.reshape(n, windows).min(axis=1)
+    cone_ok = (cone >= 0).reshape(n, windows).all(axis=1)
+    lowest = np.where(resolved & np.isfinite(lowest), lowest, -np.inf)
+    return lowest, np.asarray(cone_ok & resolved, dtype=np.bool_)
 
 
 def _rows_of(limits: object, take: NDArray[np.intp]) -> object:
@@ -340,13 +416,10 @@ def _cycle_bounds(
     head[last] = False
     first_rows = np.flatnonzero(head)
     b0, b1 = base.subset(first_rows), base.subset(first_rows + 1)
-    d0 = drops_along_joints(robot, b0, travel[first_rows])
-    d1 = drops_along_joints(robot, b1, travel[first_rows])
-    period_index = period_minimum(b0.index, b1.index, d0.index, d1.index)
-    period_cones = np.minimum(
-        period_minimum(b0.universal_margin, b1.universal_margin, d0.universal, d1.universal),
-        period_minimum(b0.spherical_margin, b1.spherical_margin, d0.spherical, d1.spherical),
-    ).min(axis=1)
+    # travel bounds grow with the time into the cycle: proportional
+    period_index, period_cones = joint_period_bounds(
+        robot, b0, b1, travel[first_rows], travel[first_rows], PROPORTIONAL
+    )
     per_row_index = np.where(np.isfinite(index), index, -np.inf)
     per_row_cones = np.full(poses.shape[0], np.inf)
     per_row_index[first_rows] = np.minimum(per_row_index[first_rows], period_index)

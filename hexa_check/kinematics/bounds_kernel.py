@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from hexa_check.kinematics.kernels import _eigenvalues, _kernel, _leg, _pose_finite, _rotation
+from hexa_check.kinematics.kernels import _eigenvalues, _inline, _kernel, _leg, _pose_finite, _rotation
 
 #: relative slack taken off lambda_min(C) for its floating-point error (of trace(C))
 EIGEN_SLACK = 1e-12
@@ -63,3 +63,213 @@ def neighbourhood_kernel(poses, A, U, E1, E2, a, l, c, branch, out_sigma_b, out_
         lam0 -= EIGEN_SLACK * (c00 + c11 + c22)
         out_sigma_b[n] = math.sqrt(lam0) if lam0 > 0.0 else 0.0
         out_wa[n] = math.sqrt(wa)
+
+
+# ---- certified drops (hexa_check.index.bounds states the maths) ----
+
+CONDITIONING_FLOOR = 1e-3  #: a leg counts as proven regular while g_i stays above this
+BALL_ITERATIONS = 8  #: fixed-point steps on the platform's position and rotation lengths
+BALL_SLACK = 1.05  #: the lengths checked are the fixed point times this
+SINGLE_ENDED = 0  #: a period's bound from each end alone (joint boxes)
+PROPORTIONAL = 1  #: every length grows with one fraction of the period (time or path parameter)
+GENERAL = 2  #: lengths grow independently: sqrt(2) on the norms of the index drop
+
+
+@_inline
+def _turn(chord):  # type: ignore[no-untyped-def]
+    """Angle between two unit vectors at distance ``chord`` [rad]."""
+    return 2.0 * math.asin(chord / 2.0) if 0.0 <= chord < 2.0 else math.inf
+
+
+@_inline
+def _drop(I, sb, wa, g, lx, lr, lq, cn, a, l, du, dsp):  # type: ignore[no-untyped-def]
+    """Largest fall of I over paths of position length lx [m], rotation lr [rad], joints lq (6) [rad];
+    the cone-margin falls go into du, dsp (6). Returns (drop of I, ea, eb, v_max); inf: not proven."""
+    ea2 = 0.0
+    eb2 = 0.0
+    ok = True
+    for i in range(6):
+        dC = lx + cn[i] * lr
+        ds = (dC + a[i] * lq[i]) / l[i]
+        dm = cn[i] * (lr + ds)
+        ea2 += dm * dm
+        eb2 += ds * ds
+        if not (g[i] - ds - lq[i] > CONDITIONING_FLOOR):
+            ok = False
+        turn = _turn(ds)
+        du[i] = turn + lq[i]
+        dsp[i] = turn + lr
+    ea, eb = math.sqrt(ea2), math.sqrt(eb2)
+    room = sb - eb
+    if not (ok and room > 0.0):
+        for i in range(6):
+            du[i] = math.inf
+            dsp[i] = math.inf
+        return math.inf, math.inf, math.inf, math.inf
+    v_max = (wa + ea) / room
+    return ea + eb * v_max, ea, eb, v_max
+
+
+@_inline
+def _ball(I, sb, wa, drive, rot, pos, lq, cn, a, l):  # type: ignore[no-untyped-def]
+    """One fixed-point step on the platform's (rotation [rad], position [m]) lengths (stops)."""
+    ea2 = 0.0
+    eb2 = 0.0
+    for i in range(6):
+        dC = pos + cn[i] * rot
+        ds = (dC + a[i] * lq[i]) / l[i]
+        dm = cn[i] * (rot + ds)
+        ea2 += dm * dm
+        eb2 += ds * ds
+    ea, eb = math.sqrt(ea2), math.sqrt(eb2)
+    room = sb - eb
+    if not room > 0.0:
+        return math.inf, math.inf
+    index_lo = I - (ea + eb * (wa + ea) / room)
+    if not index_lo > 0.0:
+        return math.inf, math.inf
+    rot_new = drive / index_lo
+    return rot_new, (drive + (wa + ea) * rot_new) / room
+
+
+@_inline
+def _joint_drop(I, sb, wa, g, lq, cn, a, l, du, dsp):  # type: ignore[no-untyped-def]
+    """Drops along a joint path of lengths lq (6) [rad] (or within a joint box lq): the platform
+    follows the joints; the ball's lengths come from a fixed point. Returns the drop of I."""
+    drive2 = 0.0
+    for i in range(6):
+        drive2 += (a[i] * lq[i]) ** 2
+    drive = math.sqrt(drive2)
+    rot, pos = 0.0, 0.0
+    for _ in range(BALL_ITERATIONS):
+        rot, pos = _ball(I, sb, wa, drive, rot, pos, lq, cn, a, l)
+    rot, pos = rot * BALL_SLACK, pos * BALL_SLACK
+    rot_new, pos_new = _ball(I, sb, wa, drive, rot, pos, lq, cn, a, l)
+    if not (rot_new <= rot and pos_new <= pos):
+        for i in range(6):
+            du[i] = math.inf
+            dsp[i] = math.inf
+        return math.inf
+    return _drop(I, sb, wa, g, pos, rot, lq, cn, a, l, du, dsp)[0]
+
+
+@_inline
+def _period_min(v0, v1, k0, k1):  # type: ignore[no-untyped-def]
+    """min over lambda of max(v0 - lambda k0, v1 - (1 - lambda) k1); -inf when not proven."""
+    if not (math.isfinite(v0) and math.isfinite(v1) and math.isfinite(k0) and math.isfinite(k1)):
+        return -math.inf
+    total = k0 + k1
+    lam = (v0 - v1 + k1) / total if total > 0.0 else 0.5
+    lam = min(1.0, max(0.0, lam))
+    return min(max(v0 - lam * k0, v1 - (1.0 - lam) * k1), min(v0, v1))
+
+
+@_inline
+def _single(v0, v1, k0, k1):  # type: ignore[no-untyped-def]
+    """max(v0 - k0, v1 - k1): each end's bound alone; -inf when neither is proven."""
+    b0 = v0 - k0 if (math.isfinite(v0) and math.isfinite(k0)) else -math.inf
+    b1 = v1 - k1 if (math.isfinite(v1) and math.isfinite(k1)) else -math.inf
+    return max(b0, b1)
+
+
+@_kernel
+def joint_period_kernel(  # type: ignore[no-untyped-def]
+    I0, sb0, wa0, g0, um0, sm0, lq0, I1, sb1, wa1, g1, um1, sm1, lq1, mode, cn, a, l, out_index, out_cone
+):
+    """Proven lower bounds of I [m] and of the smallest passive-cone margin [rad] over a period
+    whose joints travel at most lq0 (lq1) from its start (end), shapes (N,) and (N, 6).
+
+    ``mode`` SINGLE_ENDED: joint boxes, each end alone; PROPORTIONAL: path lengths growing with
+    one fraction of the period (period_minimum of hexa_check.index.bounds).
+    """
+    du0, ds0, du1, ds1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+    for n in range(I0.shape[0]):
+        k0 = _joint_drop(I0[n], sb0[n], wa0[n], g0[n], lq0[n], cn, a, l, du0, ds0)
+        k1 = _joint_drop(I1[n], sb1[n], wa1[n], g1[n], lq1[n], cn, a, l, du1, ds1)
+        cone = math.inf
+        if mode == SINGLE_ENDED:
+            out_index[n] = _single(I0[n], I1[n], k0, k1)
+            for i in range(6):
+                cone = min(cone, _single(um0[n, i], um1[n, i], du0[i], du1[i]))
+                cone = min(cone, _single(sm0[n, i], sm1[n, i], ds0[i], ds1[i]))
+        else:
+            out_index[n] = _period_min(I0[n], I1[n], k0, k1)
+            for i in range(6):
+                cone = min(cone, _period_min(um0[n, i], um1[n, i], du0[i], du1[i]))
+                cone = min(cone, _period_min(sm0[n, i], sm1[n, i], ds0[i], ds1[i]))
+        out_cone[n] = cone
+
+
+@_inline
+def _path_joints(g, lx, lr, cn, a, l, lq):  # type: ignore[no-untyped-def]
+    """Joint lengths lq (6) [rad] along a pose path: |dq_i| <= |dC_i| / (a_i g_floor), the floor
+    (half, else a quarter of g_i) proven by a fixed point; inf where neither holds."""
+    for i in range(6):
+        dC = lx + cn[i] * lr
+        lq[i] = math.inf
+        for share in (0.5, 0.25):
+            floor = share * g[i]
+            if floor > 0.0:
+                trial = dC / (a[i] * floor)
+                ds = (dC + a[i] * trial) / l[i]
+                if g[i] - ds - trial >= floor:
+                    lq[i] = trial
+                    break
+
+
+@_kernel
+def pose_period_kernel(  # type: ignore[no-untyped-def]
+    I0, sb0, wa0, g0, um0, sm0, jm0, I1, sb1, wa1, g1, um1, sm1, jm1, lx, lr, mode, cn, a, l,
+    out_index, out_cone, out_joint,
+):  # fmt: skip
+    """Proven lower bounds of I [m], the smallest cone margin and the smallest joint margin [rad]
+    over a period of the programmed path whose pose travels at most lx [m] and lr [rad].
+
+    ``mode[n]`` PROPORTIONAL (position and rotation lengths grow with one fraction: a linear move
+    or a dwell) or GENERAL (sqrt(2) on the norms of the index drop; cone and joint drops are
+    additive along the path, so their two-ended mean holds as is).
+    """
+    lq0, lq1, lqc, g_common = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+    du0, ds0, du1, ds1, duc, dsc = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+    for n in range(I0.shape[0]):
+        _path_joints(g0[n], lx[n], lr[n], cn, a, l, lq0)
+        _path_joints(g1[n], lx[n], lr[n], cn, a, l, lq1)
+        k0, _, _, v0 = _drop(I0[n], sb0[n], wa0[n], g0[n], lx[n], lr[n], lq0, cn, a, l, du0, ds0)
+        k1, _, _, v1 = _drop(I1[n], sb1[n], wa1[n], g1[n], lx[n], lr[n], lq1, cn, a, l, du1, ds1)
+        if mode[n] == PROPORTIONAL:
+            index = _period_min(I0[n], I1[n], k0, k1)
+            cone = math.inf
+            joint = math.inf
+            for i in range(6):
+                cone = min(cone, _period_min(um0[n, i], um1[n, i], du0[i], du1[i]))
+                cone = min(cone, _period_min(sm0[n, i], sm1[n, i], ds0[i], ds1[i]))
+                joint = min(joint, _period_min(jm0[n, i], jm1[n, i], lq0[i], lq1[i]))
+        else:
+            for i in range(6):
+                lqc[i] = max(lq0[i], lq1[i])
+                g_common[i] = min(g0[n, i], g1[n, i])
+            # the common (larger) drop bounds both ends' drops at every split of the path
+            _, ea, eb, _ = _drop(min(I0[n], I1[n]), min(sb0[n], sb1[n]), max(wa0[n], wa1[n]), g_common,
+                                 lx[n], lr[n], lqc, cn, a, l, duc, dsc)  # fmt: skip
+            index = _single(I0[n], I1[n], k0, k1)
+            if math.isfinite(k0) and math.isfinite(k1) and math.isfinite(ea):
+                mean = (I0[n] + I1[n] - math.sqrt(2.0) * (ea + eb * max(v0, v1))) / 2.0
+                index = max(index, min(mean, min(I0[n], I1[n])))
+            cone = math.inf
+            joint = math.inf
+            for i in range(6):
+                cone = min(cone, _general(um0[n, i], um1[n, i], du0[i], du1[i], duc[i]))
+                cone = min(cone, _general(sm0[n, i], sm1[n, i], ds0[i], ds1[i], dsc[i]))
+                joint = min(joint, _general(jm0[n, i], jm1[n, i], lq0[i], lq1[i], lqc[i]))
+        out_index[n] = index
+        out_cone[n] = cone
+        out_joint[n] = joint
+
+
+@_inline
+def _general(v0, v1, k0, k1, kc):  # type: ignore[no-untyped-def]
+    """A margin whose drop is additive along the path (common drop kc over the whole period)."""
+    best = _single(v0, v1, k0, k1)
+    if math.isfinite(v0) and math.isfinite(v1) and math.isfinite(kc):
+        best = max(best, min((v0 + v1 - kc) / 2.0, min(v0, v1)))
+    return best

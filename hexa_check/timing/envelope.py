@@ -57,12 +57,15 @@ def _s_length(profile: PathProfile, t0: FloatArray, t1: FloatArray) -> FloatArra
     return np.asarray(np.abs(s1 - s0) + 2.0 * backward_speed(profile) * (t1c - t0c))
 
 
-def period_lengths(pieces: tuple[Piece, ...], times: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Position [m] and rotation [rad] path-length bounds per period (N-1,); inf where unknown."""
+def period_lengths(pieces: tuple[Piece, ...], times: FloatArray) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
+    """Position [m] and rotation [rad] path-length bounds per period (N-1,), inf where unknown, and
+    whether both grow with one scalar (the period lies in one linear move or dwell)."""
     n = times.size - 1
     length_x, length_rot = np.zeros(max(n, 0)), np.zeros(max(n, 0))
+    parts = np.zeros(max(n, 0), dtype=np.int64)
+    straight = np.ones(max(n, 0), dtype=np.bool_)
     if n <= 0:
-        return length_x, length_rot
+        return length_x, length_rot, straight
     for piece in pieces:
         start, end = piece.start_s, piece.start_s + piece.duration_s
         lo = max(int(np.searchsorted(times, start, side="right")) - 1, 0)
@@ -77,7 +80,10 @@ def period_lengths(pieces: tuple[Piece, ...], times: FloatArray) -> tuple[FloatA
         dx, dr = _piece_lengths(piece, t0, t1)
         length_x[k] += dx
         length_rot[k] += dr
-    return length_x, length_rot
+        parts[k] += 1
+        if not (isinstance(piece.path, HoldPath) or (isinstance(piece.path, LinearPath) and piece.profile is not None)):
+            straight[k] = False
+    return length_x, length_rot, straight & (parts <= 1)
 
 
 def _piece_lengths(piece: Piece, t0: FloatArray, t1: FloatArray) -> tuple[FloatArray, FloatArray]:

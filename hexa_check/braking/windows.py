@@ -1,0 +1,107 @@
+"""A stop cut into K windows: joint states at the window boundaries and each window's exact
+per-axis joint excursion, for the independent (per-axis, closed-form) stop model.
+
+The screen proves a stop clear window by window (hexa_check.braking.check): the platform
+poses at the K + 1 boundaries come from direct kinematics, and the bounds of
+hexa_check.index.bounds cover each window's joint box from both of its ends. Each axis runs the
+profile of hexa_check.braking.closed_form (brake pre-phase, jerk, plateau, jerk), then rests.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+from hexa_check.braking.closed_form import _phase
+from hexa_check.kinematics.kernels import _FAST, _inline
+
+FloatArray = NDArray[np.float64]
+
+
+@_inline
+def _phases(v0, a0, a_max, j_max):  # type: ignore[no-untyped-def]
+    """The four constant-jerk phases (jerk, duration) of closed_form._stop_1d, in order."""
+    x, v, a = 0.0, v0, a0
+    jb, tb = 0.0, 0.0
+    if abs(a) > a_max:
+        tb = (abs(a) - a_max) / j_max
+        jb = -j_max if a > 0.0 else j_max
+        x, v, a, _, _ = _phase(x, v, a, jb, tb, 0.0, 0.0)
+        a = a_max if a > 0.0 else -a_max
+    if v == 0.0 and a == 0.0:
+        return jb, tb, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a
+    v_free = v + a * abs(a) / (2.0 * j_max)
+    sign = 1.0 if v_free >= 0.0 else -1.0
+    vm, am = sign * v, sign * a
+    peak_sq = j_max * vm + 0.5 * am * am
+    if peak_sq <= a_max * a_max:
+        a_p = -math.sqrt(max(peak_sq, 0.0))
+        t2 = 0.0
+    else:
+        a_p = -a_max
+        t2 = (vm + 0.5 * am * am / j_max - a_max * a_max / j_max) / a_max
+    t1 = max((am - a_p) / j_max, 0.0)
+    t3 = -a_p / j_max
+    return jb, tb, -sign * j_max, t1, 0.0, t2, sign * j_max, t3, a
+
+
+@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
+def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_low, out_high):  # type: ignore[no-untyped-def]
+    """Per sample n and axis i: displacement at the ``windows`` + 1 boundaries of [0, duration[n]]
+    (out_position (N, K+1, 6)) and the lowest / highest displacement within each window
+    (out_low, out_high (N, K, 6)) [rad]."""
+    for n in range(v0.shape[0]):
+        width = duration[n] / windows
+        for i in range(v0.shape[1]):
+            jb, tb, j1, t1, j2, t2, j3, t3, a_after = _phases(v0[n, i], a0[n, i], a_max[i], j_max[i])
+            jerks = (jb, j1, j2, j3)
+            lengths = (tb, t1, t2, t3)
+            x, v, a = 0.0, v0[n, i], a0[n, i]
+            phase, used = 0, 0.0  # current phase and time spent in it
+            out_position[n, 0, i] = 0.0
+            for w in range(windows):
+                low, high = x, x
+                left = width
+                while left > 0.0 and phase < 4:
+                    if phase == 1 and used == 0.0 and tb > 0.0:
+                        a = a_after if abs(a) > a_max[i] else a  # the pre-phase ends exactly at the limit
+                    step = min(lengths[phase] - used, left)
+                    if step > 0.0:
+                        x, v, a, low, high = _phase(x, v, a, jerks[phase], step, low, high)
+                    used += step
+                    left -= step
+                    if used >= lengths[phase]:
+                        phase += 1
+                        used = 0.0
+                out_position[n, w + 1, i] = x
+                out_low[n, w, i] = low
+                out_high[n, w, i] = high
+
+
+def stop_windows(
+    velocity: FloatArray,
+    acceleration: FloatArray,
+    a_max: FloatArray,
+    j_max: FloatArray,
+    duration: FloatArray,
+    windows: int,
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """(boundary displacements (N, K+1, 6), window lows (N, K, 6), window highs (N, K, 6)) [rad]."""
+    n = velocity.shape[0]
+    position = np.empty((n, windows + 1, 6))
+    low, high = np.empty((n, windows, 6)), np.empty((n, windows, 6))
+    windows_kernel(
+        np.ascontiguousarray(velocity),
+        np.ascontiguousarray(acceleration),
+        np.ascontiguousarray(a_max, dtype=np.float64),
+        np.ascontiguousarray(j_max, dtype=np.float64),
+        np.ascontiguousarray(duration, dtype=np.float64),
+        windows,
+        position,
+        low,
+        high,
+    )
+    return position, low, high
