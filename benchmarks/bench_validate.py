@@ -65,16 +65,22 @@ def main() -> None:
 
         robot = load_robot("hexa")
         trajectory = load_trajectory(path)
-        sampling, braking_s = [], []
+        from hexa_check.certification import certify_path
+
+        sampling, braking_s, unsound_s = [], [], []
         for _ in range(3):
             t0 = time.perf_counter()
             samples = sample_trajectory(robot, trajectory)
             t1 = time.perf_counter()
             braking = check_braking(samples)
+            certify_path(samples, robot.stop_threshold_m)
             t2 = time.perf_counter()
+            check_braking(samples, _certify=False)  # 0.1.0's screen: no proof (internal switch)
+            t3 = time.perf_counter()
             sampling.append(t1 - t0)
             braking_s.append(t2 - t1)
-    sample_s, brake_s = min(sampling), min(braking_s)
+            unsound_s.append(t3 - t2)
+    sample_s, brake_s, unsound = min(sampling), min(braking_s), min(unsound_s)
     walls.sort()
     print("hexa-check validate benchmark: 10-minute programme at 1 kHz")
     print(
@@ -88,7 +94,16 @@ def main() -> None:
     print(f"  peak RSS           {peak:6.0f} MiB      target <= 1024 MiB")
     print(f"  sampling I alone   {sample_s:6.2f} s (warm, best of 3)")
     followed = int((braking.evaluated & (braking.duration_s > 0)).sum())
-    print(f"  braking check      {brake_s:6.2f} s (warm, best of 3), {followed} stops followed cycle by cycle")
+    print(
+        f"  braking, certified {brake_s:6.2f} s (warm, best of 3; screen proofs, path bound), "
+        f"{followed} stops followed cycle by cycle"
+    )
+    print(f"  braking, unproven  {unsound:6.2f} s (warm, best of 3; 0.1.0's screen, internal switch)")
+    print(
+        f"  certification cost {(sample_s + brake_s) / (sample_s + unsound):6.2f}x sampling + unproven braking, "
+        f"certified margin {report.get('certified_margin_m', float('nan')) * 1e3:.2f} mm, "
+        f"certified {report.get('certified')}"
+    )
     print(f"  braking overhead   {(sample_s + brake_s) / sample_s:6.2f}x sampling alone   target <= 3x")
 
 

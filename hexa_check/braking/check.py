@@ -81,18 +81,22 @@ class BrakingResult:
         return self.reason == STOP_CLEAR
 
 
-def check_braking(samples: SampledTrajectory, model: str = "independent", exhaustive: bool = False) -> BrakingResult:
+def check_braking(
+    samples: SampledTrajectory, model: str = "independent", exhaustive: bool = False, *, _certify: bool = True
+) -> BrakingResult:
     """Stops from every sample of ``samples`` under the robot's braking limits.
 
     Samples are checked in chunks of ``CHUNK_SAMPLES`` (the stops of different samples are
     independent), so the working memory stays bounded however long the programme is.
+    ``_certify=False`` is internal, for the benchmark only: 0.1.0's unsound screen (a stop the
+    Hermite estimate clears is checked at its standstill only), to measure what the proof costs.
     """
     n = samples.times.size
     out = _empty_result(model, n)
     slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)
     stopper = RuckigStopper(samples.robot.braking_limits, model)
     for first in range(0, n, CHUNK_SAMPLES):
-        _check_chunk(samples, stopper, exhaustive, slope, out, slice(first, min(first + CHUNK_SAMPLES, n)))
+        _check_chunk(samples, stopper, exhaustive, slope, out, slice(first, min(first + CHUNK_SAMPLES, n)), _certify)
     return out
 
 
@@ -121,6 +125,7 @@ def _check_chunk(
     slope: FloatArray,
     out: BrakingResult,
     rows: slice,
+    certify: bool = True,
 ) -> None:
     """The stops from the samples ``rows``, written into ``out`` (in place)."""
     robot = samples.robot
@@ -166,7 +171,9 @@ def _check_chunk(
         )
         estimate[mv] = hermite_minimum(index[mv], slope[rows][mv], moving_index, duration[mv])
     threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
-    if mv.size:
+    if not certify:  # the benchmark's reference only (0.1.0): standstill checks, no proof
+        bound[mv], cones_proven[mv] = np.inf, True
+    elif mv.size:
         if stopper.model == "independent":
             bound[mv], cones_proven[mv] = _window_proof(samples, rows, mv, box[mv], duration[mv], threshold)
         else:
