@@ -62,6 +62,8 @@ class TrajectoryResult:
     stop_threshold_m: float = 0.0
     release_threshold_m: float = 0.0
     stop_model: str = "independent"
+    certified: bool | None = None  #: the proven bounds clear every criterion between samples and through every stop
+    certified_margin_m: float | None = None  #: smallest proven I (path and stops) minus the stop threshold [m]
     findings: tuple[Finding, ...] = ()
     escapes: tuple[EscapeResult | None, ...] = ()  #: escape per finding (None: not computed)
     proposals: tuple[Proposal | None, ...] = ()  #: proposal per finding (empty without --propose)
@@ -193,6 +195,7 @@ def validate_trajectory(
     from hexa_check.braking.check import check_braking
     from hexa_check.braking.combine import combine_stops, failing_models
     from hexa_check.braking.reaction import with_reaction
+    from hexa_check.certification import certified_margin, certify_path, is_certified
     from hexa_check.findings import find_segments
     from hexa_check.policy import policy_robot, resolve_policy
     from hexa_check.sampling import sample_trajectory
@@ -212,9 +215,12 @@ def validate_trajectory(
     ]
     braking, _ = combine_stops(per_model)
     clock.append(time.perf_counter())
+    certificate = certify_path(samples, threshold)
+    margin = certified_margin(certificate, braking.index_bound, threshold)
+    clock.append(time.perf_counter())
     findings = tuple(
-        replace(f, stop_models=failing_models(per_model, f.start_sample, f.end_sample)) if f.cause == "braking" else f
-        for f in find_segments(samples, braking, threshold)
+        replace(f, stop_models=failing_models(per_model, f.start_sample, f.end_sample)) if f.cause in ("braking", "uncertified") else f
+        for f in find_segments(samples, braking, threshold, certificate)
     )
     return checked_result(
         trajectory.file,
@@ -228,7 +234,9 @@ def validate_trajectory(
         stop_model="+".join(policy.stop_models),
         stop_models=policy.stop_models,
         policy=policy,
-        seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1]},
+        certified=is_certified(certificate, margin) and not findings,
+        certified_margin_m=margin,
+        seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1], "certify": clock[3] - clock[2]},
         sampled=samples,
         braking=braking,
     )

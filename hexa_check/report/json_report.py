@@ -67,6 +67,8 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
             "release_threshold_m": result.release_threshold_m,
             "stop_model": result.stop_model,
             "stop_models": list(result.stop_models),
+            "certified": result.certified,
+            "certified_margin_m": _num(result.certified_margin_m),
             "segments": [_segment(result, n) for n in range(len(result.findings))],
         }
     )
