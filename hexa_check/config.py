@@ -6,7 +6,7 @@ ruff does); the first found wins, none found is an empty :class:`Config`. Keys (
 
     robot = "robots/cell3.yaml"     # built-in name or robot file (relative: to the config file)
     rate = 2000                     # sampling rate [Hz], 1 .. 100000; never below the robot's controller rate
-    stop_model = "phase"            # independent | phase, checked in addition to the robot's stop models
+    stop_model = "phase"            # independent | phase | path, checked in addition to the robot's stop models
     locks = ["z"]                   # escape locks, out of x y z roll pitch yaw (at most five)
     format = "junit"                # terminal | json | junit | github
     exhaustive = false              # follow every stop cycle by cycle
@@ -41,7 +41,7 @@ TABLE = ("tool", "hexa-check")  #: the table in pyproject.toml
 
 KEYS = ("robot", "rate", "stop_model", "locks", "format", "exhaustive", "stop_threshold", "release_threshold")
 FORMATS = ("terminal", "json", "junit", "github")
-STOP_MODELS = ("independent", "phase")
+STOP_MODELS = ("independent", "phase", "path")
 AXES = ("x", "y", "z", "roll", "pitch", "yaw")
 BUILTIN_ROBOTS = ("hexa",)
 RATE_MIN_HZ, RATE_MAX_HZ = 1.0, 100_000.0
@@ -55,7 +55,7 @@ class Config:
     file: str | None = None  #: the file it came from; None when no configuration was found
     robot: str | None = None  #: built-in name, or a robot file path resolved from the config's folder
     rate_hz: float | None = None  #: controller rate [Hz]
-    stop_model: str | None = None  #: "independent" or "phase"
+    stop_model: str | None = None  #: "independent", "phase" or "path"
     locks: tuple[str, ...] | None = None  #: escape locks
     format: str | None = None  #: report format
     exhaustive: bool | None = None  #: follow every stop cycle by cycle

@@ -211,8 +211,6 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
     for model, file, line in extra:
         if model is None:
             continue
-        if model == "path":
-            raise InputError("stop model 'path' is not available yet, expected independent or phase", file, line)
         if model not in models:
             models.append(model)
             sources["stop_models"] = at(file, line)

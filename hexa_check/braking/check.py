@@ -62,7 +62,7 @@ STOP_REASON_TEXT = {
 class BrakingResult:
     """A stop from every sample. Arrays have one row per sample of the sampled trajectory."""
 
-    model: str  #: "independent" or "phase"
+    model: str  #: "independent", "phase" or "path"
     duration_s: FloatArray  #: (N,) stop duration [s]
     end_joints: FloatArray  #: (N, 6) [rad] at standstill
     end_poses: FloatArray  #: (N, 6) [m, rad] at standstill
@@ -91,6 +91,10 @@ def check_braking(
     ``_certify=False`` is internal, for the benchmark only: 0.1.0's unsound screen (a stop the
     Hermite estimate clears is checked at its standstill only), to measure what the proof costs.
     """
+    if model == "path":  # a controlled stop along the programmed path
+        from hexa_check.braking.path_check import check_path_braking
+
+        return check_path_braking(samples, exhaustive)
     n = samples.times.size
     out = _empty_result(model, n)
     slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)

@@ -33,7 +33,7 @@ Exit codes: 0 safe, 1 findings, 2 input, usage or internal error."""
     "--robot", "robot_ref", default=None, metavar="NAME|PATH", help="The robot the log comes from (default hexa)."
 )
 @click.option(
-    "--stop-model", type=click.Choice(["independent", "phase"]), default=None, help="How the actuators brake."
+    "--stop-model", type=click.Choice(["independent", "phase", "path"]), default=None, help="How the actuators brake."
 )
 @click.option(
     "--backend",

@@ -35,9 +35,10 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
 )
 @click.option(
     "--stop-model",
-    type=click.Choice(["independent", "phase"]),
+    type=click.Choice(["independent", "phase", "path"]),
     default=None,
-    help="Check only this stop model (each actuator as fast as it can: independent; synchronised: phase). "
+    help="Check only this stop model (each actuator as fast as it can: independent; synchronised: phase; "
+    "along the programmed path: path). "
     "Without it every model of the robot, the programme and the configuration is checked; dropping one "
     "is printed as a warning.",
 )

@@ -333,7 +333,7 @@ def _supervision(doc: LocatedDict, units: Units, file: str) -> tuple[float, floa
     return stop, release, lin, ang * units.angle_to_rad, locks
 
 
-STOP_MODELS = ("independent", "phase")  #: stop models a robot file may list under controller.stops
+STOP_MODELS = ("independent", "phase", "path")  #: stop models a robot file may list under controller.stops
 MAX_REACTION_S = 1.0  #: a supervisor reacting more slowly than this is a unit slip (ms written as s)
 #: Thresholds below this fraction of the shortest rod are a unit slip (see README, "Robot files").
 MIN_THRESHOLD_PER_ROD = 1e-3
@@ -350,10 +350,6 @@ def _stop_models(controller: LocatedDict, file: str) -> tuple[str, ...]:
         raise InputError(f"controller.stops: expected a non-empty list out of {', '.join(STOP_MODELS)}", file, line)
     for i, model in enumerate(value):
         where = line_of(value, i) or line
-        if model == "path":
-            raise InputError(
-                "controller.stops: stop model 'path' is not available yet, expected independent or phase", file, where
-            )
         if not isinstance(model, str) or model not in STOP_MODELS:
             raise InputError(
                 f"controller.stops[{i}]: unknown stop model {model!r}, expected one of {', '.join(STOP_MODELS)}",

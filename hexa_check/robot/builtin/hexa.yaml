@@ -42,9 +42,10 @@ actuators:
   # 3.8 N m peak) behind a 10:1 gearbox gives about 38 N m; 30 N m leaves a margin. Our choice.
   torque: 30
 # The controller's rate sets the floor of the gate: validate never samples more coarsely.
-# stops: the stop models the controller may perform; every one listed is checked (a programme or
-# a configuration may add more, never remove one).
-controller: {rate_hz: 1000, stops: [independent]}
+# stops: the stop models the controller may perform; every one listed is checked (path: the
+# supervisor's controlled stop along the programmed path; independent: the emergency stop, each
+# axis on its own); a programme or a configuration may add more, never remove one.
+controller: {rate_hz: 1000, stops: [path, independent]}
 supervision:
   # Thresholds in the file's length unit; below 1/1000 of the shortest rod is refused as a unit slip.
   stop_threshold: 0.029

@@ -1,0 +1,113 @@
+"""The braking check for the ``path`` stop model (hexa_check.braking.path_stop), as a BrakingResult.
+
+Screen and proof in one: a path stop's poses are the programmed path's over the stretch it
+covers, so its proven bounds are the path certificate's (hexa_check.certification) over the
+controller periods of that stretch. A stop proven clear there is not followed; every other one
+(all with ``exhaustive``) is followed every controller period through the path's own poses.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.braking.check import (
+    FOLLOW_ROWS,
+    STOP_CLEAR,
+    STOP_INDEX,
+    STOP_JOINT_LIMIT,
+    STOP_UNCERTIFIED,
+    STOP_UNREACHABLE,
+    BrakingResult,
+    _empty_result,
+)
+from hexa_check.braking.path_stop import path_stops, programme_poses, stop_advance, stop_times, stretch_bounds
+from hexa_check.index.measure import index_with_status
+from hexa_check.kinematics import kernels
+from hexa_check.kinematics.inverse import leg_limits
+from hexa_check.sampling import SampledTrajectory
+
+FloatArray = NDArray[np.float64]
+
+
+def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> BrakingResult:
+    """Path stops from every sample of ``samples``, checked against the stop threshold (+ margin)."""
+    from hexa_check.certification import certify_path
+
+    robot = samples.robot
+    n = samples.times.size
+    out = _empty_result("path", n)
+    threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
+    a, b, duration, advance, _ = path_stops(samples)
+    refused = ~np.isfinite(duration)
+    moving = refused | (duration > 0)
+    certificate = certify_path(samples, threshold)
+    bound, cone, joint = stretch_bounds(
+        samples, np.where(refused, np.nan, advance), certificate.index_bound, certificate.cone_bound, certificate.joint_bound
+    )
+    with np.errstate(invalid="ignore"):
+        proven = (bound >= threshold) & (cone >= 0) & (joint >= 0)
+    ends = samples.times + np.where(refused, 0.0, advance)
+    end_poses = programme_poses(samples, ends)
+    end_limits = leg_limits(robot, end_poses)
+    end_index, _ = index_with_status(robot, end_poses)
+    out.duration_s[:] = np.where(refused, np.nan, duration)
+    out.end_poses[:], out.end_joints[:], out.end_index[:] = end_poses, end_limits.joints, end_index
+    out.index_min[:] = np.minimum(samples.index, end_index)  # the estimate where not followed
+    out.index_bound[:] = bound
+    out.joint_travel_rad[:] = np.abs(end_limits.joints - samples.joints).max(axis=1)
+    out.distance_m[:] = np.linalg.norm(end_poses[:, :3] - samples.poses[:, :3], axis=1)
+    reason = out.reason
+    with np.errstate(invalid="ignore"):
+        reason[~moving & ~np.isfinite(samples.index)] = STOP_UNREACHABLE
+        reason[~moving & np.isfinite(samples.index) & (samples.index < threshold)] = STOP_INDEX
+    reason[refused] = STOP_JOINT_LIMIT  # no path stop within the braking limits: fail closed
+    out.index_min[refused], out.index_bound[refused] = np.nan, -np.inf
+    full = moving & ~refused & (exhaustive | ~proven)
+    followed = np.flatnonzero(full)
+    for part in range(0, followed.size, FOLLOW_ROWS):
+        _follow(samples, followed[part : part + FOLLOW_ROWS], a, b, duration, advance, threshold, proven, out)
+    out.evaluated[:] = full | ~moving
+    return out
+
+
+def _follow(
+    samples: SampledTrajectory,
+    rows: NDArray[np.intp],
+    a: FloatArray,
+    b: FloatArray,
+    duration: FloatArray,
+    advance: FloatArray,
+    threshold: float,
+    proven: NDArray[np.bool_],
+    out: BrakingResult,
+) -> None:
+    """Follow the path stops from ``rows`` every controller period (in place into ``out``)."""
+    robot = samples.robot
+    cycles = [stop_times(float(duration[k]), samples.period_s) for k in rows]
+    sizes = np.array([c.size for c in cycles])
+    owner = np.repeat(np.arange(rows.size), sizes)
+    t = np.concatenate(cycles)
+    x, _, _ = stop_advance(t, a[rows][owner], b[rows][owner], advance[rows][owner])
+    poses = programme_poses(samples, samples.times[rows][owner] + x)
+    limits = leg_limits(robot, poses)
+    index, status = index_with_status(robot, poses)
+    resolved = (status == kernels.STATUS_OK) & np.isfinite(index) & limits.reachable
+    value = np.where(resolved, index, -np.inf)
+    starts = np.concatenate([[0], np.cumsum(sizes)])
+    for j, k in enumerate(rows):
+        lo, hi = starts[j], starts[j + 1]
+        worst = lo + int(np.argmin(value[lo:hi]))
+        out.index_min[k] = index[worst] if resolved[worst] else np.nan
+        out.index_min_time_s[k] = t[worst]
+        out.end_poses[k], out.end_index[k], out.end_joints[k] = poses[hi - 1], index[hi - 1], limits.joints[hi - 1]
+        if not resolved[lo:hi].all():
+            out.reason[k] = STOP_UNREACHABLE
+        elif not limits.within_limits[lo:hi].all():
+            out.reason[k] = STOP_JOINT_LIMIT
+        elif index[lo:hi].min() < threshold:
+            out.reason[k] = STOP_INDEX
+        elif not proven[k]:
+            out.reason[k] = STOP_UNCERTIFIED
+        else:
+            out.reason[k] = STOP_CLEAR

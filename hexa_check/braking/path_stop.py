@@ -1,0 +1,311 @@
+"""The ``path`` stop model: a controlled stop along the programmed path (IEC 60204-1 category 1/2).
+
+The programmed path is parametrised by the programme's own time tau (the nominal timing): the
+pose at tau is the programme's pose at time tau, and the nominal joint derivatives along tau
+are the sampled joint velocity q' = dq/dtau and acceleration q'' (and q''' from their
+differences). A path stop from the sample at tau0 is a time scaling tau(t), tau(0) = tau0, with
+path speed sigma = dtau/dt from 1 to 0, alpha = dsigma/dt, beta = d2sigma/dt2. The joints move
+as q(tau(t)), so the platform stays on the programmed path by construction:
+
+    qdot  = q' sigma
+    qddot = q'' sigma^2 + q' alpha
+    qdddot = q''' sigma^3 + 3 q'' sigma alpha + q' beta
+
+**Construction (conservative, proven).** tau runs the closed-form jerk-limited 1-DOF stop
+(hexa_check.braking.closed_form) from velocity 1, acceleration 0, with path limits |alpha| <= a,
+|beta| <= b. Over the braking window W = [tau0, tau0 + D] let P_i, Q_i, R_i bound |q'_i|, |q''_i|,
+|q'''_i| (the sampled maxima over the samples covering W, widened by one sample on each side and
+by the mean-value slack h Q_i, h R_i for P_i, Q_i). Along that stop 0 <= sigma <= 1 and
+-a <= alpha <= 0, so each joint's braking acceleration and jerk hold when
+
+    Q_i + P_i a <= A_i        and        R_i + 3 Q_i a + P_i b <= J_i.
+
+``a`` is picked from a grid of fractions of its cap min_i min((A_i - Q_i) / P_i, (J_i - R_i) / (3 Q_i)),
+``b`` as the largest
+the jerk rule allows, for the shortest stop; the stop's path advance (D = T / 2 for a stop from
+acceleration 0) must lie within the window the bounds were taken over, else the window grows to
+the new advance and the bounds are taken again (up to ``MAX_ITERATIONS``; a stop that never
+becomes consistent is refused: fail closed). The stop is clipped at the next point where the
+programme is at rest anyway (the end of a rest-to-rest linear move, a dwell, the programme's end):
+there q' = q'' = 0 and the robot is at standstill; it runs on into the following steps
+otherwise (blends, samples steps).
+
+**Why a conservative stop is sound for the index.** Every pose of a path stop lies on the path
+between tau0 and where it ends, whatever the speed profile; I and the joint and cone margins
+along it are those of that stretch of the programmed path. A controller whose path stop is at
+least as fast as this construction ends no further along the path, so its stop is covered. The
+proven bound of a stop is therefore the path certificate's bound (hexa_check.certification) over
+the controller periods the stretch spans: no direct kinematics, no per-stop proof. Stops whose
+stretch is proven clear are not followed; the others are followed cycle by cycle through the
+path's own poses (tau(t_k) every controller period, pose from the path, joints from IK).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+from hexa_check.braking.closed_form import _phase
+from hexa_check.kinematics.kernels import _FAST
+from hexa_check.sampling import SampledTrajectory
+from hexa_check.timing.path import HoldPath, LinearPath
+
+FloatArray = NDArray[np.float64]
+
+MAX_ITERATIONS = 48  #: window growths before a stop is refused (fail closed)
+GROWTH = 1.25  #: a window that is too short grows at least by this factor
+FRACTIONS = 24  #: candidate path accelerations, fractions 1/F .. 1 of the cap
+
+
+@njit(cache=True, fastmath=_FAST)
+def _stop_profile(a, b):  # type: ignore[no-untyped-def]
+    """(t1, t2, t3, peak) of the jerk-limited stop of tau from sigma = 1, alpha = 0 under |alpha| <= a,
+    |beta| <= b: jerk -b for t1, plateau -peak for t2, jerk +b for t3 (closed_form._stop_1d)."""
+    if 1.0 * b <= a * a:  # the peak stays below a
+        peak = math.sqrt(b)
+        return peak / b, 0.0, peak / b, peak
+    return a / b, 1.0 / a - a / b, a / b, a
+
+
+@njit(cache=True, fastmath=_FAST)
+def _advance(t, a, b):  # type: ignore[no-untyped-def]
+    """Path advance x(t), sigma(t), alpha(t) of the stop at time t (clamped to its end)."""
+    t1, t2, t3, peak = _stop_profile(a, b)
+    x, v, acc = 0.0, 1.0, 0.0
+    left = t
+    for j, d in ((-b, t1), (0.0, t2), (b, t3)):
+        step = min(d, left)
+        if step > 0.0:
+            x, v, acc, _, _ = _phase(x, v, acc, j, step, 0.0, 0.0)
+        left -= step
+        if left <= 0.0:
+            break
+    return x, max(v, 0.0), acc
+
+
+@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
+def path_stop_kernel(
+    times, qd, qdd, qddd, rest_after, a_lim, j_lim, v_lim, out_a, out_b, out_duration, out_advance, out_last
+):  # type: ignore[no-untyped-def]
+    """Per sample k: the path stop's path limits (a, b), duration [s], path advance [s of tau] and
+    the last sample index its window covers; duration NaN where no consistent stop exists."""
+    n = times.shape[0]
+    h = times[1] - times[0] if n > 1 else 1.0
+    P = np.empty(6)
+    Q = np.empty(6)
+    R = np.empty(6)
+    for k in range(n):
+        moving = False
+        for i in range(6):
+            if qd[k, i] != 0.0 or qdd[k, i] != 0.0:
+                moving = True
+        if not moving:
+            out_a[k], out_b[k], out_duration[k], out_advance[k], out_last[k] = 0.0, 0.0, 0.0, 0.0, k
+            continue
+        rest = rest_after[k]  # tau of the next point the programme rests at (>= times[k])
+        for i in range(6):
+            P[i], Q[i], R[i] = 0.0, 0.0, 0.0
+        lo = max(k - 1, 0)
+        scanned = lo - 1  # samples lo .. scanned are in the running maxima
+        window = 2.0 * h
+        done = False
+        for _ in range(MAX_ITERATIONS):
+            end_tau = min(times[k] + window, rest)
+            last = k
+            while last + 1 < n and times[last] < end_tau:
+                last += 1
+            last = min(last + 1, n - 1)  # one more sample past the window's end
+            while scanned < last:
+                scanned += 1
+                for i in range(6):
+                    P[i] = max(P[i], abs(qd[scanned, i]))
+                    Q[i] = max(Q[i], abs(qdd[scanned, i]))
+                    R[i] = max(R[i], abs(qddd[scanned, i]))
+            cap = np.inf
+            feasible = True
+            for i in range(6):
+                Pi = P[i] + h * (Q[i] + h * R[i])
+                Qi = Q[i] + h * R[i]
+                if Pi > v_lim[i] or Qi >= a_lim[i] or R[i] >= j_lim[i]:
+                    feasible = False
+                if Pi > 0.0:
+                    cap = min(cap, (a_lim[i] - Qi) / Pi)
+                    if Qi > 0.0:  # b > 0 needs 3 Q_i a < J_i - R_i
+                        cap = min(cap, (j_lim[i] - R[i]) / (3.0 * Qi))
+            if not feasible or not cap > 0.0 or not np.isfinite(cap):
+                break
+            best_t, best_a, best_b = np.inf, 0.0, 0.0
+            for f in range(FRACTIONS, 0, -1):
+                a = cap * f / FRACTIONS
+                b = np.inf
+                for i in range(6):
+                    Pi = P[i] + h * (Q[i] + h * R[i])
+                    Qi = Q[i] + h * R[i]
+                    if Pi > 0.0:
+                        b = min(b, (j_lim[i] - R[i] - 3.0 * Qi * a) / Pi)
+                if not b > 0.0:
+                    continue
+                t1, t2, t3, _ = _stop_profile(a, b)
+                if t1 + t2 + t3 < best_t:
+                    best_t, best_a, best_b = t1 + t2 + t3, a, b
+            if not np.isfinite(best_t):
+                break  # cannot happen below the cap (kept: fail closed)
+            advance = 0.5 * best_t  # a stop from acceleration 0 travels v0 T / 2
+            if times[k] + advance <= end_tau * (1.0 + 1e-12) or end_tau >= rest:
+                out_a[k], out_b[k] = best_a, best_b
+                if times[k] + advance > rest:  # clipped where the programme rests: when tau gets there
+                    tl, th = 0.0, best_t
+                    for _ in range(60):
+                        tm = 0.5 * (tl + th)
+                        if _advance(tm, best_a, best_b)[0] < rest - times[k]:
+                            tl = tm
+                        else:
+                            th = tm
+                    out_duration[k], out_advance[k] = th, rest - times[k]
+                else:
+                    out_duration[k], out_advance[k] = best_t, advance
+                out_last[k] = last
+                done = True
+                break
+            window = max(advance, GROWTH * window)
+        if not done:
+            out_a[k], out_b[k], out_duration[k], out_advance[k], out_last[k] = np.nan, np.nan, np.nan, np.nan, k
+
+
+@njit(cache=True, fastmath=_FAST)
+def _stretch_bounds_kernel(times, advance, index, index_bound, cone_bound, joint_bound, out_index, out_cone, out_joint):  # type: ignore[no-untyped-def]
+    """Per sample: the lowest path-certificate bounds over the periods its stop's stretch spans."""
+    n = times.shape[0]
+    for k in range(n):
+        if not np.isfinite(advance[k]):
+            out_index[k], out_cone[k], out_joint[k] = -np.inf, -np.inf, -np.inf
+            continue
+        lowest = index[k] if np.isfinite(index[k]) else -np.inf
+        cone, joint = np.inf, np.inf
+        end = times[k] + advance[k]
+        j = k
+        while j + 1 < n and times[j] < end:
+            lowest = min(lowest, index_bound[j])
+            cone = min(cone, cone_bound[j])
+            joint = min(joint, joint_bound[j])
+            j += 1
+        if times[j] < end - 1e-12:  # the stretch runs past the last sample (cannot: fail closed)
+            lowest = -np.inf
+        out_index[k], out_cone[k], out_joint[k] = lowest, cone, joint
+
+
+def rest_times(samples: SampledTrajectory) -> FloatArray:
+    """Programme times [s] at which the programme is at rest: the end of each rest-to-rest linear
+    move, the start of each dwell, the programme's end (sorted)."""
+    out = [samples.duration_s]
+    for p in samples.pieces:
+        if isinstance(p.path, LinearPath) and p.profile is not None:
+            out.append(p.start_s + p.duration_s)
+        elif isinstance(p.path, HoldPath):
+            out.append(p.start_s)
+    return np.unique(np.asarray(out, dtype=np.float64))
+
+
+def path_stops(samples: SampledTrajectory) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, NDArray[np.int64]]:
+    """Path stops from every sample: (a, b, duration [s], advance [s of tau], last window sample)."""
+    times = samples.times
+    n = times.size
+    qd, qdd = samples.joint_velocity, samples.joint_acceleration
+    qddd = np.gradient(qdd, times, axis=0) if n > 2 else np.zeros_like(qdd)
+    rests = rest_times(samples)
+    after = rests[np.minimum(np.searchsorted(rests, times - 1e-12, side="left"), rests.size - 1)]
+    lim = samples.robot.braking_limits
+    out = [np.empty(n) for _ in range(4)]
+    last = np.empty(n, dtype=np.int64)
+    path_stop_kernel(
+        times,
+        np.ascontiguousarray(qd),
+        np.ascontiguousarray(qdd),
+        np.ascontiguousarray(qddd),
+        np.ascontiguousarray(after),
+        np.ascontiguousarray(lim.acceleration, dtype=np.float64),
+        np.ascontiguousarray(lim.jerk, dtype=np.float64),
+        np.ascontiguousarray(lim.velocity, dtype=np.float64),
+        *out,
+        last,
+    )
+    return out[0], out[1], out[2], out[3], last
+
+
+def stretch_bounds(
+    samples: SampledTrajectory, advance: FloatArray, index_bound: FloatArray, cone_bound: FloatArray, joint_bound: FloatArray
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Per sample: proven lowest I [m], cone and joint margins [rad] over its stop's stretch of
+    path, from the path certificate's per-period bounds (N-1,)."""
+    n = samples.times.size
+    outs = [np.empty(n) for _ in range(3)]
+    pad = np.full(1, -np.inf)
+    _stretch_bounds_kernel(
+        samples.times,
+        np.ascontiguousarray(advance),
+        np.ascontiguousarray(samples.index),
+        np.concatenate([index_bound, pad]),
+        np.concatenate([cone_bound, pad]),
+        np.concatenate([joint_bound, pad]),
+        *outs,
+    )
+    return outs[0], outs[1], outs[2]
+
+
+def programme_poses(samples: SampledTrajectory, times: FloatArray) -> FloatArray:
+    """Poses (M, 6) [m, rad] of the programmed path at programme times ``times`` (M,) [s]."""
+    pieces = samples.pieces
+    starts = np.array([p.start_s for p in pieces])
+    t = np.clip(np.asarray(times, dtype=np.float64), 0.0, samples.duration_s)
+    which = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(pieces) - 1)
+    out = np.empty((t.size, 6))
+    for k in np.unique(which):
+        rows = which == k
+        piece = pieces[int(k)]
+        local = np.minimum(t[rows] - piece.start_s, piece.duration_s)
+        if isinstance(piece.path, HoldPath):
+            out[rows] = piece.path.poses(local)
+        elif isinstance(piece.path, LinearPath):
+            assert piece.profile is not None
+            out[rows] = piece.path.poses(piece.profile.evaluate(local)[0])
+        else:
+            out[rows] = piece.path.poses(local)
+    return out
+
+
+def stop_times(duration: float, period_s: float) -> FloatArray:
+    """Cycle times of a stop [s]: every controller period from 0 and its end."""
+    steps = int(np.floor(duration / period_s + 1e-9))
+    t = np.arange(steps + 1, dtype=np.float64) * period_s
+    if duration - t[-1] > 1e-12:
+        t = np.append(t, duration)
+    return t
+
+
+@njit(cache=True, fastmath=_FAST)
+def _advance_kernel(t, a, b, advance, out_x, out_sigma, out_alpha):  # type: ignore[no-untyped-def]
+    """``_advance`` at every row, clipped at ``advance`` (the programme rests there)."""
+    for m in range(t.shape[0]):
+        x, s, al = _advance(t[m], a[m], b[m])
+        if x >= advance[m]:
+            x, s, al = advance[m], 0.0, 0.0
+        out_x[m], out_sigma[m], out_alpha[m] = x, s, al
+
+
+def stop_advance(
+    t: FloatArray, a: FloatArray, b: FloatArray, advance: FloatArray
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Path advance [s of tau], path speed sigma [1] and its rate alpha [1/s] at stop times ``t``
+    (M,), per row path limits ``a``, ``b`` and end ``advance`` (M,)."""
+    outs = [np.empty(t.size) for _ in range(3)]
+    _advance_kernel(
+        np.ascontiguousarray(t, dtype=np.float64),
+        np.ascontiguousarray(a, dtype=np.float64),
+        np.ascontiguousarray(b, dtype=np.float64),
+        np.ascontiguousarray(advance, dtype=np.float64),
+        *outs,
+    )
+    return outs[0], outs[1], outs[2]
