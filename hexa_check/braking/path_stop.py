@@ -57,7 +57,7 @@ FloatArray = NDArray[np.float64]
 
 MAX_ITERATIONS = 48  #: window growths before a stop is refused (fail closed)
 GROWTH = 1.25  #: a window that is too short grows at least by this factor
-FRACTIONS = 24  #: candidate path accelerations, fractions 1/F .. 1 of the cap
+FRACTIONS = 32  #: candidate path accelerations, fractions 1/F .. 1 of the cap
 
 
 @njit(cache=True, fastmath=_FAST)
