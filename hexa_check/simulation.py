@@ -39,7 +39,8 @@ def simulate_trajectory(
     backend_name = options.backend or "kinematic"
     backend = make_backend(robot, backend_name, samples.period_s, model_options)
     threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
-    run = Supervisor(robot, backend, tuple(locks), threshold).run(
+    stop_model = trip_stop_model(robot, options)
+    run = Supervisor(robot, backend, tuple(locks), threshold, stop_model, samples).run(
         samples.times, samples.joints, samples.joint_velocity, samples.joint_acceleration, samples.poses[0]
     )
     log = run.log
@@ -92,7 +93,7 @@ def simulate_trajectory(
         samples.rate_hz,
         threshold,
         findings,
-        stop_model="independent",
+        stop_model=stop_model,
         escapes=(run.escape,) if findings else (),
         sampled=samples,
         events=run.events,
@@ -103,6 +104,15 @@ def simulate_trajectory(
         physics=physics,
     )
     return result
+
+
+def trip_stop_model(robot: Robot, options: ValidationOptions) -> str:
+    """The stop the supervisor commands when it trips: ``--stop-model`` (one model), else the
+    robot's first declared stop (``controller.stops[0]``: ``path`` for the built-in hexa, whose
+    supervisor stops along the path; its second, ``independent``, is the emergency stop)."""
+    if options.stop_model:
+        return options.stop_model.split("+")[0]
+    return robot.stop_models[0]
 
 
 def make_backend(robot: Robot, name: str, period_s: float, model_options: Any = None) -> Backend:

@@ -3,7 +3,8 @@
 Each controller cycle it reads the measured joints from a backend, solves the direct
 kinematics (warm-started from the previous cycle) and evaluates I. While I stays at or above
 the stop threshold the programme runs; at the first cycle below it (or where the pose cannot
-be resolved: fail closed) the robot is stopped with a Ruckig stop from its actuator state,
+be resolved: fail closed) the robot is stopped (the configured stop model: a path stop along
+the programmed path, or a Ruckig stop from its actuator state),
 driven out along grad I (locked axes fixed) until I reaches the release threshold, and then
 held: the rest of the programme is not executed, the operator must adjust the task.
 """
@@ -11,6 +12,7 @@ held: the rest of the programme is not executed, the operator must adjust the ta
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -23,6 +25,9 @@ from hexa_check.kinematics import kernels
 from hexa_check.kinematics.direct import DK_OK, direct_kinematics
 from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.robot.model import Robot
+
+if TYPE_CHECKING:
+    from hexa_check.sampling import SampledTrajectory
 
 FloatArray = NDArray[np.float64]
 
@@ -94,9 +99,21 @@ class Supervisor:
     """Runs joint setpoints through a backend under the paper's supervision."""
 
     def __init__(
-        self, robot: Robot, backend: Backend, locks: tuple[str, ...] = (), stop_threshold_m: float | None = None
+        self,
+        robot: Robot,
+        backend: Backend,
+        locks: tuple[str, ...] = (),
+        stop_threshold_m: float | None = None,
+        stop_model: str = "independent",
+        samples: SampledTrajectory | None = None,
     ):
+        """``stop_model``: the stop the supervisor commands when it trips ("path" needs ``samples``,
+        the programme it follows: the stop brakes along it)."""
+        if stop_model == "path" and samples is None:
+            raise ValueError("a path stop needs the sampled programme")
         self.robot = robot
+        self.stop_model = stop_model
+        self.samples = samples
         self.backend = backend
         self.locks = locks
         self.threshold = robot.stop_threshold_m if stop_threshold_m is None else stop_threshold_m
@@ -141,7 +158,7 @@ class Supervisor:
             note = "I below the stop threshold" if trusted else "pose not resolved or outside limits: fail closed"
             events.append(Event(float(times[k]), "stop", index, pose.copy(), note))
             escape_result = self._stop_and_escape(
-                float(times[k]), joints[k], velocities[k], accelerations[k], pose, period, log, events
+                float(times[k]), joints[k], velocities[k], accelerations[k], pose, period, log, events, k
             )
             return SupervisedRun(tuple(events), log.arrays(), True, k, escape_result)
         return SupervisedRun(tuple(events), log.arrays(), False, None, None)
@@ -156,9 +173,15 @@ class Supervisor:
         period: float,
         log: SupervisorLog,
         events: list[Event],
+        k: int = 0,
     ) -> EscapeResult | None:
-        stopper = RuckigStopper(self.robot.braking_limits, "independent")
-        stop = stopper.stop(q, qd, qdd, period)
+        if self.stop_model == "path":  # the controlled stop along the programmed path, from sample k
+            from hexa_check.braking.path_stop import path_stop_at
+
+            assert self.samples is not None
+            stop = path_stop_at(self.samples, k, period)
+        else:
+            stop = RuckigStopper(self.robot.braking_limits, self.stop_model).stop(q, qd, qdd, period)
         index = float("nan")
         for tau, setpoint in zip(stop.times[1:], stop.joints[1:], strict=False):
             measured = self.backend.cycle(setpoint)

@@ -49,6 +49,9 @@ from numba import njit
 from numpy.typing import NDArray
 
 from hexa_check.braking.closed_form import _phase
+from hexa_check.braking.ruckig_stop import StopPath
+from hexa_check.errors import SolverError
+from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.kinematics.kernels import _FAST
 from hexa_check.sampling import SampledTrajectory
 from hexa_check.timing.path import HoldPath, LinearPath
@@ -88,16 +91,17 @@ def _advance(t, a, b):  # type: ignore[no-untyped-def]
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
 def path_stop_kernel(
-    times, qd, qdd, qddd, rest_after, a_lim, j_lim, v_lim, out_a, out_b, out_duration, out_advance, out_last
+    rows, times, qd, qdd, qddd, rest_after, a_lim, j_lim, v_lim, out_a, out_b, out_duration, out_advance, out_last
 ):  # type: ignore[no-untyped-def]
-    """Per sample k: the path stop's path limits (a, b), duration [s], path advance [s of tau] and
-    the last sample index its window covers; duration NaN where no consistent stop exists."""
+    """Per sample k of ``rows``: the path stop's path limits (a, b), duration [s], path advance
+    [s of tau] and the last sample index its window covers (outputs indexed by k); duration NaN
+    where no consistent stop exists."""
     n = times.shape[0]
     h = times[1] - times[0] if n > 1 else 1.0
     P = np.empty(6)
     Q = np.empty(6)
     R = np.empty(6)
-    for k in range(n):
+    for k in rows:
         moving = False
         for i in range(6):
             if qd[k, i] != 0.0 or qdd[k, i] != 0.0:
@@ -209,8 +213,11 @@ def rest_times(samples: SampledTrajectory) -> FloatArray:
     return np.unique(np.asarray(out, dtype=np.float64))
 
 
-def path_stops(samples: SampledTrajectory) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, NDArray[np.int64]]:
-    """Path stops from every sample: (a, b, duration [s], advance [s of tau], last window sample)."""
+def path_stops(
+    samples: SampledTrajectory, rows: NDArray[np.intp] | None = None
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, NDArray[np.int64]]:
+    """Path stops from every sample (or the samples ``rows``; the other rows are left undefined):
+    (a [1/s], b [1/s^2], duration [s], advance [s of tau], last window sample), each (N,)."""
     times = samples.times
     n = times.size
     qd, qdd = samples.joint_velocity, samples.joint_acceleration
@@ -221,6 +228,7 @@ def path_stops(samples: SampledTrajectory) -> tuple[FloatArray, FloatArray, Floa
     out = [np.empty(n) for _ in range(4)]
     last = np.empty(n, dtype=np.int64)
     path_stop_kernel(
+        np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64),
         times,
         np.ascontiguousarray(qd),
         np.ascontiguousarray(qdd),
@@ -233,6 +241,21 @@ def path_stops(samples: SampledTrajectory) -> tuple[FloatArray, FloatArray, Floa
         last,
     )
     return out[0], out[1], out[2], out[3], last
+
+
+def path_stop_at(samples: SampledTrajectory, k: int, period_s: float) -> StopPath:
+    """The path stop from sample ``k`` every ``period_s`` [s] and at its end, as joint setpoints
+    (what the supervisor commands when it trips there). Raises SolverError where no path stop
+    keeps the braking limits (fail closed)."""
+    a, b, duration, advance, _ = path_stops(samples, np.array([k]))
+    if not np.isfinite(duration[k]):
+        raise SolverError(f"no path stop within the braking limits from t = {samples.times[k]:.6g} s")
+    t = stop_times(float(duration[k]), period_s)
+    x, sigma, _ = stop_advance(t, np.full(t.size, a[k]), np.full(t.size, b[k]), np.full(t.size, advance[k]))
+    tau = samples.times[k] + x
+    poses = programme_poses(samples, tau)
+    joints = leg_limits(samples.robot, poses).joints
+    return StopPath(t, joints, float(duration[k]))
 
 
 def stretch_bounds(

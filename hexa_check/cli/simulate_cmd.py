@@ -35,6 +35,13 @@ Exit codes: 0 no trip, 1 a trip (unsafe), 2 input, usage or internal error."""
     show_default=True,
     help="kinematic: ideal tracking; mujoco: physics (servos, torque limits, masses; 0.25 ms steps).",
 )
+@click.option(
+    "--stop-model",
+    type=click.Choice(["independent", "phase", "path"]),
+    default=None,
+    help="The stop the supervisor commands when it trips (default: the robot's first controller.stops "
+    "entry; path for the built-in hexa).",
+)
 def simulate(
     files: tuple[str, ...],
     fmt: str,
@@ -45,6 +52,7 @@ def simulate(
     locks: tuple[str, ...],
     log_dir: str | None,
     backend: str,
+    stop_model: str | None,
 ) -> int:
     """Replay programmes at the controller rate with the paper's online supervisor."""
     from pathlib import Path
@@ -57,7 +65,9 @@ def simulate(
 
     paths = expand_paths(files)
     lock_list = parse_lock_option(locks)
-    options = ValidationOptions(robot=robot_ref, rate_hz=rate_hz, locks=lock_list or None, backend=backend)
+    options = ValidationOptions(
+        robot=robot_ref, rate_hz=rate_hz, locks=lock_list or None, backend=backend, stop_model=stop_model
+    )
     results = [simulate_file(p, options) for p in paths]
     if log_dir:
         from hexa_check.sim_log import write_log
