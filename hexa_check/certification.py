@@ -10,6 +10,7 @@ cannot show it safe). Stops are certified in hexa_check.braking.check.
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,8 +34,20 @@ class PathCertificate:
     uncertified: NDArray[np.bool_]  #: (N,) samples at the ends of a period that clear but is not proven
 
 
+_LAST: list[tuple[weakref.ref[SampledTrajectory], float, PathCertificate]] = []
+
+
 def certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertificate:
-    """Proven bounds over every period of ``samples`` against ``threshold_m`` [m]."""
+    """Proven bounds over every period of ``samples`` against ``threshold_m`` [m] (the last
+    result is kept: the path stop model and the validation ask for the same one)."""
+    if _LAST and _LAST[0][0]() is samples and _LAST[0][1] == threshold_m:
+        return _LAST[0][2]
+    certificate = _certify_path(samples, threshold_m)
+    _LAST[:] = [(weakref.ref(samples), threshold_m, certificate)]
+    return certificate
+
+
+def _certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertificate:
     robot = samples.robot
     n = samples.times.size
     if n < 2:

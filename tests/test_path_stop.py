@@ -69,7 +69,9 @@ def test_a_path_stop_is_never_faster_than_the_slowest_axis_alone(robot) -> None:
     for file in SHIPPED:
         samples = sample_trajectory(robot, load_trajectory(file))
         _, _, duration, _, _ = path_stops(samples)
-        axis, _, _, _ = independent_stops(samples.joint_velocity, samples.joint_acceleration, lim.acceleration, lim.jerk)
+        axis, _, _, _ = independent_stops(
+            samples.joint_velocity, samples.joint_acceleration, lim.acceleration, lim.jerk
+        )
         assert np.isfinite(duration).all(), file.name
         assert (duration >= axis.max(axis=1) - 1e-9).all(), file.name
 

@@ -43,7 +43,11 @@ def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> 
     moving = refused | (duration > 0)
     certificate = certify_path(samples, threshold)
     bound, cone, joint = stretch_bounds(
-        samples, np.where(refused, np.nan, advance), certificate.index_bound, certificate.cone_bound, certificate.joint_bound
+        samples,
+        np.where(refused, np.nan, advance),
+        certificate.index_bound,
+        certificate.cone_bound,
+        certificate.joint_bound,
     )
     with np.errstate(invalid="ignore"):
         proven = (bound >= threshold) & (cone >= 0) & (joint >= 0)

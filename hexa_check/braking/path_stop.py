@@ -20,7 +20,7 @@ by the mean-value slack h Q_i, h R_i for P_i, Q_i). Along that stop 0 <= sigma <
 
     Q_i + P_i a <= A_i        and        R_i + 3 Q_i a + P_i b <= J_i.
 
-``a`` is picked from a grid of fractions of its cap min_i min((A_i - Q_i) / P_i, (J_i - R_i) / (3 Q_i)),
+``a`` is found by golden-section search below its cap min_i min((A_i - Q_i) / P_i, (J_i - R_i) / (3 Q_i)),
 ``b`` as the largest
 the jerk rule allows, for the shortest stop; the stop's path advance (D = T / 2 for a stop from
 acceleration 0) must lie within the window the bounds were taken over, else the window grows to
@@ -53,6 +53,7 @@ from hexa_check.braking.ruckig_stop import StopPath
 from hexa_check.errors import SolverError
 from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.kinematics.kernels import _FAST
+from hexa_check.kinematics.threads import run_rows
 from hexa_check.sampling import SampledTrajectory
 from hexa_check.timing.path import HoldPath, LinearPath
 
@@ -60,7 +61,7 @@ FloatArray = NDArray[np.float64]
 
 MAX_ITERATIONS = 48  #: window growths before a stop is refused (fail closed)
 GROWTH = 1.25  #: a window that is too short grows at least by this factor
-FRACTIONS = 32  #: candidate path accelerations, fractions 1/F .. 1 of the cap
+GOLDEN_STEPS = 14  #: golden-section steps of the path acceleration (0.618^14: 1e-3 of its cap)
 
 
 @njit(cache=True, fastmath=_FAST)
@@ -89,6 +90,27 @@ def _advance(t, a, b):  # type: ignore[no-untyped-def]
     return x, max(v, 0.0), acc
 
 
+@njit(cache=True, fastmath=_FAST)
+def _path_jerk(a, P, Q, R, h, j_lim):  # type: ignore[no-untyped-def]
+    """The largest path jerk b [1/s^2] the joints' jerk limits allow with path acceleration a."""
+    b = np.inf
+    for i in range(6):
+        Pi = P[i] + h * (Q[i] + h * R[i])
+        if Pi > 0.0:
+            b = min(b, (j_lim[i] - R[i] - 3.0 * (Q[i] + h * R[i]) * a) / Pi)
+    return b
+
+
+@njit(cache=True, fastmath=_FAST)
+def _path_time(a, P, Q, R, h, j_lim):  # type: ignore[no-untyped-def]
+    """(stop duration [s], path jerk b) with path acceleration a; duration inf where b <= 0."""
+    b = _path_jerk(a, P, Q, R, h, j_lim)
+    if not b > 0.0:
+        return np.inf, b
+    t1, t2, t3, _ = _stop_profile(a, b)
+    return t1 + t2 + t3, b
+
+
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
 def path_stop_kernel(
     rows, times, qd, qdd, qddd, rest_after, a_lim, j_lim, v_lim, out_a, out_b, out_duration, out_advance, out_last
@@ -114,7 +136,17 @@ def path_stop_kernel(
             P[i], Q[i], R[i] = 0.0, 0.0, 0.0
         lo = max(k - 1, 0)
         scanned = lo - 1  # samples lo .. scanned are in the running maxima
+        # first window: the advance of the stop with the bounds at this sample alone (a stop from
+        # acceleration 0 travels T / 2 of tau); it only sets where the iteration starts
+        a0, b0 = np.inf, np.inf
+        for i in range(6):
+            if qd[k, i] != 0.0:
+                a0 = min(a0, a_lim[i] / abs(qd[k, i]))
+                b0 = min(b0, j_lim[i] / abs(qd[k, i]))
         window = 2.0 * h
+        if np.isfinite(a0) and np.isfinite(b0):
+            t1, t2, t3, _ = _stop_profile(a0, b0)
+            window = max(window, 0.5 * (t1 + t2 + t3))
         done = False
         for _ in range(MAX_ITERATIONS):
             end_tau = min(times[k] + window, rest)
@@ -141,20 +173,28 @@ def path_stop_kernel(
                         cap = min(cap, (j_lim[i] - R[i]) / (3.0 * Qi))
             if not feasible or not cap > 0.0 or not np.isfinite(cap):
                 break
-            best_t, best_a, best_b = np.inf, 0.0, 0.0
-            for f in range(FRACTIONS, 0, -1):
-                a = cap * f / FRACTIONS
-                b = np.inf
-                for i in range(6):
-                    Pi = P[i] + h * (Q[i] + h * R[i])
-                    Qi = Q[i] + h * R[i]
-                    if Pi > 0.0:
-                        b = min(b, (j_lim[i] - R[i] - 3.0 * Qi * a) / Pi)
-                if not b > 0.0:
-                    continue
-                t1, t2, t3, _ = _stop_profile(a, b)
-                if t1 + t2 + t3 < best_t:
-                    best_t, best_a, best_b = t1 + t2 + t3, a, b
+            # T(a) = 1/a + a/b(a) is convex where it has a plateau and grows with a where not:
+            # golden-section search over (0, cap]
+            g = 0.6180339887498949
+            lo_a, hi_a = 0.0, cap
+            m1, m2 = hi_a - g * hi_a, g * hi_a
+            f1, b1 = _path_time(m1, P, Q, R, h, j_lim)
+            f2, b2 = _path_time(m2, P, Q, R, h, j_lim)
+            fc, bc = _path_time(cap, P, Q, R, h, j_lim)
+            best_t, best_a, best_b = fc, cap, bc
+            for _ in range(GOLDEN_STEPS):
+                if f1 < best_t:
+                    best_t, best_a, best_b = f1, m1, b1
+                if f2 < best_t:
+                    best_t, best_a, best_b = f2, m2, b2
+                if f1 <= f2:
+                    hi_a, m2, f2, b2 = m2, m1, f1, b1
+                    m1 = hi_a - g * (hi_a - lo_a)
+                    f1, b1 = _path_time(m1, P, Q, R, h, j_lim)
+                else:
+                    lo_a, m1, f1, b1 = m1, m2, f2, b2
+                    m2 = lo_a + g * (hi_a - lo_a)
+                    f2, b2 = _path_time(m2, P, Q, R, h, j_lim)
             if not np.isfinite(best_t):
                 break  # cannot happen below the cap (kept: fail closed)
             advance = 0.5 * best_t  # a stop from acceleration 0 travels v0 T / 2
@@ -213,6 +253,18 @@ def rest_times(samples: SampledTrajectory) -> FloatArray:
     return np.unique(np.asarray(out, dtype=np.float64))
 
 
+def _jerk_bound(times: FloatArray, qdd: FloatArray) -> FloatArray:
+    """The nominal jerk per sample (N, 6) [rad/s^3]: the larger mean jerk of the two periods next
+    to it (differences of the sampled joint acceleration)."""
+    out = np.zeros_like(qdd)
+    if times.size < 2:
+        return out
+    mean = np.abs(np.diff(qdd, axis=0)) / np.diff(times)[:, None]
+    out[:-1] = mean
+    np.maximum(out[1:], mean, out=out[1:])
+    return out
+
+
 def path_stops(
     samples: SampledTrajectory, rows: NDArray[np.intp] | None = None
 ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, NDArray[np.int64]]:
@@ -221,24 +273,28 @@ def path_stops(
     times = samples.times
     n = times.size
     qd, qdd = samples.joint_velocity, samples.joint_acceleration
-    qddd = np.gradient(qdd, times, axis=0) if n > 2 else np.zeros_like(qdd)
+    qddd = _jerk_bound(times, qdd)
     rests = rest_times(samples)
     after = rests[np.minimum(np.searchsorted(rests, times - 1e-12, side="left"), rests.size - 1)]
     lim = samples.robot.braking_limits
     out = [np.empty(n) for _ in range(4)]
     last = np.empty(n, dtype=np.int64)
-    path_stop_kernel(
-        np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64),
-        times,
-        np.ascontiguousarray(qd),
-        np.ascontiguousarray(qdd),
-        np.ascontiguousarray(qddd),
-        np.ascontiguousarray(after),
-        np.ascontiguousarray(lim.acceleration, dtype=np.float64),
-        np.ascontiguousarray(lim.jerk, dtype=np.float64),
-        np.ascontiguousarray(lim.velocity, dtype=np.float64),
-        *out,
-        last,
+    run_rows(
+        path_stop_kernel,
+        (np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64),),
+        (
+            times,
+            np.ascontiguousarray(qd),
+            np.ascontiguousarray(qdd),
+            np.ascontiguousarray(qddd),
+            np.ascontiguousarray(after),
+            np.ascontiguousarray(lim.acceleration, dtype=np.float64),
+            np.ascontiguousarray(lim.jerk, dtype=np.float64),
+            np.ascontiguousarray(lim.velocity, dtype=np.float64),
+            *out,
+            last,
+        ),
+        (),  # each thread writes its own rows k of the outputs
     )
     return out[0], out[1], out[2], out[3], last
 
@@ -259,7 +315,11 @@ def path_stop_at(samples: SampledTrajectory, k: int, period_s: float) -> StopPat
 
 
 def stretch_bounds(
-    samples: SampledTrajectory, advance: FloatArray, index_bound: FloatArray, cone_bound: FloatArray, joint_bound: FloatArray
+    samples: SampledTrajectory,
+    advance: FloatArray,
+    index_bound: FloatArray,
+    cone_bound: FloatArray,
+    joint_bound: FloatArray,
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Per sample: proven lowest I [m], cone and joint margins [rad] over its stop's stretch of
     path, from the path certificate's per-period bounds (N-1,)."""
@@ -283,19 +343,23 @@ def programme_poses(samples: SampledTrajectory, times: FloatArray) -> FloatArray
     pieces = samples.pieces
     starts = np.array([p.start_s for p in pieces])
     t = np.clip(np.asarray(times, dtype=np.float64), 0.0, samples.duration_s)
-    which = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(pieces) - 1)
-    out = np.empty((t.size, 6))
-    for k in np.unique(which):
-        rows = which == k
-        piece = pieces[int(k)]
-        local = np.minimum(t[rows] - piece.start_s, piece.duration_s)
-        if isinstance(piece.path, HoldPath):
-            out[rows] = piece.path.poses(local)
-        elif isinstance(piece.path, LinearPath):
+    order = np.argsort(t, kind="stable")
+    ts = t[order]
+    which = np.clip(np.searchsorted(starts, ts, side="right") - 1, 0, len(pieces) - 1)
+    bounds = np.searchsorted(which, np.arange(len(pieces) + 1))
+    sorted_poses = np.empty((t.size, 6))
+    for k, piece in enumerate(pieces):
+        rows = slice(bounds[k], bounds[k + 1])
+        if bounds[k + 1] == bounds[k]:
+            continue
+        local = np.minimum(ts[rows] - piece.start_s, piece.duration_s)
+        if isinstance(piece.path, LinearPath):
             assert piece.profile is not None
-            out[rows] = piece.path.poses(piece.profile.evaluate(local)[0])
-        else:
-            out[rows] = piece.path.poses(local)
+            sorted_poses[rows] = piece.path.poses(piece.profile.evaluate(local)[0])
+        else:  # holds, samples splines and blends run on the piece's own time
+            sorted_poses[rows] = piece.path.poses(local)
+    out = np.empty_like(sorted_poses)
+    out[order] = sorted_poses
     return out
 
 
