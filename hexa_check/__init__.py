@@ -24,6 +24,15 @@ if TYPE_CHECKING:
 __all__ = ["__version__", "load_robot", "singularity_index"]
 
 
+def _numba_cache() -> None:
+    from hexa_check.numba_cache import ensure_cache_dir
+
+    ensure_cache_dir()  # a read-only install without HOME still runs (cache under the temp dir)
+
+
+_numba_cache()
+
+
 def load_robot(name_or_path: str) -> "Robot":
     """A built-in robot by name (``"hexa"``) or a robot YAML file by path."""
     from hexa_check.robot.loader import load_robot as _load

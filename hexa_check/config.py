@@ -267,14 +267,10 @@ def _locks(value: Any, fail: Any) -> tuple[str, ...]:
 
 
 def _read(path: Path) -> str:
-    try:
-        raw = path.read_bytes()
-    except IsADirectoryError:
-        raise InputError("is a directory, expected a TOML configuration file", path) from None
-    except FileNotFoundError:
-        raise InputError("no such configuration file", path) from None
-    except OSError as exc:
-        raise InputError(f"cannot read configuration: {exc.strerror}", path) from None
+    from hexa_check.input_files import read_bounded
+
+    limit = 1 << 20  # a configuration is a few lines
+    raw = read_bounded(path, "configuration file", limit, "configuration is {size} MiB, expected at most 1 MiB")
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError as exc:

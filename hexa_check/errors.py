@@ -21,16 +21,23 @@ class InputError(HexaCheckError):
         message: what is wrong and what was expected, one sentence.
         file: the input file, or None for command-line input.
         line: 1-based line in ``file``, or None when unknown.
+
+    The message is capped (:data:`hexa_check.safe_text.MAX_MESSAGE_CHARS`) and, like the file
+    name, shown with control and undecodable characters escaped: the line is safe for every sink.
     """
 
     def __init__(self, message: str, file: str | Path | None = None, line: int | None = None):
-        self.message = message
+        from hexa_check.safe_text import cap, printable
+
+        self.message = cap(printable(message))
         self.file = str(file) if file is not None else None
         self.line = line
         super().__init__(self.__str__())
 
     def __str__(self) -> str:
-        where = self.file or "<command line>"
+        from hexa_check.safe_text import printable
+
+        where = printable(self.file) if self.file else "<command line>"
         if self.line is not None:
             where = f"{where}:{self.line}"
         return f"{where}: {self.message}"
@@ -38,3 +45,21 @@ class InputError(HexaCheckError):
 
 class SolverError(HexaCheckError):
     """A numerical solver could not produce a trusted answer (reported, never passed)."""
+
+
+def internal_error_line(exc: BaseException, file: str) -> str:
+    """The one-line error of one file hit by an unexpected exception (our bug, said so).
+
+    The other files of the run are still checked and reported; the run exits 2. With
+    ``HEXA_CHECK_DEBUG`` set, the exception is raised again for its traceback.
+    """
+    import os
+
+    if os.environ.get("HEXA_CHECK_DEBUG"):
+        raise exc
+    from hexa_check.safe_text import cap
+
+    return cap(
+        f"{file}: internal error: {type(exc).__name__}: {exc}; this file could not be checked "
+        "(set HEXA_CHECK_DEBUG=1 for a traceback)"
+    )

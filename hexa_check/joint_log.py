@@ -18,12 +18,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.errors import InputError
+from hexa_check.safe_text import token
 from hexa_check.units import ANGLE_UNITS_RAD
 from hexa_check.yaml_source import read_text
 
 TIME_UNITS_S = {"s": 1.0, "ms": 1e-3}
 _COLUMN = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[\s*([A-Za-z]+)\s*\])?\s*$")
 MAX_ROWS = 20_000_000
+MIN_STEP_S = 1e-5  #: a logged cycle shorter than this [s] (a log over 100 kHz, the --rate bound) is refused
+MAX_LOG_S = 86_400.0  #: a log longer than this [s] (one day) is refused, like a programme
 
 
 @dataclass(frozen=True)
@@ -53,7 +56,9 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
             if match:
                 declared = match.group(1)
                 if declared not in ANGLE_UNITS_RAD:
-                    raise InputError(f"units: {declared!r} is not an angle unit, expected rad or deg", path, number)
+                    raise InputError(
+                        f"units: {token(declared)} is not an angle unit, expected rad or deg", path, number
+                    )
             continue
         if not stripped:
             continue
@@ -90,13 +95,22 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
         try:
             values = [float(f) for f in fields]
         except ValueError:
-            raise InputError(f"expected numbers, got {stripped[:60]!r}", path, number) from None
+            raise InputError(f"expected numbers, got {token(stripped)}", path, number) from None
         if not all(math.isfinite(v) for v in values):
             raise InputError("expected finite numbers, got NaN or infinity", path, number)
         if rows and values[0] * time_scale <= rows[-1][0]:
             raise InputError(
                 f"time {values[0]:g} does not increase (previous row {rows[-1][0] / time_scale:g})", path, number
             )
+        if rows and values[0] * time_scale - rows[-1][0] < MIN_STEP_S:
+            raise InputError(
+                f"time step {values[0] * time_scale - rows[-1][0]:.3g} s after the previous row; expected steps of "
+                f"at least {MIN_STEP_S:g} s (a log of at most {1 / MIN_STEP_S:,.0f} Hz)",
+                path,
+                number,
+            )
+        if rows and values[0] * time_scale - rows[0][0] > MAX_LOG_S:
+            raise InputError(f"the log lasts more than {MAX_LOG_S:g} s (one day), expected a bounded log", path, number)
         rows.append([values[0] * time_scale, *values[1:]])
         lines.append(number)
         if len(rows) > MAX_ROWS:
@@ -115,14 +129,14 @@ def _header(fields: list[str], path: str | Path, number: int) -> tuple[list[str]
     for field in fields:
         match = _COLUMN.match(field)
         if not match:
-            raise InputError(f"header: cannot read column {field!r}, expected t,q1,...,q6", path, number)
+            raise InputError(f"header: cannot read column {token(field)}, expected t,q1,...,q6", path, number)
         names.append(match.group(1).lower())
         units.append(match.group(2))
     expected = ["t", "q1", "q2", "q3", "q4", "q5", "q6"]
     if names and names[0] == "time":
         names[0] = "t"
     if names != expected:
-        raise InputError(f"header: expected columns t,q1,q2,q3,q4,q5,q6, got {','.join(names)}", path, number)
+        raise InputError(f"header: expected columns t,q1,q2,q3,q4,q5,q6, got {token(','.join(names))}", path, number)
     if units[0] not in (None, *TIME_UNITS_S):
         raise InputError(f"header: time unit {units[0]!r}, expected s or ms", path, number)
     for unit in units[1:]:

@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.errors import InputError
+from hexa_check.safe_text import token
 from hexa_check.units import Units
 from hexa_check.yaml_source import read_text
 
@@ -30,7 +31,7 @@ def read_pose_csv(path: str | Path, units: Units) -> NDArray[np.float64]:
                 first_data = False  # a header line
                 continue
             raise InputError(
-                f"expected six numbers (x y z roll pitch yaw in {units}), got {raw.strip()!r}", path, number
+                f"expected six numbers (x y z roll pitch yaw in {units}), got {token(raw.strip())}", path, number
             ) from None
         first_data = False
         if len(values) != 6:

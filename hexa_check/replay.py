@@ -29,6 +29,9 @@ def samples_from_log(
     robot: Robot, log: JointLog, start_pose: np.ndarray | None = None
 ) -> tuple[SampledTrajectory, np.ndarray]:
     """The log as a sampled trajectory, and the mask of samples whose direct kinematics failed."""
+    from hexa_check.memory_budget import check_sample_count
+
+    check_sample_count(log.times.size, 1.0 / float(np.median(np.diff(log.times))), log.file, int(log.lines[0]))
     solution = direct_kinematics(robot, log.joints, guess=start_pose)
     failed = solution.status != DK_OK
     poses = np.where(failed[:, None], np.nan, solution.poses)
@@ -71,7 +74,16 @@ def samples_from_log(
 
 
 def replay_file(path: str, options: ValidationOptions | None = None, angle_unit: str | None = None) -> TrajectoryResult:
-    """Replay the joint log ``path``; input problems give an ``error`` result."""
+    """Replay the joint log ``path``; input problems (and our own bugs) give an ``error`` result."""
+    try:
+        return _replay_file(path, options, angle_unit)
+    except Exception as exc:  # our bug: this file is an error, the others are still checked
+        from hexa_check.errors import internal_error_line
+
+        return TrajectoryResult(file=path, status="error", error=internal_error_line(exc, path), kind="replay")
+
+
+def _replay_file(path: str, options: ValidationOptions | None, angle_unit: str | None) -> TrajectoryResult:
     from hexa_check.braking.check import check_braking
     from hexa_check.errors import HexaCheckError
     from hexa_check.findings import find_segments

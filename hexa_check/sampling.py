@@ -139,6 +139,12 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
             trajectory.file,
             crossing.step.line,
         )
+    from hexa_check.memory_budget import check_sample_count, max_samples_per_file
+
+    if total * rate > max_samples_per_file():  # --jobs x this file's peak must fit: refused before sampling
+        limit_s = max_samples_per_file() / rate
+        crossing = next(p for p in pieces if p.start_s + p.duration_s > limit_s)
+        check_sample_count(total * rate, rate, trajectory.file, crossing.step.line)
     count = int(np.floor(total * rate + 1e-9)) + 1
     times = np.arange(count) / rate
     if total - times[-1] > 1e-9:

@@ -110,6 +110,10 @@ def simulate_file(path: str, options: ValidationOptions | None = None) -> Trajec
         return TrajectoryResult(
             file=path, status="error", error=str(exc), error_line=getattr(exc, "line", None), kind="simulate"
         )
+    except Exception as exc:  # our bug: this file is an error, the others are still checked
+        from hexa_check.errors import internal_error_line
+
+        return TrajectoryResult(file=path, status="error", error=internal_error_line(exc, path), kind="simulate")
 
 
 def _lowest(values: np.ndarray) -> float | None:

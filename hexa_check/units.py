@@ -61,3 +61,24 @@ def parse_units_option(text: str) -> Units:
     if unknown or length is None or angle is None or len(parts) != 2:
         raise InputError(f"--units {text!r}: expected a length and an angle unit, e.g. 'mm,deg' or 'm,rad'")
     return Units(length, angle)
+
+
+MAX_POSITION_M = 1000.0  #: a pose coordinate beyond this [m] is absurd for any robot (and overflows maths)
+MAX_ANGLE_RAD = 1000.0  #: an angle beyond this [rad] likewise (stricter angle checks come after)
+
+
+def bounded_pose(pose_si: list[float], units: Units, what: str, file: str | None, line: int | None) -> list[float]:
+    """``pose_si`` [m m m rad rad rad] itself, or an :class:`InputError` for an absurd magnitude."""
+    for axis, value in enumerate(pose_si):
+        bound, scale, unit = (
+            (MAX_POSITION_M, units.length_to_m, units.length)
+            if axis < 3
+            else (MAX_ANGLE_RAD, units.angle_to_rad, units.angle)
+        )
+        if abs(value) > bound:
+            raise InputError(
+                f"{what}: {value / scale:.6g} {unit} is absurd; expected at most {bound / scale:g} {unit} in magnitude",
+                file,
+                line,
+            )
+    return pose_si

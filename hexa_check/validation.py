@@ -123,6 +123,10 @@ def validate_file(path: str, options: ValidationOptions | None = None) -> Trajec
     except HexaCheckError as exc:
         line = getattr(exc, "line", None)
         return TrajectoryResult(file=path, status="error", error=str(exc), error_line=line)
+    except Exception as exc:  # our bug: this file is an error, the others are still checked
+        from hexa_check.errors import internal_error_line
+
+        return TrajectoryResult(file=path, status="error", error=internal_error_line(exc, path))
 
 
 def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from hexa_check.errors import InputError
+from hexa_check.safe_text import token
 
 MAX_FILE_BYTES = 64 * 1024 * 1024  #: any input file (CSV sample files and joint logs)
 #: a YAML file: reading YAML costs about 6 us and 400 bytes of memory per number
@@ -24,6 +25,13 @@ _FLOAT_TAG = "tag:yaml.org,2002:float"
 _NUMBER_TAGS = (_INT_TAG, _FLOAT_TAG)
 #: decimal integers without a leading zero (YAML 1.1 reads 017 as octal) and decimal floats
 _PLAIN_DECIMAL = re.compile(r"[-+]?(?:0|[1-9][0-9]*)|[-+]?[0-9]+\.[0-9]*(?:[eE][-+]?[0-9]+)?")
+#: YAML 1.2 octal (0o17): PyYAML (YAML 1.1) reads it as text; read here as the number it means
+_OCTAL_12 = re.compile(r"[-+]?0o[0-7]+")
+_YAML = "tag:yaml.org,2002:"
+#: the tags a plain document resolves to; any other tag (``!foo``, ``!!binary``, ``!!set``) is refused
+_KNOWN_TAGS = frozenset(
+    _YAML + name for name in ("str", "int", "float", "bool", "null", "map", "seq", "timestamp", "merge", "value")
+)
 MAX_NODES = 5_000_000
 MAX_DEPTH = 64
 
@@ -47,27 +55,21 @@ class LocatedList(list):  # type: ignore[type-arg]
 def read_text(
     path: str | Path, what: str = "file", max_bytes: int = MAX_FILE_BYTES, of: str = "", advice: str = ""
 ) -> str:
-    """Read a UTF-8 text file of at most ``max_bytes``, as an :class:`InputError` on failure.
+    """Read a UTF-8 text file of at most ``max_bytes`` (BOM dropped), as an :class:`InputError` on failure.
+
+    Only regular files are read (a FIFO or device is refused before it is opened), never more
+    than ``max_bytes`` + 1 bytes, and the file is noted as an input of the run
+    (:mod:`hexa_check.input_files`).
 
     ``of`` and ``advice`` complete the message of a file over the bound (" of YAML", " (use ...)").
     """
+    from hexa_check.input_files import read_bounded
+
     path = Path(path)
-    try:
-        size = path.stat().st_size
-        if size > max_bytes:
-            raise InputError(
-                f"{what} is {size / 2**20:.1f} MiB{of}, expected at most {max_bytes // 2**20} MiB{advice}",
-                path,
-            )
-        raw = path.read_bytes()
-    except IsADirectoryError:
-        raise InputError(f"is a directory, expected a {what}", path) from None
-    except FileNotFoundError:
-        raise InputError(f"no such {what}", path) from None
-    except PermissionError:
-        raise InputError(f"cannot read {what}: permission denied", path) from None
-    except OSError as exc:
-        raise InputError(f"cannot read {what}: {exc.strerror}", path) from None
+    too_big = f"{what} is {{size}} MiB{of}, expected at most {max_bytes // 2**20} MiB{advice}"
+    raw = read_bounded(path, what, max_bytes, too_big)
+    if raw.startswith(b"\xef\xbb\xbf"):  # a UTF-8 byte order mark: accepted, as every editor writes it
+        raw = raw[3:]
     if b"\x00" in raw:
         raise InputError(f"binary data, expected a text {what}", path, 1)
     try:
@@ -116,7 +118,7 @@ def load_yaml_text(text: str, file: str, what: str = "YAML file") -> Any:
             node.start_mark.line + 1,
         )
     if not isinstance(node, yaml.MappingNode):
-        kind = "a list" if isinstance(node, yaml.SequenceNode) else f"the value {node.value!r}"
+        kind = "a list" if isinstance(node, yaml.SequenceNode) else f"the value {token(node.value)}"
         raise InputError(
             f"{what}: expected a mapping, got {kind} (the top level must be key: value lines)",
             file,
@@ -167,6 +169,10 @@ class _Builder:
             )
         if depth > MAX_DEPTH:
             raise InputError(f"nesting deeper than {MAX_DEPTH} levels", self.file, line)
+        if node.tag not in _KNOWN_TAGS:
+            raise InputError(
+                f"unknown tag {node.tag.replace(_YAML, '!!')!r}, expected no tag (plain YAML values)", self.file, line
+            )
         if isinstance(node, yaml.MappingNode):
             out = LocatedDict()
             out.file, out.line, out.key_lines = self.file, line, {}
@@ -175,7 +181,7 @@ class _Builder:
                     raise InputError("YAML merge keys (<<) are not supported", self.file, line)
                 key = self.build(key_node, depth + 1)
                 if not isinstance(key, str):
-                    raise InputError(f"key {key!r} is not a string", self.file, key_node.start_mark.line + 1)
+                    raise InputError(f"key {token(key)} is not a string", self.file, key_node.start_mark.line + 1)
                 if key in out:
                     raise InputError(
                         f"duplicate key {key!r} (first on line {out.key_lines[key]})",
@@ -192,6 +198,10 @@ class _Builder:
                 seq.append(self.build(item, depth + 1))
                 seq.item_lines.append(item.start_mark.line + 1)
             return seq
+        if node.tag == _YAML + "str" and not node.style and _OCTAL_12.fullmatch(node.value):
+            return int(node.value.replace("0o", "", 1), 8)
+        if node.tag in _NUMBER_TAGS and not _PLAIN_DECIMAL.fullmatch(node.value):
+            _refuse_yaml11_number(node, self.file, line)
         if node.tag in _NUMBER_TAGS and _PLAIN_DECIMAL.fullmatch(node.value):
             # the common case, a decimal number: what PyYAML's constructor returns, 20x faster
             try:
@@ -201,7 +211,36 @@ class _Builder:
         try:
             return self.loader.construct_object(node, deep=True)
         except Exception as exc:  # a constructor error is a malformed scalar
-            raise InputError(f"cannot read value {node.value!r}: {exc}", self.file, line) from None
+            raise InputError(f"cannot read value {token(node.value)}: {exc}", self.file, line) from None
+
+
+def _refuse_yaml11_number(node: Any, file: str, line: int) -> None:
+    """Raise for a number only YAML 1.1 reads so (``010`` -> 8, ``1:30`` -> 90, ``0x10``, ``1_0``).
+
+    YAML 1.2 and most people read these as something else (ten, a time, text): a value that two
+    readers disagree on is refused, with the spelling that means what was meant.
+    """
+    import yaml
+
+    text = node.value
+    digits = text.lstrip("+-")
+    octal = node.tag == _INT_TAG and digits[:1] == "0" and len(digits) > 1 and digits[1:2] not in ("x", "b")
+    if not ("_" in text or ":" in text or digits.startswith(("0x", "0b")) or octal):
+        return
+    try:
+        value = yaml.SafeLoader("").construct_object(node, deep=True)
+    except Exception:  # unreadable anyway: the constructor's message says why
+        return
+    if "_" in text:
+        kind, write = "digit separators", text.replace("_", "")
+    elif ":" in text:
+        kind, write = "base 60", f"{value!r}, or quote it for a text"
+    elif octal:
+        sign, plain = text[: len(text) - len(digits)], digits.lstrip("0") or "0"
+        kind, write = "octal", f"{sign}{plain} for decimal, or {sign}0o{plain} for octal"
+    else:
+        kind, write = ("hexadecimal" if "x" in digits else "binary"), f"{value!r}"
+    raise InputError(f"{text!r} is {value!r} in YAML 1.1 ({kind}): ambiguous, write {write}", file, line)
 
 
 # --- typed accessors -------------------------------------------------------------------
@@ -289,7 +328,12 @@ def as_number(
     """``value`` as a finite float inside the given bounds, else :class:`InputError`."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise InputError(f"{what}: expected a number, got {_kind(value)}", file, line)
-    number = float(value)
+    try:
+        number = float(value)
+    except OverflowError:  # an integer of hundreds of digits
+        raise InputError(
+            f"{what}: expected a finite number, got an integer of {len(str(abs(value)))} digits", file, line
+        ) from None
     if not math.isfinite(number):
         raise InputError(f"{what}: expected a finite number, got {value}", file, line)
     if minimum is not None and (number < minimum or (strict_min and number <= minimum)):
@@ -320,4 +364,4 @@ def _kind(value: Any) -> str:
         return "a list"
     if isinstance(value, str):
         return f"the text {value!r}" if len(value) < 40 else "a text"
-    return f"{value!r}"
+    return token(value)

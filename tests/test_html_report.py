@@ -159,7 +159,7 @@ def test_error_result_gets_a_page_without_plots(tmp_path: Path) -> None:
 
 def test_page_names_are_distinct() -> None:
     results = [TrajectoryResult(file=f, status="safe") for f in ("a/x.yaml", "b/x.yaml", "index.yaml", "we ird.yaml")]
-    assert page_names(results) == ["x.html", "x-2.html", "index-2.html", "we_ird.html"]
+    assert page_names(results) == ["a_x.html", "b_x.html", "index-2.html", "we_ird.html"]  # folders tell x apart
 
 
 # --- decimation ---------------------------------------------------------------------------------

@@ -57,8 +57,10 @@ def finish_report(results: Sequence[Any], fmt: str, output: str | None) -> int:
     from hexa_check.report.core import render_report, summary_line
 
     if results and all(r.status == "error" for r in results):
+        from hexa_check.safe_text import printable
+
         for result in results:
-            click.echo(result.error, err=True)
+            click.echo(printable(result.error or ""), err=True)
         return int(ExitCode.ERROR)
     render_report(results, fmt, output)
     if fmt != "terminal" or output:

@@ -101,12 +101,17 @@ def validate(
 
 
 def expand_paths(patterns: tuple[str, ...]) -> list[str]:
-    """Files and glob patterns -> paths in the order given (each glob sorted, no duplicates)."""
+    """Files and glob patterns -> paths in the order given (each glob sorted, no duplicates).
+
+    An existing path is taken literally, even when it holds glob characters (``[x].yaml``).
+    """
+    import os
+
     from hexa_check.errors import InputError
 
     paths: list[str] = []
     for pattern in patterns:
-        if any(ch in pattern for ch in "*?["):
+        if any(ch in pattern for ch in "*?[") and not os.path.lexists(pattern):
             matches = sorted(glob.glob(pattern, recursive=True))
             if not matches:
                 raise InputError(f"no file matches {pattern!r}")
@@ -128,6 +133,8 @@ def run_validation(
     ``on_done(path)`` is called as each file finishes. With ``pages`` (one slot per path),
     parallel workers render each HTML page before dropping the per-sample arrays.
     """
+    import os
+
     from hexa_check.validation import validate_file
 
     done = on_done or (lambda path: None)
@@ -139,12 +146,18 @@ def run_validation(
         return results
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
+    from hexa_check.input_files import merge_inputs
+
     out: list = [None] * len(paths)  # type: ignore[type-arg]
-    with ProcessPoolExecutor(max_workers=min(jobs, len(paths))) as pool:
+    from hexa_check.memory_budget import set_jobs
+
+    workers = min(jobs, len(paths), os.cpu_count() or 1)  # more processes than cores only cost memory
+    with ProcessPoolExecutor(max_workers=workers, initializer=set_jobs, initargs=(workers,)) as pool:
         futures = {pool.submit(_validate_light, path, options, pages is not None): k for k, path in enumerate(paths)}
         for future in as_completed(futures):
             k = futures[future]
-            out[k], page = future.result()
+            out[k], page, noted = future.result()
+            merge_inputs(noted)  # so that no report or page overwrites a file a worker read
             if pages is not None:
                 pages[k] = page
             done(paths[k])
@@ -153,9 +166,10 @@ def run_validation(
 
 def _validate_light(path: str, options: object, render_page: bool = False):  # type: ignore[no-untyped-def]
     """Validate in a worker, render its HTML page if asked, and drop the per-sample arrays
-    before sending the result back: (result, page HTML or None)."""
+    before sending the result back: (result, page HTML or None, the inputs the worker read)."""
     from dataclasses import replace
 
+    from hexa_check.input_files import inputs_read
     from hexa_check.validation import validate_file
 
     result = validate_file(path, options)  # type: ignore[arg-type]
@@ -164,7 +178,7 @@ def _validate_light(path: str, options: object, render_page: bool = False):  # t
         from hexa_check.report.html.page import render_page as render
 
         page = render(result)
-    return replace(result, sampled=None, braking=None), page
+    return replace(result, sampled=None, braking=None), page, inputs_read()
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -49,7 +49,7 @@ def _propose(
     if adjusted is None:
         return replace(result, proposals=tuple(proposals))
     inputs = {Path(p).resolve() for p in (*options.inputs, result.file)}
-    target = proposal_path(out_dir, Path(result.file), inputs)
+    target = proposal_path(out_dir, Path(result.file), inputs, tuple(options.inputs))
     check = validate_trajectory(
         robot, adjusted, ValidationOptions(stop_model=result.stop_model, rate_hz=options.rate_hz)
     )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -100,14 +101,37 @@ def _with(trajectory: Trajectory, changes: dict[int, Step]) -> Trajectory:
     return replace(trajectory, steps=steps)
 
 
-def proposal_path(out_dir: Path, source: Path, inputs: set[Path]) -> Path:
-    """``DIR/<stem>.proposed.yaml``, never one of the input files."""
-    candidate = out_dir / f"{source.stem}.proposed.yaml"
+PROPOSAL_MARK = "# Proposed by hexa-check for "  #: the first line of every proposal written
+
+
+def proposal_path(out_dir: Path, source: Path, inputs: set[Path], sources: tuple[str, ...] = ()) -> Path:
+    """``DIR/<stem>.proposed.yaml``: unique per input among ``sources`` (parent folders added
+    where stems clash), never one of the run's inputs, never a file hexa-check did not write."""
+    from hexa_check.input_files import input_at
+    from hexa_check.output_names import stem_for
+
+    stem = stem_for(str(source), sources)
+    candidate = out_dir / f"{stem}.proposed.yaml"
     n = 2
-    while candidate.resolve() in inputs:
-        candidate = out_dir / f"{source.stem}.proposed-{n}.yaml"
+    while candidate.resolve() in inputs or input_at(candidate) is not None or _foreign(candidate):
+        candidate = out_dir / f"{stem}.proposed-{n}.yaml"
         n += 1
     return candidate
+
+
+def _foreign(path: Path) -> bool:
+    """Whether ``path`` exists and is not a proposal hexa-check wrote (so must not be overwritten)."""
+    import stat
+
+    try:
+        if not stat.S_ISREG(os.stat(path).st_mode):  # a FIFO is never opened (it would block)
+            return True
+        with open(path, "rb") as handle:
+            return not handle.read(len(PROPOSAL_MARK)).startswith(PROPOSAL_MARK.encode())
+    except FileNotFoundError:
+        return os.path.lexists(path)  # a dangling link: not ours either
+    except OSError:
+        return True
 
 
 def robot_reference(trajectory: Trajectory, out_dir: Path) -> str:
@@ -123,8 +147,10 @@ def robot_reference(trajectory: Trajectory, out_dir: Path) -> str:
 
 def header(source: str, notes: list[str], status: str, findings: tuple[Finding, ...]) -> str:
     """The comment block on top of a proposed file: what changed and why."""
+    from hexa_check.safe_text import printable
+
     lines = [
-        f"Proposed by hexa-check for {source}.",
+        f"{PROPOSAL_MARK.removeprefix('# ')}{printable(source)}.",
         f"The original has {len(findings)} unsafe segment(s): "
         + "; ".join(f"line {f.line} {f.cause} {f.start_s:.3f}-{f.end_s:.3f} s" for f in findings[:6]),
         "Changes:",

@@ -41,7 +41,14 @@ def renderer(fmt: str) -> Callable[[Sequence[TrajectoryResult]], str]:
 
 
 def render_report(results: Sequence[TrajectoryResult], fmt: str, output: str | None) -> None:
-    """Write the report of ``results`` in ``fmt`` to ``output`` (a file) or stdout."""
+    """Write the report of ``results`` in ``fmt`` to ``output`` (a file) or stdout.
+
+    Every text of the results is made printable first (:func:`hexa_check.safe_text.clean_texts`):
+    a file name with control or undecodable characters cannot break any format.
+    """
+    from hexa_check.safe_text import clean_texts
+
+    results = clean_texts(tuple(results))
     if fmt == "terminal":
         from hexa_check.report.terminal import render_terminal
 

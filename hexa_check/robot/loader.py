@@ -15,6 +15,7 @@ import numpy as np
 
 from hexa_check.errors import InputError
 from hexa_check.robot.model import POSE_AXES, AxisLimits, BodyInertia, Dynamics, Geometry, Robot
+from hexa_check.safe_text import token
 from hexa_check.units import Units, make_units
 from hexa_check.yaml_source import (
     LocatedDict,
@@ -62,7 +63,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         optional=["description", "source", "controller", "supervision", "dynamics"],
     )
     if doc["version"] != 1 or isinstance(doc["version"], bool):
-        raise InputError(f"version: expected 1, got {doc['version']!r}", file, line_of(doc, "version"))
+        raise InputError(f"version: expected 1, got {token(doc['version'])}", file, line_of(doc, "version"))
     units_map = require_mapping(doc["units"], "units", file, line_of(doc, "units"))
     check_keys(units_map, "units", required=["length", "angle"])
     units = make_units(units_map["length"], units_map["angle"], file, units_map.line)
@@ -118,7 +119,7 @@ def _geometry(doc: LocatedDict, units: Units, file: str) -> Geometry:
     branch = doc["elbow_branch"]
     if branch not in (1, -1) or isinstance(branch, bool):
         raise InputError(
-            f"elbow_branch: expected 1 or -1 (the sign in q = atan2(Q,P) +- acos(...)), got {branch!r}",
+            f"elbow_branch: expected 1 or -1 (the sign in q = atan2(Q,P) +- acos(...)), got {token(branch)}",
             file,
             line_of(doc, "elbow_branch"),
         )
@@ -267,10 +268,15 @@ def _joint_limits(limits: LocatedDict, units: Units, file: str) -> np.ndarray:
     return out
 
 
+#: joint velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] beyond these are absurd (the Hexa:
+#: 3.1, 31, 1047) and overflow the timing maths (1e300 did)
+MAX_AXIS_LIMITS_SI = {"velocity": 1e3, "acceleration": 1e6, "jerk": 1e9}
+
+
 def _axis_limits(actuators: LocatedDict, key: str, units: Units, file: str) -> AxisLimits:
     block = require_mapping(actuators[key], f"actuators.{key}", file, line_of(actuators, key))
     check_keys(block, f"actuators.{key}", required=["velocity", "acceleration", "jerk"])
-    values = []
+    values: list[Any] = []
     for name in ("velocity", "acceleration", "jerk"):
         raw = block[name]
         line = line_of(block, name)
@@ -280,6 +286,14 @@ def _axis_limits(actuators: LocatedDict, key: str, units: Units, file: str) -> A
             vec = np.full(6, as_number(raw, f"actuators.{key}.{name}", file, line))
         if np.any(vec <= 0):
             raise InputError(f"actuators.{key}.{name}: expected positive values (angle units per s^k)", file, line)
+        bound = MAX_AXIS_LIMITS_SI[name] / units.angle_to_rad
+        if np.any(vec > bound):
+            raise InputError(
+                f"actuators.{key}.{name}: {float(vec.max()):g} {units.angle}/s^{len(values) + 1} is absurd, "
+                f"expected at most {bound:.6g}",
+                file,
+                line,
+            )
         values.append(_frozen(vec * units.angle_to_rad))
     return AxisLimits(*values)
 

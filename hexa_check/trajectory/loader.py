@@ -23,10 +23,11 @@ import numpy as np
 
 from hexa_check.errors import InputError
 from hexa_check.robot.loader import BUILTIN_ROBOTS
+from hexa_check.safe_text import token
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.model import FloatArray, Step, Trajectory, frozen_array, frozen_mapping
 from hexa_check.trajectory.segments import parse_steps, text_value
-from hexa_check.units import Units, make_units
+from hexa_check.units import Units, bounded_pose, make_units
 from hexa_check.yaml_source import (
     LocatedDict,
     as_number,
@@ -51,7 +52,7 @@ def parse_trajectory(doc: Any, file: str) -> Trajectory:
         if isinstance(version, bool) or version != spec.FORMAT_VERSION:
             raise InputError(
                 f"version: expected {spec.FORMAT_VERSION} (the trajectory format this hexa-check reads), "
-                f"got {version!r}",
+                f"got {token(version)}",
                 file,
                 line_of(doc, "version"),
             )
@@ -59,7 +60,11 @@ def parse_trajectory(doc: Any, file: str) -> Trajectory:
     units = _units(doc, file)
     robot_ref, robot_path = _robot(doc, file)
     start_line = line_of(doc, "start") or doc.line
-    start = frozen_array(units.pose_to_si(as_vector(doc["start"], 6, "start", file, start_line)))
+    start = frozen_array(
+        bounded_pose(
+            units.pose_to_si(as_vector(doc["start"], 6, "start", file, start_line)), units, "start", file, start_line
+        )
+    )
     steps = parse_steps(doc, units, start, file)
     _check_unit_hints(units, start, steps, file, start_line)
     k = units.length_to_m
@@ -91,7 +96,9 @@ def _units(doc: LocatedDict, file: str) -> Units:
     for key, probe in (("length", (block["length"], "rad")), ("angle", ("m", block["angle"]))):
         if not isinstance(block[key], str):  # make_units would fail on an unhashable list
             names = ", ".join(spec.LENGTH_UNITS if key == "length" else spec.ANGLE_UNITS)
-            raise InputError(f"units.{key}: expected one of {names}, got {block[key]!r}", file, line_of(block, key))
+            raise InputError(
+                f"units.{key}: expected one of {names}, got {token(block[key])}", file, line_of(block, key)
+            )
         try:
             make_units(*probe)
         except InputError as exc:
@@ -104,7 +111,8 @@ def _robot(doc: LocatedDict, file: str) -> tuple[str, str]:
     line = line_of(doc, "robot")
     if not isinstance(ref, str) or not ref.strip():
         raise InputError(
-            f"robot: expected a built-in robot name ({', '.join(BUILTIN_ROBOTS)}) or a robot file path, got {ref!r}",
+            f"robot: expected a built-in robot name ({', '.join(BUILTIN_ROBOTS)}) or a robot file path, "
+            f"got {token(ref)}",
             file,
             line,
         )
@@ -112,7 +120,7 @@ def _robot(doc: LocatedDict, file: str) -> tuple[str, str]:
         return ref, ref
     if not ref.endswith((".yaml", ".yml")):
         raise InputError(
-            f"robot: unknown robot {ref!r}; expected a built-in name ({', '.join(BUILTIN_ROBOTS)}) "
+            f"robot: unknown robot {token(ref)}; expected a built-in name ({', '.join(BUILTIN_ROBOTS)}) "
             "or the path of a robot file ending in .yaml or .yml",
             file,
             line,
@@ -121,7 +129,7 @@ def _robot(doc: LocatedDict, file: str) -> tuple[str, str]:
     if not path.is_absolute():
         path = Path(file).parent / path
     if not path.is_file():
-        raise InputError(f"robot: no such robot file {ref!r} (looked for {path})", file, line)
+        raise InputError(f"robot: no such robot file {token(ref)} (looked for {path})", file, line)
     return ref, str(path)
 
 
@@ -136,7 +144,7 @@ def _rate(doc: LocatedDict, file: str) -> float | None:
 def _choice(doc: LocatedDict, key: str, choices: tuple[str, ...], file: str) -> str:
     value = doc[key]
     if value not in choices or not isinstance(value, str):
-        raise InputError(f"{key}: expected one of {', '.join(choices)}, got {value!r}", file, line_of(doc, key))
+        raise InputError(f"{key}: expected one of {', '.join(choices)}, got {token(value)}", file, line_of(doc, key))
     return value
 
 
@@ -144,7 +152,7 @@ def _locks(doc: LocatedDict, file: str) -> tuple[str, ...]:
     value = doc["lock"]
     line = line_of(doc, "lock")
     if not isinstance(value, list):
-        raise InputError(f"lock: expected a list of axes out of {', '.join(spec.AXES)}, got {value!r}", file, line)
+        raise InputError(f"lock: expected a list of axes out of {', '.join(spec.AXES)}, got {token(value)}", file, line)
     for i, axis in enumerate(value):
         item_line = line_of(value, i) or line
         if axis not in spec.AXES or not isinstance(axis, str):

@@ -17,6 +17,7 @@ from typing import NamedTuple
 import numpy as np
 
 from hexa_check.errors import InputError
+from hexa_check.safe_text import token
 from hexa_check.trajectory.model import FloatArray, frozen_array, pose_from_si
 from hexa_check.trajectory.spec import (
     CSV_COLUMNS,
@@ -26,7 +27,7 @@ from hexa_check.trajectory.spec import (
     SAME_POSE_TOL_M,
     SAME_POSE_TOL_RAD,
 )
-from hexa_check.units import Units
+from hexa_check.units import Units, bounded_pose
 from hexa_check.yaml_source import LocatedDict, as_number, as_vector, line_of, read_text
 
 
@@ -108,7 +109,7 @@ def _read_csv(block: LocatedDict, what: str) -> _Located:
     names = tuple(h.strip() for h in header.split(","))
     if names != CSV_COLUMNS:
         raise InputError(
-            f"header {header!r}: expected {CSV_HEADER!r} (t in s, poses in the trajectory's units)",
+            f"header {token(header)}: expected {CSV_HEADER!r} (t in s, poses in the trajectory's units)",
             csv,
             header_line,
         )
@@ -144,11 +145,11 @@ def _row_problem(row: str) -> str | None:
         return f"expected {len(CSV_COLUMNS)} comma-separated numbers ({CSV_HEADER}), got {len(cells)}"
     for name, cell in zip(CSV_COLUMNS, cells, strict=True):
         try:
-            value = float(cell)
+            value = float(cell) if "_" not in cell else float("x")  # NumPy refuses 1_0, Python reads 10
         except ValueError:
-            return f"{name}: expected a number, got {cell!r}"
+            return f"{name}: expected a number, got {token(cell)}"
         if not math.isfinite(value):
-            return f"{name}: expected a finite number, got {cell!r}"
+            return f"{name}: expected a finite number, got {token(cell)}"
     return None
 
 
@@ -175,7 +176,12 @@ def _validated(located: _Located, what: str, units: Units, current: FloatArray, 
             file,
             located.time_lines[-1],
         )
-    poses = np.array([units.pose_to_si(p) for p in located.poses])
+    poses = np.array(
+        [
+            bounded_pose(units.pose_to_si(p), units, what, file, n)
+            for p, n in zip(located.poses, located.pose_lines, strict=True)
+        ]
+    )
     gap = np.abs(poses[0] - current)
     if gap[:3].max() > SAME_POSE_TOL_M or gap[3:].max() > SAME_POSE_TOL_RAD:
         raise InputError(

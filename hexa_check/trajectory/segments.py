@@ -12,10 +12,11 @@ from typing import Any
 import numpy as np
 
 from hexa_check.errors import InputError
+from hexa_check.safe_text import token
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array, frozen_mapping
 from hexa_check.trajectory.samples import parse_samples
-from hexa_check.units import Units
+from hexa_check.units import Units, bounded_pose
 from hexa_check.yaml_source import LocatedDict, as_number, as_vector, check_keys, line_of, require_mapping
 
 
@@ -23,7 +24,7 @@ def text_value(mapping: LocatedDict, key: str, prefix: str = "") -> str:
     """``mapping[key]`` as a string; ``prefix`` (e.g. ``"segments[2]."``) names it in errors."""
     value = mapping[key]
     if not isinstance(value, str):
-        raise InputError(f"{prefix}{key}: expected a text, got {value!r}", mapping.file, line_of(mapping, key))
+        raise InputError(f"{prefix}{key}: expected a text, got {token(value)}", mapping.file, line_of(mapping, key))
     return value
 
 
@@ -50,7 +51,7 @@ def _step(segments: list[Any], index: int, units: Units, current: FloatArray, fi
     what = f"segments[{index}]"
     kinds = ", ".join(spec.SEGMENT_KINDS)
     if not isinstance(item, dict):
-        raise InputError(f"{what}: expected a mapping with one of {kinds}, got {item!r}", file, line)
+        raise InputError(f"{what}: expected a mapping with one of {kinds}, got {token(item)}", file, line)
     item = require_mapping(item, what, file, line)
     for key in item:
         if key in spec.UNSUPPORTED_KINDS:
@@ -107,7 +108,15 @@ def _linear(block: LocatedDict, where: str, index: int, line: int, units: Units,
     check_keys(block, where, required=["to"], optional=spec.LINEAR_KEYS)
     k, r = units.length_to_m, units.angle_to_rad
     to_line = line_of(block, "to")
-    target = frozen_array(units.pose_to_si(as_vector(block["to"], 6, f"{where}.to", file, to_line)))
+    target = frozen_array(
+        bounded_pose(
+            units.pose_to_si(as_vector(block["to"], 6, f"{where}.to", file, to_line)),
+            units,
+            f"{where}.to",
+            file,
+            to_line,
+        )
+    )
     has = {key: key in block for key in ("speed", "duration", "angular_speed")}
     if has["duration"] and (has["speed"] or has["angular_speed"]):
         other = "speed" if has["speed"] else "angular_speed"

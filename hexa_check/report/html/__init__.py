@@ -19,10 +19,14 @@ ProgressHook = Callable[[int, int, str], None]
 
 
 def page_names(results: Sequence[TrajectoryResult]) -> list[str]:
-    """A distinct page file name per result, from its file's stem (``fig3_escape.html``)."""
+    """A distinct page file name per result, from its file's stem (``fig3_escape.html``); inputs
+    whose stems clash get their parent folders in front (``d1_prog.html``, ``d2_prog.html``)."""
+    from hexa_check.output_names import unique_stems
+
+    stems = unique_stems([r.file for r in results])
     names: list[str] = []
     for result in results:
-        stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", Path(result.file).stem).strip("._") or "trajectory"
+        stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", stems[result.file]).strip("._") or "trajectory"
         name, n = f"{stem}.html", 2
         while name in names or name == INDEX_NAME:
             name, n = f"{stem}-{n}.html", n + 1
@@ -47,7 +51,9 @@ def write_html_report(
     from hexa_check.report.html.assets import write_assets
     from hexa_check.report.html.index_page import render_index
     from hexa_check.report.html.page import render_page
+    from hexa_check.safe_text import clean_texts
 
+    results = clean_texts(tuple(results))  # printable names: no encoding error after the assets are written
     folder = Path(out_dir)
     write_assets(folder)
     names = page_names(results)

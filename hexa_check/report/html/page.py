@@ -42,6 +42,9 @@ def file_link(path: str, line: int | None = None) -> str:
 
 def render_page(result: TrajectoryResult) -> str:
     """The HTML of ``result``'s page (assets and data as the shell embeds them)."""
+    from hexa_check.safe_text import clean_texts
+
+    result = clean_texts(result)  # printable names and messages (a worker renders pages too)
     title = result.name or Path(result.file).stem
     head = (
         f'<nav><a href="index.html">&larr; all trajectories</a></nav>\n<h1>{badge(result.status)} {escape(title)}</h1>'
