@@ -47,7 +47,7 @@ def write_bytes_atomic(path: str | Path, data: bytes) -> Path:
     if info is not None and (stat.S_ISCHR(info.st_mode) or stat.S_ISFIFO(info.st_mode)):
         _write_into(path, data, kind_of(info.st_mode))
         return path
-    if info is not None and stat.S_ISREG(info.st_mode) and os.path.abspath(path).startswith(("/dev/", "/proc/")):
+    if info is not None and stat.S_ISREG(info.st_mode) and _through_dev_or_proc(path):
         _write_standard(path, info, data)  # /dev/stdout redirected to a file: write through fd 1, in order
         return path
     if info is not None and not stat.S_ISREG(info.st_mode):
@@ -99,6 +99,18 @@ def _write_into(path: Path, data: bytes, kind: str, append: bool = False) -> Non
     finally:
         with contextlib.suppress(OSError):
             os.close(fd)
+
+
+def _through_dev_or_proc(path: Path) -> bool:
+    """Whether ``path`` or a link on the way to its file lies in /dev or /proc (``/dev/stdout``)."""
+    current = os.path.abspath(path)
+    for _ in range(40):
+        if current.startswith(("/dev/", "/proc/")):
+            return True
+        if not os.path.islink(current):
+            return False
+        current = os.path.normpath(os.path.join(os.path.dirname(current), os.readlink(current)))
+    return False
 
 
 def _write_standard(path: Path, info: os.stat_result, data: bytes) -> None:

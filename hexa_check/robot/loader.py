@@ -36,8 +36,13 @@ _CACHE: dict[str, Robot] = {}
 def load_robot(name_or_path: str | Path) -> Robot:
     """A built-in robot by name (``"hexa"``) or a robot file by path."""
     key = str(name_or_path)
-    if key in _CACHE:
-        return _CACHE[key]
+    cache_key = key if key in BUILTIN_ROBOTS else _file_key(key)
+    if cache_key in _CACHE:
+        if key not in BUILTIN_ROBOTS:
+            from hexa_check.input_files import note_input
+
+            note_input(key)  # read before in this process: still an input of this run
+        return _CACHE[cache_key]
     if key in BUILTIN_ROBOTS:
         text = resources.files("hexa_check.robot.builtin").joinpath(f"{key}.yaml").read_text("utf-8")
         robot = parse_robot(load_yaml_text(text, f"builtin:{key}", "robot file"), f"builtin:{key}")
@@ -49,8 +54,19 @@ def load_robot(name_or_path: str | Path) -> Robot:
                 "or the path of a robot file"
             )
         robot = parse_robot(load_yaml(path, "robot file"), str(path))
-    _CACHE[key] = robot
+    _CACHE[cache_key] = robot
     return robot
+
+
+def _file_key(path: str) -> str:
+    """A cache key naming the file itself (not its spelling from some working folder) and its version."""
+    import os
+
+    try:
+        info = os.stat(path)
+    except OSError:
+        return f"missing:{os.path.abspath(path)}"
+    return f"{info.st_dev}:{info.st_ino}:{info.st_mtime_ns}:{info.st_size}"
 
 
 def parse_robot(doc: Any, file: str) -> Robot:
