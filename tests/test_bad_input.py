@@ -21,6 +21,7 @@ import hashlib
 import importlib.util
 import os
 import re
+import stat
 import subprocess
 import sys
 import time
@@ -192,9 +193,9 @@ def test_bad_trajectory_leaves_an_existing_report_untouched(tmp_path: Path, caps
 
 
 def test_corpus_is_large_and_every_case_differs_from_a_valid_file() -> None:
-    assert len(TRAJECTORY_CASES) >= 45
-    assert len(ROBOT_CASES) >= 15
-    assert len(LOG_CASES) >= 15
+    assert len(TRAJECTORY_CASES) >= 61
+    assert len(ROBOT_CASES) >= 20
+    assert len(LOG_CASES) >= 20
     assert len({c.id for c in TRAJECTORY_CASES}) == len(TRAJECTORY_CASES)
     valid_robot = CORPUS / "robots" / "valid.yaml"
     assert run(["robot", "show", "--robot", str(valid_robot), "--json"]) == ExitCode.SAFE
@@ -267,10 +268,32 @@ def _make(kind: str, folder: Path, name: str) -> tuple[Path, int | None, str]:
     if kind == "dangling_symlink":
         path.symlink_to(folder / "nowhere.yaml")
         return path, None, "no such"
+    if kind == "fifo":  # opening an unfed FIFO blocks: refused before it is opened (issue 11)
+        os.mkfifo(path)
+        _unblock_later(path)
+        return path, None, "is a FIFO (named pipe), expected a regular"
     raise ValueError(kind)
 
 
-GENERATED = ["empty", "blank", "binary", "latin1", "huge", "alias_bomb", "directory", "dangling_symlink"]
+def _unblock_later(fifo: Path) -> None:
+    """Should a reader block on ``fifo`` (the 0.1.0 behaviour), feed it EOF after 2 x QUICK_S, so
+    that the test fails instead of hanging. (/dev/zero is tested in a bounded subprocess instead:
+    tests/test_io_safety.py::test_endless_and_blocking_inputs_are_refused_at_once.)"""
+    import threading
+
+    def unblock() -> None:
+        deadline = time.monotonic() + 60
+        time.sleep(2 * QUICK_S)
+        while time.monotonic() < deadline and fifo.exists():
+            try:
+                os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))  # succeeds only while a reader waits
+            except OSError:
+                time.sleep(0.5)
+
+    threading.Thread(target=unblock, daemon=True).start()
+
+
+GENERATED = ["empty", "blank", "binary", "latin1", "huge", "alias_bomb", "directory", "dangling_symlink", "fifo"]
 YAML_ONLY = {"alias_bomb"}
 
 
@@ -291,6 +314,7 @@ def test_generated_bad_trajectory(kind: str, tmp_path: Path, capsys: pytest.Capt
     _assert_clean(captured.out, captured.err)
     message = _assert_one_located(captured.out + captured.err, path, line, fragment)
     assert "expected" in message or kind in ("directory", "dangling_symlink")
+    assert os.path.lexists(path) and (kind != "fifo" or stat.S_ISFIFO(os.lstat(path).st_mode))
     assert not (tmp_path / "proposals").exists()
     assert _digest(path) == before
 

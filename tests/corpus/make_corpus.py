@@ -285,6 +285,80 @@ T = {
     ),
     "empty_segments": ("an empty segment list", 7, "got an empty list", "\n".join([V, R, U, S, "segments: []"])),
     "not_utf8": ("Latin-1 text", 4, "not UTF-8", None),
+    # issue 11: YAML 1.1-only numbers, unknown tags, absurd magnitudes, aliased texts, CSV cells
+    "yaml11_octal_rate": (
+        "rate 01000: YAML 1.1 reads octal 512",
+        9,
+        "'01000' is 512 in YAML 1.1 (octal): ambiguous, write 1000 for decimal, or 0o1000 for octal",
+        prog(MOVE, tail=("rate: 01000",)),
+    ),
+    "yaml11_base60_dwell": (
+        "dwell 1:30: YAML 1.1 reads 90 (base 60)",
+        8,
+        "'1:30' is 90 in YAML 1.1 (base 60)",
+        prog("  - dwell: 1:30"),
+    ),
+    "yaml11_hex_speed": (
+        "speed 0x10: YAML 1.1 reads 16",
+        8,
+        "'0x10' is 16 in YAML 1.1 (hexadecimal): ambiguous, write 16",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], speed: 0x10}"),
+    ),
+    "yaml11_underscore_speed": (
+        "speed 1_00: YAML 1.1 reads 100",
+        8,
+        "'1_00' is 100 in YAML 1.1 (digit separators): ambiguous, write 100",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], speed: 1_00}"),
+    ),
+    "unknown_tag": (
+        "a local tag on a segment (0.1.0 ignored it)",
+        8,
+        "unknown tag '!fast', expected no tag",
+        prog("  - !fast {linear: {to: [10, 0, 420, 0, 0, 0], speed: 100}}"),
+    ),
+    "huge_integer": (
+        "a 400-digit speed (0.1.0: OverflowError, the whole batch lost)",
+        8,
+        "expected a finite number, got an integer of 401 digits",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], speed: 1" + "0" * 400 + "}"),
+    ),
+    "absurd_target": (
+        "a target 1e300 mm away (0.1.0: ZeroDivisionError)",
+        8,
+        "segments[0].linear.to: 1e+300 mm is absurd; expected at most 1e+06 mm in magnitude",
+        prog("  - linear: {to: [1.0e+300, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
+    "absurd_pitch": (
+        "a pitch of 1e300 deg (0.1.0: validated, SAFE)",
+        8,
+        "1e+300 deg is absurd",
+        prog("  - linear: {to: [10, 0, 420, 0, 1.0e+300, 0], speed: 100}"),
+    ),
+    "aliased_name": (
+        "a 400-byte name that aliases to 260,000 texts (0.1.0: a 7.9 MB error line)",
+        9,
+        "name: expected a text, got [['xxxxxxxxxxxxxxxx', 'xxxxx... 'xxxxxxxxxxxxxxxx']]]]]]]]]]",
+        prog(
+            MOVE,
+            tail=(
+                "name: [&a0 [xxxxxxxxxxxxxxxx, xxxxxxxxxxxxxxxx], "
+                + ", ".join(f"&a{k} [" + ", ".join([f"*a{k - 1}"] * 4) + "]" for k in range(1, 9))
+                + "]",
+            ),
+        ),
+    ),
+    "samples_csv_underscore": (
+        "a CSV cell 1_0 on line 52 (Python reads 10, NumPy refuses; 0.1.0 said line 2)",
+        "underscore_rows.csv:52",
+        "y: expected a number, got '1_0'",
+        prog("  - samples: {file: underscore_rows.csv}"),
+    ),
+    "samples_csv_absurd": (
+        "a CSV value of 1.797e308 (0.1.0: internal error, dydx must contain only finite values)",
+        "absurd_rows.csv:4",
+        "1.797e+308 mm is absurd",
+        prog("  - samples: {file: absurd_rows.csv}"),
+    ),
 }
 
 J = "t,q1,q2,q3,q4,q5,q6"
@@ -353,6 +427,24 @@ L = {
         "time unit 'h'",
         "\n".join(["t[h],q1[deg],q2[deg],q3[deg],q4[deg],q5[deg],q6[deg]", ROW0, ROW1]),
     ),
+    "too_fast": (
+        "steps of 1e-12 s (0.1.0 replayed it at 1e12 Hz: 23 GB)",
+        6,
+        "expected steps of at least 1e-05 s",
+        "\n".join(["# units: deg", J, "0,10,20,30,40,50,60", "1e-12,10,20,30,40,50,60"]),
+    ),
+    "longer_than_a_day": (
+        "two rows a year apart",
+        6,
+        "the log lasts more than 86400 s",
+        "\n".join(["# units: deg", J, ROW0, "3.2e7,10,20,30,40,50,60"]),
+    ),
+    "wide_header": (
+        "a header column of 2,000 characters: the message quotes 60 of the header's 2,020",
+        3,
+        "got 't,q1,q2,q3,q4,q5,q6," + "x" * 40 + "'... (2,020 characters)",
+        "\n".join(["t,q1,q2,q3,q4,q5,q6," + "x" * 2000, ROW0, ROW1]),
+    ),
     "one_row": ("a single sample", 5, "at least two rows", "\n".join(["# units: deg", J, ROW0])),
     "header_only": ("a header and no rows", 4, "at least two rows", "\n".join(["# units: deg", J])),
     "comments_only": ("only comments", 1, "empty joint log", "\n".join(["# nothing", "# here"])),
@@ -384,6 +476,16 @@ for name, (what, line, frag, body) in T.items():
 (root / "trajectories" / "bad_rows.csv").write_text(
     "# samples for samples_csv_bad_row.yaml (line 5 is bad)\nt,x,y,z,roll,pitch,yaw\n"
     "0,0,0,420,0,0,0\n0.1,1,0,420,0,0,0\n0.2,2,0,420,0,x,0\n",
+    encoding="utf-8",
+)
+(root / "trajectories" / "underscore_rows.csv").write_text(
+    "# samples for samples_csv_underscore.yaml (line 52 is bad)\nt,x,y,z,roll,pitch,yaw\n"
+    + "".join(f"{k / 100:g},{k / 10:g},{'1_0' if k == 49 else 0},420,0,0,0\n" for k in range(60)),
+    encoding="utf-8",
+)
+(root / "trajectories" / "absurd_rows.csv").write_text(
+    "# samples for samples_csv_absurd.yaml (line 4 is absurd)\nt,x,y,z,roll,pitch,yaw\n"
+    "0,0,0,420,0,0,0\n0.1,1.797e308,0,420,0,0,0\n0.2,0,0,420,0,0,0\n",
     encoding="utf-8",
 )
 for name, (what, line, frag, body) in L.items():
@@ -481,6 +583,24 @@ RB = {
     "version_2": ("robot format version 2", 3, "version: expected 1", robot({3: "version: 2"})),
     "cone_zero": ("zero cone half-angle", 20, "cone half-angle", robot({20: "  universal_cone: 0"})),
     "not_a_mapping": ("a list instead of the robot mapping", 3, "expected a mapping", "- version: 1\n- name: bad"),
+    "motion_limit_absurd": (
+        "a velocity limit of 1e300 deg/s (0.1.0: OverflowError in timing/linear.py)",
+        23,
+        "actuators.motion.velocity: 1e+300 deg/s^1 is absurd",
+        robot({23: "  motion: {velocity: 1.0e+300, acceleration: 1800, jerk: 60000}"}),
+    ),
+    "yaml11_octal_rate": (
+        "controller rate 01750: YAML 1.1 reads octal 1000",
+        25,
+        "'01750' is 1000 in YAML 1.1 (octal)",
+        robot({25: "controller: {rate_hz: 01750}"}),
+    ),
+    "unknown_tag": (
+        "a local tag on a length (0.1.0 ignored it)",
+        14,
+        "unknown tag '!mm', expected no tag",
+        robot({14: "  arm_length: !mm 0.3"}),
+    ),
 }
 for name, (what, line, frag, body) in RB.items():
     if line is None and frag is None:
