@@ -43,7 +43,7 @@ def write_bytes_atomic(path: str | Path, data: bytes) -> Path:
     except OSError as exc:
         raise InputError(f"cannot write output: {exc.strerror}", path) from None
     if info is not None and stat.S_ISDIR(info.st_mode):
-        raise InputError("is a directory, expected an output file", path)
+        raise InputError("cannot write output: is a directory, expected an output file", path)
     if info is not None and (stat.S_ISCHR(info.st_mode) or stat.S_ISFIFO(info.st_mode)):
         _write_into(path, data, kind_of(info.st_mode))
         return path
@@ -51,7 +51,9 @@ def write_bytes_atomic(path: str | Path, data: bytes) -> Path:
         _write_standard(path, info, data)  # /dev/stdout redirected to a file: write through fd 1, in order
         return path
     if info is not None and not stat.S_ISREG(info.st_mode):
-        raise InputError(f"is {kind_of(info.st_mode)}, expected an output file (refused, not replaced)", path)
+        raise InputError(
+            f"cannot write output: is {kind_of(info.st_mode)}, expected a file (refused, not replaced)", path
+        )
     target = Path(os.path.realpath(path)) if path.is_symlink() else path  # keep the link, replace its target
     make_folder(target.parent)
     _remove_stale_temporaries(target)

@@ -51,10 +51,14 @@ def progress_steps(description: str, total: int, first: str = "") -> Iterator[St
         TimeElapsedColumn(),
         TextColumn("{task.fields[label]}"),
     )
-    with Progress(*columns, console=console, transient=True, refresh_per_second=8) as bar:
-        task = bar.add_task(description, total=total, label=first)
+    from rich.markup import escape
 
-        def step(label: str) -> None:
-            bar.update(task, advance=1, label=label)
+    from hexa_check.safe_text import printable
+
+    with Progress(*columns, console=console, transient=True, refresh_per_second=8) as bar:
+        task = bar.add_task(description, total=total, label=escape(printable(first)))
+
+        def step(label: str) -> None:  # a file name: no control characters, no rich markup
+            bar.update(task, advance=1, label=escape(printable(label)))
 
         yield step
