@@ -56,7 +56,7 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
     type=click.IntRange(min=1, max=64),
     default=1,
     show_default=True,
-    help="Files validated in parallel.",
+    help="Files validated in parallel (at most one process per core; they share the memory budget).",
 )
 @html_option
 def validate(
