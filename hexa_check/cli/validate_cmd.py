@@ -76,10 +76,15 @@ def validate(
     """Validate trajectory files: index along the path, braking from every sample, limits."""
     from hexa_check.cli.progress import progress_steps
     from hexa_check.cli.report_options import finish_report, write_html
+    from hexa_check.input_files import note_input, refuse_input
     from hexa_check.robot.loader import parse_locks
     from hexa_check.validation import ValidationOptions
 
     paths = expand_paths(files)
+    for path in paths:  # -o onto a trajectory is refused now, not after the whole run
+        note_input(path)
+    if output:
+        refuse_input(output, "report")
     lock_list = parse_locks([a.strip() for item in locks for a in item.split(",") if a.strip()], None, None)
     options = ValidationOptions(
         robot=robot_ref,
