@@ -135,6 +135,10 @@ def validate_file(path: str, options: ValidationOptions | None = None) -> Trajec
     except HexaCheckError as exc:
         line = getattr(exc, "line", None)
         return TrajectoryResult(file=path, status="error", error=str(exc), error_line=line)
+    except Exception as exc:  # our bug: this file is an error, the others are still checked
+        from hexa_check.errors import internal_error_line
+
+        return TrajectoryResult(file=path, status="error", error=internal_error_line(exc, path))
 
 
 def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
@@ -218,8 +222,9 @@ def validate_trajectory(
     certificate = certify_path(samples, threshold)
     margin = certified_margin(certificate, braking.index_bound, threshold)
     clock.append(time.perf_counter())
+    stop_causes = ("braking", "uncertified")  # findings of stops: name the models that fail
     findings = tuple(
-        replace(f, stop_models=failing_models(per_model, f.start_sample, f.end_sample)) if f.cause in ("braking", "uncertified") else f
+        replace(f, stop_models=failing_models(per_model, f.start_sample, f.end_sample)) if f.cause in stop_causes else f
         for f in find_segments(samples, braking, threshold, certificate)
     )
     return checked_result(
