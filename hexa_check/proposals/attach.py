@@ -45,14 +45,13 @@ def _propose(
 
     assert options.propose_dir is not None
     out_dir = Path(options.propose_dir)
-    proposals, adjusted, notes = propose_for(robot, trajectory, result.sampled, result.findings, result.stop_model)
+    run_options = proposal_options(result, options)
+    proposals, adjusted, notes = propose_for(robot, trajectory, result.sampled, result.findings, run_options)
     if adjusted is None:
         return replace(result, proposals=tuple(proposals))
     inputs = {Path(p).resolve() for p in (*options.inputs, result.file)}
     target = proposal_path(out_dir, Path(result.file), inputs)
-    check = validate_trajectory(
-        robot, adjusted, ValidationOptions(stop_model=result.stop_model, rate_hz=options.rate_hz)
-    )
+    check = validate_trajectory(robot, adjusted, run_options)
     status = check.status
     text = dump_trajectory_yaml(
         replace(adjusted, name=f"{trajectory.name} (proposed)"),
@@ -62,3 +61,9 @@ def _propose(
     write_text_atomic(target, text)
     proposals = [replace(p, file=str(target)) if p.kind != "none" else p for p in proposals]
     return replace(result, proposals=tuple(proposals), proposal_file=str(target), proposal_status=status)
+
+
+def proposal_options(result: TrajectoryResult, options: ValidationOptions) -> ValidationOptions:
+    """The run's options for every validation of a proposal: its rate, ``--exhaustive`` and the
+    stop model the run used (the margin travels with the trajectory); no escapes, no proposals."""
+    return replace(options, stop_model=result.stop_model, escapes=False, propose_dir=None)

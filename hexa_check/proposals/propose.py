@@ -4,12 +4,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from hexa_check.findings import Finding
-from hexa_check.proposals.reshape import find_reshape
+from hexa_check.proposals.reshape import MARGIN_M, find_reshape
 from hexa_check.proposals.slowdown import find_slowdown
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
+
+if TYPE_CHECKING:
+    from hexa_check.validation import ValidationOptions
 
 MAX_ROUNDS = 3
 
@@ -28,10 +32,14 @@ class Proposal:
 
 
 def propose_for(
-    robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], stop_model: str | None
+    robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], options: ValidationOptions
 ) -> tuple[list[Proposal], Trajectory | None, list[str]]:
-    """Per-finding proposals and the adjusted trajectory (None when nothing could be changed)."""
-    from hexa_check.validation import ValidationOptions, validate_trajectory
+    """Per-finding proposals and the adjusted trajectory (None when nothing could be changed).
+
+    ``options`` are the run's (rate, stop model, ``--exhaustive``); every validation a
+    proposal makes uses them, with the trajectory's own margin.
+    """
+    from hexa_check.validation import validate_trajectory
 
     changes: dict[int, Step] = {}
     notes: list[str] = []
@@ -54,7 +62,7 @@ def propose_for(
             )
             continue
         if finding.cause == "index":
-            reshape = find_reshape(robot, samples, index)  # type: ignore[arg-type]
+            reshape = find_reshape(robot, samples, index, MARGIN_M + (trajectory.margin_m or 0.0))  # type: ignore[arg-type]
             if reshape.step is None:
                 proposals.append(Proposal("none", reshape.summary))
                 continue
@@ -62,7 +70,7 @@ def propose_for(
             proposals.append(Proposal("reshape", reshape.summary))
             notes.append(reshape.summary)
         else:
-            slowdown = find_slowdown(robot, trajectory, index, stop_model)
+            slowdown = find_slowdown(robot, trajectory, index, options)
             if slowdown is None:
                 proposals.append(
                     Proposal("none", f"line {finding.line}: no speed reduction down to 2% makes this step safe")
@@ -74,7 +82,6 @@ def propose_for(
     if not changes:
         return proposals, None, notes
     adjusted = _with(trajectory, changes)
-    options = ValidationOptions(stop_model=stop_model)
     for _ in range(MAX_ROUNDS):  # a reshaped step may still brake badly: slow it down too
         check = validate_trajectory(robot, adjusted, options)
         if check.status == "safe":
@@ -83,7 +90,7 @@ def propose_for(
         if not fixable:
             break
         for finding in fixable:
-            slowdown = find_slowdown(robot, adjusted, finding.step_index, stop_model)
+            slowdown = find_slowdown(robot, adjusted, finding.step_index, options)
             if slowdown is not None:
                 changes[finding.step_index] = slowdown.step
                 notes.append(slowdown.summary)

@@ -9,11 +9,15 @@ validated again.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
+
+if TYPE_CHECKING:
+    from hexa_check.validation import ValidationOptions
 
 BISECTION_STEPS = 10
 MIN_FACTOR = 0.02
@@ -62,15 +66,21 @@ def alone(trajectory: Trajectory, step: Step, start: np.ndarray) -> Trajectory:
     return replace(trajectory, start=start, steps=(replace(step, index=0, blend_m=None),))
 
 
-def find_slowdown(robot: Robot, trajectory: Trajectory, index: int, stop_model: str | None = None) -> Slowdown | None:
-    """The largest speed factor < 1 that makes step ``index`` validate safe, or None."""
+def find_slowdown(
+    robot: Robot, trajectory: Trajectory, index: int, options: ValidationOptions | None = None
+) -> Slowdown | None:
+    """The largest speed factor < 1 that makes step ``index`` validate safe, or None.
+
+    Every trial is validated with the run's ``options`` (rate, stop model, ``--exhaustive``)
+    and the trajectory's own margin, so the factor found is the one the run would accept.
+    """
     from hexa_check.validation import ValidationOptions, validate_trajectory
 
     step = trajectory.steps[index]
     if step.kind not in ("linear", "samples"):
         return None
     start = step_start_pose(trajectory, index)
-    options = ValidationOptions(stop_model=stop_model)
+    options = options or ValidationOptions()
 
     def safe(factor: float) -> bool:
         return validate_trajectory(robot, alone(trajectory, scaled_step(step, factor), start), options).status == "safe"
