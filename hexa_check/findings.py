@@ -51,6 +51,7 @@ class Finding:
     latest_safe_stop_distance_m: float | None  #: its platform travel, trip to standstill [m]
     latest_safe_stop_pose: FloatArray | None  #: its standstill pose (6,) [m, rad]
     message: str
+    file: str | None = None  #: the file of ``line`` when not the trajectory's (a samples CSV)
 
     @property
     def worst_pose_sample(self) -> int:
@@ -67,7 +68,8 @@ def find_segments(samples: SampledTrajectory, braking: BrakingResult, threshold_
             "unreachable": ~evaluable,
             "joint_limit": evaluable & ~samples.limits.within_limits & (status == kernels.STATUS_OK),
             "index": evaluable & ~(samples.index >= threshold_m),
-            "limits": samples.over_motion_limits,
+            # samples steps: checked between their rows too, as notes at the row (_timing_findings)
+            "limits": samples.over_motion_limits & ~_in_samples_steps(samples),
             "braking": ~braking.safe,
         }
     unsafe = np.zeros(samples.times.size, dtype=bool)
@@ -76,6 +78,14 @@ def find_segments(samples: SampledTrajectory, braking: BrakingResult, threshold_
     findings = [_finding(samples, braking, flags, threshold_m, a, b - 1) for a, b in true_runs(unsafe)]
     findings.extend(_timing_findings(samples, braking, threshold_m))
     return sorted(findings, key=lambda f: (f.start_s, CAUSES.index(f.cause)))
+
+
+def _in_samples_steps(samples: SampledTrajectory) -> NDArray[np.bool_]:
+    """Samples that lie in a ``samples`` step (its motion is checked by the samples-motion notes), (N,)."""
+    kinds = np.array([step.kind == "samples" for step in samples.trajectory.steps], dtype=np.bool_)
+    if samples.sample_lines is not None or not kinds.any():  # a replayed log keeps the per-sample check
+        return np.zeros(samples.times.size, dtype=np.bool_)
+    return np.asarray(kinds[samples.step_of_sample], dtype=np.bool_)
 
 
 def responsible_step(samples: SampledTrajectory, sample: int) -> int:
@@ -184,6 +194,7 @@ def plain_finding(
     threshold_m: float,
     message: str,
     index: FloatArray | None = None,
+    file: str | None = None,
 ) -> Finding:
     """A finding that is not a braking-aware run (timing, torque): no trip or stop figures."""
     low, low_s = None, None
@@ -212,18 +223,30 @@ def plain_finding(
         latest_safe_stop_distance_m=None,
         latest_safe_stop_pose=None,
         message=message,
+        file=file,
     )
 
 
 def _timing_findings(samples: SampledTrajectory, braking: BrakingResult, threshold_m: float) -> list[Finding]:
-    """One ``limits`` finding per step the robot cannot follow as written."""
+    """One ``limits`` finding per step the robot cannot follow as written (or per note's span);
+    a samples path out of reach between rows is ``unreachable``."""
     out = []
+    times = samples.times
+    status = samples.index_status
+    reported = (status != kernels.STATUS_OK) & (status != kernels.STATUS_TRANSLATIONAL)  # "unreachable" runs
     for note in samples.limit_notes:
-        rows = np.flatnonzero(samples.step_of_sample == note.step_index)
+        if note.from_s is not None and note.to_s is not None and times.size:
+            first = min(int(np.searchsorted(times, note.from_s, side="left")), times.size - 1)
+            last = max(first, int(np.searchsorted(times, note.to_s, side="right")) - 1)
+            rows = np.arange(first, last + 1)
+        else:
+            rows = np.flatnonzero(samples.step_of_sample == note.step_index)
+        if note.cause == "unreachable" and reported[rows].any():
+            continue  # the sampled check reports these poses already
         if rows.size:
             out.append(
                 plain_finding(
-                    "limits",
+                    note.cause,
                     samples.times,
                     samples.poses,
                     int(rows[0]),
@@ -233,6 +256,7 @@ def _timing_findings(samples: SampledTrajectory, braking: BrakingResult, thresho
                     threshold_m,
                     note.message,
                     samples.index,
+                    note.file,
                 )
             )
     return out

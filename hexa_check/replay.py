@@ -50,7 +50,13 @@ def samples_from_log(
         rate_hz=None, start=frozen_array(np.nan_to_num(poses[0])), start_line=int(log.lines[0]), steps=(step,),
     )  # fmt: skip
     rate = 1.0 / float(np.median(np.diff(log.times)))
-    piece = Piece(step, 0.0, step.duration_s or 0.0, SplinePath(log.times, np.nan_to_num(poses)), None)
+    piece = Piece(
+        step,
+        0.0,
+        step.duration_s or 0.0,
+        SplinePath(log.times, np.nan_to_num(poses), float(log.times[0]), "not-a-knot"),
+        None,
+    )
     samples = SampledTrajectory(
         trajectory=trajectory,
         robot=robot,

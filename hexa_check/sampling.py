@@ -23,6 +23,7 @@ from hexa_check.timing.blend import BlendedPath, blend_pieces
 from hexa_check.timing.linear import MoveTiming, time_linear_move
 from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
 from hexa_check.timing.profile import PathProfile
+from hexa_check.timing.samples_motion import join_samples, samples_motion_notes
 from hexa_check.trajectory.model import Step, Trajectory
 
 FloatArray = NDArray[np.float64]
@@ -34,11 +35,20 @@ TIME_STEP_S = 1e-4  #: finite-difference step of a samples segment [s]
 
 @dataclass(frozen=True)
 class LimitNote:
-    """A step the robot cannot follow as written (timing), with its file line."""
+    """A step the robot cannot follow as written (timing), with its file line.
+
+    ``from_s`` / ``to_s`` narrow the finding to part of the programme [s] (None: the whole
+    step); ``file`` is the file of ``line`` when it is not the trajectory file (a samples CSV);
+    ``cause`` is the finding's: "limits", or "unreachable" for a samples path between rows.
+    """
 
     step_index: int
     line: int
     message: str
+    from_s: float | None = None
+    to_s: float | None = None
+    file: str | None = None
+    cause: str = "limits"
 
 
 @dataclass(frozen=True)
@@ -116,10 +126,13 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
             pieces.append(Piece(step, t, step.duration_s, HoldPath(pose), None))
         else:
             assert step.times_s is not None and step.poses is not None
-            spline = SplinePath.through(step.times_s - step.times_s[0], step.poses)
-            pieces.append(Piece(step, t, float(step.times_s[-1] - step.times_s[0]), spline, None))
+            # times from the step's start: a first time t0 > 0 holds the first pose for t0
+            spline = SplinePath.through(step.times_s, step.poses)
+            pieces.append(Piece(step, t, float(step.times_s[-1]), spline, None))
         t += pieces[-1].duration_s
         pose = np.asarray(step.end_pose(pose), dtype=float)
+    pieces = join_samples(pieces)
+    notes.extend(samples_motion_notes(robot, pieces, trajectory.file))
     if any(step.blend_m for step in trajectory.steps):
         pieces = blend_pieces(pieces, trajectory)
     return pieces, notes

@@ -161,7 +161,11 @@ def test_reshape_changes_only_free_axes_within_tolerance(proposals) -> None:  # 
     step = proposed.steps[1]
     assert step.kind == "samples"
     piece = original.pieces[1]
-    base = piece.path.poses(piece.profile.evaluate(step.times_s)[0])
+    # on the original move's timing, stretched by the slowdown the re-check may add (the spline's
+    # jerk through a jerk-limited profile can exceed the limit by a few %: a `limits` finding)
+    stretch = piece.duration_s / step.times_s[-1]
+    assert 0.9 < stretch <= 1.0
+    base = piece.path.poses(piece.profile.evaluate(step.times_s * stretch)[0])
     offset = step.poses - base
     free = original.trajectory.steps[1].free
     for i, axis in enumerate(POSE_AXES):

@@ -52,7 +52,9 @@ def test_the_recheck_uses_exhaustive_and_the_stop_model(tmp_path: Path, monkeypa
     monkeypatch.setattr(validation, "validate_trajectory", spy)
     source = tmp_path / "fast.yaml"
     shutil.copy(FAST, source)
-    options = ValidationOptions(stop_model="independent", exhaustive=True, propose_dir=str(tmp_path / "out"), escapes=False)
+    options = ValidationOptions(
+        stop_model="independent", exhaustive=True, propose_dir=str(tmp_path / "out"), escapes=False
+    )
     result = validate_file(str(source), options)
     assert result.proposal_status == "safe"
     last = seen[-1]  # the re-check of the written proposal

@@ -26,5 +26,6 @@ def render_github(results: Sequence[TrajectoryResult]) -> str:
         for f in result.findings:
             title = _escape_property(f"hexa-check {f.cause}")
             text = _escape_data(f"{f.start_s:.3f}-{f.end_s:.3f} s: {f.message}")
-            out.append(f"::error file={file},line={f.line},title={title}::{text}")
+            where = file if f.file is None else _escape_property(f.file)
+            out.append(f"::error file={where},line={f.line},title={title}::{text}")
     return "".join(line + "\n" for line in out)

@@ -42,6 +42,7 @@ def finding_json(finding: Finding) -> dict[str, Any]:
         "line": finding.line,
         "lines": list(finding.lines),
         "message": finding.message,
+        **({"line_file": finding.file} if finding.file is not None else {}),
     }
 
 

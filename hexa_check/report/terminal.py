@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import os
 from collections.abc import Sequence
 from typing import Any
 
@@ -85,7 +86,7 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
                 else f"{f.latest_safe_stop_time_s * 1e3:.0f} / {_mm(f.latest_safe_stop_distance_m)}"
             )
             table.add_row(
-                str(f.line),
+                str(f.line) if f.file is None else f"{escape(os.path.basename(f.file))}:{f.line}",
                 f"[red]{f.cause}[/]",
                 f"{f.start_s:.3f}",
                 f"{f.end_s:.3f}",
@@ -96,9 +97,8 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             )
         console.print(table)
         for n, f in enumerate(result.findings):
-            console.print(
-                f"  {escape(result.file)}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}"
-            )
+            where = escape(f.file or result.file)
+            console.print(f"  {where}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}")
             way_out = result.escapes[n] if n < len(result.escapes) else None
             if way_out is not None and not way_out.needed:  # type: ignore[attr-defined]
                 console.print(

@@ -1,7 +1,8 @@
 """Geometry of the programmed moves: pose as a function of one path parameter u.
 
 - linear: position on the straight line, orientation by slerp, u = s in [0, 1];
-- samples: a cubic spline through explicit timed poses (rpy unwrapped), u = time [s];
+- samples: a cubic spline through explicit timed poses (rpy unwrapped), clamped to rest at
+  its ends, u = time [s];
 - hold (dwell): one pose.
 """
 
@@ -9,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -90,28 +92,43 @@ def _unwrap_towards(rpy: FloatArray, reference: FloatArray) -> FloatArray:
 
 @dataclass(frozen=True)
 class SplinePath:
-    """Cubic spline (not-a-knot) through timed poses; u is the time from the segment start [s]."""
+    """Cubic spline through timed poses; u is the time from the step's start [s].
 
-    times: FloatArray  #: (M,) [s]
+    Consecutive ``samples`` steps share one spline (their knots on one clock, ``offset_s`` the
+    clock time of this step's u = 0). ``bc`` "clamped" (trajectories): the robot is at rest
+    before the first knot and after the last (a dwell, a linear move or the programme's end is
+    rest), so the spline starts and ends with zero velocity and a sample that moves away from
+    rest at speed shows as acceleration; before the first knot and after the last the pose is
+    held. "not-a-knot" (replayed logs, which may start and end under way).
+    """
+
+    times: FloatArray  #: (M,) knot times on the spline's clock [s]
     poses_at_knots: FloatArray  #: (M, 6) [m, rad], angles unwrapped
+    offset_s: float = 0.0  #: spline-clock time of u = 0 [s]
+    bc: str = "clamped"  #: "clamped" (zero velocity at both ends) or "not-a-knot"
 
-    def poses(self, t: FloatArray) -> FloatArray:
-        """Poses (K, 6) at times t (K,) [s]."""
+    @cached_property
+    def spline(self) -> Any:
+        """The scipy ``CubicSpline`` (a PPoly: ``.x`` knots, ``.c`` shape (4, M - 1, 6))."""
         from scipy.interpolate import CubicSpline
 
+        if self.bc == "clamped":
+            return CubicSpline(self.times, self.poses_at_knots, axis=0, bc_type="clamped")
         if self.times.size < 3:
-            out = np.empty((np.size(t), 6))
-            for k in range(6):
-                out[:, k] = np.interp(t, self.times, self.poses_at_knots[:, k])
-            return out
-        return np.asarray(CubicSpline(self.times, self.poses_at_knots, axis=0)(t))
+            return CubicSpline(self.times, self.poses_at_knots, axis=0, bc_type="natural")
+        return CubicSpline(self.times, self.poses_at_knots, axis=0)
+
+    def poses(self, t: FloatArray) -> FloatArray:
+        """Poses (K, 6) at times t (K,) [s] from the step's start (held outside the knots)."""
+        clock = np.clip(np.asarray(t, dtype=float) + self.offset_s, self.times[0], self.times[-1])
+        return np.asarray(self.spline(clock))
 
     @classmethod
-    def through(cls, times: FloatArray, poses: FloatArray) -> SplinePath:
+    def through(cls, times: FloatArray, poses: FloatArray, offset_s: float = 0.0, bc: str = "clamped") -> SplinePath:
         """A spline through ``poses`` (M, 6) at ``times`` (M,), unwrapping the angles."""
         unwrapped = poses.copy()
         unwrapped[:, 3:] = np.unwrap(poses[:, 3:], axis=0)
-        return cls(np.asarray(times, dtype=float), unwrapped)
+        return cls(np.asarray(times, dtype=float), unwrapped, offset_s, bc)
 
 
 @dataclass(frozen=True)

@@ -48,8 +48,10 @@ class Step:
       corner radius [m] towards the next segment.
     - dwell: ``duration_s`` [s], the robot holds the pose it is at.
     - samples: ``times_s`` shape (M,) [s] from the segment start, strictly increasing, and
-      ``poses`` shape (M, 6) [m, rad]; ``duration_s`` is ``times_s[-1]``; ``source`` is the
-      resolved CSV path when the samples came from a file.
+      ``poses`` shape (M, 6) [m, rad]; ``duration_s`` is ``times_s[-1]`` (a first time t0 > 0
+      holds the first pose for t0); ``source`` is the resolved CSV path when the samples came
+      from a file; ``sample_lines`` the line of each sample (in ``source``, else the trajectory
+      file).
 
     Compare steps with numpy (``eq=False``: ``==`` is identity, arrays have no truth value).
     """
@@ -67,6 +69,7 @@ class Step:
     free: Mapping[str, float] = field(default_factory=frozen_mapping)  #: axis -> tolerance [m] or [rad]
     blend_m: float | None = None  #: [m]
     source: str | None = None  #: resolved samples CSV path, if any
+    sample_lines: tuple[int, ...] = ()  #: line of each sample (in ``source`` if set), samples only
 
     def end_pose(self, start: FloatArray) -> FloatArray:
         """The pose [m, rad] shape (6,) at the end of this step, when it begins at ``start``."""

@@ -31,11 +31,13 @@ from hexa_check.yaml_source import LocatedDict, as_number, as_vector, line_of, r
 
 
 class Samples(NamedTuple):
-    """Validated samples: ``times_s`` (M,) [s], ``poses`` (M, 6) [m, rad], CSV ``source`` or None."""
+    """Validated samples: ``times_s`` (M,) [s], ``poses`` (M, 6) [m, rad], CSV ``source`` or None,
+    and the line of each sample's pose (in the CSV file, or the trajectory file when inline)."""
 
     times_s: FloatArray
     poses: FloatArray
     source: str | None
+    lines: tuple[int, ...] = ()
 
 
 class _Located(NamedTuple):
@@ -185,7 +187,7 @@ def _validated(located: _Located, what: str, units: Units, current: FloatArray, 
             file,
             located.pose_lines[0],
         )
-    return Samples(frozen_array(times), frozen_array(poses), source)
+    return Samples(frozen_array(times), frozen_array(poses), source, tuple(located.pose_lines))
 
 
 def _pose_text(pose: FloatArray, units: Units) -> str:

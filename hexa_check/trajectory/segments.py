@@ -82,6 +82,7 @@ def _step(segments: list[Any], index: int, units: Units, current: FloatArray, fi
         poses=samples.poses,
         duration_s=float(samples.times_s[-1]),
         source=samples.source,
+        sample_lines=samples.lines,
     )
 
 

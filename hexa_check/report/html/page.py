@@ -92,7 +92,7 @@ def _findings(result: TrajectoryResult) -> str:
         cause = f'<span class="cause" title="{escape(CAUSE_TEXT.get(f.cause, ""))}">{escape(f.cause)}</span>'
         cells = [
             str(n + 1),
-            file_link(result.file, f.line),
+            file_link(f.file or result.file, f.line),
             cause,
             seconds(f.start_s),
             seconds(f.end_s),
