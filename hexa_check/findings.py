@@ -18,11 +18,13 @@ FloatArray = NDArray[np.float64]
 #: ("torque" findings come from simulate and replay, separately from the runs)
 CAUSES = ("unreachable", "joint_limit", "index", "limits", "braking", "torque")
 
+MAX_EXPLAINED_STOPS = 32  #: stops of a braking run followed again to name the joint limit they leave
+
 CAUSE_TEXT = {
     "unreachable": "pose not reachable (or a leg singularity)",
     "joint_limit": "joint outside its limits",
     "index": "index below the stop threshold on the path",
-    "limits": "joint velocity or acceleration beyond the motion limits",
+    "limits": "joint velocity, acceleration or jerk beyond the motion limits",
     "braking": "a stop started here would not end clear",
     "torque": "actuator torque beyond the motor limit",
 }
@@ -98,6 +100,21 @@ def responsible_step(samples: SampledTrajectory, sample: int) -> int:
     return k
 
 
+#: what fails on the path itself; a run is named after the one that fails first in it (ties: this
+#: order, the order ``inspect`` judges one pose in), so a move that leaves its joint limits before
+#: it leaves reach is a ``joint_limit`` finding
+PATH_CAUSES = ("unreachable", "joint_limit", "index")
+
+
+def run_cause(flags: dict[str, NDArray[np.bool_]], window: slice) -> str:
+    """The cause of the run of unsafe samples ``window``: the path failure that comes first in it,
+    else the first of CAUSES present (``limits`` before ``braking``)."""
+    first = {c: int(np.argmax(flags[c][window])) for c in PATH_CAUSES if c in flags and flags[c][window].any()}
+    if first:
+        return min(first, key=lambda c: (first[c], PATH_CAUSES.index(c)))
+    return next(c for c in CAUSES if c in flags and flags[c][window].any())
+
+
 def _finding(
     samples: SampledTrajectory,
     braking: BrakingResult,
@@ -107,7 +124,7 @@ def _finding(
     end: int,
 ) -> Finding:
     window = slice(start, end + 1)
-    cause = next(c for c in CAUSES if c in flags and flags[c][window].any())
+    cause = run_cause(flags, window)
     index = samples.index[window]
     finite = np.isfinite(index)
     worst = start + int(np.nanargmin(index)) if finite.any() else start
@@ -119,7 +136,7 @@ def _finding(
     step_index = responsible_step(samples, worst) if cause == "index" else int(samples.step_of_sample[start])
     trip = start - 1 if start > 0 else None
     index_min = float(samples.index[worst]) if finite.any() else None
-    message = _message(cause, samples, braking, start, worst, stop_worst, trip, threshold_m)
+    message = _message(cause, samples, braking, flags, start, end, worst, stop_worst, trip, threshold_m)
     return Finding(
         cause=cause,
         start_s=float(samples.times[start]),
@@ -151,36 +168,100 @@ def _message(
     cause: str,
     samples: SampledTrajectory,
     braking: BrakingResult,
+    flags: dict[str, NDArray[np.bool_]],
     start: int,
+    end: int,
     worst: int,
     stop_worst: int | None,
     trip: int | None,
     threshold_m: float,
 ) -> str:
+    from hexa_check.limit_text import reach_text, worst_excess
+
     t = samples.times
+    window = slice(start, end + 1)
     if cause == "index":
         text = f"I falls to {samples.index[worst]:.4f} m at t = {t[worst]:.3f} s (stop threshold {threshold_m:.3f} m)"
     elif cause == "braking":
-        k = start if stop_worst is None else stop_worst
-        reached = braking.index_min[k]
-        what = f"reaches I = {reached:.4f} m" if np.isfinite(reached) else "cannot be resolved"
-        text = f"path stays above {threshold_m:.3f} m, but a stop from t = {t[k]:.3f} s {what}"
+        text = f"path stays above {threshold_m:.3f} m, but {_stop_text(samples, braking, start, end, stop_worst)}"
     elif cause == "unreachable":
-        text = f"pose at t = {t[start]:.3f} s cannot be reached by every leg"
+        k = start + int(np.argmax(flags["unreachable"][window]))
+        why = reach_text(samples.robot, samples.poses[k], int(samples.index_status[k]))
+        text = f"pose at t = {t[k]:.3f} s cannot be reached by every leg: {why}"
     elif cause == "joint_limit":
-        margin = samples.limits.joint_margin[start]
-        leg = int(np.nanargmin(margin)) + 1 if np.isfinite(margin).any() else 0
-        text = (
-            f"at t = {t[start]:.3f} s a joint leaves its limits (leg {leg})"
-            if leg
-            else f"joint limits left at t = {t[start]:.3f} s"
-        )
+        k = start + int(np.argmax(flags["joint_limit"][window]))
+        excess = worst_excess(samples.robot, samples.limits, np.array([k]))
+        margin = samples.limits.joint_margin[k]
+        if excess is not None:
+            text = f"at t = {t[k]:.3f} s a joint leaves its limits (leg {excess.leg + 1}): {excess.text(leg=False)}"
+        elif np.isfinite(margin).any():
+            text = f"at t = {t[k]:.3f} s a joint leaves its limits (leg {int(np.nanargmin(margin)) + 1})"
+        else:
+            text = f"joint limits left at t = {t[k]:.3f} s"
+        if flags["unreachable"][window].any():
+            u = start + int(np.argmax(flags["unreachable"][window]))
+            text += f"; from t = {t[u]:.3f} s the pose cannot be reached by every leg"
     else:
-        text = f"joint velocity or acceleration beyond the motion limits from t = {t[start]:.3f} s"
+        text = _over_limits_text(samples, start, end)
     if trip is not None and cause in ("index", "braking"):
         stop_ms, stop_mm = braking.duration_s[trip] * 1e3, braking.distance_m[trip] * 1e3
         text += f"; latest safe trip at t = {t[trip]:.3f} s (stop {stop_ms:.0f} ms, {stop_mm:.1f} mm)"
     return text
+
+
+def _stop_text(samples: SampledTrajectory, braking: BrakingResult, start: int, end: int, stop_worst: int | None) -> str:
+    """What the failing stops of a braking run do: reach a low index, leave a joint limit (which
+    joint, by how much), or leave what direct kinematics can resolve."""
+    from hexa_check.braking.check import STOP_INDEX, STOP_JOINT_LIMIT
+
+    t = samples.times
+    reason = braking.reason[start : end + 1]
+    if (reason == STOP_INDEX).any() or not (reason == STOP_JOINT_LIMIT).any():
+        low = np.where(reason == STOP_INDEX, braking.index_min[start : end + 1], np.nan)
+        k = start + int(np.nanargmin(low)) if np.isfinite(low).any() else (start if stop_worst is None else stop_worst)
+        reached = braking.index_min[k]
+        what = f"reaches I = {reached:.4f} m" if np.isfinite(reached) else "cannot be resolved"
+        return f"a stop from t = {t[k]:.3f} s {what}"
+    from hexa_check.braking.explain import stop_excess
+
+    failing = start + np.flatnonzero(reason == STOP_JOINT_LIMIT)
+    if failing.size > MAX_EXPLAINED_STOPS:  # the furthest excursion among evenly spread stops
+        failing = failing[np.linspace(0, failing.size - 1, MAX_EXPLAINED_STOPS).round().astype(np.intp)]
+    explained = [(int(k), stop_excess(samples, braking.model, int(k))) for k in failing]
+    found = [(k, e) for k, e in explained if e is not None]
+    if not found:
+        return f"a stop from t = {t[failing[0]]:.3f} s leaves the joint limits"
+    trip, (excess, into) = max(found, key=lambda item: item[1][0].excess_rad)
+    return f"a stop from t = {t[trip]:.3f} s leaves the joint limits {into * 1e3:.0f} ms into it: {excess.text()}"
+
+
+def _over_limits_text(samples: SampledTrajectory, start: int, end: int) -> str:
+    """The worst joint rate of a ``limits`` run: which leg, velocity or acceleration, value and limit."""
+    lim = samples.robot.motion_limits
+    rows = slice(start, end + 1)
+    ratios = np.stack(
+        [
+            np.abs(samples.joint_velocity[rows]) / lim.velocity,
+            np.abs(samples.joint_acceleration[rows]) / lim.acceleration,
+        ]
+    )
+    if not np.isfinite(ratios).all():
+        k = start + int(np.argmax(~np.isfinite(ratios).all(axis=(0, 2))))
+        return f"joint rates cannot be evaluated at t = {samples.times[k]:.3f} s (fail closed)"
+    tolerance = np.array([1 + 1e-6, 1 + 1e-3])[:, None, None]
+    over = ratios > tolerance
+    which = int(np.flatnonzero(over.any(axis=(1, 2)))[0]) if over.any() else int(np.argmax(ratios.max(axis=(1, 2))))
+    row, leg = np.unravel_index(int(np.argmax(ratios[which])), ratios[which].shape)
+    k = start + int(row)
+    if which == 0:
+        value, limit, what = samples.joint_velocity[k, leg], lim.velocity[leg], "deg/s velocity"
+    else:
+        value, limit, what = samples.joint_acceleration[k, leg], lim.acceleration[leg], "deg/s^2 acceleration"
+    unit = what.split()[0]
+    return (
+        f"leg {leg + 1} at {abs(np.degrees(value)):.0f} {what} (limit {np.degrees(limit):.0f} {unit}) "
+        f"at t = {samples.times[k]:.3f} s"
+    )
 
 
 def plain_finding(

@@ -201,7 +201,9 @@ def test_corpus_is_large_and_every_case_differs_from_a_valid_file() -> None:
 
 
 def test_valid_programme_with_unreachable_pose_is_a_finding(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """Out of reach inside a valid programme: exit 1 with an 'unreachable' finding, not a crash."""
+    """Out of reach inside a valid programme: exit 1 with a finding, not a crash. On the way up a
+    passive cone is left first (z = 652 mm), so the finding is a 'joint_limit' one whose message
+    says where reach ends (z = 700 mm)."""
     path = tmp_path / "deep.yaml"
     text = GOOD_TRAJECTORY.replace("[10, 0, 420, 0, 0, 0], speed: 100", "[0, 0, 900, 0, 0, 0], duration: 1")
     path.write_text(text + "rate: 100\n")
@@ -211,7 +213,8 @@ def test_valid_programme_with_unreachable_pose_is_a_finding(tmp_path: Path, caps
     assert code == ExitCode.FINDINGS
     result = validate_file(str(path))
     assert result.status == "unsafe"
-    assert [f.cause for f in result.findings][:1] == ["unreachable"]
+    assert [f.cause for f in result.findings][:1] == ["joint_limit"]
+    assert "the pose cannot be reached by every leg" in result.findings[0].message
     assert result.findings[0].line == 6
     assert result.samples == 101
 

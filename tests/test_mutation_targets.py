@@ -197,7 +197,12 @@ def test_findings_status_decides_the_cause(base, status: int, cause: str) -> Non
     assert finding.step_index == 2
     if cause == "unreachable":
         assert finding.index_min is None
-        assert finding.message == f"pose at t = {samples.times[20]:.3f} s cannot be reached by every leg"
+        why = {
+            kernels.STATUS_UNREACHABLE: "a leg cannot close",  # the real pose closes: no leg to name
+            kernels.STATUS_LEG_SINGULAR: "a leg on a leg (inverse) singularity",
+            kernels.STATUS_NOT_FINITE: "the pose is not finite",
+        }[status]
+        assert finding.message == f"pose at t = {samples.times[20]:.3f} s cannot be reached by every leg: {why}"
     else:
         assert finding.index_min == 0.0
 
@@ -215,7 +220,8 @@ def test_findings_joint_limit_run_names_the_leg(base) -> None:  # type: ignore[n
 
 
 def test_findings_precedence_in_one_run(base) -> None:  # type: ignore[no-untyped-def]
-    """A run holding several causes is named after the first in CAUSES, over the whole run."""
+    """A run holding several causes is named after the path cause (unreachable, joint_limit, index)
+    that fails first in it, ties in CAUSES order; without one, after the first in CAUSES."""
     samples, _ = base
     n = samples.times.size
     reason = np.full(n, STOP_CLEAR, dtype=np.int8)
@@ -225,7 +231,14 @@ def test_findings_precedence_in_one_run(base) -> None:  # type: ignore[no-untype
     status = np.zeros(n, dtype=np.int8)
     (finding,) = find_segments(*_with(base, index=index, reason=reason), THRESHOLD_M)
     assert (finding.cause, finding.start_sample, finding.end_sample) == ("index", 4, 11)
-    status[11] = kernels.STATUS_UNREACHABLE
+    status[11] = kernels.STATUS_UNREACHABLE  # after the dip: the index fails first
+    (finding,) = find_segments(*_with(base, index=index, reason=reason, status=status), THRESHOLD_M)
+    assert (finding.cause, finding.start_sample, finding.end_sample) == ("index", 4, 11)
+    status[8] = kernels.STATUS_UNREACHABLE  # with the dip: the pose judged as inspect would
+    (finding,) = find_segments(*_with(base, index=index, reason=reason, status=status), THRESHOLD_M)
+    assert (finding.cause, finding.start_sample, finding.end_sample) == ("unreachable", 4, 11)
+    status[8] = 0
+    status[6] = kernels.STATUS_UNREACHABLE  # before it
     (finding,) = find_segments(*_with(base, index=index, reason=reason, status=status), THRESHOLD_M)
     assert (finding.cause, finding.start_sample, finding.end_sample) == ("unreachable", 4, 11)
     assert CAUSES.index("unreachable") < CAUSES.index("joint_limit") < CAUSES.index("index") < CAUSES.index("braking")
@@ -318,9 +331,7 @@ def test_findings_motion_limits_run(base) -> None:  # type: ignore[no-untyped-de
     velocity[9, 2] = 2.0 * samples.robot.motion_limits.velocity[2]
     (finding,) = find_segments(replace(samples, joint_velocity=velocity), braking, THRESHOLD_M)
     assert (finding.cause, finding.start_sample, finding.end_sample) == ("limits", 9, 9)
-    assert (
-        finding.message == f"joint velocity or acceleration beyond the motion limits from t = {samples.times[9]:.3f} s"
-    )
+    assert finding.message == f"leg 3 at 360 deg/s velocity (limit 180 deg/s) at t = {samples.times[9]:.3f} s"
 
 
 def test_findings_run_from_the_second_sample_trips_at_the_first(base) -> None:  # type: ignore[no-untyped-def]
@@ -384,7 +395,7 @@ def test_findings_cause_order_and_legend() -> None:
         "unreachable": "pose not reachable (or a leg singularity)",
         "joint_limit": "joint outside its limits",
         "index": "index below the stop threshold on the path",
-        "limits": "joint velocity or acceleration beyond the motion limits",
+        "limits": "joint velocity, acceleration or jerk beyond the motion limits",
         "braking": "a stop started here would not end clear",
         "torque": "actuator torque beyond the motor limit",
     }

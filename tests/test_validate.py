@@ -212,7 +212,9 @@ def test_limits_finding_reports_the_step_line(tmp_path: Path, capsys: pytest.Cap
 @pytest.mark.parametrize("speed", [200, 400])
 def test_unreachable_pose_in_a_programme(tmp_path: Path, capsys: pytest.CaptureFixture[str], speed: int) -> None:
     """At 400 mm/s the last reachable sample has qd = 37 rad/s, qdd = 48000 rad/s^2 (IK near a leg
-    singularity); its Ruckig stop must not turn the programme into an internal error."""
+    singularity); its Ruckig stop must not turn the programme into an internal error. On the way
+    up leg 1's universal joint leaves its 70 deg cone (z = 652 mm) before the legs stop closing
+    (z = 700 mm): the finding is named after what fails first (issue 10, finding 4)."""
     segments = [f"linear: {{to: [0, 0, 900, 0, 0, 0], speed: {speed}}}"]
     path = write(tmp_path, "too_deep", "[0, 0, 400, 0, 0, 0]", segments)
     code = run(["validate", str(path), "--format", "json"])
@@ -220,11 +222,13 @@ def test_unreachable_pose_in_a_programme(tmp_path: Path, capsys: pytest.CaptureF
     assert "internal error" not in captured.err
     assert code == ExitCode.FINDINGS
     (trajectory,) = json.loads(captured.out)["trajectories"]
-    assert [(s["cause"], s["line"]) for s in trajectory["segments"]] == [("unreachable", FIRST_SEGMENT_LINE)]
+    assert [(s["cause"], s["line"]) for s in trajectory["segments"]] == [("joint_limit", FIRST_SEGMENT_LINE)]
     segment = trajectory["segments"][0]
     assert segment["end_s"] == pytest.approx(trajectory["duration_s"], abs=1e-9)
     assert 0.6 < segment["start_pose"][2] < 0.9
-    assert "cannot be reached by every leg" in segment["message"]
+    assert "a joint leaves its limits (leg 1): universal joint 70." in segment["message"]
+    assert "deg from its cone axis (70 deg cone, " in segment["message"]
+    assert "the pose cannot be reached by every leg" in segment["message"]
 
 
 def test_joint_limit_pose(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -17,10 +17,10 @@ import numpy as np
 
 from hexa_check.errors import InputError, SolverError
 from hexa_check.kinematics.inverse import leg_limits
-from hexa_check.robot.model import Robot
+from hexa_check.robot.model import AxisLimits, Robot
 from hexa_check.timing.path import LinearPath
 from hexa_check.timing.profile import PathProfile, rest_to_rest
-from hexa_check.trajectory.model import Step
+from hexa_check.trajectory.model import FloatArray, Step
 
 GRID_STEP_M = 1e-3  #: path grid for the joint-derivative bounds: 1 mm ...
 GRID_STEP_RAD = np.radians(0.5)  #: ... or 0.5 deg, whichever is finer
@@ -71,10 +71,8 @@ def time_linear_move(robot: Robot, path: LinearPath, step: Step, step_file: str 
             break
         s_dot *= 0.95
     if programmed < np.inf and s_dot < programmed * (1.0 - 1e-9):
-        joint = int(np.argmax(programmed * d1 / lim.velocity))
         messages.append(
-            f"programmed speed needs leg {joint + 1} at {np.degrees(programmed * d1[joint]):.0f} deg/s "
-            f"(limit {np.degrees(lim.velocity[joint]):.0f} deg/s) or more acceleration than it has; "
+            f"programmed speed needs {_binding_text(lim, d1, d2, d3, programmed)}; "
             f"the robot can follow this path at {s_dot / programmed * 100:.0f}% of that speed"
         )
     if 1.0 / s_dot > MAX_MOVE_S:
@@ -93,3 +91,34 @@ def time_linear_move(robot: Robot, path: LinearPath, step: Step, step_file: str 
             f"duration {duration:g} s is too short: within the joint limits this move takes {profile.duration_s:.3f} s"
         )
     return MoveTiming(profile, duration, tuple(messages))
+
+
+def _binding_text(lim: AxisLimits, d1: FloatArray, d2: FloatArray, d3: FloatArray, s_dot: float) -> str:
+    """Which joint limit the path rate ``s_dot`` [1/s] breaks: the leg, the quantity, its value and limit.
+
+    Velocity |q'| s_dot; else acceleration |q''| s_dot^2 from the path's curvature alone, against
+    the share RESERVE of the limit a path at speed may use; else the jerk
+    |q'''| s_dot^3 + 3 |q''| s_dot s_ddot (s_ddot: what the acceleration limit leaves).
+    """
+    velocity = d1 * s_dot
+    if (velocity > lim.velocity * 0.999).any():
+        j = int(np.argmax(velocity / lim.velocity))
+        return f"leg {j + 1} at {np.degrees(velocity[j]):.0f} deg/s (limit {np.degrees(lim.velocity[j]):.0f} deg/s)"
+    curvature = d2 * s_dot**2
+    if (curvature > RESERVE * lim.acceleration).any():
+        j = int(np.argmax(curvature / lim.acceleration))
+        budget = RESERVE * lim.acceleration[j]
+        return (
+            f"leg {j + 1} at {np.degrees(curvature[j]):.0f} deg/s^2 acceleration from the path's curvature alone "
+            f"(limit {np.degrees(budget):.0f} deg/s^2 at speed: {RESERVE * 100:.0f}% of "
+            f"{np.degrees(lim.acceleration[j]):.0f} deg/s^2, the rest kept for speed changes)"
+        )
+    s_ddot = max(0.0, float(np.min((lim.acceleration - curvature) / d1)))
+    jerk = d3 * s_dot**3 + 3.0 * d2 * s_dot * s_ddot
+    j = int(np.argmax(jerk / lim.jerk))
+    budget = RESERVE * lim.jerk[j]
+    return (
+        f"leg {j + 1} at {np.degrees(jerk[j]):.0f} deg/s^3 jerk from the path's shape at that speed "
+        f"(limit {np.degrees(budget):.0f} deg/s^3 at speed: {RESERVE * 100:.0f}% of "
+        f"{np.degrees(lim.jerk[j]):.0f} deg/s^3, the rest kept for speed changes)"
+    )
