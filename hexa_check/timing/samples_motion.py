@@ -130,24 +130,23 @@ def joint_rates(robot: Robot, path: SplinePath) -> tuple[FloatArray, FloatArray,
     # the last knot, on the last interval's cubic
     interval = np.append(interval, widths.size - 1)
     local = np.append(local, widths[-1])
-    coefficients = spline.c[:, interval, :]  # (4, P, 6), highest power first
-
+    c3, c2, c1, c0 = (np.ascontiguousarray(spline.c[k][interval]) for k in range(4))  # highest power first
     # difference steps: TIME_STEP_S, or an eighth of the interval where it is shorter, so the
     # stencil stays on and next to the interval it describes
     step = np.minimum(TIME_STEP_S, widths[interval] / 8.0)
 
-    def at(offset: FloatArray) -> FloatArray:
-        s = (local + offset)[:, None]
-        c = coefficients
-        return np.ascontiguousarray(((c[0] * s + c[1]) * s + c[2]) * s + c[3])
+    def at(multiple: int) -> FloatArray:
+        s = (local + multiple * step)[:, None]
+        return np.ascontiguousarray(((c3 * s + c2) * s + c1) * s + c0)
 
+    poses = {m: at(m) for m in (-2, -1, 0, 1, 2)}  # the five poses the three stencils share
     first, second = [], []
-    for d in (-step, 0.0 * step, step):
-        poses = at(d)
-        q1, q2 = np.empty(poses.shape), np.empty(poses.shape)
-        run_rows(joint_derivatives_kernel, (at(d - step), at(d + step), poses, step), robot.geometry, (q1, q2))
+    for m in (-1, 0, 1):
+        q1, q2 = np.empty(poses[m].shape), np.empty(poses[m].shape)
+        run_rows(joint_derivatives_kernel, (poses[m - 1], poses[m + 1], poses[m], step), robot.geometry, (q1, q2))
         first.append(q1)
         second.append(q2)
+    del poses
     jerk = (second[2] - second[0]) / (2.0 * step[:, None])
     return knots[interval] + local, first[1], second[1], jerk
 
