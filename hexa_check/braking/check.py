@@ -74,6 +74,8 @@ class BrakingResult:
     distance_m: FloatArray  #: (N,) straight-line platform travel from trip to standstill [m]
     joint_travel_rad: FloatArray  #: (N,) largest joint travel during the stop [rad]
     index_bound: FloatArray  #: (N,) proven lower bound of I over the whole stop [m] (-inf: none)
+    #: (N,) the sample each row's stop begins at (None: its own sample; a reaction time shifts it)
+    stop_start: NDArray[np.intp] | None = None
 
     @property
     def safe(self) -> NDArray[np.bool_]:

@@ -43,6 +43,7 @@ def finding_json(finding: Finding) -> dict[str, Any]:
         "lines": list(finding.lines),
         "message": finding.message,
         "stop_models": list(finding.stop_models),
+        **({"line_file": finding.file} if finding.file is not None else {}),
     }
 
 
