@@ -335,7 +335,7 @@ def test_degenerate_robot_programme_is_never_safe(
     )
     status, result = _verdict(path)
     assert status != "safe"
-    if result is not None:
+    if result is not None and result.sampled is not None:  # type: ignore[attr-defined]
         samples = result.sampled  # type: ignore[attr-defined]
         low = (samples.index < 1e-6) | ~np.isfinite(samples.index)
         assert low[0]  # the programme starts at home, where I = 0

@@ -409,7 +409,9 @@ def test_a_file_name_with_control_and_undecodable_bytes_is_safe_in_every_sink(tm
     assert "evil\\x1b[2K\\x01\\xff.yaml" in terminal
     ET.parse(reports["junit"])  # parseable XML
     assert json.loads(reports["json"].read_text("utf-8"))["trajectories"][0]["status"] == "unsafe"
-    assert reports["github"].read_text("utf-8").startswith("::error file=")
+    github_lines = reports["github"].read_text("utf-8").splitlines()
+    assert github_lines[0].startswith("::notice file=")  # the policy line, then the findings
+    assert any(line.startswith("::error file=") for line in github_lines)
     assert (tmp_path / "html" / "index.html").is_file()
     assert "evil" in "".join(p.name for p in (tmp_path / "html").iterdir())
     assert len(list((tmp_path / "p").iterdir())) == 1

@@ -271,6 +271,7 @@ def test_combined_stops_take_the_worst_model_per_sample() -> None:
             reason=np.array(reason, dtype=np.int8),
             distance_m=np.array([1.0 if model == "a" else 2.0] * n),
             joint_travel_rad=np.zeros(n),
+            index_bound=np.array(index_min),
         )
 
     a = result("a", [0.05, 0.02, 0.04], [STOP_CLEAR, STOP_INDEX, STOP_CLEAR])
@@ -482,7 +483,9 @@ def test_an_escape_from_an_unresolved_pose_says_why_instead_of_nan(tmp_path: Pat
     path = tmp_path / "deep.yaml"
     path.write_text(PROGRAMME.format(angle="deg", to="[0, 0, 900, 0, 0, 0]", timing="duration: 1"))
     result = validate_file(str(path), None)
-    assert result.findings and result.findings[0].cause == "unreachable"
+    # the first failure on the way down is the universal cone (z = 652 mm), reach ends later
+    assert result.findings and result.findings[0].cause == "joint_limit"
+    assert "cannot be reached" in result.findings[0].message
     from dataclasses import replace
 
     text = render_terminal([replace(result, escapes=(way_out,) * len(result.findings))], plain=True)
