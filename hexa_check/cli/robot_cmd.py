@@ -83,13 +83,7 @@ def urdf(robot_ref: str, output: str | None) -> int:
 
     model = load_robot(robot_ref)
     text = urdf_text(model)
-    if output:
-        from hexa_check.atomic import write_text_atomic
-
-        write_text_atomic(output, text)
-        click.echo(f"wrote {output}", err=True)
-    else:
-        click.echo(text, nl=False)
+    _emit(text, output)
     return ExitCode.SAFE
 
 
@@ -105,6 +99,12 @@ def mjcf(robot_ref: str, output: str | None, payload: bool) -> int:
     from hexa_check.robot.loader import load_robot
 
     text = mjcf_text(load_robot(robot_ref), ModelOptions(payload=payload))
+    _emit(text, output)
+    return ExitCode.SAFE
+
+
+def _emit(text: str, output: str | None) -> None:
+    """Write an exported model to ``output`` (whole or not at all), or print it."""
     if output:
         from hexa_check.atomic import write_text_atomic
 
@@ -112,7 +112,6 @@ def mjcf(robot_ref: str, output: str | None, payload: bool) -> int:
         click.echo(f"wrote {output}", err=True)
     else:
         click.echo(text, nl=False)
-    return ExitCode.SAFE
 
 
 def _vec(v: np.ndarray, digits: int = 4) -> str:
