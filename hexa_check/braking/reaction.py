@@ -62,7 +62,7 @@ def with_reaction(
     reason[clear & low] = STOP_INDEX
     reason[clear & outside] = STOP_JOINT_LIMIT
     reason[clear & unreachable] = STOP_UNREACHABLE
-    known = {"reason", "index_min", "index_min_time_s", "duration_s", "distance_m", "joint_travel_rad"}
+    known = {"reason", "index_min", "index_min_time_s", "duration_s", "distance_m", "joint_travel_rad", "stop_start"}
     shifted: dict[str, Any] = {}
     for f in fields(braking):
         value = getattr(braking, f.name)
@@ -78,6 +78,7 @@ def with_reaction(
         duration_s=elapsed + _ahead(braking.duration_s, r),
         distance_m=_row_norm(end_poses[:, :3] - samples.poses[:, :3]),
         joint_travel_rad=_row_max_abs(shifted["end_joints"] - samples.joints),
+        stop_start=_ahead(np.arange(n, dtype=np.intp) if braking.stop_start is None else braking.stop_start, r),
     )
 
 

@@ -2,14 +2,19 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from hexa_check.findings import Finding
-from hexa_check.proposals.reshape import find_reshape
+from hexa_check.proposals.reshape import MARGIN_M, find_reshape
 from hexa_check.proposals.slowdown import find_slowdown
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
+
+if TYPE_CHECKING:
+    from hexa_check.validation import ValidationOptions
 
 MAX_ROUNDS = 3
 
@@ -28,10 +33,14 @@ class Proposal:
 
 
 def propose_for(
-    robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], stop_model: str | None
+    robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], options: ValidationOptions
 ) -> tuple[list[Proposal], Trajectory | None, list[str]]:
-    """Per-finding proposals and the adjusted trajectory (None when nothing could be changed)."""
-    from hexa_check.validation import ValidationOptions, validate_trajectory
+    """Per-finding proposals and the adjusted trajectory (None when nothing could be changed).
+
+    ``options`` are the run's (rate, stop model, ``--exhaustive``); every validation a
+    proposal makes uses them, with the trajectory's own margin.
+    """
+    from hexa_check.validation import validate_trajectory
 
     changes: dict[int, Step] = {}
     notes: list[str] = []
@@ -54,7 +63,7 @@ def propose_for(
             )
             continue
         if finding.cause == "index":
-            reshape = find_reshape(robot, samples, index)  # type: ignore[arg-type]
+            reshape = find_reshape(robot, samples, index, MARGIN_M + (trajectory.margin_m or 0.0))  # type: ignore[arg-type]
             if reshape.step is None:
                 proposals.append(Proposal("none", reshape.summary))
                 continue
@@ -62,7 +71,7 @@ def propose_for(
             proposals.append(Proposal("reshape", reshape.summary))
             notes.append(reshape.summary)
         else:
-            slowdown = find_slowdown(robot, trajectory, index, stop_model)
+            slowdown = find_slowdown(robot, trajectory, index, options)
             if slowdown is None:
                 proposals.append(
                     Proposal("none", f"line {finding.line}: no speed reduction down to 2% makes this step safe")
@@ -74,7 +83,6 @@ def propose_for(
     if not changes:
         return proposals, None, notes
     adjusted = _with(trajectory, changes)
-    options = ValidationOptions(stop_model=stop_model)
     for _ in range(MAX_ROUNDS):  # a reshaped step may still brake badly: slow it down too
         check = validate_trajectory(robot, adjusted, options)
         if check.status == "safe":
@@ -83,7 +91,7 @@ def propose_for(
         if not fixable:
             break
         for finding in fixable:
-            slowdown = find_slowdown(robot, adjusted, finding.step_index, stop_model)
+            slowdown = find_slowdown(robot, adjusted, finding.step_index, options)
             if slowdown is not None:
                 changes[finding.step_index] = slowdown.step
                 notes.append(slowdown.summary)
@@ -100,14 +108,37 @@ def _with(trajectory: Trajectory, changes: dict[int, Step]) -> Trajectory:
     return replace(trajectory, steps=steps)
 
 
-def proposal_path(out_dir: Path, source: Path, inputs: set[Path]) -> Path:
-    """``DIR/<stem>.proposed.yaml``, never one of the input files."""
-    candidate = out_dir / f"{source.stem}.proposed.yaml"
+PROPOSAL_MARK = "# Proposed by hexa-check for "  #: the first line of every proposal written
+
+
+def proposal_path(out_dir: Path, source: Path, inputs: set[Path], sources: tuple[str, ...] = ()) -> Path:
+    """``DIR/<stem>.proposed.yaml``: unique per input among ``sources`` (parent folders added
+    where stems clash), never one of the run's inputs, never a file hexa-check did not write."""
+    from hexa_check.input_files import input_at
+    from hexa_check.output_names import stem_for
+
+    stem = stem_for(str(source), sources)
+    candidate = out_dir / f"{stem}.proposed.yaml"
     n = 2
-    while candidate.resolve() in inputs:
-        candidate = out_dir / f"{source.stem}.proposed-{n}.yaml"
+    while candidate.resolve() in inputs or input_at(candidate) is not None or _foreign(candidate):
+        candidate = out_dir / f"{stem}.proposed-{n}.yaml"
         n += 1
     return candidate
+
+
+def _foreign(path: Path) -> bool:
+    """Whether ``path`` exists and is not a proposal hexa-check wrote (so must not be overwritten)."""
+    import stat
+
+    try:
+        if not stat.S_ISREG(os.stat(path).st_mode):  # a FIFO is never opened (it would block)
+            return True
+        with open(path, "rb") as handle:
+            return not handle.read(len(PROPOSAL_MARK)).startswith(PROPOSAL_MARK.encode())
+    except FileNotFoundError:
+        return os.path.lexists(path)  # a dangling link: not ours either
+    except OSError:
+        return True
 
 
 def robot_reference(trajectory: Trajectory, out_dir: Path) -> str:
@@ -123,8 +154,10 @@ def robot_reference(trajectory: Trajectory, out_dir: Path) -> str:
 
 def header(source: str, notes: list[str], status: str, findings: tuple[Finding, ...]) -> str:
     """The comment block on top of a proposed file: what changed and why."""
+    from hexa_check.safe_text import printable
+
     lines = [
-        f"Proposed by hexa-check for {source}.",
+        f"{PROPOSAL_MARK.removeprefix('# ')}{printable(source)}.",
         f"The original has {len(findings)} unsafe segment(s): "
         + "; ".join(f"line {f.line} {f.cause} {f.start_s:.3f}-{f.end_s:.3f} s" for f in findings[:6]),
         "Changes:",

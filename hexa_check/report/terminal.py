@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import math
+import os
 from collections.abc import Sequence
 from typing import Any
 
@@ -143,7 +144,7 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
                 else f"{f.latest_safe_stop_time_s * 1e3:.0f} / {_mm(f.latest_safe_stop_distance_m)}"
             )
             table.add_row(
-                str(f.line),
+                str(f.line) if f.file is None else f"{escape(os.path.basename(f.file))}:{f.line}",
                 f"[red]{f.cause}[/]",
                 f"{f.start_s:.3f}",
                 f"{f.end_s:.3f}",
@@ -155,9 +156,9 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
         console.print(table)
         for n, f in enumerate(result.findings):
             models = f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else ""
+            where = escape(f.file or result.file)
             console.print(
-                f"  {escape(result.file)}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}"
-                + escape(models)
+                f"  {where}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}" + escape(models)
             )
             way_out = result.escapes[n] if n < len(result.escapes) else None
             if way_out is not None and not way_out.needed:  # type: ignore[attr-defined]

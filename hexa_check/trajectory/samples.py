@@ -17,6 +17,7 @@ from typing import NamedTuple
 import numpy as np
 
 from hexa_check.errors import InputError
+from hexa_check.safe_text import token
 from hexa_check.trajectory.angles import check_pose_rows
 from hexa_check.trajectory.model import FloatArray, frozen_array, pose_from_si
 from hexa_check.trajectory.spec import (
@@ -27,16 +28,18 @@ from hexa_check.trajectory.spec import (
     SAME_POSE_TOL_M,
     SAME_POSE_TOL_RAD,
 )
-from hexa_check.units import Units
+from hexa_check.units import Units, bounded_pose
 from hexa_check.yaml_source import LocatedDict, as_number, as_vector, line_of, read_text
 
 
 class Samples(NamedTuple):
-    """Validated samples: ``times_s`` (M,) [s], ``poses`` (M, 6) [m, rad], CSV ``source`` or None."""
+    """Validated samples: ``times_s`` (M,) [s], ``poses`` (M, 6) [m, rad], CSV ``source`` or None,
+    and the line of each sample's pose (in the CSV file, or the trajectory file when inline)."""
 
     times_s: FloatArray
     poses: FloatArray
     source: str | None
+    lines: tuple[int, ...] = ()
 
 
 class _Located(NamedTuple):
@@ -109,7 +112,7 @@ def _read_csv(block: LocatedDict, what: str) -> _Located:
     names = tuple(h.strip() for h in header.split(","))
     if names != CSV_COLUMNS:
         raise InputError(
-            f"header {header!r}: expected {CSV_HEADER!r} (t in s, poses in the trajectory's units)",
+            f"header {token(header)}: expected {CSV_HEADER!r} (t in s, poses in the trajectory's units)",
             csv,
             header_line,
         )
@@ -145,11 +148,11 @@ def _row_problem(row: str) -> str | None:
         return f"expected {len(CSV_COLUMNS)} comma-separated numbers ({CSV_HEADER}), got {len(cells)}"
     for name, cell in zip(CSV_COLUMNS, cells, strict=True):
         try:
-            value = float(cell)
+            value = float(cell) if "_" not in cell else float("x")  # NumPy refuses 1_0, Python reads 10
         except ValueError:
-            return f"{name}: expected a number, got {cell!r}"
+            return f"{name}: expected a number, got {token(cell)}"
         if not math.isfinite(value):
-            return f"{name}: expected a finite number, got {cell!r}"
+            return f"{name}: expected a finite number, got {token(cell)}"
     return None
 
 
@@ -176,7 +179,12 @@ def _validated(located: _Located, what: str, units: Units, current: FloatArray, 
             file,
             located.time_lines[-1],
         )
-    poses = np.array([units.pose_to_si(p) for p in located.poses])
+    poses = np.array(
+        [
+            bounded_pose(units.pose_to_si(p), units, what, file, n)
+            for p, n in zip(located.poses, located.pose_lines, strict=True)
+        ]
+    )
     check_pose_rows(poses, units, f"{what}.poses", file, located.pose_lines)
     gap = np.abs(poses[0] - current)
     if gap[:3].max() > SAME_POSE_TOL_M or gap[3:].max() > SAME_POSE_TOL_RAD:
@@ -187,7 +195,7 @@ def _validated(located: _Located, what: str, units: Units, current: FloatArray, 
             file,
             located.pose_lines[0],
         )
-    return Samples(frozen_array(times), frozen_array(poses), source)
+    return Samples(frozen_array(times), frozen_array(poses), source, tuple(located.pose_lines))
 
 
 def _pose_text(pose: FloatArray, units: Units) -> str:

@@ -12,11 +12,12 @@ from typing import Any
 import numpy as np
 
 from hexa_check.errors import InputError
+from hexa_check.safe_text import token
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.angles import check_pose_angles, check_rotation
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array, frozen_mapping
 from hexa_check.trajectory.samples import parse_samples
-from hexa_check.units import Units
+from hexa_check.units import Units, bounded_pose
 from hexa_check.yaml_source import LocatedDict, as_number, as_vector, check_keys, line_of, require_mapping
 
 
@@ -24,7 +25,7 @@ def text_value(mapping: LocatedDict, key: str, prefix: str = "") -> str:
     """``mapping[key]`` as a string; ``prefix`` (e.g. ``"segments[2]."``) names it in errors."""
     value = mapping[key]
     if not isinstance(value, str):
-        raise InputError(f"{prefix}{key}: expected a text, got {value!r}", mapping.file, line_of(mapping, key))
+        raise InputError(f"{prefix}{key}: expected a text, got {token(value)}", mapping.file, line_of(mapping, key))
     return value
 
 
@@ -51,7 +52,7 @@ def _step(segments: list[Any], index: int, units: Units, current: FloatArray, fi
     what = f"segments[{index}]"
     kinds = ", ".join(spec.SEGMENT_KINDS)
     if not isinstance(item, dict):
-        raise InputError(f"{what}: expected a mapping with one of {kinds}, got {item!r}", file, line)
+        raise InputError(f"{what}: expected a mapping with one of {kinds}, got {token(item)}", file, line)
     item = require_mapping(item, what, file, line)
     for key in item:
         if key in spec.UNSUPPORTED_KINDS:
@@ -83,6 +84,7 @@ def _step(segments: list[Any], index: int, units: Units, current: FloatArray, fi
         poses=samples.poses,
         duration_s=float(samples.times_s[-1]),
         source=samples.source,
+        sample_lines=samples.lines,
     )
 
 
@@ -108,7 +110,15 @@ def _linear(block: LocatedDict, where: str, index: int, line: int, units: Units,
     check_keys(block, where, required=["to"], optional=spec.LINEAR_KEYS)
     k, r = units.length_to_m, units.angle_to_rad
     to_line = line_of(block, "to")
-    target = frozen_array(units.pose_to_si(as_vector(block["to"], 6, f"{where}.to", file, to_line)))
+    target = frozen_array(
+        bounded_pose(
+            units.pose_to_si(as_vector(block["to"], 6, f"{where}.to", file, to_line)),
+            units,
+            f"{where}.to",
+            file,
+            to_line,
+        )
+    )
     check_pose_angles(target, units, f"{where}.to", file, to_line)
     check_rotation(current, target, units, f"{where}.to", file, to_line)
     has = {key: key in block for key in ("speed", "duration", "angular_speed")}
