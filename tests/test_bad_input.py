@@ -18,6 +18,7 @@ tests/test_validate.py::test_bad_file_among_good_ones_exits_2_and_reports_all).
 from __future__ import annotations
 
 import hashlib
+import json
 import importlib.util
 import os
 import re
@@ -571,13 +572,14 @@ def test_one_day_dwell_is_bounded(tmp_path: Path) -> None:
     assert f"{path}:6: " in done.stdout + done.stderr
 
 
-def test_path_stop_model_names_its_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_programme_may_ask_for_path_stops(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """``stop_model: path`` is a stop model like the others now (it was refused before issue 13)."""
     path = tmp_path / "path_model.yaml"
     path.write_text(GOOD_TRAJECTORY + "stop_model: path\n")
-    code = run(["validate", str(path)])
+    code = run(["validate", str(path), "--format", "json"])
     captured = capsys.readouterr()
-    assert code == ExitCode.ERROR
-    _assert_one_located(captured.out + captured.err, path, 7, "stop model 'path'")
+    assert code in (ExitCode.SAFE, ExitCode.FINDINGS), captured.err
+    assert "path" in json.loads(captured.out)["trajectories"][0]["stop_models"]
 
 
 def test_a_yaml_trajectory_over_8_mib_points_to_csv_samples(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -213,7 +213,7 @@ def test_a_programme_cannot_pick_a_weaker_stop_model(tmp_path: Path, capsys: pyt
     code, report = _json(capsys, str(path))
     assert code == ExitCode.FINDINGS
     assert report["status"] == "unsafe"
-    assert report["stop_models"] == ["independent", "phase"]
+    assert report["stop_models"] == ["path", "independent", "phase"]
     braking = [s for s in report["segments"] if s["cause"] == "braking"]
     assert braking and all("independent" in s["stop_models"] for s in braking)
 
@@ -226,13 +226,13 @@ def test_a_config_stop_model_adds_to_the_robot(
     monkeypatch.chdir(tmp_path)
     code, report = _json(capsys, str(path))
     assert code == ExitCode.FINDINGS
-    assert report["policy"]["stop_models"] == ["independent", "phase"]
+    assert report["policy"]["stop_models"] == ["path", "independent", "phase"]
     assert report["policy"]["config_file"] == str(tmp_path / "hexa-check.toml")
     assert report["policy"]["sources"]["stop_models"] == f"{tmp_path / 'hexa-check.toml'}:1"
 
 
 def test_stop_model_option_restricts_with_a_warning_in_every_format(capsys: pytest.CaptureFixture[str]) -> None:
-    warning = "--stop-model phase: only phase stops are checked, not the independent stops"
+    warning = "--stop-model phase: only phase stops are checked, not the path+independent stops"
     code, out, _ = _run(capsys, "validate", str(FAST), "--stop-model", "phase", "--no-escape")
     assert code == ExitCode.SAFE  # the option is explicit, and it shows:
     assert f"warning: {warning}" in out
@@ -383,7 +383,7 @@ def test_the_policy_is_in_every_output(capsys: pytest.CaptureFixture[str]) -> No
     _, out, _ = _run(capsys, "validate", str(SINGULAR), "--no-escape")
     header = next(line for line in out.splitlines() if line.startswith("  policy: "))
     for part in ("robot builtin:hexa (sha256 ", "stop 0.029 m", "release 0.031 m", "margin 0 m", "rate 1000 Hz",
-                 "stops independent", "reaction 1 ms (1 sample)"):  # fmt: skip
+                 "stops path+independent", "reaction 1 ms (1 sample)"):  # fmt: skip
         assert part in header, part
     _, report = _json(capsys, str(SINGULAR))
     assert set(report["policy"]) >= {
@@ -392,7 +392,7 @@ def test_the_policy_is_in_every_output(capsys: pytest.CaptureFixture[str]) -> No
     }  # fmt: skip
     _, out, _ = _run(capsys, "validate", str(SINGULAR), "--no-escape", "--format", "junit")
     props = {p.get("name"): p.get("value") for p in ET.fromstring(out).iter("property")}
-    assert props["robot"] == "builtin:hexa" and props["stop_models"] == "independent" and props["rate_hz"] == "1000"
+    assert props["robot"] == "builtin:hexa" and props["stop_models"] == "path+independent" and props["rate_hz"] == "1000"
     _, out, _ = _run(capsys, "validate", str(SINGULAR), "--no-escape", "--format", "github")
     assert out.splitlines()[0].startswith("::notice file=") and "robot builtin:hexa" in out.splitlines()[0]
 

@@ -677,12 +677,6 @@ RB = {
         "axis 'z' listed twice",
         robot({28: "  release_threshold: 0.031\n  escape: {lock: [z, z]}"}),
     ),
-    "stops_path": (
-        "controller.stops lists path (not available yet)",
-        25,
-        "stop model 'path' is not available yet",
-        robot({25: "controller: {rate_hz: 1000, stops: [path]}"}),
-    ),
     "stops_unknown": (
         "controller.stops lists an unknown model",
         25,
