@@ -17,10 +17,13 @@ from numpy.typing import NDArray
 
 from hexa_check.index.bounds import GENERAL, PROPORTIONAL, pose_constants, pose_period_bounds
 from hexa_check.kinematics import kernels
+from hexa_check.kinematics.inverse import LegLimits
 from hexa_check.sampling import SampledTrajectory
 from hexa_check.timing.envelope import period_lengths
 
 FloatArray = NDArray[np.float64]
+
+CHUNK_PERIODS = 65_536  #: periods bounded at once (bounds the working memory)
 
 
 @dataclass(frozen=True)
@@ -40,11 +43,18 @@ def certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertific
     if n < 2:
         empty = np.empty(0)
         return PathCertificate(empty, empty, empty, np.zeros(n, dtype=np.bool_))
-    base = pose_constants(robot, samples.poses, samples.index, samples.limits)
     length_x, length_rot, straight = period_lengths(samples.pieces, samples.times)
-    first, second = base.subset(slice(0, n - 1)), base.subset(slice(1, n))
     mode = np.where(straight, PROPORTIONAL, GENERAL).astype(np.int8)
-    index_bound, cone, joint = pose_period_bounds(robot, first, second, length_x, length_rot, mode)
+    index_bound, cone, joint = np.empty(n - 1), np.empty(n - 1), np.empty(n - 1)
+    for lo in range(0, n - 1, CHUNK_PERIODS):  # chunks bound the working memory
+        hi = min(lo + CHUNK_PERIODS, n - 1)
+        rows = np.arange(lo, hi + 1)
+        base = pose_constants(robot, samples.poses[rows], samples.index[rows], _limits_rows(samples.limits, rows))
+        first, second = base.subset(slice(0, hi - lo)), base.subset(slice(1, hi - lo + 1))
+        part = slice(lo, hi)
+        index_bound[part], cone[part], joint[part] = pose_period_bounds(
+            robot, first, second, length_x[part], length_rot[part], mode[part]
+        )
     with np.errstate(invalid="ignore"):
         clear = (
             (samples.index_status == kernels.STATUS_OK) & samples.limits.within_limits & (samples.index >= threshold_m)
@@ -55,6 +65,10 @@ def certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertific
     uncertified[:-1] |= weak
     uncertified[1:] |= weak
     return PathCertificate(index_bound, cone, joint, uncertified)
+
+
+def _limits_rows(limits: LegLimits, rows: NDArray[np.intp]) -> LegLimits:
+    return LegLimits(*(getattr(limits, name)[rows] for name in LegLimits.__dataclass_fields__))
 
 
 def certified_margin(path: PathCertificate, stop_bound: FloatArray, threshold_m: float) -> float | None:

@@ -116,7 +116,7 @@ def test_index_page_lists_every_trajectory(shipped: tuple[list[TrajectoryResult]
         assert f'href="{page}"' in html
     assert html.count('class="badge unsafe"') == sum(r.status == "unsafe" for r in results) == 3
     assert "19.87" in html  # fig3_escape's lowest I [mm]
-    assert "4 trajectories: 1 safe, 3 unsafe (3 findings), 0 errors" in html
+    assert "4 trajectories: 1 safe, 3 unsafe (4 findings), 0 errors" in html  # braking_fast_approach: + uncertified
 
 
 def test_page_shows_findings_escapes_and_proposals(shipped: tuple[list[TrajectoryResult], Path]) -> None:
@@ -127,7 +127,7 @@ def test_page_shows_findings_escapes_and_proposals(shipped: tuple[list[Trajector
     assert f"trajectories/fig3_escape.yaml:{finding.line}</code>" in html
     assert f'data-t0="{finding.start_s}" data-t1="{finding.end_s}"' in html
     assert "proposal (reshape)" in html and "fig3_escape.proposed.yaml" in html
-    assert "escape in 0.60 s" in html
+    assert "escape in 0.59 s" in html  # from the latest proven safe trip
     data = embedded(html)
     assert data["spans"] == [[finding.start_s, finding.end_s, "index", finding.line]]
     assert data["thresholds"] == {"stop": pytest.approx(29.0), "release": pytest.approx(31.0)}
@@ -305,7 +305,8 @@ def test_report_pages_in_chromium(shipped: tuple[list[TrajectoryResult], Path], 
     index.page.close()
     for result, name in zip(results, page_names(results), strict=True):
         seen = visit(browser, folder / name)
-        expected = {"index": 1, "joints": 1, "path3d": 1, "map": 2, "escape": 3 * len(result.findings)}
+        drawn = [e for e in result.escapes if e is not None and e.times.size and e.needed]  # type: ignore[attr-defined]
+        expected = {"index": 1, "joints": 1, "path3d": 1, "map": 2, "escape": 3 * len(drawn)}
         plots = seen.plots()
         assert {k: len(v) for k, v in plots.items() if v} == {k: v for k, v in expected.items() if v}, name
         assert all(points > 0 for counts in plots.values() for points in counts)

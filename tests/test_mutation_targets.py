@@ -379,13 +379,14 @@ def test_findings_timing_note_looks_at_its_own_step_only(base) -> None:  # type:
 
 def test_findings_cause_order_and_legend() -> None:
     """The precedence and the legend users read in every report (a contract, not an implementation detail)."""
-    assert CAUSES == ("unreachable", "joint_limit", "index", "limits", "braking", "torque")
+    assert CAUSES == ("unreachable", "joint_limit", "index", "limits", "braking", "uncertified", "torque")
     assert CAUSE_TEXT == {
         "unreachable": "pose not reachable (or a leg singularity)",
         "joint_limit": "joint outside its limits",
         "index": "index below the stop threshold on the path",
         "limits": "joint velocity or acceleration beyond the motion limits",
         "braking": "a stop started here would not end clear",
+        "uncertified": "clear at the samples, but not proven clear between them",
         "torque": "actuator torque beyond the motor limit",
     }
 

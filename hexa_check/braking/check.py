@@ -42,6 +42,7 @@ FOLLOW_ROWS = 2_048  #: stops followed cycle by cycle at once
 WINDOW_BOX_RAD = 1e-3  #: joint travel per window the screen's proof starts from [rad]
 WINDOW_REFINE = 4  #: a failed proof is retried with this many times more windows
 WINDOW_MAX = 64  #: windows per stop at most; a stop not proven then is followed
+WINDOW_ROWS = 65_536  #: window boundaries proven at once (bounds the working memory)
 
 STOP_CLEAR = 0
 STOP_INDEX = 1  #: the index falls below the stop threshold during the stop
@@ -241,11 +242,13 @@ def _window_proof(
     todo = np.isfinite(duration)
     while todo.any():
         for k in np.unique(windows[todo]):
-            group = np.flatnonzero(todo & (windows == k))
-            b, c = _windows_bound(samples, picked[group], duration[group], int(k))
-            better = b > bound[group]
-            bound[group] = np.where(better, b, bound[group])
-            cones[group] |= c
+            members = np.flatnonzero(todo & (windows == k))
+            step = max(1, WINDOW_ROWS // (int(k) + 1))  # bounds the working memory
+            for first in range(0, members.size, step):
+                group = members[first : first + step]
+                b, c = _windows_bound(samples, picked[group], duration[group], int(k))
+                bound[group] = np.maximum(b, bound[group])
+                cones[group] |= c
         done = (bound >= threshold) & cones
         todo = todo & ~done & (windows < WINDOW_MAX)
         windows = np.minimum(windows * WINDOW_REFINE, WINDOW_MAX)
