@@ -125,7 +125,11 @@ def _finding(
     stop_worst = start + int(np.nanargmin(stop)) if stop_finite.any() else None
     steps = samples.step_of_sample[window]
     step_lines = [samples.trajectory.steps[s].line for s in np.unique(steps)]
-    step_index = responsible_step(samples, worst) if cause == "index" else int(samples.step_of_sample[start])
+    step_index = (
+        responsible_step(samples, worst if cause == "index" else start)
+        if cause in ("index", "uncertified")
+        else int(samples.step_of_sample[start])
+    )
     trip = start - 1 if start > 0 else None
     index_min = float(samples.index[worst]) if finite.any() else None
     message = _message(cause, samples, braking, start, worst, stop_worst, trip, threshold_m)

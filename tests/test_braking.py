@@ -253,7 +253,7 @@ def test_screen_equals_exhaustive_on_shipped(path: Path) -> None:
     expected = {
         "pick_place_safe": [],
         "singular_crossing": ["index"],
-        "braking_fast_approach": ["braking", "uncertified"],  # stops 0.9 mm above the threshold, unproven
+        "braking_fast_approach": ["braking"],
         "fig3_escape": ["index"],
     }
     assert [f.cause for f in screened.findings] == expected[path.stem]

@@ -277,3 +277,25 @@ def test_certified_margin_is_not_absurdly_loose_on_pick_place() -> None:
     result = validate_file(str(ROOT / "trajectories" / "pick_place_safe.yaml"), ValidationOptions(escapes=False))
     assert result.status == "safe" and result.certified is True
     assert 0 < result.certified_margin_m <= proven_margin + 1e-12
+
+
+def test_stop_windows_match_ruckig() -> None:
+    """Window boundaries and per-window joint excursions of the closed-form stop against Ruckig's
+    own trajectory (dense inside each window), from random states (brake pre-phase included)."""
+    from hexa_check.braking.ruckig_stop import evaluate_profiles
+    from hexa_check.braking.windows import boundary_times, stop_windows
+
+    robot = load_robot("hexa")
+    lim = robot.braking_limits
+    rng = np.random.default_rng(7)
+    v, a = rng.uniform(-1.5, 1.5, (60, 6)), rng.uniform(-150, 150, (60, 6))
+    stopper = RuckigStopper(lim)
+    durations = np.array([stopper.calculate(np.zeros(6), v[k], a[k]).duration for k in range(60)])
+    position, low, high = stop_windows(v, a, lim.acceleration, lim.jerk, durations, 5)
+    bounds = boundary_times(durations, 5)
+    for k in range(60):
+        traj = stopper.calculate(np.zeros(6), v[k], a[k])
+        np.testing.assert_allclose(evaluate_profiles(traj, bounds[k]), position[k], atol=1e-12)
+        for w in range(5):
+            dense = evaluate_profiles(traj, np.linspace(bounds[k, w], bounds[k, w + 1], 400))
+            assert (low[k, w] <= dense.min(axis=0) + 1e-12).all() and (dense.max(axis=0) <= high[k, w] + 1e-12).all()

@@ -122,7 +122,7 @@ def test_proposal_kinds_in_json(proposals) -> None:  # type: ignore[no-untyped-d
     _, _, report, _, _ = proposals
     kinds = {Path(t["file"]).name: [s["proposal"]["kind"] for s in t["segments"]] for t in report["trajectories"]}
     assert kinds == {
-        "braking_fast_approach.yaml": ["slowdown", "slowdown"],  # the braking and the uncertified finding
+        "braking_fast_approach.yaml": ["slowdown"],
         "fig3_escape.yaml": ["reshape"],
         "pick_place_safe.yaml": [],
         "singular_crossing.yaml": ["reshape"],

@@ -116,7 +116,7 @@ def test_index_page_lists_every_trajectory(shipped: tuple[list[TrajectoryResult]
         assert f'href="{page}"' in html
     assert html.count('class="badge unsafe"') == sum(r.status == "unsafe" for r in results) == 3
     assert "19.87" in html  # fig3_escape's lowest I [mm]
-    assert "4 trajectories: 1 safe, 3 unsafe (4 findings), 0 errors" in html  # braking_fast_approach: + uncertified
+    assert "4 trajectories: 1 safe, 3 unsafe (3 findings), 0 errors" in html
 
 
 def test_page_shows_findings_escapes_and_proposals(shipped: tuple[list[TrajectoryResult], Path]) -> None:

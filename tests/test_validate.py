@@ -95,10 +95,9 @@ def test_fast_approach_is_a_braking_finding_and_slow_is_safe(tmp_path: Path) -> 
     fast = SHIPPED / "braking_fast_approach.yaml"
     result = validate_file(str(fast))
     assert result.status == "unsafe"
-    assert [f.cause for f in result.findings] == ["braking", "uncertified"]
+    assert {f.cause for f in result.findings} == {"braking"}
     assert result.index_min >= STOP_M
-    assert "between cycles it is proven only above" in result.findings[1].message
-    for finding in result.findings[:1]:
+    for finding in result.findings:
         assert finding.index_min >= STOP_M
         assert finding.stop_index_min < STOP_M
         assert finding.line == 12  # the 300 mm/s approach
@@ -110,7 +109,11 @@ def test_fast_approach_is_a_braking_finding_and_slow_is_safe(tmp_path: Path) -> 
     # at 100 mm/s no stop reaches the threshold, but the stops pass 0.2-0.9 mm above it: clear at
     # every 1 kHz cycle, not proven clear between cycles
     assert run(["validate", str(slow)]) == ExitCode.FINDINGS
-    assert {f.cause for f in validate_file(str(slow)).findings} == {"uncertified"}
+    slow_findings = validate_file(str(slow)).findings
+    assert {f.cause for f in slow_findings} == {"uncertified"}
+    assert "clears the stop threshold 0.029 m at every cycle, but between cycles it is proven only above I = 0.02" in (
+        slow_findings[0].message
+    )
 
 
 # --- fast vs slow through the same region: the closed-form stop on the z axis --------------------
@@ -287,8 +290,7 @@ def test_json_keys_for_several_files_and_a_glob(
             assert segment["start_s"] <= segment["end_s"] <= trajectory["duration_s"]
     tilt, braking = report["trajectories"][2], report["trajectories"][3]
     assert [(s["cause"], s["line"]) for s in tilt["segments"]] == [("index", FIRST_SEGMENT_LINE)]
-    # line 14 passes 0.9 mm above the threshold: its stops clear at every cycle, unproven between them
-    assert [(s["cause"], s["line"]) for s in braking["segments"]] == [("braking", 12), ("uncertified", 14)]
+    assert [(s["cause"], s["line"]) for s in braking["segments"]] == [("braking", 12)]
     clear = report["trajectories"][1]
     assert braking["certified"] is False and clear["certified"] is True and clear["certified_margin_m"] > 0
     assert braking["segments"][0]["latest_safe_trip_s"] < braking["segments"][0]["start_s"]
@@ -328,7 +330,7 @@ def test_output_file_and_summary_on_stderr(
     captured = capsys.readouterr()
     assert code == ExitCode.FINDINGS
     assert captured.out == ""
-    assert captured.err == "3 trajectories: 1 safe, 2 unsafe (3 findings), 0 errors\n"
+    assert captured.err == "3 trajectories: 1 safe, 2 unsafe (2 findings), 0 errors\n"
     report = json.loads(out.read_text(encoding="utf-8"))
     assert [t["status"] for t in report["trajectories"]] == ["safe", "unsafe", "unsafe"]
 

@@ -52,9 +52,12 @@ def _phases(v0, a0, a_max, j_max):  # type: ignore[no-untyped-def]
 def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_low, out_high):  # type: ignore[no-untyped-def]
     """Per sample n and axis i: displacement at the ``windows`` + 1 boundaries of [0, duration[n]]
     (out_position (N, K+1, 6)) and the lowest / highest displacement within each window
-    (out_low, out_high (N, K, 6)) [rad]."""
+    (out_low, out_high (N, K, 6)) [rad].
+
+    Boundaries at T (1 - sqrt(1 - w / K)): equal travel for a linear fall of speed, so the
+    early (fast) windows are short and the late ones long.
+    """
     for n in range(v0.shape[0]):
-        width = duration[n] / windows
         for i in range(v0.shape[1]):
             jb, tb, j1, t1, j2, t2, j3, t3, a_after = _phases(v0[n, i], a0[n, i], a_max[i], j_max[i])
             jerks = (jb, j1, j2, j3)
@@ -64,7 +67,9 @@ def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_lo
             out_position[n, 0, i] = 0.0
             for w in range(windows):
                 low, high = x, x
-                left = width
+                begin = duration[n] * (1.0 - math.sqrt(1.0 - w / windows))
+                end = duration[n] if w == windows - 1 else duration[n] * (1.0 - math.sqrt(1.0 - (w + 1) / windows))
+                left = end - begin
                 while left > 0.0 and phase < 4:
                     if phase == 1 and used == 0.0 and tb > 0.0:
                         a = a_after if abs(a) > a_max[i] else a  # the pre-phase ends exactly at the limit
@@ -79,6 +84,13 @@ def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_lo
                 out_position[n, w + 1, i] = x
                 out_low[n, w, i] = low
                 out_high[n, w, i] = high
+
+
+def boundary_times(duration: FloatArray, windows: int) -> FloatArray:
+    """The window boundaries (N, K+1) [s] that ``windows_kernel`` uses."""
+    fraction = 1.0 - np.sqrt(1.0 - np.arange(windows + 1) / windows)
+    fraction[-1] = 1.0
+    return np.asarray(duration[:, None] * fraction[None, :])
 
 
 def stop_windows(

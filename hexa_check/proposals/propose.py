@@ -79,7 +79,7 @@ def propose_for(
         check = validate_trajectory(robot, adjusted, options)
         if check.status == "safe":
             break
-        fixable = [f for f in check.findings if f.cause in ("braking", "limits") and f.step_index in changes]
+        fixable = [f for f in check.findings if f.cause in ("braking", "limits", "uncertified") and f.step_index in changes]
         if not fixable:
             break
         for finding in fixable:
