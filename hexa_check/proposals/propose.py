@@ -79,7 +79,8 @@ def propose_for(
         check = validate_trajectory(robot, adjusted, options)
         if check.status == "safe":
             break
-        fixable = [f for f in check.findings if f.cause in ("braking", "limits", "uncertified") and f.step_index in changes]
+        slower = ("braking", "limits", "uncertified")  # what a slower step can fix
+        fixable = [f for f in check.findings if f.cause in slower and f.step_index in changes]
         if not fixable:
             break
         for finding in fixable:
