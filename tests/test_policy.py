@@ -234,10 +234,15 @@ def test_a_config_stop_model_adds_to_the_robot(
 def test_stop_model_option_restricts_with_a_warning_in_every_format(capsys: pytest.CaptureFixture[str]) -> None:
     warning = "--stop-model phase: only phase stops are checked, not the independent stops"
     code, out, _ = _run(capsys, "validate", str(FAST), "--stop-model", "phase", "--no-escape")
-    assert code == ExitCode.SAFE  # the option is explicit, and it shows:
-    assert f"warning: {warning}" in out
+    assert f"warning: {warning}" in out  # the option is explicit, and it shows
     code, report = _json(capsys, str(FAST), "--stop-model", "phase")
     assert any(w.startswith(warning) for w in report["policy"]["warnings"])
+    # the independent stops' braking finding is gone: phase stops end above the threshold (their
+    # 0.9 mm are not proven between cycles, so what remains is uncertified, never braking)
+    causes = {s["cause"] for s in report["segments"]}
+    assert "braking" not in causes and report["stop_models"] == ["phase"]
+    _, default = _json(capsys, str(FAST))
+    assert "braking" in {s["cause"] for s in default["segments"]}
     _, out, _ = _run(capsys, "validate", str(FAST), "--stop-model", "phase", "--no-escape", "--format", "junit")
     props = {p.get("name"): p.get("value") for p in ET.fromstring(out).iter("property")}
     assert props["warning"].startswith(warning)
