@@ -1,7 +1,9 @@
 """End-to-end validation of a 10-minute programme at 1 kHz (600k samples), from a cold start.
 
-Prints wall time and peak RSS of ``hexa-check validate`` run as a fresh process, and the cost
-of braking-aware validation relative to sampling the index alone (measured in-process).
+Prints wall time and peak RSS of ``hexa-check validate`` run as a fresh process (the built-in
+hexa declares both stop models, path and independent, and the cold run checks both), the cost
+of braking-aware validation relative to sampling the index alone, and the path model's own
+cost (measured in-process).
 """
 
 from __future__ import annotations
@@ -67,7 +69,7 @@ def main() -> None:
         trajectory = load_trajectory(path)
         from hexa_check.certification import certify_path
 
-        sampling, braking_s, unsound_s = [], [], []
+        sampling, braking_s, unsound_s, path_s = [], [], [], []
         for _ in range(3):
             t0 = time.perf_counter()
             samples = sample_trajectory(robot, trajectory)
@@ -77,10 +79,13 @@ def main() -> None:
             t2 = time.perf_counter()
             check_braking(samples, _certify=False)  # 0.1.0's screen: no proof (internal switch)
             t3 = time.perf_counter()
+            path_stops = check_braking(samples, "path")  # the second declared model of hexa
+            t4 = time.perf_counter()
             sampling.append(t1 - t0)
             braking_s.append(t2 - t1)
             unsound_s.append(t3 - t2)
-    sample_s, brake_s, unsound = min(sampling), min(braking_s), min(unsound_s)
+            path_s.append(t4 - t3)
+    sample_s, brake_s, unsound, path_model = min(sampling), min(braking_s), min(unsound_s), min(path_s)
     walls.sort()
     print("hexa-check validate benchmark: 10-minute programme at 1 kHz")
     print(
@@ -105,6 +110,12 @@ def main() -> None:
         f"certified {report.get('certified')}"
     )
     print(f"  braking overhead   {(sample_s + brake_s) / sample_s:6.2f}x sampling alone   target <= 3x")
+    path_followed = int((path_stops.evaluated & (path_stops.duration_s > 0)).sum())
+    print(
+        f"  path stop model    {path_model:6.2f} s (warm, best of 3), {path_followed} stops followed; "
+        f"both models {(sample_s + brake_s + path_model) / (sample_s + brake_s):.2f}x independent alone "
+        f"(the cold run checks both: robot {report.get('stop_models')})"
+    )
 
 
 if __name__ == "__main__":

@@ -18,8 +18,8 @@ tests/test_validate.py::test_bad_file_among_good_ones_exits_2_and_reports_all).
 from __future__ import annotations
 
 import hashlib
-import json
 import importlib.util
+import json
 import os
 import re
 import stat

@@ -101,6 +101,9 @@ def test_a_braking_finding_caused_by_a_joint_limit_names_the_joint(
     """Brakes weaker than the drives (600 deg/s^2): a fast move that ends 1 deg inside leg 5's range
     stops beyond it. 0.1.0 said "a stop ... reaches I = 0.06 m", an index that is fine."""
     hexa_doc["actuators"]["braking"] = {"velocity": 180, "acceleration": 600, "jerk": 20000}
+    # the per-axis stop only: brakes below the motion acceleration leave no path stop at the move's
+    # start (the path model refuses it: fail closed), a finding of its own
+    hexa_doc["controller"]["stops"] = ["independent"]
     robot = write_robot(tmp_path, hexa_doc, "soft_brakes.yaml")
     path = _write(
         tmp_path,

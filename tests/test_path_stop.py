@@ -121,12 +121,15 @@ def test_every_joint_keeps_its_braking_limits_at_every_cycle(robot, file: Path) 
 
 
 def test_a_stop_past_a_steps_end_goes_on_along_the_next_step(robot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    body = "  - linear: {to: [60, 0, 420, 0, 0, 0], speed: 200, blend: 20}\n  - linear: {to: [60, 60, 420, 0, 0, 0], speed: 200}\n"
+    body = (
+        "  - linear: {to: [60, 0, 420, 0, 0, 0], speed: 200, blend: 20}\n"
+        "  - linear: {to: [60, 60, 420, 0, 0, 0], speed: 200}\n"
+    )
     samples = _sampled(robot, tmp_path, body)
     handover = samples.pieces[1].start_s
     k = int(np.searchsorted(samples.times, handover)) - 3  # in the first step, just before its end
     assert samples.step_of_sample[k] == 0
-    _, _, duration, advance, _ = path_stops(samples)
+    _, _, _duration, advance, _ = path_stops(samples)
     assert samples.times[k] + advance[k] > handover + 0.01  # runs well into the next step
     _, poses, _, _ = _dense_stop(samples, k, samples.period_s)
     assert poses[-1, 1] > 1e-3  # moved along +y: the second move
@@ -154,7 +157,7 @@ def test_followed_stops_agree_with_a_dense_10khz_evaluation(robot, file: Path) -
     result = check_braking(samples, "path", exhaustive=True)
     moving = np.flatnonzero(result.duration_s > 0)
     for k in moving[:: max(1, moving.size // 60)]:
-        t, poses, _, duration = _dense_stop(samples, int(k))
+        _t, poses, _, duration = _dense_stop(samples, int(k))
         assert duration == pytest.approx(result.duration_s[k], abs=1e-15)
         dense, _ = index_with_status(robot, poses)
         assert result.index_min[k] >= dense.min() - 1e-12

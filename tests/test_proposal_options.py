@@ -37,7 +37,8 @@ def test_every_proposal_validation_uses_the_runs_options(tmp_path: Path, monkeyp
     for n, (used, margin) in enumerate(seen):
         assert used is not None
         assert (used.rate_hz, used.exhaustive) == (1250.0, True)
-        assert used.stop_model == (None if n == 0 else "independent")  # the run's own call, then the proposal's
+        # the run's own call, then the proposal's: every declared model
+        assert used.stop_model == (None if n == 0 else "path+independent")
         assert margin == pytest.approx(0.0005)
 
 

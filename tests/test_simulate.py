@@ -103,7 +103,9 @@ def _write_log(path: Path, times: np.ndarray, joints: np.ndarray, unit: str = "d
 
 @pytest.mark.parametrize("name", ["fig3_escape", "braking_fast_approach", "singular_crossing", "pick_place_safe"])
 def test_replaying_a_joint_log_reproduces_validate(tmp_path, name: str) -> None:  # type: ignore[no-untyped-def]
-    validated = validate_file(str(ROOT / "trajectories" / f"{name}.yaml"), ValidationOptions(escapes=False))
+    # replay checks the per-axis stop (a log has no programmed path to brake along): compare alike
+    options = ValidationOptions(escapes=False, stop_model="independent")
+    validated = validate_file(str(ROOT / "trajectories" / f"{name}.yaml"), options)
     samples = validated.sampled
     log = tmp_path / f"{name}.csv"
     _write_log(log, samples.times, samples.joints)

@@ -21,11 +21,18 @@ def stop_excess(samples: SampledTrajectory, model: str, sample: int) -> tuple[Li
     """The worst joint-limit excursion of the stop from ``sample`` and its time into the stop [s];
     None when the stop stays within every limit (or cannot be computed)."""
     robot = samples.robot
-    stopper = RuckigStopper(robot.braking_limits, model)
     try:
-        path = stopper.stop(
-            samples.joints[sample], samples.joint_velocity[sample], samples.joint_acceleration[sample], samples.period_s
-        )
+        if model == "path":  # along the programmed path (hexa_check.braking.path_stop)
+            from hexa_check.braking.path_stop import path_stop_at
+
+            path = path_stop_at(samples, sample, samples.period_s)
+        else:
+            path = RuckigStopper(robot.braking_limits, model).stop(
+                samples.joints[sample],
+                samples.joint_velocity[sample],
+                samples.joint_acceleration[sample],
+                samples.period_s,
+            )
     except SolverError:
         return None
     restart = np.zeros(path.times.size, dtype=np.bool_)

@@ -77,7 +77,7 @@ def _stop_profile(a, b):  # type: ignore[no-untyped-def]
 @njit(cache=True, fastmath=_FAST)
 def _advance(t, a, b):  # type: ignore[no-untyped-def]
     """Path advance x(t), sigma(t), alpha(t) of the stop at time t (clamped to its end)."""
-    t1, t2, t3, peak = _stop_profile(a, b)
+    t1, t2, t3, _peak = _stop_profile(a, b)
     x, v, acc = 0.0, 1.0, 0.0
     left = t
     for j, d in ((-b, t1), (0.0, t2), (b, t3)):
@@ -307,7 +307,7 @@ def path_stop_at(samples: SampledTrajectory, k: int, period_s: float) -> StopPat
     if not np.isfinite(duration[k]):
         raise SolverError(f"no path stop within the braking limits from t = {samples.times[k]:.6g} s")
     t = stop_times(float(duration[k]), period_s)
-    x, sigma, _ = stop_advance(t, np.full(t.size, a[k]), np.full(t.size, b[k]), np.full(t.size, advance[k]))
+    x, _sigma, _ = stop_advance(t, np.full(t.size, a[k]), np.full(t.size, b[k]), np.full(t.size, advance[k]))
     tau = samples.times[k] + x
     poses = programme_poses(samples, tau)
     joints = leg_limits(samples.robot, poses).joints
