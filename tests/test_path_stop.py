@@ -163,3 +163,34 @@ def test_followed_stops_agree_with_a_dense_10khz_evaluation(robot, file: Path) -
         assert result.index_min[k] >= dense.min() - 1e-12
         assert result.index_min[k] - dense.min() <= 2e-4
         assert result.index_bound[k] <= dense.min() + 1e-12
+
+
+def _random_programme(seed: int) -> str:
+    """Three linear moves (one blended) around the home pose, 100-300 mm/s, tilts up to 12 deg."""
+    rng = np.random.default_rng(seed)
+    lines = []
+    for n in range(3):
+        xyz = rng.uniform([-40, -40, 380], [40, 40, 480])
+        rpy = rng.uniform(-12, 12, 3)
+        blend = ", blend: 8" if n == 0 else ""
+        target = ", ".join(f"{v:.1f}" for v in (*xyz, *rpy))
+        lines.append(f"  - linear: {{to: [{target}], speed: {rng.uniform(100, 300):.0f}{blend}}}\n")
+    return "".join(lines)
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3, 4, 5])
+def test_random_programmes_agree_with_a_dense_10khz_evaluation(robot, tmp_path: Path, seed: int) -> None:  # type: ignore[no-untyped-def]
+    samples = _sampled(robot, tmp_path, _random_programme(seed))
+    result = check_braking(samples, "path", exhaustive=True)
+    lim = robot.braking_limits
+    axis, _, _, _ = independent_stops(samples.joint_velocity, samples.joint_acceleration, lim.acceleration, lim.jerk)
+    assert (result.duration_s >= axis.max(axis=1) - 1e-9).all()
+    moving = np.flatnonzero(result.duration_s > 0)
+    for k in moving[:: max(1, moving.size // 30)]:
+        _, poses, q, _ = _dense_stop(samples, int(k))
+        dense, _ = index_with_status(robot, poses)
+        assert -1e-12 <= result.index_min[k] - dense.min() <= 2e-4
+        assert result.index_bound[k] <= dense.min() + 1e-12
+        if q.shape[0] >= 5:
+            acc = np.diff(q, 2, axis=0) / 1e-8
+            assert (np.abs(acc) <= lim.acceleration * (1 + 1e-3)).all()
