@@ -110,7 +110,7 @@ def _findings(result: TrajectoryResult) -> str:
             mm(f.stop_index_min, 2),
             seconds(f.latest_safe_trip_s),
             stop,
-            escape(f.message),
+            escape(f.message + (f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else "")),
         ]
         row = "".join(f"<td>{c}</td>" for c in cells)
         rows.append(f'<tr data-t0="{f.start_s}" data-t1="{f.end_s}" id="finding-{n + 1}">{row}</tr>')
