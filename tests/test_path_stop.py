@@ -194,3 +194,19 @@ def test_random_programmes_agree_with_a_dense_10khz_evaluation(robot, tmp_path: 
         if q.shape[0] >= 5:
             acc = np.diff(q, 2, axis=0) / 1e-8
             assert (np.abs(acc) <= lim.acceleration * (1 + 1e-3)).all()
+
+
+def test_simulate_brakes_along_the_path_when_the_supervisor_trips(robot) -> None:  # type: ignore[no-untyped-def]
+    """The built-in hexa's supervisor commands its first declared stop, ``path``: every logged
+    pose of the stop lies on the programmed path (against the path at 1 us steps)."""
+    from hexa_check.simulation import simulate_file
+
+    result = simulate_file(str(ROOT / "trajectories" / "fig3_escape.yaml"))
+    assert result.stop_model == "path"
+    log, samples = result.log, result.sampled
+    stop = log["state"] == 1
+    assert stop.sum() > 3
+    trip = float(log["t"][stop][0])
+    dense = programme_poses(samples, np.arange(trip - 2e-3, trip + 0.2, 1e-6))
+    for pose in log["pose"][stop]:
+        assert np.linalg.norm(dense[:, :3] - pose[:3], axis=1).min() <= 1e-6
