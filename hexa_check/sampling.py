@@ -20,6 +20,7 @@ from hexa_check.kinematics.kernels import joint_derivatives_kernel
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
 from hexa_check.timing.blend import BlendedPath, blend_pieces
+from hexa_check.timing.joint import JointPath, end_pose_of, joint_move
 from hexa_check.timing.linear import MoveTiming, time_linear_move
 from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
 from hexa_check.timing.profile import PathProfile
@@ -48,8 +49,8 @@ class Piece:
     step: Step
     start_s: float
     duration_s: float
-    path: LinearPath | SplinePath | HoldPath | BlendedPath  #: a blended move's window of its chain
-    profile: PathProfile | None  #: the path profile of a linear move (rest to rest)
+    path: LinearPath | SplinePath | HoldPath | BlendedPath | JointPath  #: a blended move's window of its chain
+    profile: PathProfile | None  #: the path profile of a linear or joint move (rest to rest)
 
 
 @dataclass(frozen=True)
@@ -114,6 +115,16 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
         elif step.kind == "dwell":
             assert step.duration_s is not None
             pieces.append(Piece(step, t, step.duration_s, HoldPath(pose), None))
+        elif step.kind in ("joint", "ptp"):
+            joint_path, timing = joint_move(robot, pose, step, trajectory.file, trajectory.units.angle)
+            notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
+            pieces.append(Piece(step, t, timing.profile.duration_s, joint_path, timing.profile))
+            t += timing.profile.duration_s
+            # the end pose by this robot's DK (the loader used the file's robot); lost on the way: the
+            # samples after the loss are unreachable findings, and the next step starts at the file's pose
+            reached = end_pose_of(robot, joint_path.q_start, joint_path.q_end, pose) if step.kind == "joint" else None
+            pose = reached if reached is not None else np.asarray(step.end_pose(pose), dtype=float)
+            continue
         else:
             assert step.times_s is not None and step.poses is not None
             spline = SplinePath.through(step.times_s - step.times_s[0], step.poses)
@@ -210,4 +221,8 @@ def _path_parameter(piece: Piece, local_t: FloatArray) -> tuple[FloatArray, Floa
         u, u_dot, u_ddot = piece.profile.evaluate(local_t)
         scale = max(piece.path.length_m, piece.path.angle_rad, 1e-9)
         return u, u_dot, u_ddot, np.full(n, min(POSE_STEP / scale, 1e-3))
+    if isinstance(piece.path, JointPath):
+        assert piece.profile is not None  # every joint piece is timed
+        u, u_dot, u_ddot = piece.profile.evaluate(local_t)
+        return u, u_dot, u_ddot, np.full(n, min(POSE_STEP / max(piece.path.travel_rad, 1e-9), 1e-3))
     return local_t, np.ones(n), np.zeros(n), np.full(n, TIME_STEP_S)

@@ -46,6 +46,15 @@ def scaled_step(step: Step, factor: float) -> Step:
             speed_mps=None if step.speed_mps is None else step.speed_mps * factor,
             angular_speed_rps=None if step.angular_speed_rps is None else step.angular_speed_rps * factor,
         )
+    if step.kind in ("joint", "ptp"):
+        if step.speed_fraction is None and step.angular_speed_rps is None:
+            return replace(step, duration_s=(step.duration_s or 0.0) / factor)
+        fraction = 1.0 if step.speed_fraction is None else step.speed_fraction
+        return replace(
+            step,
+            speed_fraction=fraction * factor,
+            angular_speed_rps=None if step.angular_speed_rps is None else step.angular_speed_rps * factor,
+        )
     if step.kind == "samples" and step.times_s is not None:
         times = step.times_s / factor
         times.setflags(write=False)
@@ -67,7 +76,7 @@ def find_slowdown(robot: Robot, trajectory: Trajectory, index: int, stop_model: 
     from hexa_check.validation import ValidationOptions, validate_trajectory
 
     step = trajectory.steps[index]
-    if step.kind not in ("linear", "samples"):
+    if step.kind not in ("linear", "samples", "joint", "ptp"):
         return None
     start = step_start_pose(trajectory, index)
     options = ValidationOptions(stop_model=stop_model)
@@ -97,6 +106,9 @@ def _speed_text(old: Step, new: Step, trajectory: Trajectory) -> str:
         return (
             f"speed {old.speed_mps / units.length_to_m:.4g} -> {new.speed_mps / units.length_to_m:.4g} {units.length}/s"
         )
+    if old.kind in ("joint", "ptp") and new.speed_fraction is not None:
+        before = 1.0 if old.speed_fraction is None else old.speed_fraction
+        return f"speed {before:.4g} -> {new.speed_fraction:.4g} (fraction of the motion limits)"
     if old.angular_speed_rps is not None and new.angular_speed_rps is not None:
         k = units.angle_to_rad
         return f"angular speed {old.angular_speed_rps / k:.4g} -> {new.angular_speed_rps / k:.4g} {units.angle}/s"

@@ -63,7 +63,7 @@ def parse_trajectory(doc: Any, file: str) -> Trajectory:
     start_line = line_of(doc, "start") or doc.line
     start = frozen_array(units.pose_to_si(as_vector(doc["start"], 6, "start", file, start_line)))
     check_pose_angles(start, units, "start", file, start_line)
-    steps = parse_steps(doc, units, start, file)
+    steps = parse_steps(doc, units, start, file, robot_path)
     _check_unit_hints(units, start, steps, file, start_line)
     k = units.length_to_m
     margin = None

@@ -40,7 +40,7 @@ def frozen_mapping(values: Mapping[str, Any] | None = None) -> Mapping[str, Any]
 class Step:
     """One segment of the trajectory file, in SI units.
 
-    ``kind`` is ``"linear"``, ``"dwell"`` or ``"samples"``:
+    ``kind`` is ``"linear"``, ``"dwell"``, ``"samples"``, ``"joint"`` or ``"ptp"``:
 
     - linear: ``target`` [m, rad] shape (6,), and ``duration_s`` [s] or ``speed_mps`` [m/s]
       and/or ``angular_speed_rps`` [rad/s] (with both speeds the move takes the longer time);
@@ -50,6 +50,11 @@ class Step:
     - samples: ``times_s`` shape (M,) [s] from the segment start, strictly increasing, and
       ``poses`` shape (M, 6) [m, rad]; ``duration_s`` is ``times_s[-1]``; ``source`` is the
       resolved CSV path when the samples came from a file.
+    - joint: ``joints`` [rad] shape (6,), the target joint angles; ``target`` the pose they give
+      (direct kinematics with the file's robot, so that the next step knows where it starts);
+      ``speed_fraction`` (0, 1] and/or ``angular_speed_rps`` (joint speed cap), or ``duration_s``.
+    - ptp: ``target`` [m, rad], reached by a joint move (its joints by inverse kinematics), timed
+      as a joint step. See ``hexa_check/timing/joint.py``.
 
     Compare steps with numpy (``eq=False``: ``==`` is identity, arrays have no truth value).
     """
@@ -67,6 +72,8 @@ class Step:
     free: Mapping[str, float] = field(default_factory=frozen_mapping)  #: axis -> tolerance [m] or [rad]
     blend_m: float | None = None  #: [m]
     source: str | None = None  #: resolved samples CSV path, if any
+    joints: FloatArray | None = None  #: joint step target [rad], shape (6,)
+    speed_fraction: float | None = None  #: joint/ptp step: share of the motion limits, (0, 1]
 
     def end_pose(self, start: FloatArray) -> FloatArray:
         """The pose [m, rad] shape (6,) at the end of this step, when it begins at ``start``."""
@@ -159,6 +166,19 @@ def _step_dict(step: Step, units: Units) -> dict[str, Any]:
             }
         if step.blend_m is not None:
             body["blend"] = _clean(step.blend_m / k)
+    elif step.kind in ("joint", "ptp"):
+        assert step.target is not None
+        if step.kind == "joint":
+            assert step.joints is not None
+            body["to"] = [_clean(float(q) / r) for q in step.joints]
+        else:
+            body["to"] = pose_from_si(step.target, units)
+        if step.speed_fraction is not None:
+            body["speed"] = _clean(step.speed_fraction)
+        if step.angular_speed_rps is not None:
+            body["angular_speed"] = _clean(step.angular_speed_rps / r)
+        if step.speed_fraction is None and step.angular_speed_rps is None and step.duration_s is not None:
+            body["duration"] = _clean(step.duration_s)
     else:
         assert step.times_s is not None and step.poses is not None
         body["times"] = [_clean(float(t)) for t in step.times_s]

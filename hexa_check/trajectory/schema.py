@@ -45,6 +45,28 @@ def _one_key(kind: str, description: str) -> dict[str, Any]:
     }
 
 
+def _joint_def(to: dict[str, Any], description: str) -> dict[str, Any]:
+    """A ``joint`` or ``ptp`` item (keys ``spec.JOINT_KEYS``)."""
+    return {
+        "type": "object",
+        "description": f"{description} Timing: a duration, or a speed and/or an angular_speed.",
+        "properties": {
+            "to": to,
+            "speed": _number(
+                "Fraction of the motion limits (velocity times speed, acceleration speed^2, jerk speed^3).",
+                exclusiveMinimum=0,
+                maximum=1,
+            ),
+            "angular_speed": _number("Joint speed cap [file angle unit / s].", exclusiveMinimum=0),
+            "duration": {"$ref": "#/$defs/duration"},
+            "name": _text("Label of the move, used in reports."),
+        },
+        "required": ["to"],
+        "additionalProperties": False,
+        "oneOf": [_requires("duration"), {"anyOf": [_requires("speed"), _requires("angular_speed")]}],
+    }
+
+
 def _defs() -> dict[str, Any]:
     duration = _number(
         "Duration [s], finite, > 0 and at most one day.", exclusiveMinimum=0, maximum=spec.MAX_DURATION_S
@@ -71,8 +93,25 @@ def _defs() -> dict[str, Any]:
                 _one_key("linear", "Straight move to a pose."),
                 _one_key("dwell", "Hold the current pose."),
                 _one_key("samples", "Explicit timed poses."),
+                _one_key("joint", "Joint move to joint angles."),
+                _one_key("ptp", "Joint move to a pose."),
             ],
         },
+        "joint": _joint_def(
+            {
+                "type": "array",
+                "description": "Target joint angles [q1 .. q6] in the file's angle unit, inside the joint limits.",
+                "items": {"type": "number"},
+                "minItems": 6,
+                "maxItems": 6,
+            },
+            "Synchronised jerk-limited joint move (every joint on a straight line in joint space) to 'to'.",
+        ),
+        "ptp": _joint_def(
+            {"$ref": "#/$defs/pose"},
+            "Joint move to the pose 'to' (its joint angles by inverse kinematics); the platform path is "
+            "whatever the joints give.",
+        ),
         "linear": {
             "type": "object",
             "description": (

@@ -1,4 +1,4 @@
-"""Segments of a trajectory file: ``linear``, ``dwell`` and ``samples`` items -> :class:`Step`.
+"""Segments of a trajectory file: linear, dwell, samples (joint and ptp: ``joint_steps``) -> :class:`Step`.
 
 Each item of ``segments`` is a one-key mapping naming its kind. Lengths and angles are in the
 file's units and converted to SI here; durations are seconds. Each segment starts where the
@@ -14,6 +14,7 @@ import numpy as np
 from hexa_check.errors import InputError
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.angles import check_pose_angles, check_rotation
+from hexa_check.trajectory.joint_steps import parse_joint_step
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array, frozen_mapping
 from hexa_check.trajectory.samples import parse_samples
 from hexa_check.units import Units
@@ -28,8 +29,13 @@ def text_value(mapping: LocatedDict, key: str, prefix: str = "") -> str:
     return value
 
 
-def parse_steps(doc: LocatedDict, units: Units, start: FloatArray, file: str) -> tuple[Step, ...]:
-    """The ``segments`` list of ``doc`` as steps in SI units, the first starting at ``start`` [m, rad]."""
+def parse_steps(
+    doc: LocatedDict, units: Units, start: FloatArray, file: str, robot_path: str | None = None
+) -> tuple[Step, ...]:
+    """The ``segments`` list of ``doc`` as steps in SI units, the first starting at ``start`` [m, rad].
+
+    ``robot_path`` (a built-in name or robot file) is needed by ``joint`` steps only.
+    """
     segments = doc["segments"]
     line = line_of(doc, "segments")
     if not isinstance(segments, list) or not segments:
@@ -39,13 +45,15 @@ def parse_steps(doc: LocatedDict, units: Units, start: FloatArray, file: str) ->
     steps: list[Step] = []
     current = start
     for index in range(len(segments)):
-        step = _step(segments, index, units, current, file)
+        step = _step(segments, index, units, current, file, robot_path)
         steps.append(step)
         current = step.end_pose(current)
     return tuple(steps)
 
 
-def _step(segments: list[Any], index: int, units: Units, current: FloatArray, file: str) -> Step:
+def _step(
+    segments: list[Any], index: int, units: Units, current: FloatArray, file: str, robot_path: str | None = None
+) -> Step:
     item = segments[index]
     line = line_of(segments, index) or 0
     what = f"segments[{index}]"
@@ -72,6 +80,8 @@ def _step(segments: list[Any], index: int, units: Units, current: FloatArray, fi
     block = require_mapping(item[kind], where, file, line_of(item, kind))
     if kind == "linear":
         return _linear(block, where, index, line, units, current)
+    if kind in ("joint", "ptp"):
+        return parse_joint_step(kind, block, where, index, line, units, current, robot_path)
     check_keys(block, where, required=[], optional=spec.SAMPLES_KEYS)
     samples = parse_samples(block, where, units, current)
     return Step(

@@ -335,6 +335,42 @@ T = {
         "read as mm,deg it is reachable",
         prog(MOVE, head=(V, R, "units: {length: cm, angle: deg}", S, SEG)),
     ),
+    "joint_unknown_key": (
+        "a joint move with 'sped' for 'speed'",
+        8,
+        "did you mean 'speed'",
+        prog("  - joint: {to: [40, 40, 40, 40, 40, 40], sped: 0.5}"),
+    ),
+    "joint_outside_limits": (
+        "a joint move to a joint angle beyond the robot's joint limits",
+        8,
+        "joint 3 at 120 deg is outside its limits",
+        prog("  - joint: {to: [40, 40, 120, 40, 40, 40], speed: 0.5}"),
+    ),
+    "joint_five_angles": (
+        "a joint move with five joint angles",
+        8,
+        "segments[0].joint.to: expected a list of 6 numbers",
+        prog("  - joint: {to: [40, 40, 40, 40, 40], speed: 0.5}"),
+    ),
+    "joint_speed_percent": (
+        "a joint speed written as a percentage (expected a fraction)",
+        8,
+        "segments[0].joint.speed (a fraction of the motion limits)",
+        prog("  - joint: {to: [40, 40, 40, 40, 40, 40], speed: 50}"),
+    ),
+    "ptp_unreachable": (
+        "a ptp move to a pose out of reach",
+        8,
+        "segments[0].ptp.to: the target pose is not reachable",
+        prog("  - ptp: {to: [900, 0, 420, 0, 0, 0], speed: 0.5}"),
+    ),
+    "ptp_no_timing": (
+        "a ptp move without speed, angular_speed or duration",
+        8,
+        "segments[0].ptp: no timing",
+        prog("  - ptp: {to: [0, 0, 450, 0, 0, 0]}"),
+    ),
     "empty_segments": ("an empty segment list", 7, "got an empty list", "\n".join([V, R, U, S, "segments: []"])),
     "not_utf8": ("Latin-1 text", 4, "not UTF-8", None),
 }

@@ -1,0 +1,141 @@
+"""``joint`` and ``ptp`` segments -> :class:`Step` (the motion itself: ``hexa_check/timing/joint.py``).
+
+::
+
+    - joint: {to: [q1, q2, q3, q4, q5, q6], speed: 0.5}     # joint angles in the file's angle unit
+    - joint: {to: [...], angular_speed: 30}                  # every joint at most 30 angle-unit/s
+    - ptp:   {to: [x, y, z, roll, pitch, yaw], duration: 2}  # a pose, reached by a joint move
+
+Timing: ``speed`` (a fraction in (0, 1] of the motion limits, by time scaling) and/or
+``angular_speed`` (a joint speed cap), or ``duration`` [s]. A joint target is checked against
+the robot's joint limits here, and its end pose found by direct kinematics along the joint line,
+with the robot the file names (the sampler repeats both with the robot it validates with).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from hexa_check.errors import InputError
+from hexa_check.trajectory import spec
+from hexa_check.trajectory.angles import check_pose_angles
+from hexa_check.trajectory.model import FloatArray, Step, frozen_array
+from hexa_check.units import Units
+from hexa_check.yaml_source import LocatedDict, as_number, as_vector, check_keys, line_of
+
+
+def parse_joint_step(
+    kind: str,
+    block: LocatedDict,
+    where: str,
+    index: int,
+    line: int,
+    units: Units,
+    current: FloatArray,
+    robot_path: str | None,
+) -> Step:
+    """A ``joint`` or ``ptp`` item (``block`` is its mapping) starting at ``current`` [m, rad]."""
+    file = block.file
+    check_keys(block, where, required=["to"], optional=spec.JOINT_KEYS if kind == "joint" else spec.PTP_KEYS)
+    to_line = line_of(block, "to")
+    values = as_vector(block["to"], 6, f"{where}.to", file, to_line)
+    speed, angular, duration = _timing(block, where, units)
+    name = None
+    if "name" in block:
+        if not isinstance(block["name"], str):
+            raise InputError(f"{where}.name: expected a text, got {block['name']!r}", file, line_of(block, "name"))
+        name = block["name"]
+    joints = None
+    if kind == "ptp":
+        target = frozen_array(units.pose_to_si(values))
+        check_pose_angles(target, units, f"{where}.to", file, to_line)
+    else:
+        joints = frozen_array(np.asarray(values, dtype=float) * units.angle_to_rad)
+        target = frozen_array(_joint_end_pose(joints, current, robot_path, units, f"{where}.to", file, to_line))
+    return Step(
+        kind=kind,
+        index=index,
+        line=line,
+        name=name,
+        target=target,
+        joints=joints,
+        speed_fraction=speed,
+        angular_speed_rps=angular,
+        duration_s=duration,
+    )
+
+
+def _timing(block: LocatedDict, where: str, units: Units) -> tuple[float | None, float | None, float | None]:
+    file = block.file
+    has = {key: key in block for key in ("speed", "duration", "angular_speed")}
+    if has["duration"] and (has["speed"] or has["angular_speed"]):
+        other = "speed" if has["speed"] else "angular_speed"
+        raise InputError(
+            f"{where}: both duration and {other}; expected a duration, or a speed and/or an angular_speed",
+            file,
+            line_of(block, other),
+        )
+    if not any(has.values()):
+        raise InputError(
+            f"{where}: no timing; expected one of speed (a fraction of the motion limits, 0 < speed <= 1), "
+            f"angular_speed [{units.angle}/s], duration [s]",
+            file,
+            block.line,
+        )
+    speed = angular = duration = None
+    if has["speed"]:
+        speed = as_number(
+            block["speed"],
+            f"{where}.speed (a fraction of the motion limits)",
+            file,
+            line_of(block, "speed"),
+            minimum=0.0,
+            strict_min=True,
+            maximum=1.0,
+        )
+    if has["angular_speed"]:
+        angular = as_number(
+            block["angular_speed"],
+            f"{where}.angular_speed [{units.angle}/s]",
+            file,
+            line_of(block, "angular_speed"),
+            minimum=0.0,
+            strict_min=True,
+        )
+        angular *= units.angle_to_rad
+    if has["duration"]:
+        duration = as_number(
+            block["duration"],
+            f"{where}.duration [s]",
+            file,
+            line_of(block, "duration"),
+            minimum=0.0,
+            strict_min=True,
+            maximum=spec.MAX_DURATION_S,
+        )
+    return speed, angular, duration
+
+
+def _joint_end_pose(
+    joints: FloatArray, current: FloatArray, robot_path: str | None, units: Units, what: str, file: str, line: Any
+) -> FloatArray:
+    """The pose [m, rad] a joint move from ``current`` to ``joints`` [rad] ends at (file's robot)."""
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.timing.joint import check_joint_limits, end_pose_of, start_joints
+
+    if robot_path is None:
+        raise InputError(f"{what}: a joint move needs the robot to find its end pose", file, line)
+    robot = load_robot(robot_path)
+    check_joint_limits(robot, np.asarray(joints), what, file, line, units.angle)
+    q_start = start_joints(robot, current, what, file, line)
+    pose = end_pose_of(robot, q_start, np.asarray(joints), current)
+    if pose is None:
+        raise InputError(
+            f"{what}: the direct kinematics loses the platform on the way to these joint angles (a singularity, "
+            "or the other assembly or elbow mode); expected joint angles the robot reaches from where it is",
+            file,
+            line,
+        )
+    return pose
