@@ -198,3 +198,11 @@ def test_shipped_joint_example_is_unsafe_at_its_ptp_and_joint_lines() -> None:
     result = validate_trajectory(ROBOT, load_trajectory(path))
     assert result.status == "unsafe"
     assert sorted({f.line for f in result.findings}) == [13, 15]
+
+
+def test_joint_moves_are_not_reshaped_and_say_so() -> None:
+    from hexa_check.proposals.reshape import find_reshape
+
+    samples = sample_trajectory(ROBOT, _traj(f"- ptp: {{to: {B}, speed: 0.2}}\n"))
+    reshape = find_reshape(ROBOT, samples, 0)
+    assert reshape.step is None and "line 6: ptp moves are not reshaped" in reshape.summary

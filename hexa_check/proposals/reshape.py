@@ -57,6 +57,14 @@ def find_reshape(robot: Robot, samples: SampledTrajectory, index: int, margin_m:
     piece = samples.pieces[index]
     step = piece.step
     path = piece.path
+    if step.kind in ("joint", "ptp"):
+        return Reshape(
+            None,
+            np.zeros(6),
+            np.nan,
+            f"line {step.line}: {step.kind} moves are not reshaped (their path is whatever the joints give); "
+            "a linear move to the same pose, or a via pose, takes another path",
+        )
     if step.kind != "linear":
         return Reshape(None, np.zeros(6), np.nan, f"line {step.line}: only linear steps can be reshaped")
     if not isinstance(path, LinearPath):  # one window of a blended chain
