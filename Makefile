@@ -28,7 +28,7 @@ demo: $(STAMP) ## Validate the shipped example trajectories; reports in reports/
 	$(BIN)/hexa-check robot show --robot hexa
 	@$(BIN)/hexa-check inspect --pose 0 0 410 20 20 0 --units mm,deg; echo "  -> exit $$? (1: this pose is below the stop threshold)"
 	@$(BIN)/hexa-check validate trajectories/*.yaml --propose reports/proposals --html reports; \
-	 echo "  -> exit $$? (1: findings; the examples are unsafe on purpose but one)"
+	 echo "  -> exit $$? (1: findings; the examples are unsafe on purpose but pick_place_safe and circle_safe)"
 	@$(BIN)/hexa-check validate trajectories/*.yaml --format json -o reports/validate.json; \
 	 $(BIN)/hexa-check validate trajectories/*.yaml --format junit -o reports/validate.junit.xml; \
 	 echo "reports written: reports/index.html (open it in a browser), reports/validate.json, reports/validate.junit.xml, reports/proposals/"

@@ -20,6 +20,7 @@ from hexa_check.kinematics.kernels import joint_derivatives_kernel
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
 from hexa_check.timing.blend import BlendedPath, blend_pieces
+from hexa_check.timing.circular import CircularPath
 from hexa_check.timing.joint import JointPath, end_pose_of, joint_move
 from hexa_check.timing.linear import MoveTiming, time_linear_move
 from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
@@ -115,6 +116,12 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
         elif step.kind == "dwell":
             assert step.duration_s is not None
             pieces.append(Piece(step, t, step.duration_s, HoldPath(pose), None))
+        elif step.kind == "circular":
+            assert step.target is not None and step.via is not None
+            arc = CircularPath(pose, np.asarray(step.target, dtype=float), np.asarray(step.via, dtype=float))
+            timing = time_linear_move(robot, arc, step, trajectory.file)
+            notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
+            pieces.append(Piece(step, t, timing.profile.duration_s, arc, timing.profile))
         elif step.kind in ("joint", "ptp"):
             joint_path, timing = joint_move(robot, pose, step, trajectory.file, trajectory.units.angle)
             notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)

@@ -66,7 +66,9 @@ def find_reshape(robot: Robot, samples: SampledTrajectory, index: int, margin_m:
             "a linear move to the same pose, or a via pose, takes another path",
         )
     if step.kind != "linear":
-        return Reshape(None, np.zeros(6), np.nan, f"line {step.line}: only linear steps can be reshaped")
+        return Reshape(
+            None, np.zeros(6), np.nan, f"line {step.line}: only linear steps can be reshaped, not {step.kind}"
+        )
     if not isinstance(path, LinearPath):  # one window of a blended chain
         return Reshape(
             None, np.zeros(6), np.nan, f"line {step.line}: blended moves are not reshaped; remove the blend to get one"

@@ -38,7 +38,7 @@ def step_start_pose(trajectory: Trajectory, index: int) -> np.ndarray:
 
 def scaled_step(step: Step, factor: float) -> Step:
     """``step`` run at ``factor`` times its speed (durations and sample times stretched)."""
-    if step.kind == "linear":
+    if step.kind in ("linear", "circular"):
         if step.speed_mps is None and step.angular_speed_rps is None:
             return replace(step, duration_s=(step.duration_s or 0.0) / factor)
         return replace(
@@ -76,7 +76,7 @@ def find_slowdown(robot: Robot, trajectory: Trajectory, index: int, stop_model: 
     from hexa_check.validation import ValidationOptions, validate_trajectory
 
     step = trajectory.steps[index]
-    if step.kind not in ("linear", "samples", "joint", "ptp"):
+    if step.kind not in ("linear", "samples", "joint", "ptp", "circular"):
         return None
     start = step_start_pose(trajectory, index)
     options = ValidationOptions(stop_model=stop_model)

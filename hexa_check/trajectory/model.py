@@ -40,7 +40,7 @@ def frozen_mapping(values: Mapping[str, Any] | None = None) -> Mapping[str, Any]
 class Step:
     """One segment of the trajectory file, in SI units.
 
-    ``kind`` is ``"linear"``, ``"dwell"``, ``"samples"``, ``"joint"`` or ``"ptp"``:
+    ``kind`` is ``"linear"``, ``"dwell"``, ``"samples"``, ``"joint"``, ``"ptp"`` or ``"circular"``:
 
     - linear: ``target`` [m, rad] shape (6,), and ``duration_s`` [s] or ``speed_mps`` [m/s]
       and/or ``angular_speed_rps`` [rad/s] (with both speeds the move takes the longer time);
@@ -55,6 +55,8 @@ class Step:
       ``speed_fraction`` (0, 1] and/or ``angular_speed_rps`` (joint speed cap), or ``duration_s``.
     - ptp: ``target`` [m, rad], reached by a joint move (its joints by inverse kinematics), timed
       as a joint step. See ``hexa_check/timing/joint.py``.
+    - circular: ``target`` and ``via`` [m, rad] shape (6,), timed as a linear move (speed along
+      the arc). See ``hexa_check/timing/circular.py``.
 
     Compare steps with numpy (``eq=False``: ``==`` is identity, arrays have no truth value).
     """
@@ -74,6 +76,7 @@ class Step:
     source: str | None = None  #: resolved samples CSV path, if any
     joints: FloatArray | None = None  #: joint step target [rad], shape (6,)
     speed_fraction: float | None = None  #: joint/ptp step: share of the motion limits, (0, 1]
+    via: FloatArray | None = None  #: circular step: the pose the arc passes [m, rad] (its position only)
 
     def end_pose(self, start: FloatArray) -> FloatArray:
         """The pose [m, rad] shape (6,) at the end of this step, when it begins at ``start``."""
@@ -151,8 +154,10 @@ def _step_dict(step: Step, units: Units) -> dict[str, Any]:
             return {"dwell": _clean(step.duration_s)}
         return {"dwell": {"duration": _clean(step.duration_s), "name": step.name}}
     body: dict[str, Any] = {}
-    if step.kind == "linear":
+    if step.kind in ("linear", "circular"):
         assert step.target is not None
+        if step.via is not None:
+            body["via"] = pose_from_si(step.via, units)
         body["to"] = pose_from_si(step.target, units)
         if step.speed_mps is not None:
             body["speed"] = _clean(step.speed_mps / k)

@@ -95,7 +95,28 @@ def _defs() -> dict[str, Any]:
                 _one_key("samples", "Explicit timed poses."),
                 _one_key("joint", "Joint move to joint angles."),
                 _one_key("ptp", "Joint move to a pose."),
+                _one_key("circular", "Arc through a via point to a pose."),
             ],
+        },
+        "circular": {
+            "type": "object",
+            "description": (
+                "Arc from the current position through via's position to 'to' (the three positions distinct "
+                "and not on one line); the orientation by slerp from the current one to 'to''s (via's "
+                "orientation is not used). Timing as a linear move: a duration, or a speed along the arc "
+                "and/or an angular_speed."
+            ),
+            "properties": {
+                "via": {"$ref": "#/$defs/pose"},
+                "to": {"$ref": "#/$defs/pose"},
+                "speed": _number("Path speed along the arc [file length unit / s].", exclusiveMinimum=0),
+                "duration": {"$ref": "#/$defs/duration"},
+                "angular_speed": _number("Angular speed [file angle unit / s].", exclusiveMinimum=0),
+                "name": _text("Label of the move, used in reports."),
+            },
+            "required": ["via", "to"],
+            "additionalProperties": False,
+            "oneOf": [_requires("duration"), {"anyOf": [_requires("speed"), _requires("angular_speed")]}],
         },
         "joint": _joint_def(
             {

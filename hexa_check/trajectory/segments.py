@@ -1,4 +1,4 @@
-"""Segments of a trajectory file: linear, dwell, samples (joint and ptp: ``joint_steps``) -> :class:`Step`.
+"""Segments of a trajectory file: linear, dwell, samples (joint, ptp, circular: own modules) -> :class:`Step`.
 
 Each item of ``segments`` is a one-key mapping naming its kind. Lengths and angles are in the
 file's units and converted to SI here; durations are seconds. Each segment starts where the
@@ -14,6 +14,7 @@ import numpy as np
 from hexa_check.errors import InputError
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.angles import check_pose_angles, check_rotation
+from hexa_check.trajectory.circular_steps import parse_circular_step
 from hexa_check.trajectory.joint_steps import parse_joint_step
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array, frozen_mapping
 from hexa_check.trajectory.samples import parse_samples
@@ -82,6 +83,8 @@ def _step(
         return _linear(block, where, index, line, units, current)
     if kind in ("joint", "ptp"):
         return parse_joint_step(kind, block, where, index, line, units, current, robot_path)
+    if kind == "circular":
+        return parse_circular_step(block, where, index, line, units, current)
     check_keys(block, where, required=[], optional=spec.SAMPLES_KEYS)
     samples = parse_samples(block, where, units, current)
     return Step(

@@ -371,6 +371,30 @@ T = {
         "segments[0].ptp: no timing",
         prog("  - ptp: {to: [0, 0, 450, 0, 0, 0]}"),
     ),
+    "circular_collinear": (
+        "a circular move whose via point lies on the line from the start to 'to'",
+        8,
+        "segments[0].circular.via: the start, via and to positions lie on one line",
+        prog("  - circular: {via: [30, 0, 420, 0, 0, 0], to: [60, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
+    "circular_full_circle": (
+        "a circular move back to where it starts (a full circle)",
+        9,
+        "a full circle is two circular moves",
+        prog("  - circular:", "      {via: [30, 30, 420, 0, 0, 0], to: [0, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
+    "circular_no_via": (
+        "a circular move without a via point",
+        8,
+        "segments[0].circular: missing key 'via'",
+        prog("  - circular: {to: [60, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
+    "circular_unknown_key": (
+        "a circular move with 'vias' for 'via'",
+        8,
+        "did you mean 'via'",
+        prog("  - circular: {via: [30, 30, 420, 0, 0, 0], vias: 1, to: [60, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
     "empty_segments": ("an empty segment list", 7, "got an empty list", "\n".join([V, R, U, S, "segments: []"])),
     "not_utf8": ("Latin-1 text", 4, "not UTF-8", None),
 }
