@@ -49,6 +49,7 @@ class Policy:
     config_file: str | None  #: the project configuration that set any of these
     sources: tuple[tuple[str, str], ...]  #: (setting, where it came from)
     warnings: tuple[str, ...] = ()  #: ways this run checks less than the robot's own policy
+    tool: tuple[float, ...] | None = None  #: TCP offset [m, rad] the programme's poses are for; None: platform
 
     @property
     def threshold_m(self) -> float:
@@ -82,6 +83,7 @@ class Policy:
             "config_file": self.config_file,
             "sources": dict(self.sources),
             "warnings": list(self.warnings),
+            **({"pose_frame": "tcp", "tool": list(self.tool)} if self.tool is not None else {}),
         }
 
     def summary(self) -> str:
@@ -100,7 +102,17 @@ class Policy:
             + ")"
             + ("; exhaustive" if self.exhaustive else "")
             + (f"; config {self.config_file}" if self.config_file else "")
+            + (f"; {self.frame_text()}" if self.tool is not None else "")
         )
+
+    def frame_text(self) -> str:
+        """Which frame the programme's poses are in: ``poses TCP, tool [x y z mm, r p y deg] (source)``."""
+        if self.tool is None:
+            return "poses of the platform frame"
+        mm = " ".join(f"{v * 1e3:g}" for v in self.tool[:3])
+        deg = " ".join(f"{math.degrees(v):g}" for v in self.tool[3:])
+        where = self.source("tool")
+        return f"poses TCP, tool [{mm} mm, {deg} deg] ({where if where != ROBOT else 'robot file'})"
 
 
 def reaction_samples(reaction_time_s: float, period_s: float) -> int:
@@ -230,6 +242,11 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
     exhaustive = bool(options.exhaustive)
     if exhaustive and config is not None and config.exhaustive and config.file:
         sources["exhaustive"] = at(config.file, config.lines.get("exhaustive"))
+    from hexa_check.sampling import effective_tool
+
+    tool = effective_tool(robot, trajectory)
+    if tool is not None and trajectory.tool is not None:
+        sources["tool"] = at(trajectory.file, trajectory.lines.get("tool"))
     period = 1.0 / rate
     return Policy(
         robot_file=robot.file,
@@ -247,6 +264,7 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
         config_file=str(config.file) if used_config and config is not None and config.file else None,
         sources=tuple(sorted(sources.items())),
         warnings=tuple(warnings),
+        tool=None if tool is None else tuple(float(v) for v in tool),
     )
 
 

@@ -18,6 +18,7 @@ from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics.inverse import LegLimits, leg_limits
 from hexa_check.kinematics.kernels import joint_derivatives_kernel
 from hexa_check.kinematics.threads import run_rows
+from hexa_check.kinematics.tool import is_identity, platform_to_tcp, tcp_to_platform
 from hexa_check.robot.model import Robot
 from hexa_check.timing.blend import BlendedPath, blend_pieces
 from hexa_check.timing.circular import CircularPath
@@ -73,6 +74,8 @@ class SampledTrajectory:
     pieces: tuple[Piece, ...]
     limit_notes: tuple[LimitNote, ...] = field(default=())
     sample_lines: NDArray[np.int64] | None = None  #: input-file line of every sample (joint logs)
+    tool: FloatArray | None = None  #: TCP offset [m, rad] (6,); None: ``poses`` are the programme's poses
+    tcp_poses: FloatArray | None = None  #: (N, 6) [m, rad] the programme's (TCP) poses, with a tool
 
     @property
     def period_s(self) -> float:
@@ -100,6 +103,7 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
     pieces: list[Piece] = []
     notes: list[LimitNote] = []
     pose = np.asarray(trajectory.start, dtype=float)
+    tool = effective_tool(robot, trajectory)
     t = 0.0
     timings: dict[tuple[bytes, bytes, float | None, float | None, float | None], MoveTiming] = {}
     for step in trajectory.steps:
@@ -123,13 +127,17 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
             notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
             pieces.append(Piece(step, t, timing.profile.duration_s, arc, timing.profile))
         elif step.kind in ("joint", "ptp"):
-            joint_path, timing = joint_move(robot, pose, step, trajectory.file, trajectory.units.angle)
+            joint_path, timing = joint_move(robot, pose, step, trajectory.file, trajectory.units.angle, tool)
             notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
             pieces.append(Piece(step, t, timing.profile.duration_s, joint_path, timing.profile))
             t += timing.profile.duration_s
             # the end pose by this robot's DK (the loader used the file's robot); lost on the way: the
             # samples after the loss are unreachable findings, and the next step starts at the file's pose
-            reached = end_pose_of(robot, joint_path.q_start, joint_path.q_end, pose) if step.kind == "joint" else None
+            reached = None
+            if step.kind == "joint":
+                reached = end_pose_of(robot, joint_path.q_start, joint_path.q_end, joint_path.start_pose)
+                if reached is not None and tool is not None:
+                    reached = platform_to_tcp(reached[None, :], tool)[0]
             pose = reached if reached is not None else np.asarray(step.end_pose(pose), dtype=float)
             continue
         else:
@@ -141,6 +149,12 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
     if any(step.blend_m for step in trajectory.steps):
         pieces = blend_pieces(pieces, trajectory)
     return pieces, notes
+
+
+def effective_tool(robot: Robot, trajectory: Trajectory) -> FloatArray | None:
+    """The TCP offset [m, rad] (6,) the programme's poses are given for: its own, else the robot's; None: none."""
+    tool = trajectory.tool if trajectory.tool is not None else robot.tool
+    return None if is_identity(tool) else np.asarray(tool, dtype=float)
 
 
 def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | None = None) -> SampledTrajectory:
@@ -163,7 +177,8 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
         times = np.append(times, total)
     starts = np.array([p.start_s for p in pieces])
     which = np.clip(np.searchsorted(starts, times, side="right") - 1, 0, len(pieces) - 1).astype(np.int32)
-    poses, qd, qdd = _poses_and_joint_rates(robot, pieces, times, which)
+    tool = effective_tool(robot, trajectory)
+    poses, qd, qdd, tcp_poses = _poses_and_joint_rates(robot, pieces, times, which, tool)
     limits = leg_limits(robot, poses)
     index, status = index_with_status(robot, poses)
     step_of_sample = np.array([pieces[k].step.index for k in range(len(pieces))], dtype=np.int32)[which]
@@ -182,12 +197,14 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
         limits=limits,
         pieces=tuple(pieces),
         limit_notes=tuple(notes),
+        tool=tool,
+        tcp_poses=tcp_poses,
     )
 
 
 def _poses_and_joint_rates(
-    robot: Robot, pieces: list[Piece], times: FloatArray, which: NDArray[np.int32]
-) -> tuple[FloatArray, FloatArray, FloatArray]:
+    robot: Robot, pieces: list[Piece], times: FloatArray, which: NDArray[np.int32], tool: FloatArray | None = None
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray | None]:
     """Poses (N, 6) [m, rad], joint velocities [rad/s] and accelerations [rad/s^2] at ``times``.
 
     Each piece gives its poses at u and u -/+ du; the IK differences of all pieces then run in
@@ -211,13 +228,17 @@ def _poses_and_joint_rates(
         m = u.size
         around = piece.path.poses(np.concatenate([u, u - du[rows], u + du[rows]]))
         poses[rows], minus[rows], plus[rows] = around[:m], around[m : 2 * m], around[2 * m :]
+    tcp_poses = None
+    if tool is not None:  # the paths give TCP poses; the kinematics wants the platform's (kinematics/tool.py)
+        tcp_poses = poses
+        poses, minus, plus = (tcp_to_platform(a, tool) for a in (poses, minus, plus))
     first, second = np.empty((n, 6)), np.empty((n, 6))
     run_rows(joint_derivatives_kernel, (minus, plus, poses, du), robot.geometry, (first, second))
     del minus, plus
     qd = first * u_dot[:, None]
     qdd = second * (u_dot**2)[:, None] + first * u_ddot[:, None]
     qd[held], qdd[held] = 0.0, 0.0  # a held pose does not move, reachable or not
-    return poses, qd, qdd
+    return poses, qd, qdd, tcp_poses
 
 
 def _path_parameter(piece: Piece, local_t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:

@@ -158,10 +158,14 @@ def _check_start_units(robot: Robot, trajectory: Trajectory) -> None:
     """A start out of reach that other units would reach is a unit slip: an error at the start line."""
     from hexa_check.kinematics import kernels
     from hexa_check.kinematics.inverse import solve_legs
+    from hexa_check.kinematics.tool import tcp_to_platform
+    from hexa_check.sampling import effective_tool
     from hexa_check.unit_hint import reachable_units
 
-    if solve_legs(robot, trajectory.start).status[0] == kernels.STATUS_OK:
-        return
+    tool = effective_tool(robot, trajectory)
+    start = trajectory.start if tool is None else tcp_to_platform(trajectory.start[None, :], tool)[0]
+    if solve_legs(robot, start).status[0] == kernels.STATUS_OK or tool is not None:
+        return  # (with a tool the programme's poses are TCP poses: the unit hint is for platform poses)
     units = trajectory.units
     scale = [units.length_to_m] * 3 + [units.angle_to_rad] * 3
     written = [float(v) / k for v, k in zip(trajectory.start, scale, strict=True)]

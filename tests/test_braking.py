@@ -255,6 +255,8 @@ def test_screen_equals_exhaustive_on_shipped(path: Path) -> None:
         "singular_crossing": ["index"],
         "braking_fast_approach": ["braking"],
         "fig3_escape": ["index"],
+        "circle_safe": [],
+        "joint_move_singular": ["index", "index"],
     }
     assert [f.cause for f in screened.findings] == expected[path.stem]
     assert int(full.braking.evaluated.sum()) == full.samples

@@ -123,15 +123,19 @@ def test_proposal_kinds_in_json(proposals) -> None:  # type: ignore[no-untyped-d
     kinds = {Path(t["file"]).name: [s["proposal"]["kind"] for s in t["segments"]] for t in report["trajectories"]}
     assert kinds == {
         "braking_fast_approach.yaml": ["slowdown"],
+        "circle_safe.yaml": [],
         "fig3_escape.yaml": ["reshape"],
+        "joint_move_singular.yaml": ["none", "none"],  # joint moves are not reshaped (the path is the joints')
         "pick_place_safe.yaml": [],
         "singular_crossing.yaml": ["reshape"],
     }
     for trajectory in report["trajectories"]:
+        proposed = [s for s in trajectory["segments"] if s["proposal"]["kind"] != "none"]
         for segment in trajectory["segments"]:
             assert segment["escape"]["final_index"] >= 0.031
+        for segment in proposed:
             assert segment["proposal"]["file"].endswith(".proposed.yaml")
-        if trajectory["segments"]:
+        if proposed:
             assert trajectory["proposal_status"] == "safe"
 
 

@@ -114,9 +114,9 @@ def test_index_page_lists_every_trajectory(shipped: tuple[list[TrajectoryResult]
     html = (folder / "index.html").read_text("utf-8")
     for page in page_names(results):
         assert f'href="{page}"' in html
-    assert html.count('class="badge unsafe"') == sum(r.status == "unsafe" for r in results) == 3
+    assert html.count('class="badge unsafe"') == sum(r.status == "unsafe" for r in results) == 4
     assert "19.87" in html  # fig3_escape's lowest I [mm]
-    assert "4 trajectories: 1 safe, 3 unsafe (3 findings), 0 errors" in html
+    assert "6 trajectories: 2 safe, 4 unsafe (5 findings), 0 errors" in html
 
 
 def test_page_shows_findings_escapes_and_proposals(shipped: tuple[list[TrajectoryResult], Path]) -> None:
@@ -246,7 +246,15 @@ def test_validate_html_option_with_progress(
     monkeypatch.setenv("HEXA_CHECK_PROGRESS", "1")
     folder = tmp_path / "report"
     code = run(
-        ["validate", *(str(ROOT / p) for p in SHIPPED[:2]), "--html", str(folder), "--no-escape", "--format", "json"]
+        [
+            "validate",
+            *(str(ROOT / "trajectories" / f"{n}.yaml") for n in ("braking_fast_approach", "fig3_escape")),
+            "--html",
+            str(folder),
+            "--no-escape",
+            "--format",
+            "json",
+        ]
     )
     captured = capsys.readouterr()
     assert code == 1
@@ -274,7 +282,7 @@ def test_parallel_jobs_render_pages_in_the_workers(tmp_path: Path, capsys: pytes
     code = run(
         [
             "validate",
-            *(str(ROOT / p) for p in SHIPPED[1:3]),
+            *(str(ROOT / "trajectories" / f"{n}.yaml") for n in ("fig3_escape", "pick_place_safe")),
             "--html",
             str(tmp_path),
             "-j",

@@ -77,7 +77,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         doc,
         "robot",
         required=["version", "name", "units", "geometry", "elbow_branch", "home", "limits", "actuators"],
-        optional=["description", "source", "controller", "supervision", "dynamics"],
+        optional=["description", "source", "controller", "supervision", "dynamics", "tool"],
     )
     if doc["version"] != 1 or isinstance(doc["version"], bool):
         raise InputError(f"version: expected 1, got {doc['version']!r}", file, line_of(doc, "version"))
@@ -86,6 +86,9 @@ def parse_robot(doc: Any, file: str) -> Robot:
     units = make_units(units_map["length"], units_map["angle"], file, units_map.line)
     geometry = _geometry(doc, units, file)
     home = np.array(units.pose_to_si(as_vector(doc["home"], 6, "home", file, line_of(doc, "home"))))
+    tool = np.zeros(6)
+    if "tool" in doc:
+        tool = np.array(units.pose_to_si(as_vector(doc["tool"], 6, "tool", file, line_of(doc, "tool"))))
     limits = require_mapping(doc["limits"], "limits", file, line_of(doc, "limits"))
     check_keys(limits, "limits", required=["active_joint", "universal_cone", "spherical_cone"])
     joint_limits = _joint_limits(limits, units, file)
@@ -126,6 +129,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         line_of={k: v for k, v in doc.key_lines.items()},
         stop_models=stop_models,
         reaction_time_s=reaction,
+        tool=_frozen(tool),
     )
     return _with_cone_axes_from_home(robot, doc, file)
 

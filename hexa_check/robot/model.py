@@ -87,6 +87,8 @@ class Robot:
     stop_models: tuple[str, ...] = ("independent",)  #: ``controller.stops``: stop models always checked
     reaction_time_s: float | None = None  #: ``supervision.reaction_time_s`` [s]; None: one controller period
     sha256: str = ""  #: SHA-256 of the robot file's bytes (built-ins: of their shipped text)
+    #: ``tool``: the TCP's pose in the platform frame [m, m, m, rad, rad, rad], shape (6,); zeros: none
+    tool: FloatArray = field(default_factory=lambda: np.zeros(6), compare=False)
 
     @property
     def reaction_s(self) -> float:

@@ -50,7 +50,8 @@ class JointPath:
     robot: Robot
     q_start: FloatArray  #: shape (6,) [rad]
     q_end: FloatArray  #: shape (6,) [rad]
-    start_pose: FloatArray  #: pose at s = 0 [m, rad], the first DK guess
+    start_pose: FloatArray  #: platform pose at s = 0 [m, rad], the first DK guess
+    tool: FloatArray | None = None  #: TCP offset [m, rad]: ``poses`` gives TCP poses; None: platform poses
 
     @property
     def travel_rad(self) -> float:
@@ -62,12 +63,20 @@ class JointPath:
         return self.q_start + np.asarray(s, dtype=float)[:, None] * (self.q_end - self.q_start)
 
     def poses(self, s: FloatArray) -> FloatArray:
-        """Platform poses (M, 6) [m, rad] at s (M,), in any order; NaN from the first unresolved s on."""
+        """Poses (M, 6) [m, rad] at s (M,), in any order; NaN from the first unresolved s on.
+
+        Platform poses, or TCP poses with a ``tool`` (the sampler turns every path's TCP poses into
+        platform poses once).
+        """
         s = np.asarray(s, dtype=float)
         order = np.argsort(s, kind="stable")
         sorted_poses = poses_along(self.robot, self.joints(s[order]), self.start_pose)
         out = np.empty_like(sorted_poses)
         out[order] = sorted_poses
+        if self.tool is not None:
+            from hexa_check.kinematics.tool import platform_to_tcp
+
+            return platform_to_tcp(out, self.tool)
         return out
 
 
@@ -168,13 +177,28 @@ def time_joint_move(
 
 
 def joint_move(
-    robot: Robot, start_pose: FloatArray, step: Step, file: str | None, angle_unit: str = "deg"
+    robot: Robot,
+    start_pose: FloatArray,
+    step: Step,
+    file: str | None,
+    angle_unit: str = "deg",
+    tool: FloatArray | None = None,
 ) -> tuple[JointPath, MoveTiming]:
     """The joint path and timing of a ``joint`` or ``ptp`` step starting at ``start_pose`` [m, rad].
 
-    ``angle_unit`` (rad or deg) is the unit joint angles are written in in errors.
+    ``angle_unit`` (rad or deg) is the unit joint angles are written in in errors. With a ``tool``
+    [m, rad], ``start_pose`` and a ``ptp`` target are TCP poses, and so are the path's poses.
     """
     from hexa_check.kinematics.inverse import leg_limits
+    from hexa_check.kinematics.tool import is_identity, tcp_to_platform
+
+    offset = None if is_identity(tool) else np.asarray(tool, dtype=float)
+
+    def platform(pose: FloatArray) -> FloatArray:
+        pose = np.asarray(pose, dtype=float)
+        return pose if offset is None else tcp_to_platform(pose[None, :], offset)[0]
+
+    start_pose = platform(start_pose)
 
     where = f"segments[{step.index}].{step.kind}"
     q_start = start_joints(robot, start_pose, where, file, step.line)
@@ -183,7 +207,7 @@ def joint_move(
         q_end = np.asarray(step.joints, dtype=float)
     else:
         assert step.target is not None
-        q_end = np.asarray(leg_limits(robot, np.asarray(step.target)[None, :]).joints[0], dtype=float)
+        q_end = np.asarray(leg_limits(robot, platform(step.target)[None, :]).joints[0], dtype=float)
         if not np.all(np.isfinite(q_end)):
             raise InputError(
                 f"{where}.to: the target pose is not reachable (no inverse kinematics); expected a reachable pose",
@@ -191,5 +215,5 @@ def joint_move(
                 step.line,
             )
     check_joint_limits(robot, q_end, f"{where}.to", file, step.line, angle_unit)
-    path = JointPath(robot, q_start, q_end, np.asarray(start_pose, dtype=float))
+    path = JointPath(robot, q_start, q_end, start_pose, offset)
     return path, time_joint_move(robot, q_start, q_end, step, file)

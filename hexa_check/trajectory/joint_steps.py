@@ -35,8 +35,12 @@ def parse_joint_step(
     units: Units,
     current: FloatArray,
     robot_path: str | None,
+    tool: FloatArray | None = None,
 ) -> Step:
-    """A ``joint`` or ``ptp`` item (``block`` is its mapping) starting at ``current`` [m, rad]."""
+    """A ``joint`` or ``ptp`` item (``block`` is its mapping) starting at ``current`` [m, rad] (TCP pose).
+
+    ``tool``: the programme's TCP offset [m, rad]; None: the robot's.
+    """
     file = block.file
     check_keys(block, where, required=["to"], optional=spec.JOINT_KEYS if kind == "joint" else spec.PTP_KEYS)
     to_line = line_of(block, "to")
@@ -53,7 +57,7 @@ def parse_joint_step(
         check_pose_angles(target, units, f"{where}.to", file, to_line)
     else:
         joints = frozen_array(np.asarray(values, dtype=float) * units.angle_to_rad)
-        target = frozen_array(_joint_end_pose(joints, current, robot_path, units, f"{where}.to", file, to_line))
+        target = frozen_array(_joint_end_pose(joints, current, robot_path, tool, units, f"{where}.to", file, to_line))
     return Step(
         kind=kind,
         index=index,
@@ -119,18 +123,28 @@ def _timing(block: LocatedDict, where: str, units: Units) -> tuple[float | None,
 
 
 def _joint_end_pose(
-    joints: FloatArray, current: FloatArray, robot_path: str | None, units: Units, what: str, file: str, line: Any
+    joints: FloatArray,
+    current: FloatArray,
+    robot_path: str | None,
+    tool: FloatArray | None,
+    units: Units,
+    what: str,
+    file: str,
+    line: Any,
 ) -> FloatArray:
-    """The pose [m, rad] a joint move from ``current`` to ``joints`` [rad] ends at (file's robot)."""
+    """The TCP pose [m, rad] a joint move from ``current`` (TCP) to ``joints`` [rad] ends at (file's robot)."""
+    from hexa_check.kinematics.tool import platform_to_tcp, tcp_to_platform
     from hexa_check.robot.loader import load_robot
     from hexa_check.timing.joint import check_joint_limits, end_pose_of, start_joints
 
     if robot_path is None:
         raise InputError(f"{what}: a joint move needs the robot to find its end pose", file, line)
     robot = load_robot(robot_path)
+    offset = robot.tool if tool is None else tool
     check_joint_limits(robot, np.asarray(joints), what, file, line, units.angle)
-    q_start = start_joints(robot, current, what, file, line)
-    pose = end_pose_of(robot, q_start, np.asarray(joints), current)
+    platform = tcp_to_platform(np.asarray(current)[None, :], offset)[0]
+    q_start = start_joints(robot, platform, what, file, line)
+    pose = end_pose_of(robot, q_start, np.asarray(joints), platform)
     if pose is None:
         raise InputError(
             f"{what}: the direct kinematics loses the platform on the way to these joint angles (a singularity, "
@@ -138,4 +152,4 @@ def _joint_end_pose(
             file,
             line,
         )
-    return pose
+    return platform_to_tcp(pose[None, :], offset)[0]

@@ -63,7 +63,11 @@ def parse_trajectory(doc: Any, file: str) -> Trajectory:
     start_line = line_of(doc, "start") or doc.line
     start = frozen_array(units.pose_to_si(as_vector(doc["start"], 6, "start", file, start_line)))
     check_pose_angles(start, units, "start", file, start_line)
-    steps = parse_steps(doc, units, start, file, robot_path)
+    tool = None
+    if "tool" in doc:
+        tool_line = line_of(doc, "tool") or doc.line
+        tool = frozen_array(units.pose_to_si(as_vector(doc["tool"], 6, "tool", file, tool_line)))
+    steps = parse_steps(doc, units, start, file, robot_path, tool)
     _check_unit_hints(units, start, steps, file, start_line)
     k = units.length_to_m
     margin = None
@@ -84,6 +88,7 @@ def parse_trajectory(doc: Any, file: str) -> Trajectory:
         locks=_locks(doc, file) if "lock" in doc else (),
         margin_m=margin * k if margin is not None else None,
         description=text_value(doc, "description", "") if "description" in doc else "",
+        tool=tool,
         lines=frozen_mapping(doc.key_lines),
     )
 

@@ -111,6 +111,8 @@ class Trajectory:
     locks: tuple[str, ...] = ()  #: axes locked during escape, out of x y z roll pitch yaw
     margin_m: float | None = None  #: index margin [m]
     description: str = ""
+    tool: FloatArray | None = None  #: TCP in the platform frame [m, rad] (6,), overriding the robot's; None: its
+
     lines: Mapping[str, int] = field(default_factory=frozen_mapping, repr=False)
 
     def to_yaml_dict(self, robot: str | None = None) -> dict[str, Any]:
@@ -137,6 +139,8 @@ class Trajectory:
             out["lock"] = list(self.locks)
         if self.margin_m is not None:
             out["margin"] = _clean(self.margin_m / k)
+        if self.tool is not None:
+            out["tool"] = pose_from_si(self.tool, self.units)
         return out
 
 

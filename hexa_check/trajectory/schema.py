@@ -250,6 +250,13 @@ def json_schema() -> dict[str, Any]:
             "maxItems": len(spec.AXES) - 1,
         },
         "margin": _number("Index margin [file length unit].", minimum=0),
+        "tool": {
+            "$ref": "#/$defs/pose",
+            "description": (
+                "TCP offset from the platform frame [x, y, z, roll, pitch, yaw] in the file's units, "
+                "overriding the robot file's 'tool'; every pose in this file is then a TCP pose."
+            ),
+        },
     }
     return {
         "$schema": "https://json-schema.org/draft/2020-12/schema",

@@ -31,11 +31,17 @@ def text_value(mapping: LocatedDict, key: str, prefix: str = "") -> str:
 
 
 def parse_steps(
-    doc: LocatedDict, units: Units, start: FloatArray, file: str, robot_path: str | None = None
+    doc: LocatedDict,
+    units: Units,
+    start: FloatArray,
+    file: str,
+    robot_path: str | None = None,
+    tool: FloatArray | None = None,
 ) -> tuple[Step, ...]:
     """The ``segments`` list of ``doc`` as steps in SI units, the first starting at ``start`` [m, rad].
 
-    ``robot_path`` (a built-in name or robot file) is needed by ``joint`` steps only.
+    ``robot_path`` (a built-in name or robot file) and ``tool`` (the programme's TCP offset, None: the
+    robot's) are needed by ``joint`` steps only.
     """
     segments = doc["segments"]
     line = line_of(doc, "segments")
@@ -46,14 +52,20 @@ def parse_steps(
     steps: list[Step] = []
     current = start
     for index in range(len(segments)):
-        step = _step(segments, index, units, current, file, robot_path)
+        step = _step(segments, index, units, current, file, robot_path, tool)
         steps.append(step)
         current = step.end_pose(current)
     return tuple(steps)
 
 
 def _step(
-    segments: list[Any], index: int, units: Units, current: FloatArray, file: str, robot_path: str | None = None
+    segments: list[Any],
+    index: int,
+    units: Units,
+    current: FloatArray,
+    file: str,
+    robot_path: str | None = None,
+    tool: FloatArray | None = None,
 ) -> Step:
     item = segments[index]
     line = line_of(segments, index) or 0
@@ -82,7 +94,7 @@ def _step(
     if kind == "linear":
         return _linear(block, where, index, line, units, current)
     if kind in ("joint", "ptp"):
-        return parse_joint_step(kind, block, where, index, line, units, current, robot_path)
+        return parse_joint_step(kind, block, where, index, line, units, current, robot_path, tool)
     if kind == "circular":
         return parse_circular_step(block, where, index, line, units, current)
     check_keys(block, where, required=[], optional=spec.SAMPLES_KEYS)
