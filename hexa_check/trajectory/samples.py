@@ -2,8 +2,9 @@
 
 Inline: ``samples: {times: [t0, t1, ...], poses: [[x, y, z, roll, pitch, yaw], ...]}``.
 CSV: ``samples: {file: path.csv}``, the path relative to the trajectory file's folder; the
-first line that is neither blank nor a ``#`` comment is the header ``t,x,y,z,roll,pitch,yaw``,
-then one row per sample. Times [s] from the segment start, poses in the trajectory's units.
+first line that is neither blank nor a ``#`` comment is the header ``t,x,y,z,roll,pitch,yaw``
+(or ``t,x,y,z,qw,qx,qy,qz``: ``quaternions.py``), then one row per sample. Times [s] from the
+segment start, poses in the trajectory's units.
 Every error names the line of the offending item (the CSV line for CSV rows).
 """
 
@@ -19,11 +20,14 @@ import numpy as np
 from hexa_check.errors import InputError
 from hexa_check.trajectory.angles import check_pose_rows
 from hexa_check.trajectory.model import FloatArray, frozen_array, pose_from_si
+from hexa_check.trajectory.quaternions import read_quaternion_rows
 from hexa_check.trajectory.spec import (
     CSV_COLUMNS,
     CSV_HEADER,
     MAX_DURATION_S,
     MIN_SAMPLES,
+    QUATERNION_COLUMNS,
+    QUATERNION_HEADER,
     SAME_POSE_TOL_M,
     SAME_POSE_TOL_RAD,
 )
@@ -58,7 +62,7 @@ def parse_samples(block: LocatedDict, what: str, units: Units, current: FloatArr
             line_of(block, other),
         )
     if "file" in block:
-        located = _read_csv(block, what)
+        located = _read_csv(block, what, units)
         source: str | None = located.file
     elif "times" in block and "poses" in block:
         located = _inline(block, what)
@@ -89,7 +93,7 @@ def _inline(block: LocatedDict, what: str) -> _Located:
     return _Located(times, poses, file, time_lines, pose_lines)
 
 
-def _read_csv(block: LocatedDict, what: str) -> _Located:
+def _read_csv(block: LocatedDict, what: str, units: Units) -> _Located:
     ref = block["file"]
     line = line_of(block, "file")
     if not isinstance(ref, str) or not ref.strip():
@@ -107,9 +111,15 @@ def _read_csv(block: LocatedDict, what: str) -> _Located:
         raise InputError(f"empty samples file, expected the header {CSV_HEADER!r} and rows", csv, 1)
     header_line, header = rows[0]
     names = tuple(h.strip() for h in header.split(","))
+    if names == QUATERNION_COLUMNS:  # orientation as quaternions: trajectory/quaternions.py
+        data = rows[1:]
+        lines = [n for n, _ in data]
+        times, poses = read_quaternion_rows([raw for _, raw in data], lines, csv, units)
+        return _Located(times, poses, csv, lines, lines)
     if names != CSV_COLUMNS:
         raise InputError(
-            f"header {header!r}: expected {CSV_HEADER!r} (t in s, poses in the trajectory's units)",
+            f"header {header!r}: expected {CSV_HEADER!r} or {QUATERNION_HEADER!r} (t in s, poses in the "
+            "trajectory's units)",
             csv,
             header_line,
         )

@@ -45,6 +45,8 @@ SAME_POSE_TOL_RAD = 1e-6
 
 CSV_COLUMNS = ("t", *AXES)
 CSV_HEADER = ",".join(CSV_COLUMNS)
+QUATERNION_COLUMNS = ("t", "x", "y", "z", "qw", "qx", "qy", "qz")  #: the quaternion form of a samples CSV
+QUATERNION_HEADER = ",".join(QUATERNION_COLUMNS)
 
 #: Unit mix-up heuristic (see ``loader._check_unit_hints``): with units.length mm or cm, a start
 #: z below this [m] while every position value in the file is below ``TINY_POSITION`` (file

@@ -186,6 +186,12 @@ T = {
         "pitch: expected a number, got 'x'",
         prog("  - samples: {file: bad_rows.csv}"),
     ),
+    "samples_quaternion_norm": (
+        "a quaternion samples CSV with a quaternion far from unit norm (x, y, z, w order)",
+        "bad_quaternions.csv:5",
+        "has norm 1.41421; expected a unit quaternion",
+        prog("  - samples: {file: bad_quaternions.csv}"),
+    ),
     "samples_csv_missing": (
         "a samples CSV file that does not exist",
         8,
@@ -496,6 +502,11 @@ for name, (what, line, frag, body) in T.items():
 (root / "trajectories" / "bad_rows.csv").write_text(
     "# samples for samples_csv_bad_row.yaml (line 5 is bad)\nt,x,y,z,roll,pitch,yaw\n"
     "0,0,0,420,0,0,0\n0.1,1,0,420,0,0,0\n0.2,2,0,420,0,x,0\n",
+    encoding="utf-8",
+)
+(root / "trajectories" / "bad_quaternions.csv").write_text(
+    "# samples for samples_quaternion_norm.yaml (line 5 is bad)\nt,x,y,z,qw,qx,qy,qz\n"
+    "0,0,0,420,1,0,0,0\n0.1,1,0,420,1,0,0,0\n0.2,2,0,420,1,0,0,1\n",
     encoding="utf-8",
 )
 for name, (what, line, frag, body) in L.items():
