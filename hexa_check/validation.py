@@ -137,7 +137,9 @@ def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
     from hexa_check.trajectory import load_trajectory
 
     start = time.perf_counter()
-    trajectory = load_trajectory(path)
+    from hexa_check.trajectory.ros import is_ros_file, load_ros_programme
+
+    trajectory = load_ros_programme(path, options.robot) if is_ros_file(path) else load_trajectory(path)
     robot = load_robot(options.robot or trajectory.robot_path)
     _check_start_units(robot, trajectory)
     result = validate_trajectory(robot, trajectory, options)

@@ -57,6 +57,38 @@ def load_robot(name_or_path: str | Path) -> Robot:
     return robot
 
 
+def _ros_names(doc: LocatedDict, file: str) -> dict[str, Any]:
+    """``ros: {joint_names: [six names], platform_joint: name}`` (both optional) as Robot fields."""
+    if "ros" not in doc:
+        return {}
+    block = require_mapping(doc["ros"], "ros", file, line_of(doc, "ros"))
+    check_keys(block, "ros", required=[], optional=["joint_names", "platform_joint"])
+    out: dict[str, Any] = {}
+    if "joint_names" in block:
+        names = block["joint_names"]
+        if not isinstance(names, list) or len(names) != 6 or not all(isinstance(n, str) and n for n in names):
+            raise InputError(
+                f"ros.joint_names: expected six joint names (legs 1 to 6), got {names!r}",
+                file,
+                line_of(block, "joint_names"),
+            )
+        if len(set(names)) != 6:
+            raise InputError(
+                "ros.joint_names: a name appears twice; expected six distinct names",
+                file,
+                line_of(block, "joint_names"),
+            )
+        out["ros_joint_names"] = tuple(names)
+    if "platform_joint" in block:
+        name = block["platform_joint"]
+        if not isinstance(name, str) or not name:
+            raise InputError(
+                f"ros.platform_joint: expected a joint name, got {name!r}", file, line_of(block, "platform_joint")
+            )
+        out["ros_platform_joint"] = name
+    return out
+
+
 def _file_digest(path: Path) -> str:
     """SHA-256 of the robot file just parsed (read once more, within the YAML size bound)."""
     from hexa_check.yaml_source import MAX_YAML_BYTES
@@ -77,7 +109,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         doc,
         "robot",
         required=["version", "name", "units", "geometry", "elbow_branch", "home", "limits", "actuators"],
-        optional=["description", "source", "controller", "supervision", "dynamics", "tool"],
+        optional=["description", "source", "controller", "supervision", "dynamics", "tool", "ros"],
     )
     if doc["version"] != 1 or isinstance(doc["version"], bool):
         raise InputError(f"version: expected 1, got {doc['version']!r}", file, line_of(doc, "version"))
@@ -130,6 +162,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         stop_models=stop_models,
         reaction_time_s=reaction,
         tool=_frozen(tool),
+        **_ros_names(doc, file),
     )
     return _with_cone_axes_from_home(robot, doc, file)
 

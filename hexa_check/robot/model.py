@@ -89,6 +89,8 @@ class Robot:
     sha256: str = ""  #: SHA-256 of the robot file's bytes (built-ins: of their shipped text)
     #: ``tool``: the TCP's pose in the platform frame [m, m, m, rad, rad, rad], shape (6,); zeros: none
     tool: FloatArray = field(default_factory=lambda: np.zeros(6), compare=False)
+    ros_joint_names: tuple[str, ...] = ()  #: ``ros.joint_names``: ROS names of the six actuators; (): default
+    ros_platform_joint: str = ""  #: ``ros.platform_joint``: the platform in MultiDOF messages; "": default
 
     @property
     def reaction_s(self) -> float:

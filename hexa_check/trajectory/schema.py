@@ -96,7 +96,27 @@ def _defs() -> dict[str, Any]:
                 _one_key("joint", "Joint move to joint angles."),
                 _one_key("ptp", "Joint move to a pose."),
                 _one_key("circular", "Arc through a via point to a pose."),
+                _one_key("ros", "A ROS 2 trajectory file."),
             ],
+        },
+        "ros": {
+            "type": "object",
+            "description": (
+                "A ROS 2 trajectory_msgs/JointTrajectory or MultiDOFJointTrajectory (or a moveit_msgs/"
+                "RobotTrajectory holding one) as YAML, as 'ros2 topic echo --once' prints it; read as timed "
+                "poses (joint positions by direct kinematics). Its first point must be where the previous "
+                "segment ends."
+            ),
+            "properties": {
+                "file": {
+                    "type": "string",
+                    "description": "The ROS YAML file (relative: to this file).",
+                    "pattern": r"\S",
+                },
+                "name": _text("Label of the segment."),
+            },
+            "required": ["file"],
+            "additionalProperties": False,
         },
         "circular": {
             "type": "object",

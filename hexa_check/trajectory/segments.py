@@ -97,6 +97,11 @@ def _step(
         return parse_joint_step(kind, block, where, index, line, units, current, robot_path, tool)
     if kind == "circular":
         return parse_circular_step(block, where, index, line, units, current)
+    if kind == "ros":
+        from hexa_check.trajectory.ros import parse_ros_step
+
+        step: Step = parse_ros_step(block, where, index, line, units, current, robot_path, tool)
+        return step
     check_keys(block, where, required=[], optional=spec.SAMPLES_KEYS)
     samples = parse_samples(block, where, units, current)
     return Step(

@@ -21,12 +21,13 @@ AXES = POSE_AXES  #: x y z roll pitch yaw
 LENGTH_AXES = AXES[:3]
 STOP_MODELS = ("independent", "phase", "path")
 
-SEGMENT_KINDS = ("linear", "dwell", "samples", "joint", "ptp", "circular")
+SEGMENT_KINDS = ("linear", "dwell", "samples", "joint", "ptp", "circular", "ros")
 LINEAR_KEYS = ("to", "speed", "duration", "angular_speed", "free", "name", "blend")
 DWELL_KEYS = ("duration", "name")
 SAMPLES_KEYS = ("times", "poses", "file", "name")
 JOINT_KEYS = ("to", "speed", "angular_speed", "duration", "name")  #: ``joint``: to = joint angles
 PTP_KEYS = JOINT_KEYS  #: ``ptp``: to = a pose, reached by a joint move
+ROS_KEYS = ("file", "name")  #: ``ros``: a ROS 2 trajectory YAML file, read as a samples step (trajectory/ros.py)
 CIRCULAR_KEYS = ("via", "to", "speed", "duration", "angular_speed", "name")  #: ``circular``: an arc through via
 #: Keys of version 1 drafts that are rejected with an explanation instead of "unknown key".
 UNSUPPORTED_KINDS = {

@@ -401,6 +401,18 @@ T = {
         "did you mean 'via'",
         prog("  - circular: {via: [30, 30, 420, 0, 0, 0], vias: 1, to: [60, 0, 420, 0, 0, 0], speed: 100}"),
     ),
+    "ros_missing_file": (
+        "a ros step naming a ROS trajectory file that does not exist",
+        8,
+        "segments[0].ros.file: no such ROS trajectory file 'recorded.yaml'",
+        prog("  - ros: {file: recorded.yaml}"),
+    ),
+    "ros_unknown_key": (
+        "a ros step with 'fil' for 'file'",
+        8,
+        "did you mean 'file'",
+        prog("  - ros: {fil: recorded.yaml}"),
+    ),
     "empty_segments": ("an empty segment list", 7, "got an empty list", "\n".join([V, R, U, S, "segments: []"])),
     "not_utf8": ("Latin-1 text", 4, "not UTF-8", None),
 }
