@@ -128,6 +128,8 @@ class Robot:
             "stop_models": list(self.stop_models),
             "reaction_time_s": self.reaction_s,
             "sha256": self.sha256,
+            "tool": self.tool.tolist(),
+            "ros_joint_names": list(self.ros_joint_names or (f"leg{i}_active" for i in range(1, 7))),
             "escape": {
                 "linear_speed": self.escape_linear_speed,
                 "angular_speed": self.escape_angular_speed,
