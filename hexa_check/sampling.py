@@ -238,7 +238,33 @@ def _poses_and_joint_rates(
     qd = first * u_dot[:, None]
     qdd = second * (u_dot**2)[:, None] + first * u_ddot[:, None]
     qd[held], qdd[held] = 0.0, 0.0  # a held pose does not move, reachable or not
+    _joint_move_rates(pieces, bounds, poses, u_dot, u_ddot, qd, qdd)
     return poses, qd, qdd, tcp_poses
+
+
+def _joint_move_rates(
+    pieces: list[Piece],
+    bounds: NDArray[np.intp],
+    poses: FloatArray,
+    u_dot: FloatArray,
+    u_ddot: FloatArray,
+    qd: FloatArray,
+    qdd: FloatArray,
+) -> None:
+    """Joint moves' rates from their profile, in place: q_dot = dq s_dot, q_ddot = dq s_ddot [rad/s, rad/s^2].
+
+    Exact (the sampled joints are q(s) to ~1e-9 rad, tests/test_joint_moves.py), where the IK
+    differences of DK poses carry the DK's noise (~1e-12 m / du^2) into q_ddot. Rows whose pose
+    the DK lost stay NaN (fail closed).
+    """
+    for k, piece in enumerate(pieces):
+        if not isinstance(piece.path, JointPath) or bounds[k + 1] == bounds[k]:
+            continue
+        rows = slice(bounds[k], bounds[k + 1])
+        dq = piece.path.q_end - piece.path.q_start
+        resolved = np.isfinite(poses[rows]).all(axis=1)[:, None]
+        qd[rows] = np.where(resolved, dq * u_dot[rows, None], np.nan)
+        qdd[rows] = np.where(resolved, dq * u_ddot[rows, None], np.nan)
 
 
 def _path_parameter(piece: Piece, local_t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:

@@ -78,9 +78,16 @@ def test_sampled_joints_follow_the_joint_line() -> None:
     assert piece.duration_s == pytest.approx(2.5)
     s, s_dot, _ = piece.profile.evaluate(samples.times)
     dq = piece.path.q_end - piece.path.q_start
-    # IK of the DK poses gives the commanded joints back; the sampler's rates are dq * ds/dt
+    # IK of the DK poses gives the commanded joints back
     assert np.abs(samples.joints - (piece.path.q_start + s[:, None] * dq)).max() < 1e-9
-    assert np.abs(samples.joint_velocity - s_dot[:, None] * dq).max() < 1e-6
+    # the sampler's rates against central differences of the sampled joints in time (1 ms)
+    dt = np.diff(samples.times)
+    central = (samples.joints[2:] - samples.joints[:-2]) / (dt[1:] + dt[:-1])[:, None]
+    jerk = float(ROBOT.motion_limits.jerk.max())  # central differences err by up to dt^2 |jerk| / 6
+    assert np.abs(samples.joint_velocity[1:-1] - central).max() < 2 * 1e-6 * jerk / 6
+    accel = np.diff(samples.joints, 2, axis=0) / (dt[1:, None] * dt[:-1, None])
+    assert np.abs(samples.joint_acceleration[1:-1] - accel).max() < 0.05 * np.abs(samples.joint_acceleration).max()
+    assert s_dot.max() > 0
     assert np.abs(samples.poses[-1] - _si(B)).max() < 1e-9  # ptp ends on its target pose
 
 
@@ -206,3 +213,13 @@ def test_joint_moves_are_not_reshaped_and_say_so() -> None:
     samples = sample_trajectory(ROBOT, _traj(f"- ptp: {{to: {B}, speed: 0.2}}\n"))
     reshape = find_reshape(ROBOT, samples, 0)
     assert reshape.step is None and "line 6: ptp moves are not reshaped" in reshape.summary
+
+
+def test_full_speed_joint_move_stays_within_and_reaches_the_motion_limits() -> None:
+    samples = sample_trajectory(ROBOT, _traj(f"- ptp: {{to: {B}, speed: 1}}\n"))
+    lim = ROBOT.motion_limits
+    velocity = np.abs(samples.joint_velocity) / lim.velocity
+    acceleration = np.abs(samples.joint_acceleration) / lim.acceleration
+    assert velocity.max() <= 1 + 1e-6 and acceleration.max() <= 1 + 1e-3
+    assert max(velocity.max(), acceleration.max()) > 0.99  # time-optimal: one limit is reached
+    assert not samples.over_motion_limits.any() and not samples.limit_notes
