@@ -262,7 +262,7 @@ def _joint_move_rates(
             continue
         rows = slice(bounds[k], bounds[k + 1])
         dq = piece.path.q_end - piece.path.q_start
-        resolved = np.isfinite(poses[rows]).all(axis=1)[:, None]
+        resolved = np.asarray(np.isfinite(poses[rows]).all(axis=1)).reshape(-1, 1)
         qd[rows] = np.where(resolved, dq * u_dot[rows, None], np.nan)
         qdd[rows] = np.where(resolved, dq * u_ddot[rows, None], np.nan)
 
