@@ -115,7 +115,7 @@ def test_half_circle_goes_the_way_of_via() -> None:
         (
             "- circular: {via: [0, 50, 440, 0, 0, 0],\n    to: [-60, 10, 440, 0, 0, 0], speed: 100}",
             7,
-            "a full circle is two circular moves",
+            "two circular moves for a full circle",
         ),
         (
             "- circular: {via: [0, 50, 440, 0, 0, 0],\n    to: [0, 50, 440, 0, 0, 0], speed: 100}",

@@ -49,7 +49,9 @@ def parse_circular_step(
         first, second = circle.split(":")[1].split("-")
         key = "to" if second == "end" else "via"
         names = {"start": "the start (where the previous segment ends)", "via": "via", "end": "to"}
-        hint = "a full circle is two circular moves" if (first, second) == ("start", "end") else "three distinct points"
+        hint = (
+            "two circular moves for a full circle" if (first, second) == ("start", "end") else "three distinct points"
+        )
         raise InputError(
             f"{where}.{key}: {names[first]} and {names[second]} are the same position (within {tol}); expected {hint}",
             file,

@@ -386,7 +386,7 @@ T = {
     "circular_full_circle": (
         "a circular move back to where it starts (a full circle)",
         9,
-        "a full circle is two circular moves",
+        "two circular moves for a full circle",
         prog("  - circular:", "      {via: [30, 30, 420, 0, 0, 0], to: [0, 0, 420, 0, 0, 0], speed: 100}"),
     ),
     "circular_no_via": (

@@ -1,5 +1,5 @@
 # a circular move back to where it starts (a full circle)
-# expect: 9: a full circle is two circular moves
+# expect: 9: two circular moves for a full circle
 version: 1
 robot: hexa
 units: {length: mm, angle: deg}
