@@ -413,6 +413,12 @@ T = {
         "did you mean 'file'",
         prog("  - ros: {fil: recorded.yaml}"),
     ),
+    "tool_five_numbers": (
+        "a tool offset with five numbers",
+        7,
+        "tool: expected a list of 6 numbers",
+        prog(MOVE, head=(V, R, U, S, "tool: [0, 0, 80, 0, 0]", SEG)),
+    ),
     "empty_segments": ("an empty segment list", 7, "got an empty list", "\n".join([V, R, U, S, "segments: []"])),
     "not_utf8": ("Latin-1 text", 4, "not UTF-8", None),
 }
