@@ -29,6 +29,9 @@ def samples_from_log(
     robot: Robot, log: JointLog, start_pose: np.ndarray | None = None
 ) -> tuple[SampledTrajectory, np.ndarray]:
     """The log as a sampled trajectory, and the mask of samples whose direct kinematics failed."""
+    from hexa_check.memory_budget import check_sample_count
+
+    check_sample_count(log.times.size, 1.0 / float(np.median(np.diff(log.times))), log.file, int(log.lines[0]))
     solution = direct_kinematics(robot, log.joints, guess=start_pose)
     failed = solution.status != DK_OK
     poses = np.where(failed[:, None], np.nan, solution.poses)
@@ -50,7 +53,13 @@ def samples_from_log(
         rate_hz=None, start=frozen_array(np.nan_to_num(poses[0])), start_line=int(log.lines[0]), steps=(step,),
     )  # fmt: skip
     rate = 1.0 / float(np.median(np.diff(log.times)))
-    piece = Piece(step, 0.0, step.duration_s or 0.0, SplinePath(log.times, np.nan_to_num(poses)), None)
+    piece = Piece(
+        step,
+        0.0,
+        step.duration_s or 0.0,
+        SplinePath(log.times, np.nan_to_num(poses), float(log.times[0]), "not-a-knot"),
+        None,
+    )
     samples = SampledTrajectory(
         trajectory=trajectory,
         robot=robot,
@@ -71,7 +80,16 @@ def samples_from_log(
 
 
 def replay_file(path: str, options: ValidationOptions | None = None, angle_unit: str | None = None) -> TrajectoryResult:
-    """Replay the joint log ``path``; input problems give an ``error`` result."""
+    """Replay the joint log ``path``; input problems (and our own bugs) give an ``error`` result."""
+    try:
+        return _replay_file(path, options, angle_unit)
+    except Exception as exc:  # our bug: this file is an error, the others are still checked
+        from hexa_check.errors import internal_error_line
+
+        return TrajectoryResult(file=path, status="error", error=internal_error_line(exc, path), kind="replay")
+
+
+def _replay_file(path: str, options: ValidationOptions | None, angle_unit: str | None) -> TrajectoryResult:
     from hexa_check.braking.check import check_braking
     from hexa_check.errors import HexaCheckError
     from hexa_check.findings import find_segments
@@ -82,6 +100,11 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
         start = time.perf_counter()
         robot = load_robot(options.robot or "hexa")
         log = read_joint_log(path, angle_unit)
+        physics = None
+        if (options.backend or "kinematic") == "mujoco":
+            from hexa_check.physics.replay import simulate_log
+
+            log, physics = simulate_log(robot, log)
         samples, failed = samples_from_log(robot, log)
         sampled_at = time.perf_counter()
         braking = check_braking(samples, options.stop_model or "independent", exhaustive=options.exhaustive)
@@ -103,10 +126,20 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
                 f"(log line {log.lines[first]})",
             )
         findings.append(finding)
-    from hexa_check.torque_check import torque_findings
+    if physics is None:
+        from hexa_check.simulation import kinematic_physics
+        from hexa_check.torque_check import torque_findings
 
-    torques, torque_list = torque_findings(robot, samples.times, samples.poses, log.lines, threshold)
-    findings.extend(torque_list)
+        torques, torque_list = torque_findings(robot, samples.times, samples.poses, log.lines, threshold)
+        findings.extend(torque_list)
+        physics_json = kinematic_physics(torques)
+    else:  # the simulated robot: MuJoCo's torques, tracking against the log
+        from hexa_check.physics.analysis import physics_findings
+
+        torques = None
+        findings.extend(physics_findings(robot, physics, samples.times, samples.poses, log.lines, threshold))
+        findings.sort(key=lambda f: f.start_s)
+        physics_json = physics.as_json()
     return checked_result(
         path,
         "joint log",
@@ -122,4 +155,6 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
         braking=braking,
         kind="replay",
         torques=torques,
+        backend=options.backend or "kinematic",
+        physics=physics_json,
     )

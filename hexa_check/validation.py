@@ -42,6 +42,7 @@ class ValidationOptions:
     config: object | None = None  #: project configuration (may raise thresholds, add stop models)
     stop_threshold_m: float | None = None  #: ``--stop-threshold`` [m] (below the robot's: a policy warning)
     release_threshold_m: float | None = None  #: ``--release-threshold`` [m]
+    backend: str | None = None  #: simulate/replay: "kinematic" (default) or "mujoco" (physics)
 
 
 @dataclass(frozen=True)
@@ -61,6 +62,8 @@ class TrajectoryResult:
     stop_threshold_m: float = 0.0
     release_threshold_m: float = 0.0
     stop_model: str = "independent"
+    certified: bool | None = None  #: the proven bounds clear every criterion between samples and through every stop
+    certified_margin_m: float | None = None  #: smallest proven I (path and stops) minus the stop threshold [m]
     findings: tuple[Finding, ...] = ()
     escapes: tuple[EscapeResult | None, ...] = ()  #: escape per finding (None: not computed)
     proposals: tuple[Proposal | None, ...] = ()  #: proposal per finding (empty without --propose)
@@ -70,6 +73,8 @@ class TrajectoryResult:
     log: dict[str, np.ndarray] | None = field(default=None, repr=False, compare=False)  #: per-cycle log (simulate)
     kind: str = "validate"  #: "validate", "simulate" or "replay"
     torques: dict[str, object] | None = None  #: torque summary (simulate, replay; robots with masses)
+    backend: str = "kinematic"  #: simulate, replay: "kinematic" or "mujoco"
+    physics: dict[str, object] | None = None  #: simulate, replay: tracking, closure, torque peaks, the real stop
     error: str | None = None  #: one line, for status "error"
     error_line: int | None = None
     seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]
@@ -130,6 +135,10 @@ def validate_file(path: str, options: ValidationOptions | None = None) -> Trajec
     except HexaCheckError as exc:
         line = getattr(exc, "line", None)
         return TrajectoryResult(file=path, status="error", error=str(exc), error_line=line)
+    except Exception as exc:  # our bug: this file is an error, the others are still checked
+        from hexa_check.errors import internal_error_line
+
+        return TrajectoryResult(file=path, status="error", error=internal_error_line(exc, path))
 
 
 def _validate(path: str, options: ValidationOptions) -> TrajectoryResult:
@@ -196,6 +205,7 @@ def validate_trajectory(
     from hexa_check.braking.check import check_braking
     from hexa_check.braking.combine import combine_stops, failing_models
     from hexa_check.braking.reaction import with_reaction
+    from hexa_check.certification import certified_margin, certify_path, is_certified
     from hexa_check.findings import find_segments
     from hexa_check.policy import policy_robot, resolve_policy
     from hexa_check.sampling import sample_trajectory
@@ -215,9 +225,13 @@ def validate_trajectory(
     ]
     braking, _ = combine_stops(per_model)
     clock.append(time.perf_counter())
+    certificate = certify_path(samples, threshold)
+    margin = certified_margin(certificate, braking.index_bound, threshold)
+    clock.append(time.perf_counter())
+    stop_causes = ("braking", "uncertified")  # findings of stops: name the models that fail
     findings = tuple(
-        replace(f, stop_models=failing_models(per_model, f.start_sample, f.end_sample)) if f.cause == "braking" else f
-        for f in find_segments(samples, braking, threshold)
+        replace(f, stop_models=failing_models(per_model, f.start_sample, f.end_sample)) if f.cause in stop_causes else f
+        for f in find_segments(samples, braking, threshold, certificate)
     )
     return checked_result(
         trajectory.file,
@@ -231,7 +245,9 @@ def validate_trajectory(
         stop_model="+".join(policy.stop_models),
         stop_models=policy.stop_models,
         policy=policy,
-        seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1]},
+        certified=is_certified(certificate, margin) and not findings,
+        certified_margin_m=margin,
+        seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1], "certify": clock[3] - clock[2]},
         sampled=samples,
         braking=braking,
     )

@@ -34,6 +34,8 @@ def combine_stops(results: Sequence[BrakingResult]) -> tuple[BrakingResult, NDAr
         first = getattr(results[0], f.name)
         if isinstance(first, np.ndarray) and first.shape[:1] == (n,):
             values[f.name] = np.stack([getattr(r, f.name) for r in results])[choice, rows]
+    # the proven bound holds for every model only at the lowest of their bounds
+    values["index_bound"] = np.min(np.stack([r.index_bound for r in results]), axis=0)
     combined = replace(results[0], **values, model="+".join(r.model for r in results))
     return combined, choice
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import math
+import os
 from collections.abc import Sequence
 from typing import Any
 
@@ -12,6 +13,19 @@ from hexa_check.report.core import summary_line
 from hexa_check.validation import TrajectoryResult
 
 STATUS_STYLE = {"safe": ("SAFE", "bold green"), "unsafe": ("UNSAFE", "bold red"), "error": ("ERROR", "bold magenta")}
+
+
+def certified_text(result: TrajectoryResult) -> str:
+    """One line on what the verdict rests on: the proven bound between samples and through stops."""
+    margin = result.certified_margin_m
+    if margin is None:
+        return "certified: no (some period or stop has no proven bound)"
+    lowest = margin + result.stop_threshold_m
+    word = "yes" if result.certified else "no"
+    return (
+        f"certified: {word}, proven I >= {lowest * 1e3:.2f} mm between samples and through every stop "
+        f"(margin {margin * 1e3:+.2f} mm)"
+    )
 
 
 def _mm(value: float | None) -> str:
@@ -29,6 +43,35 @@ def _band(band: dict) -> str:  # type: ignore[type-arg]
     if hi is None:
         return f"I >= {lo:g}"
     return f"{lo:g} <= I < {hi:g}"
+
+
+def physics_lines(result: TrajectoryResult) -> list[str]:
+    """The physics backend's figures as text lines (terminal and HTML)."""
+    p: Any = result.physics
+    limits = [v for v in p["torque_limits_nm"] if v is not None]
+    limit = f" (limit {min(limits):g} N m)" if limits else " (no limit)"
+    lines = [
+        f"physics ({result.backend}, {p['physics_timestep_s'] * 1e3:g} ms steps): tracking max "
+        f"{p['tracking_error_max_m'] * 1e3:.3f} mm (tolerance {p['tracking_tolerance_m'] * 1e3:.2f} mm), joints max "
+        f"{p['joint_tracking_error_max_rad'] * 1e3:.3f} mrad, "
+        f"loop closure max {p['loop_closure_error_max_m'] * 1e3:.4f} mm",
+        "torque max [N m] " + " ".join(f"{v:.1f}" for v in p["torque_max_nm"]) + limit
+        + f", saturated in {p['saturated_cycles']} cycles",
+    ]  # fmt: skip
+    stop = p.get("stop")
+    if stop is not None:
+        real, kin = stop["realised"], stop["kinematic"]
+        text = (
+            f"stop: realised {real['duration_s'] * 1e3:.0f} ms / {real['distance_m'] * 1e3:.2f} mm, "
+            f"lowest I {_m(real['index_min'])} m"
+        )
+        if kin is not None:
+            text += (
+                f"; kinematic {kin['duration_s'] * 1e3:.0f} ms / {kin['distance_m'] * 1e3:.2f} mm, "
+                f"lowest I {_m(kin['index_min'])} m"
+            )
+        lines.append(text)
+    return lines
 
 
 def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
@@ -57,6 +100,8 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             + (f" at {result.index_min_s:.3f} s" if result.index_min_s is not None else "")
             + f"  (stop {result.stop_threshold_m:.3f} m, {result.stop_model} stops)"
         )
+        if result.certified is not None:
+            console.print("  " + certified_text(result))
         if result.policy is not None:
             policy: Any = result.policy
             console.print(f"  policy: {escape(policy.summary())}")
@@ -66,6 +111,9 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             console.print(
                 "  supervisor: " + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]
             )
+        if result.backend != "kinematic" and result.physics:
+            for text in physics_lines(result):
+                console.print("  " + escape(text))
         if result.torques is not None:
             torques: Any = result.torques
             peaks, bands = torques["max_abs"], torques["by_index"]
@@ -96,7 +144,7 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
                 else f"{f.latest_safe_stop_time_s * 1e3:.0f} / {_mm(f.latest_safe_stop_distance_m)}"
             )
             table.add_row(
-                str(f.line),
+                str(f.line) if f.file is None else f"{escape(os.path.basename(f.file))}:{f.line}",
                 f"[red]{f.cause}[/]",
                 f"{f.start_s:.3f}",
                 f"{f.end_s:.3f}",
@@ -108,9 +156,9 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
         console.print(table)
         for n, f in enumerate(result.findings):
             models = f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else ""
+            where = escape(f.file or result.file)
             console.print(
-                f"  {escape(result.file)}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}"
-                + escape(models)
+                f"  {where}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}" + escape(models)
             )
             way_out = result.escapes[n] if n < len(result.escapes) else None
             if way_out is not None and not way_out.needed:  # type: ignore[attr-defined]

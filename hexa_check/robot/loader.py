@@ -18,6 +18,8 @@ import numpy as np
 from hexa_check.errors import InputError
 from hexa_check.locks import parse_locks as _parse_locks
 from hexa_check.robot.model import AxisLimits, BodyInertia, Dynamics, Geometry, Robot
+from hexa_check.robot.servo import parse_servo
+from hexa_check.safe_text import token
 from hexa_check.units import Units, make_units
 from hexa_check.yaml_source import (
     LocatedDict,
@@ -38,8 +40,13 @@ _CACHE: dict[str, Robot] = {}
 def load_robot(name_or_path: str | Path) -> Robot:
     """A built-in robot by name (``"hexa"``) or a robot file by path."""
     key = str(name_or_path)
-    if key in _CACHE:
-        return _CACHE[key]
+    cache_key = key if key in BUILTIN_ROBOTS else _file_key(key)
+    if cache_key in _CACHE:
+        if key not in BUILTIN_ROBOTS:
+            from hexa_check.input_files import note_input
+
+            note_input(key)  # read before in this process: still an input of this run
+        return _CACHE[cache_key]
     if key in BUILTIN_ROBOTS:
         text = resources.files("hexa_check.robot.builtin").joinpath(f"{key}.yaml").read_text("utf-8")
         robot = parse_robot(load_yaml_text(text, f"builtin:{key}", "robot file"), f"builtin:{key}")
@@ -53,7 +60,7 @@ def load_robot(name_or_path: str | Path) -> Robot:
             )
         robot = parse_robot(load_yaml(path, "robot file"), str(path))
         robot = replace(robot, sha256=_file_digest(path))
-    _CACHE[key] = robot
+    _CACHE[cache_key] = robot
     return robot
 
 
@@ -102,6 +109,17 @@ def _file_digest(path: Path) -> str:
     return digest.hexdigest()
 
 
+def _file_key(path: str) -> str:
+    """A cache key naming the file itself (not its spelling from some working folder) and its version."""
+    import os
+
+    try:
+        info = os.stat(path)
+    except OSError:
+        return f"missing:{os.path.abspath(path)}"
+    return f"{info.st_dev}:{info.st_ino}:{info.st_mtime_ns}:{info.st_size}"
+
+
 def parse_robot(doc: Any, file: str) -> Robot:
     """Validate a loaded robot document and build the SI :class:`Robot`."""
     doc = require_mapping(doc, "robot file", file, 1)
@@ -112,7 +130,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         optional=["description", "source", "controller", "supervision", "dynamics", "tool", "ros"],
     )
     if doc["version"] != 1 or isinstance(doc["version"], bool):
-        raise InputError(f"version: expected 1, got {doc['version']!r}", file, line_of(doc, "version"))
+        raise InputError(f"version: expected 1, got {token(doc['version'])}", file, line_of(doc, "version"))
     units_map = require_mapping(doc["units"], "units", file, line_of(doc, "units"))
     check_keys(units_map, "units", required=["length", "angle"])
     units = make_units(units_map["length"], units_map["angle"], file, units_map.line)
@@ -127,7 +145,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
     universal = _half_angle(limits, "universal_cone", units, file)
     spherical = _half_angle(limits, "spherical_cone", units, file)
     actuators = require_mapping(doc["actuators"], "actuators", file, line_of(doc, "actuators"))
-    check_keys(actuators, "actuators", required=["motion", "braking"], optional=["torque"])
+    check_keys(actuators, "actuators", required=["motion", "braking"], optional=["torque", "servo"])
     motion = _axis_limits(actuators, "motion", units, file)
     braking = _axis_limits(actuators, "braking", units, file)
     controller = require_mapping(doc.get("controller", {}), "controller", file, line_of(doc, "controller"))
@@ -158,6 +176,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         escape_locks=locks,
         description=str(doc.get("description", "")),
         dynamics=_dynamics(doc, actuators, units, file),
+        servo=parse_servo(actuators, units.length_to_m, file),
         line_of={k: v for k, v in doc.key_lines.items()},
         stop_models=stop_models,
         reaction_time_s=reaction,
@@ -178,7 +197,7 @@ def _geometry(doc: LocatedDict, units: Units, file: str) -> Geometry:
     branch = doc["elbow_branch"]
     if branch not in (1, -1) or isinstance(branch, bool):
         raise InputError(
-            f"elbow_branch: expected 1 or -1 (the sign in q = atan2(Q,P) +- acos(...)), got {branch!r}",
+            f"elbow_branch: expected 1 or -1 (the sign in q = atan2(Q,P) +- acos(...)), got {token(branch)}",
             file,
             line_of(doc, "elbow_branch"),
         )
@@ -327,10 +346,15 @@ def _joint_limits(limits: LocatedDict, units: Units, file: str) -> np.ndarray:
     return out
 
 
+#: joint velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] beyond these are absurd (the Hexa:
+#: 3.1, 31, 1047) and overflow the timing maths (1e300 did)
+MAX_AXIS_LIMITS_SI = {"velocity": 1e3, "acceleration": 1e6, "jerk": 1e9}
+
+
 def _axis_limits(actuators: LocatedDict, key: str, units: Units, file: str) -> AxisLimits:
     block = require_mapping(actuators[key], f"actuators.{key}", file, line_of(actuators, key))
     check_keys(block, f"actuators.{key}", required=["velocity", "acceleration", "jerk"])
-    values = []
+    values: list[Any] = []
     for name in ("velocity", "acceleration", "jerk"):
         raw = block[name]
         line = line_of(block, name)
@@ -340,6 +364,14 @@ def _axis_limits(actuators: LocatedDict, key: str, units: Units, file: str) -> A
             vec = np.full(6, as_number(raw, f"actuators.{key}.{name}", file, line))
         if np.any(vec <= 0):
             raise InputError(f"actuators.{key}.{name}: expected positive values (angle units per s^k)", file, line)
+        bound = MAX_AXIS_LIMITS_SI[name] / units.angle_to_rad
+        if np.any(vec > bound):
+            raise InputError(
+                f"actuators.{key}.{name}: {float(vec.max()):g} {units.angle}/s^{len(values) + 1} is absurd, "
+                f"expected at most {bound:.6g}",
+                file,
+                line,
+            )
         values.append(_frozen(vec * units.angle_to_rad))
     return AxisLimits(*values)
 

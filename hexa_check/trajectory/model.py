@@ -48,8 +48,10 @@ class Step:
       corner radius [m] towards the next segment.
     - dwell: ``duration_s`` [s], the robot holds the pose it is at.
     - samples: ``times_s`` shape (M,) [s] from the segment start, strictly increasing, and
-      ``poses`` shape (M, 6) [m, rad]; ``duration_s`` is ``times_s[-1]``; ``source`` is the
-      resolved CSV path when the samples came from a file.
+      ``poses`` shape (M, 6) [m, rad]; ``duration_s`` is ``times_s[-1]`` (a first time t0 > 0
+      holds the first pose for t0); ``source`` is the resolved CSV path when the samples came
+      from a file; ``sample_lines`` the line of each sample (in ``source``, else the trajectory
+      file).
     - joint: ``joints`` [rad] shape (6,), the target joint angles; ``target`` the pose they give
       (direct kinematics with the file's robot, so that the next step knows where it starts);
       ``speed_fraction`` (0, 1] and/or ``angular_speed_rps`` (joint speed cap), or ``duration_s``.
@@ -74,6 +76,7 @@ class Step:
     free: Mapping[str, float] = field(default_factory=frozen_mapping)  #: axis -> tolerance [m] or [rad]
     blend_m: float | None = None  #: [m]
     source: str | None = None  #: resolved samples CSV path, if any
+    sample_lines: tuple[int, ...] = ()  #: line of each sample (in ``source`` if set), samples only
     joints: FloatArray | None = None  #: joint step target [rad], shape (6,)
     speed_fraction: float | None = None  #: joint/ptp step: share of the motion limits, (0, 1]
     via: FloatArray | None = None  #: circular step: the pose the arc passes [m, rad] (its position only)

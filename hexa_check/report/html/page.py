@@ -11,6 +11,7 @@ from hexa_check.findings import CAUSE_TEXT
 from hexa_check.report.html.jsonable import script_json
 from hexa_check.report.html.markup import badge, mm, seconds, shell
 from hexa_check.report.html.page_data import MAX_ESCAPE_PLOTS, page_data
+from hexa_check.report.terminal import certified_text
 from hexa_check.robot.model import POSE_AXES
 from hexa_check.validation import TrajectoryResult
 
@@ -42,6 +43,9 @@ def file_link(path: str, line: int | None = None) -> str:
 
 def render_page(result: TrajectoryResult) -> str:
     """The HTML of ``result``'s page (assets and data as the shell embeds them)."""
+    from hexa_check.safe_text import clean_texts
+
+    result = clean_texts(result)  # printable names and messages (a worker renders pages too)
     title = result.name or Path(result.file).stem
     head = (
         f'<nav><a href="index.html">&larr; all trajectories</a></nav>\n<h1>{badge(result.status)} {escape(title)}</h1>'
@@ -65,11 +69,17 @@ def _summary(result: TrajectoryResult) -> str:
         ("lowest I", lowest),
         ("thresholds", f"stop {mm(result.stop_threshold_m, 1)} mm, release {mm(result.release_threshold_m, 1)} mm"),
         ("stop model", escape(result.stop_model)),
+        *([("certified", escape(certified_text(result)))] if result.certified is not None else []),
         ("findings", str(len(result.findings))),
     ]
     kind = getattr(result, "kind", "validate")
     if kind != "validate":
         rows.insert(0, ("run", escape(str(kind))))
+        rows.insert(1, ("backend", escape(result.backend)))
+    if kind != "validate" and result.backend != "kinematic" and result.physics:
+        from hexa_check.report.terminal import physics_lines
+
+        rows.append(("physics", "<br>".join(escape(text) for text in physics_lines(result))))
     if result.proposal_file:
         status = badge(result.proposal_status or "error")
         rows.append(("proposal", f"{file_link(result.proposal_file)} (re-validated: {status})"))
@@ -92,7 +102,7 @@ def _findings(result: TrajectoryResult) -> str:
         cause = f'<span class="cause" title="{escape(CAUSE_TEXT.get(f.cause, ""))}">{escape(f.cause)}</span>'
         cells = [
             str(n + 1),
-            file_link(result.file, f.line),
+            file_link(f.file or result.file, f.line),
             cause,
             seconds(f.start_s),
             seconds(f.end_s),

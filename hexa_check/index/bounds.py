@@ -1,0 +1,165 @@
+"""Certified bounds: how far I, the passive-cone angles and the joints can move near a pose.
+
+The maths (README, "What the verdict rests on"; docs/certified_bounds.md):
+
+- I(p) = min over t = [w; v], |w| = 1, of |W(p) t|, W rows w_i = [(R c_i) x s_i ; s_i] (moments
+  about the platform centre; I does not depend on the reference point). For any other pose p',
+  with t*' = [w*'; v*'] its minimiser: I(p) <= |W t*'| <= I(p') + |dW_a| + |dW_b| |v*'|, and
+  |v*'| <= |W_a'|_2 / sigma_min(W_b') (v*' = -pinv(W_b') W_a' w*'). Weyl bounds sigma_min(W_b')
+  from below by sigma_min(W_b) - |dW_b|_2; Frobenius norms bound the spectral ones.
+- |C_i - B_i| = l_i, so ds_i = (dC_i - dB_i) / l_i; |dB_i| <= a_i |dq_i| (an arc of the elbow
+  circle), |dC_i| <= |dx| + |c_i| phi (phi the rotation angle of dR), |d((R c_i) x s_i)| <=
+  |c_i| (phi + |ds_i|). Every displacement is a path length from the base pose (an integral of
+  speed), so the bounds hold at every pose the path passes and grow linearly along it.
+- Joints from a pose path: s_i . dC_i = a_i (s_i . t_i) dq_i, so |dq_i| <= |dC_i| / (a_i g_i)
+  while the leg's conditioning g_i = |s_i . t_i| stays above a proven floor (|dt_i| <= |dq_i|).
+- A pose path from joints (a stop): W t = J qdot with |J_ii| <= a_i, so the platform twist
+  |t| <= |a * qdot| / sigma_min(W), and sigma_min(W) >= I sigma_b / sqrt((I + |W_a|)^2 + sigma_b^2)
+  (from |W t| >= max(I |w|, sigma_b |v| - |W_a| |w|)); a fixed point on the ball radius proves
+  the platform stays in a ball where W is regular, which also proves direct kinematics resolves.
+- Cone angles: the universal joint's cone axis turns with the arm (by at most |dq_i|), the
+  spherical joint's with the platform (by at most phi); the rod turns by 2 asin(|ds_i| / 2).
+
+- Two ends: over a period the bound from each end alone holds; where every length grows with one
+  fraction of the period (a linear move, a stop's time-based travel bound) the drops are
+  1-homogeneous, so min over lambda of max(v0 - lambda k0, v1 - (1 - lambda) k1) holds; where
+  they grow independently, the index drop is a sum of norms of non-negative linear maps of the
+  lengths, so the two parts add to at most sqrt(2) times the whole (|u| + |w| <= sqrt(2) |u + w|
+  for u, w >= 0), and the cone and joint drops are superadditive (convex, zero at zero).
+
+The kernels are hexa_check.kinematics.bounds_kernel; -inf bounds mean "not proven" (fail closed).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.kinematics.bounds_kernel import (
+    GENERAL,
+    PROPORTIONAL,
+    SINGLE_ENDED,
+    joint_period_kernel,
+    neighbourhood_kernel,
+    pose_period_kernel,
+)
+from hexa_check.kinematics.poses import as_pose_array
+from hexa_check.kinematics.threads import run_rows
+from hexa_check.robot.model import Robot
+
+FloatArray = NDArray[np.float64]
+
+__all__ = ["GENERAL", "PROPORTIONAL", "SINGLE_ENDED", "joint_period_bounds", "pose_constants", "pose_period_bounds"]
+
+
+@dataclass(frozen=True)
+class PoseConstants:
+    """What the bounds need at N base poses (SI)."""
+
+    index: FloatArray  #: I (N,) [m]
+    sigma_b: FloatArray  #: sqrt(lambda_min(C)) (N,)
+    wa_norm: FloatArray  #: |W_a|_F (N,) [m]
+    conditioning: FloatArray  #: g_i (N, 6)
+    universal_margin: FloatArray  #: cone half angle minus the rod's angle (N, 6) [rad]
+    spherical_margin: FloatArray  #: (N, 6) [rad]
+    joint_margin: FloatArray  #: distance to the nearer active limit (N, 6) [rad]
+
+    def subset(self, rows: slice | NDArray[np.intp]) -> PoseConstants:
+        """The constants of ``rows``."""
+        return PoseConstants(
+            self.index[rows],
+            self.sigma_b[rows],
+            self.wa_norm[rows],
+            self.conditioning[rows],
+            self.universal_margin[rows],
+            self.spherical_margin[rows],
+            self.joint_margin[rows],
+        )
+
+
+def pose_constants(robot: Robot, poses: FloatArray, index: FloatArray, limits: object) -> PoseConstants:
+    """Base-pose constants at ``poses`` (N, 6), with I [m] and the LegLimits already computed there."""
+    poses = as_pose_array(poses)
+    n = poses.shape[0]
+    sigma_b, wa, g = np.empty(n), np.empty(n), np.empty((n, 6))
+    run_rows(neighbourhood_kernel, (poses,), robot.geometry, (sigma_b, wa, g))
+    universal = robot.universal_cone_half_angle - limits.universal_angle  # type: ignore[attr-defined]
+    spherical = robot.spherical_cone_half_angle - limits.spherical_angle  # type: ignore[attr-defined]
+    return PoseConstants(index, sigma_b, wa, g, universal, spherical, limits.joint_margin)  # type: ignore[attr-defined]
+
+
+def _geometry(robot: Robot) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """|c_i| [m], a_i [m], l_i [m], each (6,)."""
+    g = robot.geometry
+    return (
+        np.ascontiguousarray(np.linalg.norm(g.platform_joints, axis=1)),
+        np.ascontiguousarray(g.arm_lengths, dtype=np.float64),
+        np.ascontiguousarray(g.rod_lengths, dtype=np.float64),
+    )
+
+
+def _ends(base: PoseConstants) -> tuple[NDArray[np.generic], ...]:
+    return tuple(
+        np.ascontiguousarray(x, dtype=np.float64)
+        for x in (
+            base.index,
+            base.sigma_b,
+            base.wa_norm,
+            base.conditioning,
+            base.universal_margin,
+            base.spherical_margin,
+        )
+    )
+
+
+def joint_period_bounds(
+    robot: Robot, start: PoseConstants, end: PoseConstants, travel_start: FloatArray, travel_end: FloatArray, mode: int
+) -> tuple[FloatArray, FloatArray]:
+    """Proven lower bounds over N periods of joint motion (stops): of I [m] and of the smallest
+    passive-cone margin [rad], (N,) each; -inf where not proven.
+
+    ``travel_start`` / ``travel_end`` (N, 6) [rad]: joint travel from each end (path lengths for
+    ``PROPORTIONAL``, joint boxes for ``SINGLE_ENDED``).
+    """
+    n = start.index.shape[0]
+    index, cone = np.empty(n), np.empty(n)
+    rows: tuple[NDArray[np.generic], ...] = (
+        *_ends(start),
+        np.ascontiguousarray(travel_start),
+        *_ends(end),
+        np.ascontiguousarray(travel_end),
+    )
+    run_rows(joint_period_kernel, rows, (mode, *_geometry(robot)), (index, cone))
+    return _fail_closed(index), _fail_closed(cone)
+
+
+def pose_period_bounds(
+    robot: Robot,
+    start: PoseConstants,
+    end: PoseConstants,
+    length_x: FloatArray,
+    length_rot: FloatArray,
+    mode: NDArray[np.int8],
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Proven lower bounds over N periods of the programmed path, whose pose travels at most
+    ``length_x`` [m] and ``length_rot`` [rad]: of I [m], the smallest cone margin and the
+    smallest joint margin [rad], (N,) each; -inf where not proven."""
+    n = start.index.shape[0]
+    index, cone, joint = np.empty(n), np.empty(n), np.empty(n)
+    rows: tuple[NDArray[np.generic], ...] = (
+        *_ends(start),
+        np.ascontiguousarray(start.joint_margin, dtype=np.float64),
+        *_ends(end),
+        np.ascontiguousarray(end.joint_margin, dtype=np.float64),
+        np.ascontiguousarray(length_x, dtype=np.float64),
+        np.ascontiguousarray(length_rot, dtype=np.float64),
+        np.ascontiguousarray(mode, dtype=np.int8),
+    )
+    run_rows(pose_period_kernel, rows, _geometry(robot), (index, cone, joint))
+    return _fail_closed(index), _fail_closed(cone), _fail_closed(joint)
+
+
+def _fail_closed(x: FloatArray) -> FloatArray:
+    return np.where(np.isnan(x), -np.inf, x)
