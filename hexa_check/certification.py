@@ -45,6 +45,7 @@ def certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertific
     first, second = base.subset(slice(0, n - 1)), base.subset(slice(1, n))
     mode = np.where(straight, PROPORTIONAL, GENERAL).astype(np.int8)
     index_bound, cone, joint = pose_period_bounds(robot, first, second, length_x, length_rot, mode)
+    _joint_move_periods(samples, base, index_bound, cone, joint)
     with np.errstate(invalid="ignore"):
         clear = (
             (samples.index_status == kernels.STATUS_OK) & samples.limits.within_limits & (samples.index >= threshold_m)
@@ -74,3 +75,50 @@ def is_certified(path: PathCertificate, margin_m: float | None) -> bool:
     if margin_m is None or margin_m < 0:
         return False
     return bool(path.cone_bound.size == 0 or ((path.cone_bound >= 0).all() and (path.joint_bound >= 0).all()))
+
+
+def _joint_move_periods(
+    samples: SampledTrajectory, base: object, index_bound: FloatArray, cone: FloatArray, joint: FloatArray
+) -> None:
+    """Periods of joint moves (timing/joint.py), in place: proven from the joint travel, as stops are.
+
+    The joints move on a line, so over a period each joint travels at most |dq_i| times the
+    s-length (timing/envelope.py) and its margin lies between the two ends' margins; the index
+    and cone bounds come from ``joint_period_bounds`` (PROPORTIONAL). A period that shares its
+    time with another moving step keeps its pose bound (none: fail closed).
+    """
+    from hexa_check.index.bounds import joint_period_bounds
+    from hexa_check.timing.envelope import _s_length
+    from hexa_check.timing.joint import JointPath
+    from hexa_check.timing.path import HoldPath
+
+    times, pieces = samples.times, samples.pieces
+    n = times.size - 1
+    for piece in pieces:
+        if not isinstance(piece.path, JointPath) or piece.profile is None:
+            continue
+        start, end = piece.start_s, piece.start_s + piece.duration_s
+        lo = max(int(np.searchsorted(times, start, side="right")) - 1, 0)
+        hi = min(int(np.searchsorted(times, end, side="left")), n)
+        k = np.arange(lo, hi)
+        if k.size == 0:
+            continue
+        # a period shared with another step is proven here only if that step holds (no travel)
+        overlaps_moving = np.zeros(k.size, dtype=np.bool_)
+        for other in pieces:
+            if other is piece or isinstance(other.path, HoldPath):
+                continue
+            o0, o1 = other.start_s, other.start_s + other.duration_s
+            overlaps_moving |= (times[k + 1] > o0 + 1e-12) & (times[k] < o1 - 1e-12)
+        k = k[~overlaps_moving]
+        if k.size == 0:
+            continue
+        t0 = np.maximum(times[k], start) - start
+        t1 = np.minimum(times[k + 1], end) - start
+        travel = _s_length(piece.profile, t0, t1)[:, None] * np.abs(piece.path.q_end - piece.path.q_start)
+        b0, b1 = base.subset(k), base.subset(k + 1)  # type: ignore[attr-defined]
+        lowest, cones = joint_period_bounds(samples.robot, b0, b1, travel, travel, PROPORTIONAL)
+        margins = samples.limits.joint_margin
+        index_bound[k] = lowest
+        cone[k] = cones
+        joint[k] = np.minimum(margins[k].min(axis=1), margins[k + 1].min(axis=1))

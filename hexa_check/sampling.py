@@ -8,7 +8,7 @@ parameter u (s of a linear move, time of a samples segment).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -158,7 +158,9 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
         t += pieces[-1].duration_s
         pose = np.asarray(step.end_pose(pose), dtype=float)
     pieces = join_samples(pieces)
-    notes.extend(samples_motion_notes(robot, pieces, trajectory.file))
+    # with the programme's tool, so that the check reads the samples' TCP poses as such
+    tooled = robot if tool is None else replace(robot, tool=tool)
+    notes.extend(samples_motion_notes(tooled, pieces, trajectory.file))
     if any(step.blend_m for step in trajectory.steps):
         pieces = blend_pieces(pieces, trajectory)
     return pieces, notes

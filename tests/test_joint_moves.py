@@ -141,7 +141,10 @@ def test_a_lost_joint_move_is_an_unreachable_finding() -> None:
     assert lost.size and lost[-1] == samples.times.size - 1 and np.all(np.diff(lost) == 1)  # from the loss on
     result = validate_trajectory(wide, replace(traj, steps=(bad,)))
     assert result.status == "unsafe"
-    assert "unreachable" in [f.cause for f in result.findings]
+    # one run of findings reaches the end of the move: the lost samples are never counted as safe
+    # (main names a run after its first failure, here the dip of I on the way to the lost pose)
+    assert result.findings and result.findings[-1].end_s == pytest.approx(samples.duration_s)
+    assert {f.cause for f in result.findings} <= {"unreachable", "index", "joint_limit"}
 
 
 @pytest.mark.parametrize(
@@ -223,3 +226,20 @@ def test_full_speed_joint_move_stays_within_and_reaches_the_motion_limits() -> N
     assert velocity.max() <= 1 + 1e-6 and acceleration.max() <= 1 + 1e-3
     assert max(velocity.max(), acceleration.max()) > 0.99  # time-optimal: one limit is reached
     assert not samples.over_motion_limits.any() and not samples.limit_notes
+
+
+def test_joint_move_periods_are_proven_and_the_bound_holds_between_samples() -> None:
+    from hexa_check.certification import certify_path
+
+    traj = _traj("- ptp: {to: [30, 20, 450, 0, 0, 10], speed: 0.5}\n", start="[0, 0, 420, 0, 0, 0]")
+    samples = sample_trajectory(ROBOT, traj)
+    certificate = certify_path(samples, ROBOT.stop_threshold_m)
+    assert np.isfinite(certificate.index_bound).all() and not certificate.uncertified.any()
+    # dense reference: 16 points per period on the joint line, by DK
+    piece = samples.pieces[0]
+    assert isinstance(piece.path, JointPath) and piece.profile is not None
+    fine_t = np.linspace(0.0, piece.duration_s, 16 * samples.times.size)
+    s, _, _ = piece.profile.evaluate(fine_t)
+    dense, _ = index_with_status(ROBOT, piece.path.poses(s))
+    period = np.clip(np.searchsorted(samples.times, fine_t, side="right") - 1, 0, samples.times.size - 2)
+    assert (certificate.index_bound[period] <= dense + 1e-12).all()

@@ -24,7 +24,7 @@ ROBOT = load_robot("hexa")
 def _motion(tilt_deg: float) -> tuple[np.ndarray, np.ndarray]:
     """Times [s] (M,) and poses (M, 6) [mm, deg] of a wavy motion with a roll of up to ``tilt_deg``."""
     t = np.linspace(0.0, 2.0, 81)
-    w = np.pi * t
+    w = np.pi * (1 - np.cos(np.pi * t / 2.0)) / 2  # 0 -> pi, at rest at both ends (samples steps start and end at rest)
     poses = np.column_stack(
         [
             30 * np.sin(w),
@@ -32,7 +32,7 @@ def _motion(tilt_deg: float) -> tuple[np.ndarray, np.ndarray]:
             450 + 10 * np.sin(w / 2),
             tilt_deg * np.sin(w / 2),
             8 * np.sin(w),
-            -10 + 25 * t,
+            -10 + 25 * w / np.pi,
         ]
     )
     return t, poses

@@ -115,3 +115,22 @@ def test_reports_say_which_frame_and_the_tool_round_trips() -> None:
     again = parse_trajectory(load_yaml_text(dump_trajectory_yaml(traj), "a.yaml", "trajectory file"), "a.yaml")
     assert again.tool is not None and np.abs(again.tool - np.asarray(traj.tool)).max() < 1e-15
     assert replace(traj, tool=None).tool is None
+
+
+def test_samples_motion_check_uses_platform_poses_with_a_tool() -> None:
+    # TCP 250 mm below the platform: z = 720 mm is the TCP's (the platform at 470 mm);
+    # read as a platform pose it is out of reach (the samples motion check did so: fails without the tool hook)
+    segments = (
+        "- samples: {times: [0, 0.5, 1], poses: [[0, 0, 720, 0, 0, 0], [5, 0, 722, 0, 0, 0], [10, 0, 725, 0, 0, 0]]}\n"
+    )
+    text = HEAD_TOOL.format(start="[0, 0, 720, 0, 0, 0]") + textwrap.indent(segments, "  ")
+    traj = parse_trajectory(load_yaml_text(text, "tcp.yaml", "trajectory file"), "tcp.yaml")
+    samples = sample_trajectory(ROBOT, traj)
+    assert not samples.limit_notes, samples.limit_notes
+    assert validate_trajectory(ROBOT, traj).status == "safe"
+
+
+HEAD_TOOL = (
+    "version: 1\nrobot: hexa\nunits: {{length: mm, angle: deg}}\ntool: [0, 0, 250, 0, 0, 0]\n"
+    "start: {start}\nsegments:\n"
+)

@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.timing.blend import BlendedPath
+from hexa_check.timing.circular import CircularPath
 from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
 from hexa_check.timing.profile import PathProfile
 
@@ -82,6 +83,8 @@ def period_lengths(pieces: tuple[Piece, ...], times: FloatArray) -> tuple[FloatA
         length_rot[k] += dr
         parts[k] += 1
         if not (isinstance(piece.path, HoldPath) or (isinstance(piece.path, LinearPath) and piece.profile is not None)):
+            straight[k] = False
+        if isinstance(piece.path, CircularPath):  # an arc: its length bound holds, but it is not a line
             straight[k] = False
     return length_x, length_rot, straight & (parts <= 1)
 

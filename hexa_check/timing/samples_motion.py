@@ -140,6 +140,10 @@ def joint_rates(robot: Robot, path: SplinePath) -> tuple[FloatArray, FloatArray,
         return np.ascontiguousarray(((c3 * s + c2) * s + c1) * s + c0)
 
     poses = {m: at(m) for m in (-2, -1, 0, 1, 2)}  # the five poses the three stencils share
+    if np.any(robot.tool):  # the rows are TCP poses: the IK wants the platform's (kinematics/tool.py)
+        from hexa_check.kinematics.tool import tcp_to_platform
+
+        poses = {m: np.ascontiguousarray(tcp_to_platform(p, robot.tool)) for m, p in poses.items()}
     first, second = [], []
     for m in (-1, 0, 1):
         q1, q2 = np.empty(poses[m].shape), np.empty(poses[m].shape)

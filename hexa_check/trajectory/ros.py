@@ -302,6 +302,7 @@ def parse_ros_step(
         poses=frozen_array(poses),
         duration_s=float(times[-1] - times[0]),
         source=str(path),
+        sample_lines=tuple(motion.lines),
     )
 
 
