@@ -8,7 +8,7 @@ parameter u (s of a linear move, time of a samples segment).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -18,8 +18,11 @@ from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics.inverse import LegLimits, leg_limits
 from hexa_check.kinematics.kernels import joint_derivatives_kernel
 from hexa_check.kinematics.threads import run_rows
+from hexa_check.kinematics.tool import is_identity, platform_to_tcp, tcp_to_platform
 from hexa_check.robot.model import Robot
 from hexa_check.timing.blend import BlendedPath, blend_pieces
+from hexa_check.timing.circular import CircularPath
+from hexa_check.timing.joint import JointPath, end_pose_of, joint_move
 from hexa_check.timing.linear import MoveTiming, time_linear_move
 from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
 from hexa_check.timing.profile import PathProfile
@@ -58,8 +61,8 @@ class Piece:
     step: Step
     start_s: float
     duration_s: float
-    path: LinearPath | SplinePath | HoldPath | BlendedPath  #: a blended move's window of its chain
-    profile: PathProfile | None  #: the path profile of a linear move (rest to rest)
+    path: LinearPath | SplinePath | HoldPath | BlendedPath | JointPath  #: a blended move's window of its chain
+    profile: PathProfile | None  #: the path profile of a linear or joint move (rest to rest)
 
 
 @dataclass(frozen=True)
@@ -81,6 +84,8 @@ class SampledTrajectory:
     pieces: tuple[Piece, ...]
     limit_notes: tuple[LimitNote, ...] = field(default=())
     sample_lines: NDArray[np.int64] | None = None  #: input-file line of every sample (joint logs)
+    tool: FloatArray | None = None  #: TCP offset [m, rad] (6,); None: ``poses`` are the programme's poses
+    tcp_poses: FloatArray | None = None  #: (N, 6) [m, rad] the programme's (TCP) poses, with a tool
 
     @property
     def period_s(self) -> float:
@@ -108,6 +113,7 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
     pieces: list[Piece] = []
     notes: list[LimitNote] = []
     pose = np.asarray(trajectory.start, dtype=float)
+    tool = effective_tool(robot, trajectory)
     t = 0.0
     timings: dict[tuple[bytes, bytes, float | None, float | None, float | None], MoveTiming] = {}
     for step in trajectory.steps:
@@ -124,6 +130,26 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
         elif step.kind == "dwell":
             assert step.duration_s is not None
             pieces.append(Piece(step, t, step.duration_s, HoldPath(pose), None))
+        elif step.kind == "circular":
+            assert step.target is not None and step.via is not None
+            arc = CircularPath(pose, np.asarray(step.target, dtype=float), np.asarray(step.via, dtype=float))
+            timing = time_linear_move(robot, arc, step, trajectory.file)
+            notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
+            pieces.append(Piece(step, t, timing.profile.duration_s, arc, timing.profile))
+        elif step.kind in ("joint", "ptp"):
+            joint_path, timing = joint_move(robot, pose, step, trajectory.file, trajectory.units.angle, tool)
+            notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
+            pieces.append(Piece(step, t, timing.profile.duration_s, joint_path, timing.profile))
+            t += timing.profile.duration_s
+            # the end pose by this robot's DK (the loader used the file's robot); lost on the way: the
+            # samples after the loss are unreachable findings, and the next step starts at the file's pose
+            reached = None
+            if step.kind == "joint":
+                reached = end_pose_of(robot, joint_path.q_start, joint_path.q_end, joint_path.start_pose)
+                if reached is not None and tool is not None:
+                    reached = platform_to_tcp(reached[None, :], tool)[0]
+            pose = reached if reached is not None else np.asarray(step.end_pose(pose), dtype=float)
+            continue
         else:
             assert step.times_s is not None and step.poses is not None
             # times from the step's start: a first time t0 > 0 holds the first pose for t0
@@ -132,10 +158,18 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
         t += pieces[-1].duration_s
         pose = np.asarray(step.end_pose(pose), dtype=float)
     pieces = join_samples(pieces)
-    notes.extend(samples_motion_notes(robot, pieces, trajectory.file))
+    # with the programme's tool, so that the check reads the samples' TCP poses as such
+    tooled = robot if tool is None else replace(robot, tool=tool)
+    notes.extend(samples_motion_notes(tooled, pieces, trajectory.file))
     if any(step.blend_m for step in trajectory.steps):
         pieces = blend_pieces(pieces, trajectory)
     return pieces, notes
+
+
+def effective_tool(robot: Robot, trajectory: Trajectory) -> FloatArray | None:
+    """The TCP offset [m, rad] (6,) the programme's poses are given for: its own, else the robot's; None: none."""
+    tool = trajectory.tool if trajectory.tool is not None else robot.tool
+    return None if is_identity(tool) else np.asarray(tool, dtype=float)
 
 
 def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | None = None) -> SampledTrajectory:
@@ -164,7 +198,8 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
         times = np.append(times, total)
     starts = np.array([p.start_s for p in pieces])
     which = np.clip(np.searchsorted(starts, times, side="right") - 1, 0, len(pieces) - 1).astype(np.int32)
-    poses, qd, qdd = _poses_and_joint_rates(robot, pieces, times, which)
+    tool = effective_tool(robot, trajectory)
+    poses, qd, qdd, tcp_poses = _poses_and_joint_rates(robot, pieces, times, which, tool)
     limits = leg_limits(robot, poses)
     index, status = index_with_status(robot, poses)
     step_of_sample = np.array([pieces[k].step.index for k in range(len(pieces))], dtype=np.int32)[which]
@@ -183,12 +218,14 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
         limits=limits,
         pieces=tuple(pieces),
         limit_notes=tuple(notes),
+        tool=tool,
+        tcp_poses=tcp_poses,
     )
 
 
 def _poses_and_joint_rates(
-    robot: Robot, pieces: list[Piece], times: FloatArray, which: NDArray[np.int32]
-) -> tuple[FloatArray, FloatArray, FloatArray]:
+    robot: Robot, pieces: list[Piece], times: FloatArray, which: NDArray[np.int32], tool: FloatArray | None = None
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray | None]:
     """Poses (N, 6) [m, rad], joint velocities [rad/s] and accelerations [rad/s^2] at ``times``.
 
     Each piece gives its poses at u and u -/+ du; the IK differences of all pieces then run in
@@ -212,13 +249,43 @@ def _poses_and_joint_rates(
         m = u.size
         around = piece.path.poses(np.concatenate([u, u - du[rows], u + du[rows]]))
         poses[rows], minus[rows], plus[rows] = around[:m], around[m : 2 * m], around[2 * m :]
+    tcp_poses = None
+    if tool is not None:  # the paths give TCP poses; the kinematics wants the platform's (kinematics/tool.py)
+        tcp_poses = poses
+        poses, minus, plus = (tcp_to_platform(a, tool) for a in (poses, minus, plus))
     first, second = np.empty((n, 6)), np.empty((n, 6))
     run_rows(joint_derivatives_kernel, (minus, plus, poses, du), robot.geometry, (first, second))
     del minus, plus
     qd = first * u_dot[:, None]
     qdd = second * (u_dot**2)[:, None] + first * u_ddot[:, None]
     qd[held], qdd[held] = 0.0, 0.0  # a held pose does not move, reachable or not
-    return poses, qd, qdd
+    _joint_move_rates(pieces, bounds, poses, u_dot, u_ddot, qd, qdd)
+    return poses, qd, qdd, tcp_poses
+
+
+def _joint_move_rates(
+    pieces: list[Piece],
+    bounds: NDArray[np.intp],
+    poses: FloatArray,
+    u_dot: FloatArray,
+    u_ddot: FloatArray,
+    qd: FloatArray,
+    qdd: FloatArray,
+) -> None:
+    """Joint moves' rates from their profile, in place: q_dot = dq s_dot, q_ddot = dq s_ddot [rad/s, rad/s^2].
+
+    Exact (the sampled joints are q(s) to ~1e-9 rad, tests/test_joint_moves.py), where the IK
+    differences of DK poses carry the DK's noise (~1e-12 m / du^2) into q_ddot. Rows whose pose
+    the DK lost stay NaN (fail closed).
+    """
+    for k, piece in enumerate(pieces):
+        if not isinstance(piece.path, JointPath) or bounds[k + 1] == bounds[k]:
+            continue
+        rows = slice(bounds[k], bounds[k + 1])
+        dq = piece.path.q_end - piece.path.q_start
+        resolved = np.asarray(np.isfinite(poses[rows]).all(axis=1)).reshape(-1, 1)
+        qd[rows] = np.where(resolved, dq * u_dot[rows, None], np.nan)
+        qdd[rows] = np.where(resolved, dq * u_ddot[rows, None], np.nan)
 
 
 def _path_parameter(piece: Piece, local_t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
@@ -229,4 +296,8 @@ def _path_parameter(piece: Piece, local_t: FloatArray) -> tuple[FloatArray, Floa
         u, u_dot, u_ddot = piece.profile.evaluate(local_t)
         scale = max(piece.path.length_m, piece.path.angle_rad, 1e-9)
         return u, u_dot, u_ddot, np.full(n, min(POSE_STEP / scale, 1e-3))
+    if isinstance(piece.path, JointPath):
+        assert piece.profile is not None  # every joint piece is timed
+        u, u_dot, u_ddot = piece.profile.evaluate(local_t)
+        return u, u_dot, u_ddot, np.full(n, min(POSE_STEP / max(piece.path.travel_rad, 1e-9), 1e-3))
     return local_t, np.ones(n), np.zeros(n), np.full(n, TIME_STEP_S)

@@ -64,6 +64,38 @@ def load_robot(name_or_path: str | Path) -> Robot:
     return robot
 
 
+def _ros_names(doc: LocatedDict, file: str) -> dict[str, Any]:
+    """``ros: {joint_names: [six names], platform_joint: name}`` (both optional) as Robot fields."""
+    if "ros" not in doc:
+        return {}
+    block = require_mapping(doc["ros"], "ros", file, line_of(doc, "ros"))
+    check_keys(block, "ros", required=[], optional=["joint_names", "platform_joint"])
+    out: dict[str, Any] = {}
+    if "joint_names" in block:
+        names = block["joint_names"]
+        if not isinstance(names, list) or len(names) != 6 or not all(isinstance(n, str) and n for n in names):
+            raise InputError(
+                f"ros.joint_names: expected six joint names (legs 1 to 6), got {names!r}",
+                file,
+                line_of(block, "joint_names"),
+            )
+        if len(set(names)) != 6:
+            raise InputError(
+                "ros.joint_names: a name appears twice; expected six distinct names",
+                file,
+                line_of(block, "joint_names"),
+            )
+        out["ros_joint_names"] = tuple(names)
+    if "platform_joint" in block:
+        name = block["platform_joint"]
+        if not isinstance(name, str) or not name:
+            raise InputError(
+                f"ros.platform_joint: expected a joint name, got {name!r}", file, line_of(block, "platform_joint")
+            )
+        out["ros_platform_joint"] = name
+    return out
+
+
 def _file_digest(path: Path) -> str:
     """SHA-256 of the robot file just parsed (read once more, within the YAML size bound)."""
     from hexa_check.yaml_source import MAX_YAML_BYTES
@@ -95,7 +127,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
         doc,
         "robot",
         required=["version", "name", "units", "geometry", "elbow_branch", "home", "limits", "actuators"],
-        optional=["description", "source", "controller", "supervision", "dynamics"],
+        optional=["description", "source", "controller", "supervision", "dynamics", "tool", "ros"],
     )
     if doc["version"] != 1 or isinstance(doc["version"], bool):
         raise InputError(f"version: expected 1, got {token(doc['version'])}", file, line_of(doc, "version"))
@@ -104,6 +136,9 @@ def parse_robot(doc: Any, file: str) -> Robot:
     units = make_units(units_map["length"], units_map["angle"], file, units_map.line)
     geometry = _geometry(doc, units, file)
     home = np.array(units.pose_to_si(as_vector(doc["home"], 6, "home", file, line_of(doc, "home"))))
+    tool = np.zeros(6)
+    if "tool" in doc:
+        tool = np.array(units.pose_to_si(as_vector(doc["tool"], 6, "tool", file, line_of(doc, "tool"))))
     limits = require_mapping(doc["limits"], "limits", file, line_of(doc, "limits"))
     check_keys(limits, "limits", required=["active_joint", "universal_cone", "spherical_cone"])
     joint_limits = _joint_limits(limits, units, file)
@@ -145,6 +180,8 @@ def parse_robot(doc: Any, file: str) -> Robot:
         line_of={k: v for k, v in doc.key_lines.items()},
         stop_models=stop_models,
         reaction_time_s=reaction,
+        tool=_frozen(tool),
+        **_ros_names(doc, file),
     )
     return _with_cone_axes_from_home(robot, doc, file)
 

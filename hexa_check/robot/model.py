@@ -90,6 +90,10 @@ class Robot:
     stop_models: tuple[str, ...] = ("independent",)  #: ``controller.stops``: stop models always checked
     reaction_time_s: float | None = None  #: ``supervision.reaction_time_s`` [s]; None: one controller period
     sha256: str = ""  #: SHA-256 of the robot file's bytes (built-ins: of their shipped text)
+    #: ``tool``: the TCP's pose in the platform frame [m, m, m, rad, rad, rad], shape (6,); zeros: none
+    tool: FloatArray = field(default_factory=lambda: np.zeros(6), compare=False)
+    ros_joint_names: tuple[str, ...] = ()  #: ``ros.joint_names``: ROS names of the six actuators; (): default
+    ros_platform_joint: str = ""  #: ``ros.platform_joint``: the platform in MultiDOF messages; "": default
 
     @property
     def reaction_s(self) -> float:
@@ -127,6 +131,8 @@ class Robot:
             "stop_models": list(self.stop_models),
             "reaction_time_s": self.reaction_s,
             "sha256": self.sha256,
+            "tool": self.tool.tolist(),
+            "ros_joint_names": list(self.ros_joint_names or (f"leg{i}_active" for i in range(1, 7))),
             "escape": {
                 "linear_speed": self.escape_linear_speed,
                 "angular_speed": self.escape_angular_speed,

@@ -40,7 +40,7 @@ def frozen_mapping(values: Mapping[str, Any] | None = None) -> Mapping[str, Any]
 class Step:
     """One segment of the trajectory file, in SI units.
 
-    ``kind`` is ``"linear"``, ``"dwell"`` or ``"samples"``:
+    ``kind`` is ``"linear"``, ``"dwell"``, ``"samples"``, ``"joint"``, ``"ptp"`` or ``"circular"``:
 
     - linear: ``target`` [m, rad] shape (6,), and ``duration_s`` [s] or ``speed_mps`` [m/s]
       and/or ``angular_speed_rps`` [rad/s] (with both speeds the move takes the longer time);
@@ -52,6 +52,13 @@ class Step:
       holds the first pose for t0); ``source`` is the resolved CSV path when the samples came
       from a file; ``sample_lines`` the line of each sample (in ``source``, else the trajectory
       file).
+    - joint: ``joints`` [rad] shape (6,), the target joint angles; ``target`` the pose they give
+      (direct kinematics with the file's robot, so that the next step knows where it starts);
+      ``speed_fraction`` (0, 1] and/or ``angular_speed_rps`` (joint speed cap), or ``duration_s``.
+    - ptp: ``target`` [m, rad], reached by a joint move (its joints by inverse kinematics), timed
+      as a joint step. See ``hexa_check/timing/joint.py``.
+    - circular: ``target`` and ``via`` [m, rad] shape (6,), timed as a linear move (speed along
+      the arc). See ``hexa_check/timing/circular.py``.
 
     Compare steps with numpy (``eq=False``: ``==`` is identity, arrays have no truth value).
     """
@@ -70,6 +77,9 @@ class Step:
     blend_m: float | None = None  #: [m]
     source: str | None = None  #: resolved samples CSV path, if any
     sample_lines: tuple[int, ...] = ()  #: line of each sample (in ``source`` if set), samples only
+    joints: FloatArray | None = None  #: joint step target [rad], shape (6,)
+    speed_fraction: float | None = None  #: joint/ptp step: share of the motion limits, (0, 1]
+    via: FloatArray | None = None  #: circular step: the pose the arc passes [m, rad] (its position only)
 
     def end_pose(self, start: FloatArray) -> FloatArray:
         """The pose [m, rad] shape (6,) at the end of this step, when it begins at ``start``."""
@@ -104,6 +114,8 @@ class Trajectory:
     locks: tuple[str, ...] = ()  #: axes locked during escape, out of x y z roll pitch yaw
     margin_m: float | None = None  #: index margin [m]
     description: str = ""
+    tool: FloatArray | None = None  #: TCP in the platform frame [m, rad] (6,), overriding the robot's; None: its
+
     lines: Mapping[str, int] = field(default_factory=frozen_mapping, repr=False)
 
     def to_yaml_dict(self, robot: str | None = None) -> dict[str, Any]:
@@ -130,6 +142,8 @@ class Trajectory:
             out["lock"] = list(self.locks)
         if self.margin_m is not None:
             out["margin"] = _clean(self.margin_m / k)
+        if self.tool is not None:
+            out["tool"] = pose_from_si(self.tool, self.units)
         return out
 
 
@@ -147,8 +161,10 @@ def _step_dict(step: Step, units: Units) -> dict[str, Any]:
             return {"dwell": _clean(step.duration_s)}
         return {"dwell": {"duration": _clean(step.duration_s), "name": step.name}}
     body: dict[str, Any] = {}
-    if step.kind == "linear":
+    if step.kind in ("linear", "circular"):
         assert step.target is not None
+        if step.via is not None:
+            body["via"] = pose_from_si(step.via, units)
         body["to"] = pose_from_si(step.target, units)
         if step.speed_mps is not None:
             body["speed"] = _clean(step.speed_mps / k)
@@ -162,6 +178,19 @@ def _step_dict(step: Step, units: Units) -> dict[str, Any]:
             }
         if step.blend_m is not None:
             body["blend"] = _clean(step.blend_m / k)
+    elif step.kind in ("joint", "ptp"):
+        assert step.target is not None
+        if step.kind == "joint":
+            assert step.joints is not None
+            body["to"] = [_clean(float(q) / r) for q in step.joints]
+        else:
+            body["to"] = pose_from_si(step.target, units)
+        if step.speed_fraction is not None:
+            body["speed"] = _clean(step.speed_fraction)
+        if step.angular_speed_rps is not None:
+            body["angular_speed"] = _clean(step.angular_speed_rps / r)
+        if step.speed_fraction is None and step.angular_speed_rps is None and step.duration_s is not None:
+            body["duration"] = _clean(step.duration_s)
     else:
         assert step.times_s is not None and step.poses is not None
         body["times"] = [_clean(float(t)) for t in step.times_s]

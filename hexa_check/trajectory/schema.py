@@ -45,6 +45,28 @@ def _one_key(kind: str, description: str) -> dict[str, Any]:
     }
 
 
+def _joint_def(to: dict[str, Any], description: str) -> dict[str, Any]:
+    """A ``joint`` or ``ptp`` item (keys ``spec.JOINT_KEYS``)."""
+    return {
+        "type": "object",
+        "description": f"{description} Timing: a duration, or a speed and/or an angular_speed.",
+        "properties": {
+            "to": to,
+            "speed": _number(
+                "Fraction of the motion limits (velocity times speed, acceleration speed^2, jerk speed^3).",
+                exclusiveMinimum=0,
+                maximum=1,
+            ),
+            "angular_speed": _number("Joint speed cap [file angle unit / s].", exclusiveMinimum=0),
+            "duration": {"$ref": "#/$defs/duration"},
+            "name": _text("Label of the move, used in reports."),
+        },
+        "required": ["to"],
+        "additionalProperties": False,
+        "oneOf": [_requires("duration"), {"anyOf": [_requires("speed"), _requires("angular_speed")]}],
+    }
+
+
 def _defs() -> dict[str, Any]:
     duration = _number(
         "Duration [s], finite, > 0 and at most one day.", exclusiveMinimum=0, maximum=spec.MAX_DURATION_S
@@ -71,8 +93,66 @@ def _defs() -> dict[str, Any]:
                 _one_key("linear", "Straight move to a pose."),
                 _one_key("dwell", "Hold the current pose."),
                 _one_key("samples", "Explicit timed poses."),
+                _one_key("joint", "Joint move to joint angles."),
+                _one_key("ptp", "Joint move to a pose."),
+                _one_key("circular", "Arc through a via point to a pose."),
+                _one_key("ros", "A ROS 2 trajectory file."),
             ],
         },
+        "ros": {
+            "type": "object",
+            "description": (
+                "A ROS 2 trajectory_msgs/JointTrajectory or MultiDOFJointTrajectory (or a moveit_msgs/"
+                "RobotTrajectory holding one) as YAML, as 'ros2 topic echo --once' prints it; read as timed "
+                "poses (joint positions by direct kinematics). Its first point must be where the previous "
+                "segment ends."
+            ),
+            "properties": {
+                "file": {
+                    "type": "string",
+                    "description": "The ROS YAML file (relative: to this file).",
+                    "pattern": r"\S",
+                },
+                "name": _text("Label of the segment."),
+            },
+            "required": ["file"],
+            "additionalProperties": False,
+        },
+        "circular": {
+            "type": "object",
+            "description": (
+                "Arc from the current position through via's position to 'to' (the three positions distinct "
+                "and not on one line); the orientation by slerp from the current one to 'to''s (via's "
+                "orientation is not used). Timing as a linear move: a duration, or a speed along the arc "
+                "and/or an angular_speed."
+            ),
+            "properties": {
+                "via": {"$ref": "#/$defs/pose"},
+                "to": {"$ref": "#/$defs/pose"},
+                "speed": _number("Path speed along the arc [file length unit / s].", exclusiveMinimum=0),
+                "duration": {"$ref": "#/$defs/duration"},
+                "angular_speed": _number("Angular speed [file angle unit / s].", exclusiveMinimum=0),
+                "name": _text("Label of the move, used in reports."),
+            },
+            "required": ["via", "to"],
+            "additionalProperties": False,
+            "oneOf": [_requires("duration"), {"anyOf": [_requires("speed"), _requires("angular_speed")]}],
+        },
+        "joint": _joint_def(
+            {
+                "type": "array",
+                "description": "Target joint angles [q1 .. q6] in the file's angle unit, inside the joint limits.",
+                "items": {"type": "number"},
+                "minItems": 6,
+                "maxItems": 6,
+            },
+            "Synchronised jerk-limited joint move (every joint on a straight line in joint space) to 'to'.",
+        ),
+        "ptp": _joint_def(
+            {"$ref": "#/$defs/pose"},
+            "Joint move to the pose 'to' (its joint angles by inverse kinematics); the platform path is "
+            "whatever the joints give.",
+        ),
         "linear": {
             "type": "object",
             "description": (
@@ -190,6 +270,13 @@ def json_schema() -> dict[str, Any]:
             "maxItems": len(spec.AXES) - 1,
         },
         "margin": _number("Index margin [file length unit].", minimum=0),
+        "tool": {
+            "$ref": "#/$defs/pose",
+            "description": (
+                "TCP offset from the platform frame [x, y, z, roll, pitch, yaw] in the file's units, "
+                "overriding the robot file's 'tool'; every pose in this file is then a TCP pose."
+            ),
+        },
     }
     return {
         "$schema": "https://json-schema.org/draft/2020-12/schema",

@@ -1,4 +1,4 @@
-"""Segments of a trajectory file: ``linear``, ``dwell`` and ``samples`` items -> :class:`Step`.
+"""Segments of a trajectory file: linear, dwell, samples (joint, ptp, circular: own modules) -> :class:`Step`.
 
 Each item of ``segments`` is a one-key mapping naming its kind. Lengths and angles are in the
 file's units and converted to SI here; durations are seconds. Each segment starts where the
@@ -15,6 +15,8 @@ from hexa_check.errors import InputError
 from hexa_check.safe_text import token
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.angles import check_pose_angles, check_rotation
+from hexa_check.trajectory.circular_steps import parse_circular_step
+from hexa_check.trajectory.joint_steps import parse_joint_step
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array, frozen_mapping
 from hexa_check.trajectory.samples import parse_samples
 from hexa_check.units import Units, bounded_pose
@@ -29,8 +31,19 @@ def text_value(mapping: LocatedDict, key: str, prefix: str = "") -> str:
     return value
 
 
-def parse_steps(doc: LocatedDict, units: Units, start: FloatArray, file: str) -> tuple[Step, ...]:
-    """The ``segments`` list of ``doc`` as steps in SI units, the first starting at ``start`` [m, rad]."""
+def parse_steps(
+    doc: LocatedDict,
+    units: Units,
+    start: FloatArray,
+    file: str,
+    robot_path: str | None = None,
+    tool: FloatArray | None = None,
+) -> tuple[Step, ...]:
+    """The ``segments`` list of ``doc`` as steps in SI units, the first starting at ``start`` [m, rad].
+
+    ``robot_path`` (a built-in name or robot file) and ``tool`` (the programme's TCP offset, None: the
+    robot's) are needed by ``joint`` steps only.
+    """
     segments = doc["segments"]
     line = line_of(doc, "segments")
     if not isinstance(segments, list) or not segments:
@@ -40,13 +53,21 @@ def parse_steps(doc: LocatedDict, units: Units, start: FloatArray, file: str) ->
     steps: list[Step] = []
     current = start
     for index in range(len(segments)):
-        step = _step(segments, index, units, current, file)
+        step = _step(segments, index, units, current, file, robot_path, tool)
         steps.append(step)
         current = step.end_pose(current)
     return tuple(steps)
 
 
-def _step(segments: list[Any], index: int, units: Units, current: FloatArray, file: str) -> Step:
+def _step(
+    segments: list[Any],
+    index: int,
+    units: Units,
+    current: FloatArray,
+    file: str,
+    robot_path: str | None = None,
+    tool: FloatArray | None = None,
+) -> Step:
     item = segments[index]
     line = line_of(segments, index) or 0
     what = f"segments[{index}]"
@@ -73,6 +94,15 @@ def _step(segments: list[Any], index: int, units: Units, current: FloatArray, fi
     block = require_mapping(item[kind], where, file, line_of(item, kind))
     if kind == "linear":
         return _linear(block, where, index, line, units, current)
+    if kind in ("joint", "ptp"):
+        return parse_joint_step(kind, block, where, index, line, units, current, robot_path, tool)
+    if kind == "circular":
+        return parse_circular_step(block, where, index, line, units, current)
+    if kind == "ros":
+        from hexa_check.trajectory.ros import parse_ros_step
+
+        step: Step = parse_ros_step(block, where, index, line, units, current, robot_path, tool)
+        return step
     check_keys(block, where, required=[], optional=spec.SAMPLES_KEYS)
     samples = parse_samples(block, where, units, current)
     return Step(

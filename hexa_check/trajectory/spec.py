@@ -13,7 +13,7 @@ from hexa_check.units import ANGLE_UNITS_RAD, LENGTH_UNITS_M
 FORMAT_VERSION = 1
 
 TOP_REQUIRED = ("version", "robot", "units", "start", "segments")
-TOP_OPTIONAL = ("name", "description", "rate", "stop_model", "lock", "margin")
+TOP_OPTIONAL = ("name", "description", "rate", "stop_model", "lock", "margin", "tool")
 
 LENGTH_UNITS = tuple(LENGTH_UNITS_M)  #: m, mm, cm
 ANGLE_UNITS = tuple(ANGLE_UNITS_RAD)  #: rad, deg
@@ -21,10 +21,14 @@ AXES = POSE_AXES  #: x y z roll pitch yaw
 LENGTH_AXES = AXES[:3]
 STOP_MODELS = ("independent", "phase", "path")
 
-SEGMENT_KINDS = ("linear", "dwell", "samples")
+SEGMENT_KINDS = ("linear", "dwell", "samples", "joint", "ptp", "circular", "ros")
 LINEAR_KEYS = ("to", "speed", "duration", "angular_speed", "free", "name", "blend")
 DWELL_KEYS = ("duration", "name")
 SAMPLES_KEYS = ("times", "poses", "file", "name")
+JOINT_KEYS = ("to", "speed", "angular_speed", "duration", "name")  #: ``joint``: to = joint angles
+PTP_KEYS = JOINT_KEYS  #: ``ptp``: to = a pose, reached by a joint move
+ROS_KEYS = ("file", "name")  #: ``ros``: a ROS 2 trajectory YAML file, read as a samples step (trajectory/ros.py)
+CIRCULAR_KEYS = ("via", "to", "speed", "duration", "angular_speed", "name")  #: ``circular``: an arc through via
 #: Keys of version 1 drafts that are rejected with an explanation instead of "unknown key".
 UNSUPPORTED_KINDS = {
     "via": "'via' moves are not supported in trajectory format 1; write one 'linear' item per "
@@ -42,6 +46,8 @@ SAME_POSE_TOL_RAD = 1e-6
 
 CSV_COLUMNS = ("t", *AXES)
 CSV_HEADER = ",".join(CSV_COLUMNS)
+QUATERNION_COLUMNS = ("t", "x", "y", "z", "qw", "qx", "qy", "qz")  #: the quaternion form of a samples CSV
+QUATERNION_HEADER = ",".join(QUATERNION_COLUMNS)
 
 #: Unit mix-up heuristic (see ``loader._check_unit_hints``): with units.length mm or cm, a start
 #: z below this [m] while every position value in the file is below ``TINY_POSITION`` (file

@@ -186,6 +186,12 @@ T = {
         "pitch: expected a number, got 'x'",
         prog("  - samples: {file: bad_rows.csv}"),
     ),
+    "samples_quaternion_norm": (
+        "a quaternion samples CSV with a quaternion far from unit norm (x, y, z, w order)",
+        "bad_quaternions.csv:5",
+        "has norm 1.41421; expected a unit quaternion",
+        prog("  - samples: {file: bad_quaternions.csv}"),
+    ),
     "samples_csv_missing": (
         "a samples CSV file that does not exist",
         8,
@@ -334,6 +340,84 @@ T = {
         6,
         "read as mm,deg it is reachable",
         prog(MOVE, head=(V, R, "units: {length: cm, angle: deg}", S, SEG)),
+    ),
+    "joint_unknown_key": (
+        "a joint move with 'sped' for 'speed'",
+        8,
+        "did you mean 'speed'",
+        prog("  - joint: {to: [40, 40, 40, 40, 40, 40], sped: 0.5}"),
+    ),
+    "joint_outside_limits": (
+        "a joint move to a joint angle beyond the robot's joint limits",
+        8,
+        "joint 3 at 120 deg is outside its limits",
+        prog("  - joint: {to: [40, 40, 120, 40, 40, 40], speed: 0.5}"),
+    ),
+    "joint_five_angles": (
+        "a joint move with five joint angles",
+        8,
+        "segments[0].joint.to: expected a list of 6 numbers",
+        prog("  - joint: {to: [40, 40, 40, 40, 40], speed: 0.5}"),
+    ),
+    "joint_speed_percent": (
+        "a joint speed written as a percentage (expected a fraction)",
+        8,
+        "segments[0].joint.speed (a fraction of the motion limits)",
+        prog("  - joint: {to: [40, 40, 40, 40, 40, 40], speed: 50}"),
+    ),
+    "ptp_unreachable": (
+        "a ptp move to a pose out of reach",
+        8,
+        "segments[0].ptp.to: the target pose is not reachable",
+        prog("  - ptp: {to: [900, 0, 420, 0, 0, 0], speed: 0.5}"),
+    ),
+    "ptp_no_timing": (
+        "a ptp move without speed, angular_speed or duration",
+        8,
+        "segments[0].ptp: no timing",
+        prog("  - ptp: {to: [0, 0, 450, 0, 0, 0]}"),
+    ),
+    "circular_collinear": (
+        "a circular move whose via point lies on the line from the start to 'to'",
+        8,
+        "segments[0].circular.via: the start, via and to positions lie on one line",
+        prog("  - circular: {via: [30, 0, 420, 0, 0, 0], to: [60, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
+    "circular_full_circle": (
+        "a circular move back to where it starts (a full circle)",
+        9,
+        "two circular moves for a full circle",
+        prog("  - circular:", "      {via: [30, 30, 420, 0, 0, 0], to: [0, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
+    "circular_no_via": (
+        "a circular move without a via point",
+        8,
+        "segments[0].circular: missing key 'via'",
+        prog("  - circular: {to: [60, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
+    "circular_unknown_key": (
+        "a circular move with 'vias' for 'via'",
+        8,
+        "did you mean 'via'",
+        prog("  - circular: {via: [30, 30, 420, 0, 0, 0], vias: 1, to: [60, 0, 420, 0, 0, 0], speed: 100}"),
+    ),
+    "ros_missing_file": (
+        "a ros step naming a ROS trajectory file that does not exist",
+        8,
+        "segments[0].ros.file: no such ROS trajectory file 'recorded.yaml'",
+        prog("  - ros: {file: recorded.yaml}"),
+    ),
+    "ros_unknown_key": (
+        "a ros step with 'fil' for 'file'",
+        8,
+        "did you mean 'file'",
+        prog("  - ros: {fil: recorded.yaml}"),
+    ),
+    "tool_five_numbers": (
+        "a tool offset with five numbers",
+        7,
+        "tool: expected a list of 6 numbers",
+        prog(MOVE, head=(V, R, U, S, "tool: [0, 0, 80, 0, 0]", SEG)),
     ),
     "empty_segments": ("an empty segment list", 7, "got an empty list", "\n".join([V, R, U, S, "segments: []"])),
     "not_utf8": ("Latin-1 text", 4, "not UTF-8", None),
@@ -538,6 +622,11 @@ for name, (what, line, frag, body) in T.items():
 (root / "trajectories" / "absurd_rows.csv").write_text(
     "# samples for samples_csv_absurd.yaml (line 4 is absurd)\nt,x,y,z,roll,pitch,yaw\n"
     "0,0,0,420,0,0,0\n0.1,1.797e308,0,420,0,0,0\n0.2,0,0,420,0,0,0\n",
+    encoding="utf-8",
+)
+(root / "trajectories" / "bad_quaternions.csv").write_text(
+    "# samples for samples_quaternion_norm.yaml (line 5 is bad)\nt,x,y,z,qw,qx,qy,qz\n"
+    "0,0,0,420,1,0,0,0\n0.1,1,0,420,1,0,0,0\n0.2,2,0,420,1,0,0,1\n",
     encoding="utf-8",
 )
 for name, (what, line, frag, body) in L.items():
