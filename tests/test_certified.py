@@ -299,3 +299,59 @@ def test_stop_windows_match_ruckig() -> None:
         for w in range(5):
             dense = evaluate_profiles(traj, np.linspace(bounds[k, w], bounds[k, w + 1], 400))
             assert (low[k, w] <= dense.min(axis=0) + 1e-12).all() and (dense.max(axis=0) <= high[k, w] + 1e-12).all()
+
+
+def test_fused_window_kernels_equal_the_separate_ones() -> None:
+    """The screen's one-pass kernels (boundary_constants, joint_windows_bounds) give what the
+    separate kernels give (index_with_status, leg_limits, pose_constants; joint_period_bounds on
+    every window), NaN and unreachable poses included: the speed-up changes no bound."""
+    from hexa_check.braking.closed_form import independent_stops
+    from hexa_check.braking.windows import stop_windows
+    from hexa_check.index.bounds import (
+        SINGLE_ENDED,
+        boundary_constants,
+        joint_period_bounds,
+        joint_windows_bounds,
+        pose_constants,
+    )
+    from hexa_check.index.measure import index_with_status
+
+    robot = load_robot("hexa")
+    samples = sample_trajectory(robot, load_trajectory(ROOT / "trajectories" / "pick_place_safe.yaml"))
+    lim = robot.braking_limits
+    moving = np.flatnonzero((np.abs(samples.joint_velocity) > 0).any(axis=1))[::7]
+    axis, _, _, _ = independent_stops(
+        samples.joint_velocity[moving], samples.joint_acceleration[moving], lim.acceleration, lim.jerk
+    )
+    k = 8
+    position, low, high = stop_windows(
+        samples.joint_velocity[moving], samples.joint_acceleration[moving], lim.acceleration, lim.jerk,
+        axis.max(axis=1), k,
+    )  # fmt: skip
+    joints = (samples.joints[moving][:, None, :] + position).reshape(-1, 6)
+    restart = np.arange(joints.shape[0]) % (k + 1) == 0
+    poses = direct_sequences(robot, joints, np.repeat(samples.poses[moving], k + 1, axis=0), restart).poses
+    poses[5] = np.nan  # not finite
+    poses[k + 3] = [0.0, 0.0, 5.0, 0.0, 0.0, 0.0]  # unreachable
+    fused, status = boundary_constants(robot, poses)
+    index, index_status = index_with_status(robot, poses)
+    separate = pose_constants(robot, poses, index, leg_limits(robot, poses))
+    assert np.array_equal(status, index_status)
+    for field in separate.__dataclass_fields__:
+        a, b = getattr(separate, field), getattr(fused, field)
+        assert np.array_equal(np.isnan(a), np.isnan(b)), field
+        np.testing.assert_allclose(b, a, rtol=0, atol=1e-14, err_msg=field)
+    # window by window, with the separate kernel on each window's two ends
+    n = moving.size
+    at = np.arange(n * (k + 1)).reshape(n, k + 1)
+    x0, x1 = position[:, :-1].reshape(-1, 6), position[:, 1:].reshape(-1, 6)
+    lo, hi = low.reshape(-1, 6), high.reshape(-1, 6)
+    box0, box1 = np.maximum(x0 - lo, hi - x0), np.maximum(x1 - lo, hi - x1)
+    per_window, cone_window = joint_period_bounds(
+        robot, separate.subset(at[:, :-1].ravel()), separate.subset(at[:, 1:].ravel()), box0, box1, SINGLE_ENDED
+    )
+    lowest, cone = joint_windows_bounds(robot, fused, position, low, high)
+    np.testing.assert_allclose(lowest, per_window.reshape(n, k).min(axis=1), rtol=0, atol=1e-14)
+    np.testing.assert_allclose(cone, cone_window.reshape(n, k).min(axis=1), rtol=0, atol=1e-14)
+    assert np.isnan(fused.index[[5, k + 3]]).all()  # those boundaries fail closed (the caller's mask)
+    assert np.isfinite(lowest).mean() > 0.5  # a test with something proven

@@ -26,7 +26,14 @@ from hexa_check.braking.ruckig_stop import RuckigStopper, StopPath
 from hexa_check.braking.screen import hermite_minimum, needs_full_stop
 from hexa_check.braking.windows import stop_windows
 from hexa_check.errors import SolverError
-from hexa_check.index.bounds import PROPORTIONAL, SINGLE_ENDED, joint_period_bounds, pose_constants
+from hexa_check.index.bounds import (
+    PROPORTIONAL,
+    SINGLE_ENDED,
+    boundary_constants,
+    joint_period_bounds,
+    joint_windows_bounds,
+    pose_constants,
+)
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.direct import DK_OK, direct_sequences
@@ -278,22 +285,12 @@ def _windows_bound(
     restart[:: windows + 1] = True
     guesses = np.repeat(samples.poses[picked], windows + 1, axis=0)
     solution = direct_sequences(robot, joints, guesses, restart, jump_m=0.05)
-    index, status = index_with_status(robot, solution.poses)
-    limits = leg_limits(robot, solution.poses)
-    base = pose_constants(robot, solution.poses, index, limits)
+    base, status = boundary_constants(robot, solution.poses)  # I, cone margins, sigma_b, |W_a|, g
     resolved = ((solution.status == DK_OK) & (status == kernels.STATUS_OK)).reshape(n, windows + 1).all(axis=1)
-    at = np.arange(n * (windows + 1)).reshape(n, windows + 1)
-    starts, ends = at[:, :-1].ravel(), at[:, 1:].ravel()
-    x0, x1 = position[:, :-1, :].reshape(-1, 6), position[:, 1:, :].reshape(-1, 6)
-    lo, hi = low.reshape(-1, 6), high.reshape(-1, 6)
-    b0, b1 = base.subset(starts), base.subset(ends)
-    # joint boxes, not path lengths: each end's bound alone
-    box0, box1 = np.maximum(x0 - lo, hi - x0), np.maximum(x1 - lo, hi - x1)
-    lowest, cone = joint_period_bounds(robot, b0, b1, box0, box1, SINGLE_ENDED)
-    lowest = lowest.reshape(n, windows).min(axis=1)
-    cone_ok = (cone >= 0).reshape(n, windows).all(axis=1)
+    # each window from both its ends, with its joint box from each (joint boxes, not path lengths)
+    lowest, cone = joint_windows_bounds(robot, base, position, low, high)
     lowest = np.where(resolved & np.isfinite(lowest), lowest, -np.inf)
-    return lowest, np.asarray(cone_ok & resolved, dtype=np.bool_)
+    return lowest, np.asarray((cone >= 0) & resolved, dtype=np.bool_)
 
 
 def _rows_of(limits: object, take: NDArray[np.intp]) -> object:

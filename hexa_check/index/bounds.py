@@ -41,7 +41,9 @@ from hexa_check.kinematics.bounds_kernel import (
     GENERAL,
     PROPORTIONAL,
     SINGLE_ENDED,
+    boundary_constants_kernel,
     joint_period_kernel,
+    joint_windows_kernel,
     neighbourhood_kernel,
     pose_period_kernel,
 )
@@ -51,7 +53,16 @@ from hexa_check.robot.model import Robot
 
 FloatArray = NDArray[np.float64]
 
-__all__ = ["GENERAL", "PROPORTIONAL", "SINGLE_ENDED", "joint_period_bounds", "pose_constants", "pose_period_bounds"]
+__all__ = [
+    "GENERAL",
+    "PROPORTIONAL",
+    "SINGLE_ENDED",
+    "boundary_constants",
+    "joint_period_bounds",
+    "joint_windows_bounds",
+    "pose_constants",
+    "pose_period_bounds",
+]
 
 
 @dataclass(frozen=True)
@@ -88,6 +99,28 @@ def pose_constants(robot: Robot, poses: FloatArray, index: FloatArray, limits: o
     universal = robot.universal_cone_half_angle - limits.universal_angle  # type: ignore[attr-defined]
     spherical = robot.spherical_cone_half_angle - limits.spherical_angle  # type: ignore[attr-defined]
     return PoseConstants(index, sigma_b, wa, g, universal, spherical, limits.joint_margin)  # type: ignore[attr-defined]
+
+
+def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, NDArray[np.int8]]:
+    """Base-pose constants at ``poses`` (N, 6) with I and the cone margins computed there too, the
+    legs solved once per pose (what index_with_status, leg_limits and pose_constants give
+    separately), and each pose's kernels.STATUS_*."""
+    poses = np.ascontiguousarray(as_pose_array(poses))
+    n = poses.shape[0]
+    index, status, sigma_b, wa = np.empty(n), np.empty(n, dtype=np.int8), np.empty(n), np.empty(n)
+    g, universal, spherical, joint = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6))
+    args = (
+        *robot.geometry,
+        np.ascontiguousarray(robot.joint_limits[:, 0]),
+        np.ascontiguousarray(robot.joint_limits[:, 1]),
+        np.ascontiguousarray(robot.universal_cone_axes),
+        float(robot.universal_cone_half_angle),
+        np.ascontiguousarray(robot.spherical_cone_axes),
+        float(robot.spherical_cone_half_angle),
+    )
+    outs = (index, status, sigma_b, wa, g, universal, spherical, joint)
+    run_rows(boundary_constants_kernel, (poses,), args, outs)
+    return PoseConstants(index, sigma_b, wa, g, universal, spherical, joint), status
 
 
 def _geometry(robot: Robot) -> tuple[FloatArray, FloatArray, FloatArray]:
@@ -132,6 +165,38 @@ def joint_period_bounds(
         np.ascontiguousarray(travel_end),
     )
     run_rows(joint_period_kernel, rows, (mode, *_geometry(robot)), (index, cone))
+    return _fail_closed(index), _fail_closed(cone)
+
+
+def joint_windows_bounds(
+    robot: Robot, boundaries: PoseConstants, position: FloatArray, low: FloatArray, high: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """Proven lower bounds over N stops cut into K windows each: of I [m] and of the smallest
+    passive-cone margin [rad] over all the windows of a stop, (N,) each; -inf where not proven.
+
+    ``boundaries``: the constants at the N (K + 1) window boundaries, stop by stop;
+    ``position`` (N, K+1, 6): the boundary displacements, ``low`` / ``high`` (N, K, 6): each
+    window's exact excursion [rad]. Each window is bounded from each end alone with its joint
+    box from that end (SINGLE_ENDED); the same as joint_period_bounds on every window, in one pass.
+    """
+    n, k1 = position.shape[0], position.shape[1]
+    index, cone = np.empty(n), np.empty(n)
+
+    def per_stop(x: NDArray[np.generic], shape: tuple[int, ...]) -> NDArray[np.generic]:
+        return np.ascontiguousarray(np.asarray(x, dtype=np.float64).reshape(shape))
+
+    rows: tuple[NDArray[np.generic], ...] = (
+        per_stop(boundaries.index, (n, k1)),
+        per_stop(boundaries.sigma_b, (n, k1)),
+        per_stop(boundaries.wa_norm, (n, k1)),
+        per_stop(boundaries.conditioning, (n, k1, 6)),
+        per_stop(boundaries.universal_margin, (n, k1, 6)),
+        per_stop(boundaries.spherical_margin, (n, k1, 6)),
+        np.ascontiguousarray(position, dtype=np.float64),
+        np.ascontiguousarray(low, dtype=np.float64),
+        np.ascontiguousarray(high, dtype=np.float64),
+    )
+    run_rows(joint_windows_kernel, rows, _geometry(robot), (index, cone))
     return _fail_closed(index), _fail_closed(cone)
 
 

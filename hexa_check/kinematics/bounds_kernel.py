@@ -12,7 +12,19 @@ import math
 
 import numpy as np
 
-from hexa_check.kinematics.kernels import _eigenvalues, _inline, _kernel, _leg, _pose_finite, _rotation
+from hexa_check.kinematics.kernels import (
+    STATUS_NOT_FINITE,
+    STATUS_TRANSLATIONAL,
+    STATUS_UNREACHABLE,
+    _cone_cosines,
+    _eigenvalues,
+    _gramian,
+    _inline,
+    _kernel,
+    _leg,
+    _pose_finite,
+    _rotation,
+)
 
 #: relative slack taken off lambda_min(C) for its floating-point error (of trace(C))
 EIGEN_SLACK = 1e-12
@@ -62,6 +74,87 @@ def neighbourhood_kernel(poses, A, U, E1, E2, a, l, c, branch, out_sigma_b, out_
         lam0, _, _ = _eigenvalues((c00, c01, c02, c11, c12, c22))
         lam0 -= EIGEN_SLACK * (c00 + c11 + c22)
         out_sigma_b[n] = math.sqrt(lam0) if lam0 > 0.0 else 0.0
+        out_wa[n] = math.sqrt(wa)
+
+
+@_inline
+def _cone_angle(cosine):  # type: ignore[no-untyped-def]
+    """arccos of a cosine clipped to [-1, 1] [rad]; NaN stays NaN."""
+    if math.isnan(cosine):
+        return math.nan
+    return math.acos(min(1.0, max(-1.0, cosine)))
+
+
+@_kernel
+def boundary_constants_kernel(  # type: ignore[no-untyped-def]
+    poses, A, U, E1, E2, a, l, c, branch, lower, upper, u_axes, u_half, s_axes, s_half,
+    out_index, out_status, out_sb, out_wa, out_g, out_um, out_sm, out_jm,
+):  # fmt: skip
+    """Everything the window bounds need at each pose (N, 6), with the legs solved once: I [m]
+    and its status (kernels.index_kernel), sigma_b, |W_a|_F and g (neighbourhood_kernel), the
+    universal / spherical cone margins (half angle minus the rod's angle) and the active-joint
+    margins [rad] (kernels.limits_kernel). NaN where those kernels give NaN.
+    """
+    G = np.empty(21)
+    legs = np.empty((6, 8))
+    for n in range(poses.shape[0]):
+        pose = poses[n]
+        if not _pose_finite(pose):
+            out_index[n] = np.nan
+            out_status[n] = STATUS_NOT_FINITE
+            out_sb[n] = np.nan
+            out_wa[n] = np.nan
+            out_g[n, :] = np.nan
+            out_um[n, :] = np.nan
+            out_sm[n, :] = np.nan
+            out_jm[n, :] = np.nan
+            continue
+        status, S, _ = _gramian(pose, A, E1, E2, a, l, c, branch, G, legs)
+        out_status[n] = status
+        if status >= STATUS_UNREACHABLE:
+            out_index[n] = np.nan
+            out_sb[n] = np.nan
+            out_wa[n] = np.nan
+            out_g[n, :] = np.nan
+            out_um[n, :] = np.nan
+            out_sm[n, :] = np.nan
+            out_jm[n, :] = np.nan
+            continue
+        if status == STATUS_TRANSLATIONAL:
+            out_index[n] = 0.0
+        else:
+            lam, _, _ = _eigenvalues(S)
+            out_index[n] = math.sqrt(max(lam, 0.0))
+        R = _rotation(pose[3], pose[4], pose[5])
+        c00 = c01 = c02 = c11 = c12 = c22 = 0.0
+        wa = 0.0
+        for i in range(6):
+            c0, c1, c2 = legs[i, 0], legs[i, 1], legs[i, 2]
+            s0, s1, s2 = legs[i, 3], legs[i, 4], legs[i, 5]
+            cq, sq = legs[i, 6], legs[i, 7]
+            r0, r1, r2 = c0 - pose[0], c1 - pose[1], c2 - pose[2]  # R c_i
+            m0 = r1 * s2 - r2 * s1
+            m1 = r2 * s0 - r0 * s2
+            m2 = r0 * s1 - r1 * s0
+            wa += m0 * m0 + m1 * m1 + m2 * m2
+            c00 += s0 * s0
+            c01 += s0 * s1
+            c02 += s0 * s2
+            c11 += s1 * s1
+            c12 += s1 * s2
+            c22 += s2 * s2
+            t0 = -sq * E1[i, 0] + cq * E2[i, 0]
+            t1 = -sq * E1[i, 1] + cq * E2[i, 1]
+            t2 = -sq * E1[i, 2] + cq * E2[i, 2]
+            out_g[n, i] = abs(s0 * t0 + s1 * t1 + s2 * t2)
+            q = math.atan2(sq, cq)
+            out_jm[n, i] = min(q - lower[i], upper[i] - q)
+            uc, sc = _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes)
+            out_um[n, i] = u_half - _cone_angle(uc)
+            out_sm[n, i] = s_half - _cone_angle(sc)
+        lam0, _, _ = _eigenvalues((c00, c01, c02, c11, c12, c22))
+        lam0 -= EIGEN_SLACK * (c00 + c11 + c22)
+        out_sb[n] = math.sqrt(lam0) if lam0 > 0.0 else 0.0
         out_wa[n] = math.sqrt(wa)
 
 
@@ -197,6 +290,49 @@ def joint_period_kernel(  # type: ignore[no-untyped-def]
             for i in range(6):
                 cone = min(cone, _period_min(um0[n, i], um1[n, i], du0[i], du1[i]))
                 cone = min(cone, _period_min(sm0[n, i], sm1[n, i], ds0[i], ds1[i]))
+        out_cone[n] = cone
+
+
+@_inline
+def _window_box(x, low, high):  # type: ignore[no-untyped-def]
+    """Largest per-axis distance [rad] from x to a window's joint excursion [low, high]; inf
+    where any of them is not finite (not proven)."""
+    below, above = x - low, high - x
+    if not (math.isfinite(below) and math.isfinite(above)):
+        return math.inf
+    return max(below, above)
+
+
+@_kernel
+def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, a, l, out_index, out_cone):  # type: ignore[no-untyped-def]
+    """Per stop n cut into K windows: the lowest proven I [m] and the lowest proven passive-cone
+    margin [rad] over all its windows (joint_period_kernel's SINGLE_ENDED rule, window by window).
+
+    Boundary constants I, sb, wa (N, K+1), g, um, sm (N, K+1, 6) and boundary displacements
+    ``position`` (N, K+1, 6) [rad]; each window's exact per-axis excursion ``low``, ``high``
+    (N, K, 6) [rad]. Window w is proven from boundary w with its joint box from there and from
+    boundary w+1 with its own (the same windows and boxes as joint_period_bounds is given by
+    hexa_check.braking.check, without the per-window copies). NaN bounds count as -inf.
+    """
+    lq0, lq1 = np.empty(6), np.empty(6)
+    du0, ds0, du1, ds1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+    for n in range(I.shape[0]):
+        index = math.inf
+        cone = math.inf
+        for w in range(low.shape[1]):
+            for i in range(6):
+                lq0[i] = _window_box(position[n, w, i], low[n, w, i], high[n, w, i])
+                lq1[i] = _window_box(position[n, w + 1, i], low[n, w, i], high[n, w, i])
+            k0 = _joint_drop(I[n, w], sb[n, w], wa[n, w], g[n, w], lq0, cn, a, l, du0, ds0)
+            k1 = _joint_drop(I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], lq1, cn, a, l, du1, ds1)
+            bound = _single(I[n, w], I[n, w + 1], k0, k1)
+            index = min(index, bound if not math.isnan(bound) else -math.inf)
+            for i in range(6):
+                u = _single(um[n, w, i], um[n, w + 1, i], du0[i], du1[i])
+                s = _single(sm[n, w, i], sm[n, w + 1, i], ds0[i], ds1[i])
+                cone = min(cone, u if not math.isnan(u) else -math.inf)
+                cone = min(cone, s if not math.isnan(s) else -math.inf)
+        out_index[n] = index
         out_cone[n] = cone
 
 
