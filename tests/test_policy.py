@@ -233,9 +233,9 @@ def test_a_config_stop_model_adds_to_the_robot(
 
 def test_stop_model_option_restricts_with_a_warning_in_every_format(capsys: pytest.CaptureFixture[str]) -> None:
     warning = "--stop-model phase: only phase stops are checked, not the path+independent stops"
-    code, out, _ = _run(capsys, "validate", str(FAST), "--stop-model", "phase", "--no-escape")
+    _, out, _ = _run(capsys, "validate", str(FAST), "--stop-model", "phase", "--no-escape")
     assert f"warning: {warning}" in out  # the option is explicit, and it shows
-    code, report = _json(capsys, str(FAST), "--stop-model", "phase")
+    _, report = _json(capsys, str(FAST), "--stop-model", "phase")
     assert any(w.startswith(warning) for w in report["policy"]["warnings"])
     # the independent stops' braking finding is gone: phase stops end above the threshold (their
     # 0.9 mm are not proven between cycles, so what remains is uncertified, never braking)
@@ -397,7 +397,8 @@ def test_the_policy_is_in_every_output(capsys: pytest.CaptureFixture[str]) -> No
     }  # fmt: skip
     _, out, _ = _run(capsys, "validate", str(SINGULAR), "--no-escape", "--format", "junit")
     props = {p.get("name"): p.get("value") for p in ET.fromstring(out).iter("property")}
-    assert props["robot"] == "builtin:hexa" and props["stop_models"] == "path+independent" and props["rate_hz"] == "1000"
+    assert props["robot"] == "builtin:hexa" and props["stop_models"] == "path+independent"
+    assert props["rate_hz"] == "1000"
     _, out, _ = _run(capsys, "validate", str(SINGULAR), "--no-escape", "--format", "github")
     assert out.splitlines()[0].startswith("::notice file=") and "robot builtin:hexa" in out.splitlines()[0]
 
