@@ -2,7 +2,7 @@
 
 - :func:`worst_excess`: the largest excursion beyond an active joint's range or a passive
   joint's cone (universal, spherical) over some poses, with its value and limit;
-- :func:`reach_text`: which legs cannot close at a pose (|K| > sqrt(P^2 + Q^2), DOMAIN.md "Leg
+- :func:`reach_text`: which legs cannot close at a pose (|K| > sqrt(P^2 + Q^2), docs/domain.md "Leg
   inverse kinematics") or sit on a leg singularity. ``inspect`` reads the same quantities.
 """
 

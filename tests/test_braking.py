@@ -1,7 +1,7 @@
-"""Braking: the closed-form stop against Ruckig and DOMAIN.md, Ruckig stops sampled, the screen.
+"""Braking: the closed-form stop against Ruckig and docs/domain.md, Ruckig stops sampled, the screen.
 
 References: Ruckig's velocity interface with ``Synchronization.No`` (the fastest per-axis stop),
-DOMAIN.md's 1-DOF formula for a0 = 0, v0 >= a_max^2 / j_max, and ``--exhaustive`` (every stop
+docs/domain.md's 1-DOF formula for a0 = 0, v0 >= a_max^2 / j_max, and ``--exhaustive`` (every stop
 followed cycle by cycle) for the screen.
 """
 
@@ -111,7 +111,7 @@ def test_closed_form_decelerating_beyond_limit_single_state(limits) -> None:  # 
 
 
 def test_closed_form_matches_domain_formula(limits) -> None:  # type: ignore[no-untyped-def]
-    """a0 = 0, v0 >= a_max^2 / j_max: T = v0/a_max + a_max/j_max, x = (v0/2) T (DOMAIN.md)."""
+    """a0 = 0, v0 >= a_max^2 / j_max: T = v0/a_max + a_max/j_max, x = (v0/2) T (docs/domain.md)."""
     a_max, j_max = limits.acceleration, limits.jerk
     v_min = float((a_max**2 / j_max).max())
     rng = np.random.default_rng(6)

@@ -1,4 +1,4 @@
-"""The power-inspired index against independent references (DOMAIN.md, "The power-inspired measure").
+"""The power-inspired index against independent references (docs/domain.md, "The power-inspired measure").
 
 References: the literal 6x6 form eig(M^-1 D) of paper eq. 16 (``hexa_check.index.literal``),
 an exact-rational Gramian for ill-conditioned poses, central differences for the gradient,
@@ -218,7 +218,7 @@ def test_least_constrained_twist_minimises_power_form(detail, literal) -> None:
     assert np.all(F_min[:, None] - 1e-15 <= F)
 
 
-# --- gradient (paper eq. 18; DOMAIN.md, "Gradient") -------------------------------------------
+# --- gradient (paper eq. 18; docs/domain.md, "Gradient") -------------------------------------------
 
 
 def _central_differences(robot: Robot, poses: np.ndarray) -> np.ndarray:

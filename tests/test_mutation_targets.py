@@ -5,7 +5,7 @@ table of statuses to exit codes, findings built from hand-set index, status and 
 a real sampled programme, the Hermite screen against a dense evaluation of the same cubic, and
 the index against the literal 6x6 form (paper eq. 16). Small and quick: each module's tests run
 in a few seconds, also with NUMBA_DISABLE_JIT=1. braking/closed_form.py is covered by the
-closed-form tests of tests/test_braking.py (against Ruckig and DOMAIN.md's formula).
+closed-form tests of tests/test_braking.py (against Ruckig and docs/domain.md's formula).
 """
 
 from __future__ import annotations

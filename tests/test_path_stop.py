@@ -78,7 +78,7 @@ def test_a_path_stop_is_never_faster_than_the_slowest_axis_alone(robot) -> None:
 
 def test_a_vertical_move_stops_like_one_axis_in_closed_form(robot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     """All joints move alike on a pure z move: the path stop is the 1-DOF jerk-limited stop
-    (DOMAIN.md: T = v0/a_max + a_max/j_max for v0 >= a_max^2/j_max, else 2 sqrt(v0/j_max))."""
+    (docs/domain.md: T = v0/a_max + a_max/j_max for v0 >= a_max^2/j_max, else 2 sqrt(v0/j_max))."""
     samples = _sampled(robot, tmp_path, "  - linear: {to: [0, 0, 520, 0, 0, 0], speed: 400}\n", "[0, 0, 380, 0, 0, 0]")
     qd, qdd = samples.joint_velocity, samples.joint_acceleration
     # cruise: the profile's own acceleration is zero (what is left is the IK's curvature, below

@@ -1,4 +1,4 @@
-"""Robot files: the built-in hexa against DOMAIN.md's numbers, and a table of bad files.
+"""Robot files: the built-in hexa against docs/domain.md's numbers, and a table of bad files.
 
 Every bad file must end in one :class:`InputError` naming the right line, and on the command
 line in exit code 2 with one stderr line (``FILE:LINE: message``), no traceback.
@@ -26,7 +26,7 @@ from hexa_check.robot.model import Robot
 
 # --- the built-in robot -----------------------------------------------------------------------
 
-BASE_PAIR_RADIUS = 0.2  # [m], DOMAIN.md (SchapplM/robotics-toolbox 6-RUS Hexa example)
+BASE_PAIR_RADIUS = 0.2  # [m], docs/domain.md (SchapplM/robotics-toolbox 6-RUS Hexa example)
 BASE_PAIR_SPACING = 0.1
 PLATFORM_PAIR_RADIUS = 0.1  # [m], hexa.yaml
 PLATFORM_PAIR_SPACING = 0.1
@@ -122,7 +122,7 @@ def test_builtin_has_a_reachable_region_below_the_stop_threshold(robot: Robot, s
     index, status = index_with_status(robot, pitched)
     assert status[0] == kernels.STATUS_OK and legs.within_limits[0]
     assert index[0] < robot.stop_threshold_m
-    # and it is a sizeable part of the box (DOMAIN.md): over a tenth of the poses inside limits
+    # and it is a sizeable part of the box (docs/domain.md): over a tenth of the poses inside limits
     poses = sample_poses(11, 4000)
     inside = solve_legs(robot, poses).within_limits
     below = index_with_status(robot, poses)[0] < robot.stop_threshold_m

@@ -1,1 +1,1 @@
-"""Braking: where a stop started at a sample ends, and whether it stays clear (DOMAIN.md, "Braking")."""
+"""Braking: where a stop started at a sample ends, and whether it stays clear (docs/domain.md, "Braking")."""

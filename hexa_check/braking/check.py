@@ -1,4 +1,4 @@
-"""The braking check: a stop started at every sample must end clear (DOMAIN.md, "Braking").
+"""The braking check: a stop started at every sample must end clear (docs/domain.md, "Braking").
 
 For each sample, the stop from the actuators' state there (velocity interface to rest, the
 robot's braking limits) is unsafe when any pose of it has I below the stop threshold, leaves

@@ -3,7 +3,7 @@
 From velocity v0 and acceleration a0 to rest (v = 0, a = 0) with |a| <= a_max, |j| <= j_max:
 jerk -j_max to a peak deceleration a_p, a plateau at -a_max if a_p would exceed it, then jerk
 +j_max back to a = 0 (mirrored when the axis must reverse). For a0 = 0 and v0 >= a_max^2/j_max
-this is DOMAIN.md's duration v0/a_max + a_max/j_max and distance (v0/2)(v0/a_max + a_max/j_max).
+this is docs/domain.md's duration v0/a_max + a_max/j_max and distance (v0/2)(v0/a_max + a_max/j_max).
 It is the profile Ruckig's velocity interface computes per axis with ``Synchronization.No``
 (tests check both agree); the validator uses it to screen samples and Ruckig for the stops
 it reports.

@@ -1,4 +1,4 @@
-"""Reaction time: a stop begins ``r`` samples after the trip sample (ISO 13855, DOMAIN.md).
+"""Reaction time: a stop begins ``r`` samples after the trip sample (ISO 13855, docs/domain.md).
 
 A supervisor sees I at cycle k and can command the stop at cycle k + 1 at the earliest; the
 stopping time is reaction plus braking. Meanwhile the programme runs on. So a trip at sample

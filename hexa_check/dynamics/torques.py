@@ -42,7 +42,7 @@ if TYPE_CHECKING:
 
 FloatArray = NDArray[np.float64]
 
-#: Gravity in the base frame [m/s^2]: +z points from the base down to the platform (DOMAIN.md,
+#: Gravity in the base frame [m/s^2]: +z points from the base down to the platform (docs/domain.md,
 #: the usual hanging mount), so gravity is +9.81 m/s^2 along +z.
 GRAVITY_BASE = (0.0, 0.0, 9.81)
 #: Samples whose A = [S_a; J_c] has a 2-norm condition number above this are not evaluated (NaN).

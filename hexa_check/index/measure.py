@@ -1,6 +1,6 @@
 """The power-inspired index over N poses: I, the three lambda, the least-constrained twist, dI/dp.
 
-I is in metres (DOMAIN.md): always computed with SI poses. Poses the index cannot be computed
+I is in metres (docs/domain.md): always computed with SI poses. Poses the index cannot be computed
 at carry a status other than ``STATUS_OK`` and an index that fails closed: NaN where the pose is
 unreachable, 0 at a translational singularity.
 """

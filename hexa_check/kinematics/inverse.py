@@ -126,7 +126,7 @@ def passive_joints_inside(robot: Robot, poses: ArrayLike) -> NDArray[np.bool_]:
 
 
 def solve_legs(robot: Robot, poses: ArrayLike) -> LegSolution:
-    """Closed-form IK of ``robot`` at ``poses`` (N, 6) [m, rad] (DOMAIN.md, "Leg inverse kinematics")."""
+    """Closed-form IK of ``robot`` at ``poses`` (N, 6) [m, rad] (docs/domain.md, "Leg inverse kinematics")."""
     poses = as_pose_array(poses)
     n = poses.shape[0]
     q = np.empty((n, 6))

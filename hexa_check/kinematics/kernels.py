@@ -5,12 +5,12 @@ loaded from ``__pycache__``). Inputs are arrays of SI poses, shape (N, 6); outpu
 arrays the caller allocates. No per-sample Python objects; per-pose values live in scalars
 (tuples), which keeps a pose at a few hundred nanoseconds. The maths:
 
-- leg IK in closed form (DOMAIN.md, "Leg inverse kinematics"); q = alpha + branch * beta with
+- leg IK in closed form (docs/domain.md, "Leg inverse kinematics"); q = alpha + branch * beta with
   alpha = atan2(Q, P), beta = acos(K / sqrt(P^2 + Q^2)), evaluated without trigonometry;
 - the index as the smallest eigenvalue of the 3x3 Schur complement S = A - B C^-1 B^T of the
-  Gramian (paper eqs. 10-17; DOMAIN.md, "The power-inspired measure"), whose three eigenvalues
+  Gramian (paper eqs. 10-17; docs/domain.md, "The power-inspired measure"), whose three eigenvalues
   are the finite roots of det(M - lambda D) = 0 (paper eq. 15);
-- the gradient by the envelope theorem (DOMAIN.md, "Gradient").
+- the gradient by the envelope theorem (docs/domain.md, "Gradient").
 
 Status codes (one per pose) are the ``STATUS_*`` constants below; anything but
 ``STATUS_OK`` means the index cannot be trusted and the caller must fail closed.

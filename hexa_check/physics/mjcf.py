@@ -1,6 +1,6 @@
 """MJCF (MuJoCo XML) model of the Hexa, generated from the robot file.
 
-The tree mirrors :mod:`hexa_check.robot.urdf` (DOMAIN.md, "The robot"), closed the MuJoCo way:
+The tree mirrors :mod:`hexa_check.robot.urdf` (docs/domain.md, "The robot"), closed the MuJoCo way:
 
 - per leg a body ``leg{i}_arm`` at A_i with frame F_i = [e1_i, e2_i, u_i] and a hinge
   ``leg{i}_active`` about its local z (the drive axis): the MuJoCo angle is q_i itself;
@@ -24,7 +24,7 @@ in one time constant. The closure error this leaves is measured along every run 
 Servos: a ``position`` actuator (kp), a ``velocity`` actuator (kd) and a ``motor`` (the torque
 feed-forward) per arm, driven by the backend; the joint's ``actuatorfrcrange`` clamps their sum to
 ``actuators.torque`` (no clamp when the file has none). Gravity is 9.81 m/s^2 along +z: +z
-points from the base towards the platform (down for the hanging robot, DOMAIN.md). The
+points from the base towards the platform (down for the hanging robot, docs/domain.md). The
 integrator is ``implicitfast`` (velocity-dependent forces, here the kd term, implicit).
 """
 

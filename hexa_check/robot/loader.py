@@ -439,7 +439,7 @@ def check_thresholds_plausible(
 ) -> None:
     """Refuse index thresholds too small for the robot's size: a unit slip, not a policy.
 
-    I is a length that scales with the robot (DOMAIN.md): the built-in Hexa has I = 0.059 m at
+    I is a length that scales with the robot (docs/domain.md): the built-in Hexa has I = 0.059 m at
     home with 0.4 m rods, so a threshold below 1/1000 of the shortest rod (0.4 mm there) would
     let the platform within a hair of the singular set, and is what a metre figure copied into
     a millimetre file gives (0.029 mm = 29 um).

@@ -1,6 +1,6 @@
 """The robot description as hexa-check uses it: SI arrays, frozen.
 
-Conventions (DOMAIN.md): base frame at the centre of the base plane, +z from the base towards
+Conventions (docs/domain.md): base frame at the centre of the base plane, +z from the base towards
 the platform; leg i has base joint A_i, unit drive axis u_i, arm plane spanned by e1_i (arm
 direction at q = 0) and e2_i = u_i x e1_i, arm length a_i, rod length l_i and platform joint
 c_i (platform frame). Elbow B_i = A_i + a_i (cos q_i e1_i + sin q_i e2_i).

@@ -1,6 +1,6 @@
 """URDF export of the Hexa's open kinematic tree; the five loop closures are listed separately.
 
-The tree (DOMAIN.md, "The robot"): per leg an active revolute ``leg{i}_active`` about the drive
+The tree (docs/domain.md, "The robot"): per leg an active revolute ``leg{i}_active`` about the drive
 axis (frame F_i = [e1_i, e2_i, u_i] at A_i), the arm along its local x, a universal joint
 ``leg{i}_u1`` (local z, parallel to the drive axis) + ``leg{i}_u2`` (local y) at the elbow, the
 rod along its local x. Leg 1 alone carries the platform through a spherical joint made of three

@@ -5,7 +5,7 @@ quaternion (scalar first, Hamilton convention, the rotation from the base frame 
 is normalised; one whose norm is off 1 by more than ``NORM_TOLERANCE`` is an error at its line
 (a wrong column order or a typo, not rounding). q and -q are the same rotation: the sign is made
 continuous (each quaternion in the hemisphere of the one before), and the rotation becomes
-roll-pitch-yaw (R = Rz Ry Rx, DOMAIN.md), unwrapped along the rows, in the file's angle unit.
+roll-pitch-yaw (R = Rz Ry Rx, docs/domain.md), unwrapped along the rows, in the file's angle unit.
 """
 
 from __future__ import annotations
