@@ -134,3 +134,20 @@ HEAD_TOOL = (
     "version: 1\nrobot: hexa\nunits: {{length: mm, angle: deg}}\ntool: [0, 0, 250, 0, 0, 0]\n"
     "start: {start}\nsegments:\n"
 )
+
+
+@pytest.mark.parametrize("tool", [None, TOOL_MM_DEG], ids=["no tool", "tool"])
+def test_path_stop_poses_are_the_sampled_platform_poses(tool: list[float] | None) -> None:
+    """A path stop moves the platform along the programme: at the sample times, the poses it
+    reads back from the programmed path are the sampled platform poses, for every step kind
+    (linear, ptp, joint, circular, samples), with and without a tool (the tool was once applied
+    to linear moves as if TCP poses were platform poses, and joint moves read their line at
+    the wrong parameter)."""
+    from hexa_check.braking.path_stop import programme_poses
+
+    samples = sample_trajectory(ROBOT, _traj(tool))
+    read_back = programme_poses(samples, samples.times)
+    finite = np.isfinite(samples.poses).all(axis=1)
+    assert finite.mean() > 0.99
+    np.testing.assert_allclose(read_back[finite, :3], samples.poses[finite, :3], atol=1e-9)
+    np.testing.assert_allclose(read_back[finite, 3:], samples.poses[finite, 3:], atol=1e-9)

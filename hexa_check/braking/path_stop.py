@@ -55,6 +55,8 @@ from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.kinematics.kernels import _FAST
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.sampling import SampledTrajectory
+from hexa_check.kinematics.tool import tcp_to_platform
+from hexa_check.timing.joint import JointPath
 from hexa_check.timing.path import HoldPath, LinearPath
 
 FloatArray = NDArray[np.float64]
@@ -243,10 +245,10 @@ def _stretch_bounds_kernel(times, advance, index, index_bound, cone_bound, joint
 
 def rest_times(samples: SampledTrajectory) -> FloatArray:
     """Programme times [s] at which the programme is at rest: the end of each rest-to-rest linear
-    move, the start of each dwell, the programme's end (sorted)."""
+    or joint move, the start of each dwell, the programme's end (sorted)."""
     out = [samples.duration_s]
     for p in samples.pieces:
-        if isinstance(p.path, LinearPath) and p.profile is not None:
+        if isinstance(p.path, (LinearPath, JointPath)) and p.profile is not None:
             out.append(p.start_s + p.duration_s)
         elif isinstance(p.path, HoldPath):
             out.append(p.start_s)
@@ -339,7 +341,7 @@ def stretch_bounds(
 
 
 def programme_poses(samples: SampledTrajectory, times: FloatArray) -> FloatArray:
-    """Poses (M, 6) [m, rad] of the programmed path at programme times ``times`` (M,) [s]."""
+    """Platform poses (M, 6) [m, rad] of the programmed path at programme times ``times`` (M,) [s]."""
     pieces = samples.pieces
     starts = np.array([p.start_s for p in pieces])
     t = np.clip(np.asarray(times, dtype=np.float64), 0.0, samples.duration_s)
@@ -353,14 +355,33 @@ def programme_poses(samples: SampledTrajectory, times: FloatArray) -> FloatArray
         if bounds[k + 1] == bounds[k]:
             continue
         local = np.minimum(ts[rows] - piece.start_s, piece.duration_s)
+        if isinstance(piece.path, JointPath):  # timed on s; poses by DK of the joint line
+            assert piece.profile is not None
+            sorted_poses[rows] = _joint_line_poses(samples, piece.path, piece.profile.evaluate(local)[0], ts[rows])
+            continue
         if isinstance(piece.path, LinearPath):
             assert piece.profile is not None
-            sorted_poses[rows] = piece.path.poses(piece.profile.evaluate(local)[0])
+            programmed = piece.path.poses(piece.profile.evaluate(local)[0])
         else:  # holds, samples splines and blends run on the piece's own time
-            sorted_poses[rows] = piece.path.poses(local)
+            programmed = piece.path.poses(local)
+        # the programme's poses are TCP poses with a tool; the stop moves the platform
+        sorted_poses[rows] = programmed if samples.tool is None else tcp_to_platform(programmed, samples.tool)
     out = np.empty_like(sorted_poses)
     out[order] = sorted_poses
     return out
+
+
+def _joint_line_poses(samples: SampledTrajectory, path: JointPath, s: FloatArray, times: FloatArray) -> FloatArray:
+    """Poses (M, 6) of a joint move's line at path parameters ``s`` (M,), each solved by direct
+    kinematics from the sampled pose nearest its programme time ``times`` [s], so that every row
+    stays on the assembly mode the samples follow (one far guess could land on another mode with
+    the same joints). A row that does not converge or jumps is NaN (fail closed)."""
+    from hexa_check.kinematics.direct import DK_OK, direct_sequences
+
+    nearest = np.clip(np.rint(np.asarray(times) * samples.rate_hz).astype(np.intp), 0, samples.times.size - 1)
+    guesses = samples.poses[nearest]  # platform poses, as direct kinematics gives them
+    solution = direct_sequences(samples.robot, path.joints(s), guesses, np.ones(s.size, dtype=np.bool_), jump_m=0.05)
+    return np.where((solution.status == DK_OK)[:, None], solution.poses, np.nan)
 
 
 def stop_times(duration: float, period_s: float) -> FloatArray:
