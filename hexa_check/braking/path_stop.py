@@ -54,8 +54,8 @@ from hexa_check.errors import SolverError
 from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.kinematics.kernels import _FAST
 from hexa_check.kinematics.threads import run_rows
-from hexa_check.sampling import SampledTrajectory
 from hexa_check.kinematics.tool import tcp_to_platform
+from hexa_check.sampling import SampledTrajectory
 from hexa_check.timing.joint import JointPath
 from hexa_check.timing.path import HoldPath, LinearPath
 
