@@ -17,6 +17,7 @@ from hexa_check.errors import InputError
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.angles import check_pose_angles, check_rotation
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array
+from hexa_check.trajectory.timing_keys import timing_keys
 from hexa_check.units import Units
 from hexa_check.yaml_source import LocatedDict, as_number, as_vector, check_keys, line_of
 
@@ -86,16 +87,7 @@ def parse_circular_step(
 
 def _timing(block: LocatedDict, where: str, units: Units) -> tuple[float | None, float | None, float | None]:
     file = block.file
-    has = {key: key in block for key in ("speed", "duration", "angular_speed")}
-    if has["duration"] and (has["speed"] or has["angular_speed"]):
-        other = "speed" if has["speed"] else "angular_speed"
-        raise InputError(
-            f"{where}: both duration and {other}; expected a duration, or a speed and/or an angular_speed",
-            file,
-            line_of(block, other),
-        )
-    if not any(has.values()):
-        raise InputError(f"{where}: no timing; expected one of speed, duration, angular_speed", file, block.line)
+    has = timing_keys(block, where)
     values = []
     for key, what, scale in (
         ("speed", f"{where}.speed [{units.length}/s]", units.length_to_m),

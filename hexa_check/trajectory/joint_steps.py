@@ -22,6 +22,7 @@ from hexa_check.errors import InputError
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.angles import check_pose_angles
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array
+from hexa_check.trajectory.timing_keys import timing_keys
 from hexa_check.units import Units
 from hexa_check.yaml_source import LocatedDict, as_number, as_vector, check_keys, line_of
 
@@ -73,21 +74,12 @@ def parse_joint_step(
 
 def _timing(block: LocatedDict, where: str, units: Units) -> tuple[float | None, float | None, float | None]:
     file = block.file
-    has = {key: key in block for key in ("speed", "duration", "angular_speed")}
-    if has["duration"] and (has["speed"] or has["angular_speed"]):
-        other = "speed" if has["speed"] else "angular_speed"
-        raise InputError(
-            f"{where}: both duration and {other}; expected a duration, or a speed and/or an angular_speed",
-            file,
-            line_of(block, other),
-        )
-    if not any(has.values()):
-        raise InputError(
-            f"{where}: no timing; expected one of speed (a fraction of the motion limits, 0 < speed <= 1), "
-            f"angular_speed [{units.angle}/s], duration [s]",
-            file,
-            block.line,
-        )
+    has = timing_keys(
+        block,
+        where,
+        "one of speed (a fraction of the motion limits, 0 < speed <= 1), "
+        f"angular_speed [{units.angle}/s], duration [s]",
+    )
     speed = angular = duration = None
     if has["speed"]:
         speed = as_number(

@@ -19,6 +19,7 @@ from hexa_check.trajectory.circular_steps import parse_circular_step
 from hexa_check.trajectory.joint_steps import parse_joint_step
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array, frozen_mapping
 from hexa_check.trajectory.samples import parse_samples
+from hexa_check.trajectory.timing_keys import timing_keys
 from hexa_check.units import Units, bounded_pose
 from hexa_check.yaml_source import LocatedDict, as_number, as_vector, check_keys, line_of, require_mapping
 
@@ -151,16 +152,7 @@ def _linear(block: LocatedDict, where: str, index: int, line: int, units: Units,
     )
     check_pose_angles(target, units, f"{where}.to", file, to_line)
     check_rotation(current, target, units, f"{where}.to", file, to_line)
-    has = {key: key in block for key in ("speed", "duration", "angular_speed")}
-    if has["duration"] and (has["speed"] or has["angular_speed"]):
-        other = "speed" if has["speed"] else "angular_speed"
-        raise InputError(
-            f"{where}: both duration and {other}; expected a duration, or a speed and/or an angular_speed",
-            file,
-            line_of(block, other),
-        )
-    if not any(has.values()):
-        raise InputError(f"{where}: no timing; expected one of speed, duration, angular_speed", file, block.line)
+    has = timing_keys(block, where)
     speed = _optional(block, "speed", f"{where}.speed [{units.length}/s]", k, strict_min=True)
     angular = _optional(block, "angular_speed", f"{where}.angular_speed [{units.angle}/s]", r, strict_min=True)
     duration = None
