@@ -22,7 +22,7 @@ from hexa_check.errors import InputError
 from hexa_check.trajectory import spec
 from hexa_check.trajectory.angles import check_pose_angles
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array
-from hexa_check.trajectory.timing_keys import timing_keys
+from hexa_check.trajectory.timing_keys import parse_duration, timing_keys
 from hexa_check.units import Units
 from hexa_check.yaml_source import LocatedDict, as_number, as_vector, check_keys, line_of
 
@@ -102,15 +102,7 @@ def _timing(block: LocatedDict, where: str, units: Units) -> tuple[float | None,
         )
         angular *= units.angle_to_rad
     if has["duration"]:
-        duration = as_number(
-            block["duration"],
-            f"{where}.duration [s]",
-            file,
-            line_of(block, "duration"),
-            minimum=0.0,
-            strict_min=True,
-            maximum=spec.MAX_DURATION_S,
-        )
+        duration = parse_duration(block["duration"], f"{where}.duration", file, line_of(block, "duration"))
     return speed, angular, duration
 
 

@@ -19,7 +19,7 @@ from hexa_check.trajectory.circular_steps import parse_circular_step
 from hexa_check.trajectory.joint_steps import parse_joint_step
 from hexa_check.trajectory.model import FloatArray, Step, frozen_array, frozen_mapping
 from hexa_check.trajectory.samples import parse_samples
-from hexa_check.trajectory.timing_keys import timing_keys
+from hexa_check.trajectory.timing_keys import parse_duration, timing_keys
 from hexa_check.units import Units, bounded_pose
 from hexa_check.yaml_source import LocatedDict, as_number, as_vector, check_keys, line_of, require_mapping
 
@@ -119,20 +119,16 @@ def _step(
     )
 
 
-def _duration(value: Any, what: str, file: str, line: int | None) -> float:
-    return as_number(value, f"{what} [s]", file, line, minimum=0.0, strict_min=True, maximum=spec.MAX_DURATION_S)
-
-
 def _dwell(item: LocatedDict, where: str, index: int, line: int, file: str) -> Step:
     value = item["dwell"]
     name = None
     if isinstance(value, dict):
         block = require_mapping(value, where, file, line_of(item, "dwell"))
         check_keys(block, where, required=["duration"], optional=spec.DWELL_KEYS)
-        duration = _duration(block["duration"], f"{where}.duration", file, line_of(block, "duration"))
+        duration = parse_duration(block["duration"], f"{where}.duration", file, line_of(block, "duration"))
         name = text_value(block, "name", f"{where}.") if "name" in block else None
     else:
-        duration = _duration(value, where, file, line_of(item, "dwell"))
+        duration = parse_duration(value, where, file, line_of(item, "dwell"))
     return Step(kind="dwell", index=index, line=line, name=name, duration_s=duration)
 
 
@@ -157,7 +153,7 @@ def _linear(block: LocatedDict, where: str, index: int, line: int, units: Units,
     angular = _optional(block, "angular_speed", f"{where}.angular_speed [{units.angle}/s]", r, strict_min=True)
     duration = None
     if has["duration"]:
-        duration = _duration(block["duration"], f"{where}.duration", file, line_of(block, "duration"))
+        duration = parse_duration(block["duration"], f"{where}.duration", file, line_of(block, "duration"))
     else:
         _check_timable(where, current, target, speed, angular, units, file, to_line)
     free = _free(block, where, units) if "free" in block else {}

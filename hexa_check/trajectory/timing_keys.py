@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from hexa_check.errors import InputError
-from hexa_check.yaml_source import LocatedDict, line_of
+from hexa_check.trajectory import spec
+from hexa_check.yaml_source import LocatedDict, as_number, line_of
 
 TIMING_KEYS = ("speed", "duration", "angular_speed")
 
@@ -24,3 +27,8 @@ def timing_keys(
     if not any(has.values()):
         raise InputError(f"{where}: no timing; expected {expected}", block.file, block.line)
     return has
+
+
+def parse_duration(value: Any, what: str, file: str, line: int | None) -> float:
+    """A duration [s]: a finite number > 0 and at most one day (``spec.MAX_DURATION_S``)."""
+    return as_number(value, f"{what} [s]", file, line, minimum=0.0, strict_min=True, maximum=spec.MAX_DURATION_S)
