@@ -246,6 +246,14 @@ def _uncertified_message(
 ) -> str:
     """What is not proven in an ``uncertified`` run, with the proven bound."""
     t = samples.times
+    from hexa_check.index.bounds import certifiable
+
+    if not certifiable(samples.robot):
+        return (
+            f"every sample and every stop cycle from t = {t[start]:.3f} s to {t[end]:.3f} s clears the stop "
+            f"threshold {threshold_m:.3f} m and the limits, but hexa-check has no proven bound between samples "
+            f"for {samples.robot.architecture} robots yet (docs/certified_bounds.md): not certified, so not safe"
+        )
     window = slice(start, end + 1)
     stops = np.flatnonzero(braking.reason[window] == STOP_UNCERTIFIED) + start
     if stops.size:
@@ -319,9 +327,9 @@ def _over_limits_text(samples: SampledTrajectory, start: int, end: int) -> str:
     row, leg = np.unravel_index(int(np.argmax(ratios[which])), ratios[which].shape)
     k = start + int(row)
     if which == 0:
-        value, limit, what = samples.joint_velocity[k, leg], lim.velocity[leg], "deg/s velocity"
+        value, limit, what = samples.joint_velocity[k, leg], lim.velocity[leg], f"{lim.unit}/s velocity"
     else:
-        value, limit, what = samples.joint_acceleration[k, leg], lim.acceleration[leg], "deg/s^2 acceleration"
+        value, limit, what = samples.joint_acceleration[k, leg], lim.acceleration[leg], f"{lim.unit}/s^2 acceleration"
     unit = what.split()[0]
     return (
         f"leg {leg + 1} at {abs(np.degrees(value)):.0f} {what} (limit {np.degrees(limit):.0f} {unit}) "

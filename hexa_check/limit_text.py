@@ -30,11 +30,16 @@ class LimitExcess:
     value_rad: float  #: the joint angle (active) or the rod's angle from the cone axis (passive)
     limit_rad: float  #: the range end passed (active) or the cone's half-angle (passive)
     excess_rad: float  #: how far beyond, > 0
+    prismatic: bool = False  #: the active joint is a leg length [m] (6-UPS): its values are metres
 
     def text(self, leg: bool = True) -> str:
-        """E.g. "leg 5 active joint at 101.23 deg (limit 100 deg, 1.23 deg beyond)" (``leg``: name it)."""
-        value, limit, excess = np.degrees([self.value_rad, self.limit_rad, self.excess_rad])
+        """E.g. "leg 5 active joint at 101.23 deg (limit 100 deg, 1.23 deg beyond)" (``leg``: name it);
+        on a 6-UPS robot "leg 5 length 1101.20 mm (stroke end 1100 mm, 1.20 mm beyond)"."""
         who = f"leg {self.leg + 1} " if leg else ""
+        if self.joint == "active" and self.prismatic:
+            value, limit, excess = 1e3 * np.array([self.value_rad, self.limit_rad, self.excess_rad])
+            return f"{who}length {value:.2f} mm (stroke end {limit:.5g} mm, {excess:.2f} mm beyond)"
+        value, limit, excess = np.degrees([self.value_rad, self.limit_rad, self.excess_rad])
         if self.joint == "active":
             return f"{who}active joint at {value:.2f} deg (limit {limit:.4g} deg, {excess:.2f} deg beyond)"
         return (
@@ -64,7 +69,7 @@ def worst_excess(robot: Robot, limits: LegLimits, rows: NDArray[np.intp] | None 
     if which == 0:
         angle = float(q[row, leg])
         bound = float(lo[leg] if angle < lo[leg] else hi[leg])
-        return LimitExcess(k, int(leg), "active", angle, bound, amount)
+        return LimitExcess(k, int(leg), "active", angle, bound, amount, prismatic=robot.prismatic)
     name = "universal" if which == 1 else "spherical"
     half = robot.universal_cone_half_angle if which == 1 else robot.spherical_cone_half_angle
     return LimitExcess(k, int(leg), name, amount + half, half, amount)
@@ -77,7 +82,11 @@ def reach_text(robot: Robot, pose: FloatArray, status: int) -> str:
 
     if status == kernels.STATUS_NOT_FINITE or not np.all(np.isfinite(pose)):
         return "the pose is not finite"
-    g = robot.geometry
+    if robot.prismatic:  # a 6-UPS leg closes at any length but zero (ups_kernels.MIN_LEG_LENGTH_M)
+        ups = robot.geometry
+        d = pose[:3] + ups.platform_joints @ rpy_to_matrix(pose[3:]).T - ups.base_joints
+        return f"{_legs(np.flatnonzero(~(np.linalg.norm(d, axis=1) > 1e-9)), 'a leg')} has zero length"
+    g = robot.hexa
     d = pose[:3] + g.platform_joints @ rpy_to_matrix(pose[3:]).T - g.base_joints
     P = 2.0 * g.arm_lengths * np.einsum("ij,ij->i", d, g.arm_zero)
     Q = 2.0 * g.arm_lengths * np.einsum("ij,ij->i", d, g.arm_normal)

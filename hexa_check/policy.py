@@ -270,13 +270,13 @@ def _check_threshold_size(robot: Robot, stop_m: float, release_m: float) -> None
     """Thresholds from any source obey the robot loader's size rule (a unit slip otherwise)."""
     from hexa_check.robot.loader import MIN_THRESHOLD_PER_ROD
 
-    floor_m = MIN_THRESHOLD_PER_ROD * float(min(robot.geometry.rod_lengths))
+    floor_m = MIN_THRESHOLD_PER_ROD * robot.size_m
     for key, value in (("stop threshold", stop_m), ("release threshold", release_m)):
         if value < floor_m:
             raise InputError(
-                f"{key} {value:g} m is implausibly small for robot {robot.file} (shortest rod "
-                f"{float(min(robot.geometry.rod_lengths)):g} m), expected at least {floor_m:g} m "
-                "(1/1000 of the shortest rod); thresholds are in metres"
+                f"{key} {value:g} m is implausibly small for robot {robot.file} ({robot.size_name} "
+                f"{robot.size_m:g} m), expected at least {floor_m:g} m "
+                f"(1/1000 of the {robot.size_name}); thresholds are in metres"
             )
 
 

@@ -15,8 +15,8 @@ from numpy.typing import NDArray
 
 from hexa_check.errors import InputError
 from hexa_check.index.measure import index_with_status
+from hexa_check.kinematics.architecture import kinematics_of
 from hexa_check.kinematics.inverse import LegLimits, leg_limits
-from hexa_check.kinematics.kernels import joint_derivatives_kernel
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.kinematics.tool import is_identity, platform_to_tcp, tcp_to_platform
 from hexa_check.robot.model import Robot
@@ -254,7 +254,7 @@ def _poses_and_joint_rates(
         tcp_poses = poses
         poses, minus, plus = (tcp_to_platform(a, tool) for a in (poses, minus, plus))
     first, second = np.empty((n, 6)), np.empty((n, 6))
-    run_rows(joint_derivatives_kernel, (minus, plus, poses, du), robot.geometry, (first, second))
+    run_rows(kinematics_of(robot).joint_derivatives, (minus, plus, poses, du), robot.geometry, (first, second))
     del minus, plus
     qd = first * u_dot[:, None]
     qdd = second * (u_dot**2)[:, None] + first * u_ddot[:, None]

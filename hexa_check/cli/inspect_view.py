@@ -74,17 +74,18 @@ def _one(console, report: PoseReport, robot: Robot, units: Units) -> None:  # ty
         console.print()
         return
     table = Table(box=None, pad_edge=False, header_style="bold")
+    scale, unit = robot.motion_limits.scale, robot.motion_limits.unit  # deg (6-RUS) or mm (6-UPS)
     for column in (
         "leg",
-        "q \\[deg]",
-        "limits \\[deg]",
-        "margin \\[deg]",
+        f"q \\[{unit}]",
+        f"limits \\[{unit}]",
+        f"margin \\[{unit}]",
         "U-joint \\[deg]",
         "S-joint \\[deg]",
         "note",
     ):
         table.add_column(column, justify="right" if column != "note" else "left")
-    lim = np.degrees(robot.joint_limits)
+    lim = robot.joint_limits * scale
     for i in range(6):
         notes = []
         if report.joint_margin[i] < 0:
@@ -97,9 +98,9 @@ def _one(console, report: PoseReport, robot: Robot, units: Units) -> None:  # ty
             notes.append("[red]S-joint outside cone[/]")
         table.add_row(
             str(i + 1),
-            f"{np.degrees(report.joints[i]):.2f}",
+            f"{report.joints[i] * scale:.2f}",
             f"{lim[i, 0]:.0f}..{lim[i, 1]:.0f}",
-            f"{np.degrees(report.joint_margin[i]):.2f}",
+            f"{report.joint_margin[i] * scale:.2f}",
             f"{np.degrees(report.universal_angle[i]):.1f}/{np.degrees(robot.universal_cone_half_angle):.0f}",
             f"{np.degrees(report.spherical_angle[i]):.1f}/{np.degrees(robot.spherical_cone_half_angle):.0f}",
             ", ".join(notes),

@@ -35,7 +35,9 @@ def show(robot_ref: str, as_json: bool) -> int:
     console = make_console()
     console.print(f"[bold]{model.name}[/]  {model.description}")
     console.print(f"file: {model.file}\nsource: {model.source}")
-    g = model.geometry
+    if model.prismatic:
+        return _show_ups(model, console)
+    g = model.hexa
     table = Table(header_style="bold")
     for column in (
         "leg",
@@ -116,3 +118,40 @@ def _emit(text: str, output: str | None) -> None:
 
 def _vec(v: np.ndarray, digits: int = 4) -> str:
     return "[" + " ".join(f"{x:.{digits}g}" for x in v) + "]"
+
+
+def _show_ups(model, console) -> ExitCode:  # type: ignore[no-untyped-def]
+    """``robot show`` of a 6-UPS robot: leg lines, stroke, limits in length units."""
+    from rich.table import Table
+
+    from hexa_check.index.measure import singularity_index
+    from hexa_check.kinematics.inverse import solve_legs
+
+    g = model.geometry
+    table = Table(header_style="bold")
+    for column in ("leg", "base joint A \\[m]", "platform joint c \\[m]", "length at home \\[m]", "stroke \\[m]"):
+        table.add_column(column, justify="right")
+    home = solve_legs(model, model.home_pose).joints[0]
+    for i in range(6):
+        table.add_row(
+            str(i + 1),
+            _vec(g.base_joints[i]),
+            _vec(g.platform_joints[i]),
+            f"{home[i]:.4f}",
+            f"{model.joint_limits[i, 0]:.4g}..{model.joint_limits[i, 1]:.4g}",
+        )
+    console.print(f"architecture {model.architecture}")
+    console.print(table)
+    home_index = float(singularity_index(model, model.home_pose)[0])
+    m, b = model.motion_limits, model.braking_limits
+    console.print(
+        f"home {_vec(model.home_pose)} (I = {home_index:.4f} m)\n"
+        f"thresholds: stop {model.stop_threshold_m} m, release {model.release_threshold_m} m   "
+        f"controller {model.rate_hz:g} Hz\n"
+        f"motion limits: {m.velocity.max():g} m/s, {m.acceleration.max():g} m/s^2, {m.jerk.max():g} m/s^3\n"
+        f"braking limits: {b.acceleration.max():g} m/s^2, {b.jerk.max():g} m/s^3\n"
+        f"passive cones (about the base and platform normals): universal "
+        f"{np.degrees(model.universal_cone_half_angle):.0f} deg, "
+        f"spherical {np.degrees(model.spherical_cone_half_angle):.0f} deg"
+    )
+    return ExitCode.SAFE

@@ -28,6 +28,9 @@ The maths (README, "What the verdict rests on"; docs/certified_bounds.md):
   for u, w >= 0), and the cone and joint drops are superadditive (convex, zero at zero).
 
 The kernels are hexa_check.kinematics.bounds_kernel; -inf bounds mean "not proven" (fail closed).
+They rest on the Hexa's leg geometry (arm and rod, section 2 of docs/certified_bounds.md): on any
+other architecture (:data:`CERTIFIED_ARCHITECTURES`) every bound here is -inf, so the gate reports
+each stretch ``uncertified`` instead of calling it safe without a proof.
 """
 
 from __future__ import annotations
@@ -52,6 +55,17 @@ from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
 
 FloatArray = NDArray[np.float64]
+
+CERTIFIED_ARCHITECTURES = ("6-RUS",)  #: architectures with proven bounds; others are never certified
+
+
+def certifiable(robot: Robot) -> bool:
+    """Whether the bounds of this module are proven for ``robot``'s architecture."""
+    return robot.architecture in CERTIFIED_ARCHITECTURES
+
+
+def _unproven(n: int, count: int) -> tuple[FloatArray, ...]:
+    return tuple(np.full(n, -np.inf) for _ in range(count))
 
 __all__ = [
     "GENERAL",
@@ -95,7 +109,10 @@ def pose_constants(robot: Robot, poses: FloatArray, index: FloatArray, limits: o
     poses = as_pose_array(poses)
     n = poses.shape[0]
     sigma_b, wa, g = np.empty(n), np.empty(n), np.empty((n, 6))
-    run_rows(neighbourhood_kernel, (poses,), robot.geometry, (sigma_b, wa, g))
+    if certifiable(robot):
+        run_rows(neighbourhood_kernel, (poses,), robot.geometry, (sigma_b, wa, g))
+    else:  # no proven bound for this architecture: constants that prove nothing
+        sigma_b[:], wa[:], g[:] = np.nan, np.nan, np.nan
     universal = robot.universal_cone_half_angle - limits.universal_angle  # type: ignore[attr-defined]
     spherical = robot.spherical_cone_half_angle - limits.spherical_angle  # type: ignore[attr-defined]
     return PoseConstants(index, sigma_b, wa, g, universal, spherical, limits.joint_margin)  # type: ignore[attr-defined]
@@ -107,6 +124,13 @@ def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, 
     separately), and each pose's kernels.STATUS_*."""
     poses = np.ascontiguousarray(as_pose_array(poses))
     n = poses.shape[0]
+    if not certifiable(robot):
+        from hexa_check.index.measure import index_with_status
+        from hexa_check.kinematics.inverse import leg_limits
+
+        index_u, status_u = index_with_status(robot, poses)
+        limits = leg_limits(robot, poses)
+        return pose_constants(robot, poses, index_u, limits), status_u
     index, status, sigma_b, wa = np.empty(n), np.empty(n, dtype=np.int8), np.empty(n), np.empty(n)
     g, universal, spherical, joint = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6))
     args = (
@@ -125,7 +149,7 @@ def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, 
 
 def _geometry(robot: Robot) -> tuple[FloatArray, FloatArray, FloatArray]:
     """|c_i| [m], a_i [m], l_i [m], each (6,)."""
-    g = robot.geometry
+    g = robot.hexa
     return (
         np.ascontiguousarray(np.linalg.norm(g.platform_joints, axis=1)),
         np.ascontiguousarray(g.arm_lengths, dtype=np.float64),
@@ -157,6 +181,8 @@ def joint_period_bounds(
     ``PROPORTIONAL``, joint boxes for ``SINGLE_ENDED``).
     """
     n = start.index.shape[0]
+    if not certifiable(robot):
+        return _unproven(n, 2)  # type: ignore[return-value]
     index, cone = np.empty(n), np.empty(n)
     rows: tuple[NDArray[np.generic], ...] = (
         *_ends(start),
@@ -180,6 +206,8 @@ def joint_windows_bounds(
     box from that end (SINGLE_ENDED); the same as joint_period_bounds on every window, in one pass.
     """
     n, k1 = position.shape[0], position.shape[1]
+    if not certifiable(robot):
+        return _unproven(n, 2)  # type: ignore[return-value]
     index, cone = np.empty(n), np.empty(n)
 
     def per_stop(x: NDArray[np.generic], shape: tuple[int, ...]) -> NDArray[np.generic]:
@@ -212,6 +240,8 @@ def pose_period_bounds(
     ``length_x`` [m] and ``length_rot`` [rad]: of I [m], the smallest cone margin and the
     smallest joint margin [rad], (N,) each; -inf where not proven."""
     n = start.index.shape[0]
+    if not certifiable(robot):
+        return _unproven(n, 3)  # type: ignore[return-value]
     index, cone, joint = np.empty(n), np.empty(n), np.empty(n)
     rows: tuple[NDArray[np.generic], ...] = (
         *_ends(start),

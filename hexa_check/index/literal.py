@@ -18,10 +18,19 @@ D = np.diag([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
 
 
 def literal_wrenches(robot: Robot, pose: ArrayLike) -> NDArray[np.float64] | None:
-    """The six normalised rod wrenches (6, 6), one per row, or None if the pose is unreachable."""
-    g = robot.geometry
+    """The six normalised rod wrenches (6, 6), one per row, or None if the pose is unreachable.
+
+    On a 6-UPS robot the legs are the lines from A_i to C_i (s_i = (C_i - A_i) / |C_i - A_i|).
+    """
     pose = np.asarray(pose, dtype=float)
     R = rpy_to_matrix(pose[3:])
+    if robot.prismatic:
+        ups = robot.geometry
+        C = pose[:3] + ups.platform_joints @ R.T
+        s = C - ups.base_joints
+        s /= np.linalg.norm(s, axis=1, keepdims=True)
+        return np.hstack([np.cross(C, s), s])
+    g = robot.hexa
     wrenches = np.empty((6, 6))
     for i in range(6):
         Ci = pose[:3] + R @ g.platform_joints[i]

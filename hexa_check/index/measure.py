@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hexa_check.kinematics import kernels
+from hexa_check.kinematics.architecture import kinematics_of
 from hexa_check.kinematics.poses import as_pose_array
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
@@ -63,7 +64,7 @@ def index_with_status(robot: Robot, poses: ArrayLike) -> tuple[FloatArray, NDArr
     poses = as_pose_array(poses)
     index = np.empty(poses.shape[0])
     status = np.empty(poses.shape[0], dtype=np.int8)
-    run_rows(kernels.index_kernel, (poses,), robot.geometry, (index, status))
+    run_rows(kinematics_of(robot).index, (poses,), robot.geometry, (index, status))
     return index, status
 
 
@@ -76,5 +77,6 @@ def index_detail(robot: Robot, poses: ArrayLike, gradient: bool = True) -> Index
     twist = np.empty((n, 6))
     grad = np.full((n, 6), np.nan)
     status = np.empty(n, dtype=np.int8)
-    run_rows(kernels.index_detail_kernel, (poses,), (*robot.geometry, gradient), (index, lambdas, twist, grad, status))
+    outs = (index, lambdas, twist, grad, status)
+    run_rows(kinematics_of(robot).index_detail, (poses,), (*robot.geometry, gradient), outs)
     return IndexDetail(index, lambdas, twist, grad, status)

@@ -12,12 +12,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hexa_check.errors import HexaCheckError
+from hexa_check.kinematics.architecture import kinematics_of
 from hexa_check.kinematics.direct_kernel import (
     DK_BRANCH_JUMP,
     DK_NOT_CONVERGED,
     DK_NOT_FINITE,
     DK_OK,
-    direct_kernel,
 )
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
@@ -97,7 +97,7 @@ def direct_sequences(
     residual = np.empty(n)
     restart = np.array(restart, dtype=np.bool_)  # a copy: chunk starts get marked
     run_rows(
-        direct_kernel,
+        kinematics_of(robot).direct,
         (np.ascontiguousarray(joints, dtype=np.float64), np.ascontiguousarray(guesses, dtype=np.float64), restart),
         (*robot.geometry, tol_m, max_iter, jump_m),
         (poses, status, residual),

@@ -8,6 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hexa_check.kinematics import kernels
+from hexa_check.kinematics.architecture import kinematics_of
 from hexa_check.kinematics.poses import as_pose_array
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import Robot
@@ -112,7 +113,7 @@ def leg_limits(robot: Robot, poses: ArrayLike) -> LegLimits:
         np.ascontiguousarray(robot.spherical_cone_axes),
         float(np.cos(robot.spherical_cone_half_angle)),
     )
-    run_rows(kernels.limits_kernel, (poses,), args, (q, status, margin, universal, spherical, within))
+    run_rows(kinematics_of(robot).limits, (poses,), args, (q, status, margin, universal, spherical, within))
     return LegLimits(q, status, margin, universal, spherical, within)
 
 
@@ -134,7 +135,7 @@ def solve_legs(robot: Robot, poses: ArrayLike) -> LegSolution:
     joints = np.empty((n, 6, 3))
     rods = np.empty((n, 6, 3))
     status = np.empty(n, dtype=np.int8)
-    run_rows(kernels.leg_kernel, (poses,), robot.geometry, (q, elbows, joints, rods, status))
+    run_rows(kinematics_of(robot).legs, (poses,), robot.geometry, (q, elbows, joints, rods, status))
     return LegSolution(
         poses=poses,
         elbows=elbows,
@@ -147,8 +148,8 @@ def solve_legs(robot: Robot, poses: ArrayLike) -> LegSolution:
 
 
 def arm_frames(robot: Robot, elbows: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Arm frame axes (x along the arm, y = u x x, z = u), each shape (N, 6, 3)."""
-    g = robot.geometry
+    """Arm frame axes (x along the arm, y = u x x, z = u), each shape (N, 6, 3) (6-RUS only)."""
+    g = robot.hexa
     x_arm = (elbows - g.base_joints) / g.arm_lengths[:, None]
     z_arm = np.broadcast_to(g.drive_axes, x_arm.shape)
     y_arm = np.cross(z_arm, x_arm)

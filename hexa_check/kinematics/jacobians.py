@@ -24,8 +24,11 @@ def direct_jacobian(legs: LegSolution) -> FloatArray:
 
 
 def inverse_jacobian_diagonal(robot: Robot, legs: LegSolution) -> FloatArray:
-    """Diagonal of J_q, shape (N, 6) [m/rad]: s_i . a_i (-sin q_i e1_i + cos q_i e2_i)."""
-    g = robot.geometry
+    """Diagonal of J_q, shape (N, 6): s_i . a_i (-sin q_i e1_i + cos q_i e2_i) [m/rad] on a 6-RUS
+    robot; 1 on a 6-UPS robot (the actuator rate is the leg's length rate, s_i . dC_i/dt)."""
+    if robot.prismatic:
+        return np.ones(legs.joints.shape)
+    g = robot.hexa
     q = legs.joints[..., None]
     tangent = g.arm_lengths[:, None] * (-np.sin(q) * g.arm_zero + np.cos(q) * g.arm_normal)
     return np.sum(legs.rods * tangent, axis=-1)

@@ -88,7 +88,7 @@ def mjcf_text(robot: Robot, options: ModelOptions | None = None) -> str:
             f"{robot.file}: the robot file has no 'dynamics' block (masses and inertias); "
             "a physics model needs one, see robot/builtin/hexa.yaml"
         )
-    g = robot.geometry
+    g = robot.hexa
     kp = robot.servo.stiffness if options.stiffness is None else options.stiffness
     kd = robot.servo.damping if options.damping is None else options.damping
     limits = _torque_limits(robot, options)

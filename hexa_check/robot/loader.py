@@ -6,6 +6,7 @@ for a complete example and README.md, "Robot files", for every key.
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import math
 from dataclasses import replace
@@ -17,7 +18,7 @@ import numpy as np
 
 from hexa_check.errors import InputError
 from hexa_check.locks import parse_locks as _parse_locks
-from hexa_check.robot.model import AxisLimits, BodyInertia, Dynamics, Geometry, Robot
+from hexa_check.robot.model import ARCHITECTURES, AxisLimits, BodyInertia, Dynamics, Geometry, Robot
 from hexa_check.robot.servo import parse_servo
 from hexa_check.safe_text import token
 from hexa_check.units import Units, make_units
@@ -33,7 +34,7 @@ from hexa_check.yaml_source import (
     require_mapping,
 )
 
-BUILTIN_ROBOTS = ("hexa",)
+BUILTIN_ROBOTS = ("hexa", "hexapod")
 _CACHE: dict[str, Robot] = {}
 
 
@@ -123,11 +124,16 @@ def _file_key(path: str) -> str:
 def parse_robot(doc: Any, file: str) -> Robot:
     """Validate a loaded robot document and build the SI :class:`Robot`."""
     doc = require_mapping(doc, "robot file", file, 1)
+    architecture = _architecture(doc, file)
+    if architecture == "6-UPS":
+        from hexa_check.robot.ups_loader import parse_ups_robot
+
+        return parse_ups_robot(doc, file)
     check_keys(
         doc,
         "robot",
         required=["version", "name", "units", "geometry", "elbow_branch", "home", "limits", "actuators"],
-        optional=["description", "source", "controller", "supervision", "dynamics", "tool", "ros"],
+        optional=["architecture", "description", "source", "controller", "supervision", "dynamics", "tool", "ros"],
     )
     if doc["version"] != 1 or isinstance(doc["version"], bool):
         raise InputError(f"version: expected 1, got {token(doc['version'])}", file, line_of(doc, "version"))
@@ -153,7 +159,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
     rate_hz = get_number(controller, "rate_hz", "controller", minimum=1.0, maximum=100_000.0, default=1000.0)
     stop_models = _stop_models(controller, file)
     stop, release, lin_speed, ang_speed, locks = _supervision(doc, units, file)
-    check_thresholds_plausible(geometry, units, stop, release, file, doc)
+    check_thresholds_plausible(float(np.min(geometry.rod_lengths)), "rods", units, stop, release, file, doc)
     reaction = _reaction_time(doc, rate_hz, file)
     robot = Robot(
         name=str(doc["name"]),
@@ -184,6 +190,20 @@ def parse_robot(doc: Any, file: str) -> Robot:
         **_ros_names(doc, file),
     )
     return _with_cone_axes_from_home(robot, doc, file)
+
+
+def _architecture(doc: LocatedDict, file: str) -> str:
+    """``architecture`` (optional): one of ARCHITECTURES, default 6-RUS (the Hexa)."""
+    value = doc.get("architecture", "6-RUS")
+    if value not in ARCHITECTURES:
+        hint = difflib.get_close_matches(str(value).upper(), ARCHITECTURES, n=1)
+        suggestion = f"; did you mean {hint[0]!r}?" if hint else ""
+        raise InputError(
+            f"architecture: unknown {token(value)}, expected one of {', '.join(ARCHITECTURES)}{suggestion}",
+            file,
+            line_of(doc, "architecture"),
+        )
+    return str(value)
 
 
 def _frozen(array: np.ndarray) -> np.ndarray:
@@ -351,7 +371,15 @@ def _joint_limits(limits: LocatedDict, units: Units, file: str) -> np.ndarray:
 MAX_AXIS_LIMITS_SI = {"velocity": 1e3, "acceleration": 1e6, "jerk": 1e9}
 
 
-def _axis_limits(actuators: LocatedDict, key: str, units: Units, file: str) -> AxisLimits:
+def _axis_limits(
+    actuators: LocatedDict, key: str, units: Units, file: str, prismatic: bool = False
+) -> AxisLimits:
+    """``actuators.motion`` / ``actuators.braking``: in the file's angle unit per s^k, or its length
+    unit per s^k for prismatic actuators (``prismatic``)."""
+    if prismatic:
+        scale, unit, kind = units.length_to_m, units.length, "length"
+    else:
+        scale, unit, kind = units.angle_to_rad, units.angle, "angle"
     block = require_mapping(actuators[key], f"actuators.{key}", file, line_of(actuators, key))
     check_keys(block, f"actuators.{key}", required=["velocity", "acceleration", "jerk"])
     values: list[Any] = []
@@ -363,17 +391,17 @@ def _axis_limits(actuators: LocatedDict, key: str, units: Units, file: str) -> A
         else:
             vec = np.full(6, as_number(raw, f"actuators.{key}.{name}", file, line))
         if np.any(vec <= 0):
-            raise InputError(f"actuators.{key}.{name}: expected positive values (angle units per s^k)", file, line)
-        bound = MAX_AXIS_LIMITS_SI[name] / units.angle_to_rad
+            raise InputError(f"actuators.{key}.{name}: expected positive values ({kind} units per s^k)", file, line)
+        bound = MAX_AXIS_LIMITS_SI[name] / scale
         if np.any(vec > bound):
             raise InputError(
-                f"actuators.{key}.{name}: {float(vec.max()):g} {units.angle}/s^{len(values) + 1} is absurd, "
+                f"actuators.{key}.{name}: {float(vec.max()):g} {unit}/s^{len(values) + 1} is absurd, "
                 f"expected at most {bound:.6g}",
                 file,
                 line,
             )
-        values.append(_frozen(vec * units.angle_to_rad))
-    return AxisLimits(*values)
+        values.append(_frozen(vec * scale))
+    return AxisLimits(values[0], values[1], values[2], prismatic=prismatic)
 
 
 def _supervision(doc: LocatedDict, units: Units, file: str) -> tuple[float, float, float, float, tuple[str, ...]]:
@@ -435,25 +463,27 @@ def _reaction_time(doc: LocatedDict, rate_hz: float, file: str) -> float | None:
 
 
 def check_thresholds_plausible(
-    geometry: Geometry, units: Units, stop_m: float, release_m: float, file: str, doc: LocatedDict
+    size_m: float, parts: str, units: Units, stop_m: float, release_m: float, file: str, doc: LocatedDict
 ) -> None:
     """Refuse index thresholds too small for the robot's size: a unit slip, not a policy.
 
     I is a length that scales with the robot (docs/domain.md): the built-in Hexa has I = 0.059 m at
     home with 0.4 m rods, so a threshold below 1/1000 of the shortest rod (0.4 mm there) would
     let the platform within a hair of the singular set, and is what a metre figure copied into
-    a millimetre file gives (0.029 mm = 29 um).
+    a millimetre file gives (0.029 mm = 29 um). ``size_m``: the shortest rod (6-RUS) or the shortest
+    leg the stroke allows (6-UPS) [m]; ``parts``: their name in messages ("rods", "legs").
     """
-    floor_m = MIN_THRESHOLD_PER_ROD * float(np.min(geometry.rod_lengths))
+    floor_m = MIN_THRESHOLD_PER_ROD * size_m
     sup = doc.get("supervision", {})
     k = units.length_to_m
-    rod_m = float(np.min(geometry.rod_lengths))
+    rod_m = size_m
+    part = parts[:-1]
     for key, value in (("stop_threshold", stop_m), ("release_threshold", release_m)):
         line = line_of(sup, key) if isinstance(sup, LocatedDict) and key in sup else line_of(doc, "supervision")
         if value >= rod_m:  # I stays well below the rod length (0.15 of it at the built-in robot's home)
             raise InputError(
                 f"supervision.{key}: {value / k:g} {units.length} is implausibly large for a robot with "
-                f"{rod_m / k:g} {units.length} rods, expected less than the shortest rod; thresholds are in the "
+                f"{rod_m / k:g} {units.length} {parts}, expected less than the shortest {part}; thresholds are in the "
                 f"file's length unit ({units.length})",
                 file,
                 line,
@@ -467,8 +497,8 @@ def check_thresholds_plausible(
         )
         raise InputError(
             f"supervision.{key}: {value / k:g} {units.length} ({value * 1e6:.3g} um) is implausibly small for a robot "
-            f"with {float(np.min(geometry.rod_lengths)) / k:g} {units.length} rods, expected at least "
-            f"{floor_m / k:g} {units.length} (1/1000 of the shortest rod){hint}",
+            f"with {rod_m / k:g} {units.length} {parts}, expected at least "
+            f"{floor_m / k:g} {units.length} (1/1000 of the shortest {part}){hint}",
             file,
             line,
         )

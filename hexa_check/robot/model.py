@@ -32,13 +32,39 @@ class Geometry(NamedTuple):
     elbow_branch: float  #: sign in q = atan2(Q, P) + sign * acos(K / sqrt(P^2 + Q^2))
 
 
+class UpsGeometry(NamedTuple):
+    """A 6-UPS (Gough-Stewart) robot's leg lines for the numerical kernels, SI, leg-major.
+
+    Leg i runs from the universal joint A_i (base frame) to the spherical joint c_i (platform
+    frame); the actuator is its length |C_i - A_i| [m] (docs/domain.md, "Other parallel robots").
+    """
+
+    base_joints: FloatArray  #: A_i, shape (6, 3) [m]
+    platform_joints: FloatArray  #: c_i in the platform frame, shape (6, 3) [m]
+
+
+ARCHITECTURES = ("6-RUS", "6-UPS")  #: robot file ``architecture`` values; 6-RUS (the Hexa) is the default
+
+
 @dataclass(frozen=True)
 class AxisLimits:
-    """Per-actuator limits: velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3], each shape (6,)."""
+    """Per-actuator limits, each shape (6,): velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3]
+    for revolute actuators (6-RUS); [m/s], [m/s^2], [m/s^3] for prismatic ones (6-UPS)."""
 
     velocity: FloatArray
     acceleration: FloatArray
     jerk: FloatArray
+    prismatic: bool = False  #: lengths (6-UPS) rather than angles
+
+    @property
+    def scale(self) -> float:
+        """SI to the unit messages use: degrees for angles, millimetres for lengths."""
+        return 1e3 if self.prismatic else 180.0 / np.pi
+
+    @property
+    def unit(self) -> str:
+        """The unit messages use ("deg" or "mm"), per s^k after it."""
+        return "mm" if self.prismatic else "deg"
 
 
 @dataclass(frozen=True)
@@ -63,15 +89,21 @@ class Dynamics:
 
 @dataclass(frozen=True)
 class Robot:
-    """A Hexa-type 6-RUS robot. Every array is SI and read-only."""
+    """A six-legged parallel robot: a 6-RUS Hexa or a 6-UPS hexapod. Every array is SI and read-only.
+
+    Actuator ("joint") values are angles [rad] on a 6-RUS robot and leg lengths [m] on a 6-UPS one
+    (``joint_limits``, the motion and braking limits, every q); :attr:`architecture` says which.
+    """
 
     name: str
     source: str  #: where the numbers come from
     file: str  #: the robot file, or ``builtin:NAME``
-    geometry: Geometry
+    geometry: Geometry | UpsGeometry  #: Geometry on a 6-RUS robot, UpsGeometry on a 6-UPS one
     home_pose: FloatArray  #: [x y z roll pitch yaw], shape (6,) [m, rad]
-    joint_limits: FloatArray  #: active joint range, shape (6, 2) [rad]
-    universal_cone_axes: FloatArray  #: cone axis in the arm frame (x_arm, u x x_arm, u), shape (6, 3)
+    joint_limits: FloatArray  #: active joint range [rad] (6-RUS) or leg stroke [m] (6-UPS), shape (6, 2)
+    #: cone axis of the base-side universal joint, shape (6, 3): in the arm frame (x_arm, u x x_arm, u)
+    #: on a 6-RUS robot, in the base frame on a 6-UPS one
+    universal_cone_axes: FloatArray
     universal_cone_half_angle: float  #: [rad]
     spherical_cone_axes: FloatArray  #: cone axis in the platform frame, shape (6, 3)
     spherical_cone_half_angle: float  #: [rad]
@@ -94,6 +126,36 @@ class Robot:
     tool: FloatArray = field(default_factory=lambda: np.zeros(6), compare=False)
     ros_joint_names: tuple[str, ...] = ()  #: ``ros.joint_names``: ROS names of the six actuators; (): default
     ros_platform_joint: str = ""  #: ``ros.platform_joint``: the platform in MultiDOF messages; "": default
+    architecture: str = "6-RUS"  #: one of ARCHITECTURES
+
+    @property
+    def hexa(self) -> Geometry:
+        """The 6-RUS geometry; an error on any other architecture (for Hexa-only code paths)."""
+        if not isinstance(self.geometry, Geometry):
+            from hexa_check.errors import HexaCheckError
+
+            raise HexaCheckError(
+                f"robot {self.name} is {self.architecture}: this is available for 6-RUS robots only so far"
+            )
+        return self.geometry
+
+    @property
+    def size_m(self) -> float:
+        """The robot's length scale for unit-slip checks [m]: its shortest rod (6-RUS) or the
+        shortest leg length its stroke allows (6-UPS)."""
+        if isinstance(self.geometry, Geometry):
+            return float(np.min(self.geometry.rod_lengths))
+        return float(np.min(self.joint_limits[:, 0]))
+
+    @property
+    def size_name(self) -> str:
+        """What :attr:`size_m` measures, in words ("shortest rod", "shortest leg")."""
+        return "shortest rod" if isinstance(self.geometry, Geometry) else "shortest leg"
+
+    @property
+    def prismatic(self) -> bool:
+        """Whether the actuators are prismatic (leg lengths [m]) rather than revolute ([rad])."""
+        return self.architecture == "6-UPS"
 
     @property
     def reaction_s(self) -> float:
@@ -108,19 +170,30 @@ class Robot:
     def as_json(self) -> dict[str, object]:
         """The robot's SI description for ``robot show --json``."""
         g = self.geometry
+        if isinstance(g, UpsGeometry):
+            geometry: dict[str, object] = {
+                "base_joints": g.base_joints.tolist(),
+                "platform_joints": g.platform_joints.tolist(),
+                "leg_length_limits": self.joint_limits.tolist(),
+            }
+        else:
+            geometry = {
+                "base_joints": g.base_joints.tolist(),
+                "drive_axes": g.drive_axes.tolist(),
+                "arm_zero_directions": g.arm_zero.tolist(),
+                "arm_lengths": g.arm_lengths.tolist(),
+                "rod_lengths": g.rod_lengths.tolist(),
+                "platform_joints": g.platform_joints.tolist(),
+                "elbow_branch": int(g.elbow_branch),
+            }
         return {
             "name": self.name,
+            "architecture": self.architecture,
             "source": self.source,
             "file": self.file,
-            "base_joints": g.base_joints.tolist(),
-            "drive_axes": g.drive_axes.tolist(),
-            "arm_zero_directions": g.arm_zero.tolist(),
-            "arm_lengths": g.arm_lengths.tolist(),
-            "rod_lengths": g.rod_lengths.tolist(),
-            "platform_joints": g.platform_joints.tolist(),
-            "elbow_branch": int(g.elbow_branch),
+            **geometry,
             "home_pose": self.home_pose.tolist(),
-            "joint_limits": self.joint_limits.tolist(),
+            "joint_limits": self.joint_limits.tolist(),  #: [rad] (6-RUS) or [m] (6-UPS)
             "universal_cone_half_angle": self.universal_cone_half_angle,
             "spherical_cone_half_angle": self.spherical_cone_half_angle,
             "motion_limits": _limits_json(self.motion_limits),

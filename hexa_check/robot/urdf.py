@@ -81,7 +81,7 @@ def spherical_mount_rotation(robot: Robot) -> FloatArray:
 
 def urdf_text(robot: Robot) -> str:
     """The URDF (XML text) of ``robot``'s open tree, SI units (m, rad, kg, s)."""
-    g = robot.geometry
+    g = robot.hexa
     dyn = robot.dynamics
     arm_body = dyn.arm if dyn else None
     rod_body = dyn.rod if dyn else None

@@ -127,8 +127,13 @@ def start_joints(robot: Robot, pose: FloatArray, what: str, file: str | None, li
 
 
 def check_joint_limits(robot: Robot, q: FloatArray, what: str, file: str | None, line: int | None, angle: str) -> None:
-    """Joint angles q [rad] outside the robot's active joint range are an error at ``line``."""
-    scale = 180.0 / np.pi if angle == "deg" else 1.0
+    """Joint angles q [rad] (leg lengths [m] on a 6-UPS robot) outside the robot's active joint range
+    are an error at ``line``; ``angle``: the unit the message uses (a length unit on 6-UPS, else mm)."""
+    from hexa_check.units import ANGLE_UNITS_RAD, LENGTH_UNITS_M
+
+    if robot.prismatic and angle not in LENGTH_UNITS_M:
+        angle = "mm"
+    scale = 1.0 / (LENGTH_UNITS_M[angle] if robot.prismatic else ANGLE_UNITS_RAD.get(angle, 1.0))
     for i in range(6):
         low, high = robot.joint_limits[i]
         if not low <= q[i] <= high:

@@ -103,22 +103,26 @@ def _binding_text(lim: AxisLimits, d1: FloatArray, d2: FloatArray, d3: FloatArra
     velocity = d1 * s_dot
     if (velocity > lim.velocity * 0.999).any():
         j = int(np.argmax(velocity / lim.velocity))
-        return f"leg {j + 1} at {np.degrees(velocity[j]):.0f} deg/s (limit {np.degrees(lim.velocity[j]):.0f} deg/s)"
+        return (
+            f"leg {j + 1} at {velocity[j] * lim.scale:.0f} {lim.unit}/s "
+            f"(limit {lim.velocity[j] * lim.scale:.0f} {lim.unit}/s)"
+        )
     curvature = d2 * s_dot**2
     if (curvature > RESERVE * lim.acceleration).any():
         j = int(np.argmax(curvature / lim.acceleration))
         budget = RESERVE * lim.acceleration[j]
         return (
-            f"leg {j + 1} at {np.degrees(curvature[j]):.0f} deg/s^2 acceleration from the path's curvature alone "
-            f"(limit {np.degrees(budget):.0f} deg/s^2 at speed: {RESERVE * 100:.0f}% of "
-            f"{np.degrees(lim.acceleration[j]):.0f} deg/s^2, the rest kept for speed changes)"
+            f"leg {j + 1} at {curvature[j] * lim.scale:.0f} {lim.unit}/s^2 acceleration "
+            "from the path's curvature alone "
+            f"(limit {budget * lim.scale:.0f} {lim.unit}/s^2 at speed: {RESERVE * 100:.0f}% of "
+            f"{lim.acceleration[j] * lim.scale:.0f} {lim.unit}/s^2, the rest kept for speed changes)"
         )
     s_ddot = max(0.0, float(np.min((lim.acceleration - curvature) / d1)))
     jerk = d3 * s_dot**3 + 3.0 * d2 * s_dot * s_ddot
     j = int(np.argmax(jerk / lim.jerk))
     budget = RESERVE * lim.jerk[j]
     return (
-        f"leg {j + 1} at {np.degrees(jerk[j]):.0f} deg/s^3 jerk from the path's shape at that speed "
-        f"(limit {np.degrees(budget):.0f} deg/s^3 at speed: {RESERVE * 100:.0f}% of "
-        f"{np.degrees(lim.jerk[j]):.0f} deg/s^3, the rest kept for speed changes)"
+        f"leg {j + 1} at {jerk[j] * lim.scale:.0f} {lim.unit}/s^3 jerk from the path's shape at that speed "
+        f"(limit {budget * lim.scale:.0f} {lim.unit}/s^3 at speed: {RESERVE * 100:.0f}% of "
+        f"{lim.jerk[j] * lim.scale:.0f} {lim.unit}/s^3, the rest kept for speed changes)"
     )

@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.kinematics.kernels import joint_derivatives_kernel
+from hexa_check.kinematics.architecture import kinematics_of
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.runs import true_runs
 from hexa_check.timing.path import SplinePath
@@ -41,7 +41,7 @@ FloatArray = NDArray[np.float64]
 TIME_STEP_S = 1e-4  #: finite-difference step in time for q_dot, q_ddot and the jerk (of q_ddot) [s]
 VELOCITY_TOL = 1e-6  #: relative tolerance on the velocity limit (as the sampled check)
 RATE_TOL = 1e-3  #: relative tolerance on the acceleration and jerk limits
-QUANTITIES = (("velocity", "deg/s"), ("acceleration", "deg/s^2"), ("jerk", "deg/s^3"))
+QUANTITIES = (("velocity", "/s"), ("acceleration", "/s^2"), ("jerk", "/s^3"))  #: after the joint unit
 
 
 def join_samples(pieces: list[Piece]) -> list[Piece]:
@@ -147,7 +147,8 @@ def joint_rates(robot: Robot, path: SplinePath) -> tuple[FloatArray, FloatArray,
     first, second = [], []
     for m in (-1, 0, 1):
         q1, q2 = np.empty(poses[m].shape), np.empty(poses[m].shape)
-        run_rows(joint_derivatives_kernel, (poses[m - 1], poses[m + 1], poses[m], step), robot.geometry, (q1, q2))
+        stencil = (poses[m - 1], poses[m + 1], poses[m], step)
+        run_rows(kinematics_of(robot).joint_derivatives, stencil, robot.geometry, (q1, q2))
         first.append(q1)
         second.append(q2)
     del poses
@@ -196,15 +197,16 @@ def _group_notes(robot: Robot, group: list[Piece], file: str) -> list[LimitNote]
         worst = a + int(row)
         knot = int(np.argmin(np.abs(knots - clock[worst])))
         t = origin + float(clock[worst])
-        name, unit = QUANTITIES[which]
+        name, per = QUANTITIES[which]
+        unit = lim.unit + per
         values = (qd, qdd, jerk)[which]
         limit = (lim.velocity, lim.acceleration, lim.jerk)[which][int(leg)]
         value = float(np.abs(values[worst, leg]))
         if which == 2 and step_jerk[worst, leg] / lim.jerk[leg] >= ratios[2, worst, leg] - 1e-12:
             value = float(step_jerk[worst, leg])
         text = (
-            f"samples need leg {leg + 1} at {np.degrees(value):.0f} {unit} {name} "
-            f"(limit {np.degrees(limit):.0f} {unit}) at t = {t:.3f} s{_context(float(clock[worst]), knots)}"
+            f"samples need leg {leg + 1} at {value * lim.scale:.0f} {unit} {name} "
+            f"(limit {limit * lim.scale:.0f} {unit}) at t = {t:.3f} s{_context(float(clock[worst]), knots)}"
         )
         notes.append(
             LimitNote(

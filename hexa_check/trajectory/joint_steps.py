@@ -57,7 +57,7 @@ def parse_joint_step(
         target = frozen_array(units.pose_to_si(values))
         check_pose_angles(target, units, f"{where}.to", file, to_line)
     else:
-        joints = frozen_array(np.asarray(values, dtype=float) * units.angle_to_rad)
+        joints = frozen_array(np.asarray(values, dtype=float) * _joint_scale(robot_path, units, block, where))
         target = frozen_array(_joint_end_pose(joints, current, robot_path, tool, units, f"{where}.to", file, to_line))
     return Step(
         kind=kind,
@@ -70,6 +70,25 @@ def parse_joint_step(
         angular_speed_rps=angular,
         duration_s=duration,
     )
+
+
+def _joint_scale(robot_path: str | None, units: Units, block: LocatedDict, where: str) -> float:
+    """Joint targets in the file's angle unit, or its length unit on a robot with prismatic
+    actuators (6-UPS: leg lengths); ``angular_speed`` has no meaning there."""
+    if robot_path is None:
+        return units.angle_to_rad
+    from hexa_check.robot.loader import load_robot
+
+    if not load_robot(robot_path).prismatic:
+        return units.angle_to_rad
+    if "angular_speed" in block:
+        raise InputError(
+            f"{where}.angular_speed: the robot's actuators are prismatic (leg lengths); "
+            "expected speed (a fraction of the motion limits) or duration",
+            block.file,
+            line_of(block, "angular_speed"),
+        )
+    return units.length_to_m
 
 
 def _timing(block: LocatedDict, where: str, units: Units) -> tuple[float | None, float | None, float | None]:
@@ -125,7 +144,7 @@ def _joint_end_pose(
         raise InputError(f"{what}: a joint move needs the robot to find its end pose", file, line)
     robot = load_robot(robot_path)
     offset = robot.tool if tool is None else tool
-    check_joint_limits(robot, np.asarray(joints), what, file, line, units.angle)
+    check_joint_limits(robot, np.asarray(joints), what, file, line, units.length if robot.prismatic else units.angle)
     platform = tcp_to_platform(np.asarray(current)[None, :], offset)[0]
     q_start = start_joints(robot, platform, what, file, line)
     pose = end_pose_of(robot, q_start, np.asarray(joints), platform)
