@@ -257,6 +257,8 @@ def test_screen_equals_exhaustive_on_shipped(path: Path) -> None:
         "fig3_escape": ["index"],
         "circle_safe": [],
         "joint_move_singular": ["index", "index"],
+        "hexapod_safe": [],
+        "hexapod_fichter": ["index"],
     }
     assert [f.cause for f in screened.findings] == expected[path.stem]
     assert int(full.braking.evaluated.sum()) == full.samples

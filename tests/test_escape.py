@@ -125,6 +125,8 @@ def test_proposal_kinds_in_json(proposals) -> None:  # type: ignore[no-untyped-d
         "braking_fast_approach.yaml": ["slowdown"],
         "circle_safe.yaml": [],
         "fig3_escape.yaml": ["reshape"],
+        "hexapod_fichter.yaml": ["none"],  # no free tolerances: nothing to reshape, a yaw towards 90 deg
+        "hexapod_safe.yaml": [],
         "joint_move_singular.yaml": ["none", "none"],  # joint moves are not reshaped (the path is the joints')
         "pick_place_safe.yaml": [],
         "singular_crossing.yaml": ["reshape"],

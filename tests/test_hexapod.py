@@ -131,16 +131,14 @@ def test_fichter_singularity_at_every_height(hexapod, height: float, sign: float
     assert index_with_status(hexapod, exactly)[0][0] < 1e-6
 
 
-def test_fichter_programme_is_unsafe_and_the_safe_one_is_clear_at_every_sample() -> None:
+def test_fichter_programme_is_unsafe_and_the_safe_one_is_certified_safe() -> None:
     cmd = [sys.executable, "-m", "hexa_check.cli.main", "validate", "--format", "json"]
     fichter = subprocess.run([*cmd, "trajectories/hexapod_fichter.yaml"], cwd=ROOT, capture_output=True, text=True)
     assert fichter.returncode == 1, fichter.stderr
     assert '"cause": "index"' in fichter.stdout
     safe = subprocess.run([*cmd, "trajectories/hexapod_safe.yaml"], cwd=ROOT, capture_output=True, text=True)
-    # clear at every sample and stop cycle, but no proven bound for 6-UPS yet: fail closed
-    assert safe.returncode == 1, safe.stderr
-    assert '"cause": "uncertified"' in safe.stdout and '"cause": "index"' not in safe.stdout
-    assert '"certified": false' in safe.stdout
+    assert safe.returncode == 0, safe.stdout
+    assert '"certified": true' in safe.stdout  # proven between samples and through every stop (section 9)
 
 
 def test_robot_show_json_has_architecture_and_leg_lines() -> None:
@@ -207,3 +205,114 @@ def test_ups_file_errors_name_file_line_and_fix(old: str, new: str, line: int, m
     with pytest.raises(InputError) as err:
         parse_robot(load_yaml_text(text, "cell.yaml", "robot file"), "cell.yaml")
     assert err.value.line == line and message in str(err.value), str(err.value)
+
+
+# --- certified bounds for 6-UPS (docs/certified_bounds.md, section 9) against dense sampling -------
+
+
+def _constants(robot, poses):  # type: ignore[no-untyped-def]
+    from hexa_check.index.bounds import pose_constants
+
+    index, _ = index_with_status(robot, poses)
+    return pose_constants(robot, poses, index, leg_limits(robot, poses))
+
+
+def _dense_minima(robot, poses):  # type: ignore[no-untyped-def]
+    """Lowest I [m], cone margin [rad] and stroke margin [m] over densely sampled poses (M, 6)."""
+    index, status = index_with_status(robot, poses)
+    assert (status == kernels.STATUS_OK).all()
+    limits = leg_limits(robot, poses)
+    cones = np.minimum(
+        robot.universal_cone_half_angle - limits.universal_angle,
+        robot.spherical_cone_half_angle - limits.spherical_angle,
+    )
+    return index.min(), cones.min(), limits.joint_margin.min()
+
+
+@pytest.mark.parametrize("mode_name", ["PROPORTIONAL", "GENERAL"])
+def test_ups_path_bound_holds_under_dense_sampling(hexapod, mode_name: str) -> None:  # type: ignore[no-untyped-def]
+    from scipy.spatial.transform import Rotation, Slerp
+
+    from hexa_check.index import bounds
+
+    rng = np.random.default_rng(11)
+    starts = _random_reachable(hexapod, 300, seed=23)
+    starts[:100, 5] = np.sign(rng.uniform(-1, 1, 100)) * rng.uniform(1.2, 1.52, 100)  # near Fichter's yaw
+    starts[:100, 3:5] = 0.0
+    starts[:100, :2] = 0.0
+    steps = rng.normal(size=(300, 6)) * np.array([1e-3, 1e-3, 1e-3, 2e-3, 2e-3, 2e-3])  # 1 mm, 2 mrad
+    ends = starts + steps
+    lx = np.linalg.norm(steps[:, :3], axis=1)
+    r0 = Rotation.from_euler("ZYX", starts[:, [5, 4, 3]])
+    r1 = Rotation.from_euler("ZYX", ends[:, [5, 4, 3]])
+    lr = (r0.inv() * r1).magnitude()
+    mode = np.full(300, getattr(bounds, mode_name), dtype=np.int8)
+    index_b, cone_b, joint_b = bounds.pose_period_bounds(
+        hexapod, _constants(hexapod, starts), _constants(hexapod, ends), lx, lr, mode
+    )
+    assert np.isfinite(index_b[100:]).mean() > 0.9  # the bound proves something on most periods
+    lam = np.linspace(0.0, 1.0, 101)
+    for n in range(300):
+        slerp = Slerp([0.0, 1.0], Rotation.concatenate([r0[n], r1[n]]))
+        path = np.empty((lam.size, 6))
+        path[:, :3] = starts[n, :3] + lam[:, None] * steps[n, :3]
+        path[:, [5, 4, 3]] = slerp(lam).as_euler("ZYX")
+        lowest, cone, joint = _dense_minima(hexapod, path)
+        assert lowest >= index_b[n] - 1e-12 and cone >= cone_b[n] - 1e-12 and joint >= joint_b[n] - 1e-12, n
+        if n >= 100:  # away from the singularity the bound is first order in the step
+            assert lowest - index_b[n] < 20.0 * (lx[n] + 0.3 * lr[n])
+
+
+def test_ups_stop_bound_holds_under_dense_sampling_of_actuator_boxes(hexapod) -> None:  # type: ignore[no-untyped-def]
+    from hexa_check.index import bounds
+
+    rng = np.random.default_rng(29)
+    base = _random_reachable(hexapod, 120, seed=31)
+    base[:40, :5] = [0.0, 0.0, 0.5, 0.0, 0.0]
+    base[:40, 5] = rng.uniform(1.3, 1.5, 40)  # towards Fichter's singularity
+    box = rng.uniform(0.0, 3e-4, (120, 6))  # every actuator within 0.3 mm of its base value (a stop window)
+    constants = _constants(hexapod, base)
+    index_b, cone_b = bounds.joint_period_bounds(hexapod, constants, constants, box, box, bounds.SINGLE_ENDED)
+    assert np.isfinite(index_b[40:]).mean() > 0.9  # proven away from the singularity
+    q0 = solve_legs(hexapod, base).joints
+    for n in range(120):
+        # the box's corners and random points in it, each reached along the straight actuator segment
+        targets = q0[n] + box[n] * rng.choice([-1.0, 1.0], (24, 6)) * rng.uniform(0.0, 1.0, (24, 1)) ** 0.2
+        for target in targets:
+            segment = q0[n] + np.linspace(0.0, 1.0, 40)[:, None] * (target - q0[n])
+            solution = direct_kinematics(hexapod, segment, guess=base[n])
+            if not np.isfinite(index_b[n]):
+                continue
+            assert (solution.status == DK_OK).all()  # a finite bound proves the lift exists
+            lowest, cone, _ = _dense_minima(hexapod, solution.poses)
+            assert lowest >= index_b[n] - 1e-12 and cone >= cone_b[n] - 1e-12, n
+
+
+def test_hexapod_texts_use_leg_lengths(tmp_path: Path) -> None:
+    """Joint figures on a 6-UPS robot are leg lengths: mm in inspect, HTML and limit messages."""
+    inspect = subprocess.run(
+        [sys.executable, "-m", "hexa_check.cli.main", "inspect", "--robot", "hexapod", "--pose", "0", "0", "500", "0",
+         "0", "60", "--units", "mm,deg"],
+        cwd=ROOT, capture_output=True, text=True,
+    )  # fmt: skip
+    assert "q [mm]" in inspect.stdout and "555.06" in inspect.stdout  # leg 1 at yaw 60 deg, z = 500 mm
+    subprocess.run(
+        [sys.executable, "-m", "hexa_check.cli.main", "validate", "trajectories/hexapod_fichter.yaml", "--html",
+         str(tmp_path)],
+        cwd=ROOT, capture_output=True, text=True,
+    )  # fmt: skip
+    page = (tmp_path / "hexapod_fichter.html").read_text("utf-8")
+    assert "leg length [mm]" in page and "joint angle [deg]" not in page
+    programme = tmp_path / "stroke.yaml"
+    programme.write_text(
+        "version: 1\nrobot: hexapod\nunits: {length: mm, angle: deg}\nstart: [0, 0, 500, 0, 0, 0]\n"
+        "segments:\n  - joint: {to: [650, 650, 650, 650, 650, 1200], speed: 0.5}\n"
+    )
+    bad = subprocess.run(
+        [sys.executable, "-m", "hexa_check.cli.main", "validate", str(programme)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert bad.returncode == 2
+    assert "stroke.yaml:6: segments[0].joint.to: joint 6 at 1200 mm is outside its limits [400, 1100] mm" in bad.stderr

@@ -114,9 +114,9 @@ def test_index_page_lists_every_trajectory(shipped: tuple[list[TrajectoryResult]
     html = (folder / "index.html").read_text("utf-8")
     for page in page_names(results):
         assert f'href="{page}"' in html
-    assert html.count('class="badge unsafe"') == sum(r.status == "unsafe" for r in results) == 4
+    assert html.count('class="badge unsafe"') == sum(r.status == "unsafe" for r in results) == 5
     assert "19.87" in html  # fig3_escape's lowest I [mm]
-    assert "6 trajectories: 2 safe, 4 unsafe (5 findings), 0 errors" in html
+    assert "8 trajectories: 3 safe, 5 unsafe (6 findings), 0 errors" in html
 
 
 def test_page_shows_findings_escapes_and_proposals(shipped: tuple[list[TrajectoryResult], Path]) -> None:

@@ -28,14 +28,17 @@ The maths (README, "What the verdict rests on"; docs/certified_bounds.md):
   for u, w >= 0), and the cone and joint drops are superadditive (convex, zero at zero).
 
 The kernels are hexa_check.kinematics.bounds_kernel; -inf bounds mean "not proven" (fail closed).
-They rest on the Hexa's leg geometry (arm and rod, section 2 of docs/certified_bounds.md): on any
-other architecture (:data:`CERTIFIED_ARCHITECTURES`) every bound here is -inf, so the gate reports
-each stretch ``uncertified`` instead of calling it safe without a proof.
+On a 6-UPS robot the kernels are hexa_check.kinematics.ups_bounds_kernel (the same contracts, the
+leg geometry of a Gough-Stewart leg; docs/certified_bounds.md, section 9). On an architecture
+without proven bounds (not in :data:`CERTIFIED_ARCHITECTURES`) every bound here is -inf, so the
+gate reports each stretch ``uncertified`` instead of calling it safe without a proof.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -56,7 +59,36 @@ from hexa_check.robot.model import Robot
 
 FloatArray = NDArray[np.float64]
 
-CERTIFIED_ARCHITECTURES = ("6-RUS",)  #: architectures with proven bounds; others are never certified
+CERTIFIED_ARCHITECTURES = ("6-RUS", "6-UPS")  #: architectures with proven bounds; others are never certified
+
+
+class _BoundKernels(NamedTuple):
+    neighbourhood: Callable[..., Any]
+    boundary_constants: Callable[..., Any]
+    joint_period: Callable[..., Any]
+    joint_windows: Callable[..., Any]
+    pose_period: Callable[..., Any]
+
+
+def _kernels(robot: Robot) -> _BoundKernels:
+    """The bound kernels of ``robot``'s architecture (bounds_kernel: 6-RUS; ups_bounds_kernel: 6-UPS)."""
+    if robot.prismatic:
+        from hexa_check.kinematics import ups_bounds_kernel as ups
+
+        return _BoundKernels(
+            ups.neighbourhood_kernel,
+            ups.boundary_constants_kernel,
+            ups.joint_period_kernel,
+            ups.joint_windows_kernel,
+            ups.pose_period_kernel,
+        )
+    return _BoundKernels(
+        neighbourhood_kernel,
+        boundary_constants_kernel,
+        joint_period_kernel,
+        joint_windows_kernel,
+        pose_period_kernel,
+    )
 
 
 def certifiable(robot: Robot) -> bool:
@@ -66,6 +98,7 @@ def certifiable(robot: Robot) -> bool:
 
 def _unproven(n: int, count: int) -> tuple[FloatArray, ...]:
     return tuple(np.full(n, -np.inf) for _ in range(count))
+
 
 __all__ = [
     "GENERAL",
@@ -86,10 +119,10 @@ class PoseConstants:
     index: FloatArray  #: I (N,) [m]
     sigma_b: FloatArray  #: sqrt(lambda_min(C)) (N,)
     wa_norm: FloatArray  #: |W_a|_F (N,) [m]
-    conditioning: FloatArray  #: g_i (N, 6)
+    conditioning: FloatArray  #: g_i (N, 6); on a 6-UPS robot the leg lengths L_i [m]
     universal_margin: FloatArray  #: cone half angle minus the rod's angle (N, 6) [rad]
     spherical_margin: FloatArray  #: (N, 6) [rad]
-    joint_margin: FloatArray  #: distance to the nearer active limit (N, 6) [rad]
+    joint_margin: FloatArray  #: distance to the nearer active limit (N, 6) [rad] (6-UPS: stroke end [m])
 
     def subset(self, rows: slice | NDArray[np.intp]) -> PoseConstants:
         """The constants of ``rows``."""
@@ -110,7 +143,7 @@ def pose_constants(robot: Robot, poses: FloatArray, index: FloatArray, limits: o
     n = poses.shape[0]
     sigma_b, wa, g = np.empty(n), np.empty(n), np.empty((n, 6))
     if certifiable(robot):
-        run_rows(neighbourhood_kernel, (poses,), robot.geometry, (sigma_b, wa, g))
+        run_rows(_kernels(robot).neighbourhood, (poses,), robot.geometry, (sigma_b, wa, g))
     else:  # no proven bound for this architecture: constants that prove nothing
         sigma_b[:], wa[:], g[:] = np.nan, np.nan, np.nan
     universal = robot.universal_cone_half_angle - limits.universal_angle  # type: ignore[attr-defined]
@@ -143,12 +176,14 @@ def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, 
         float(robot.spherical_cone_half_angle),
     )
     outs = (index, status, sigma_b, wa, g, universal, spherical, joint)
-    run_rows(boundary_constants_kernel, (poses,), args, outs)
+    run_rows(_kernels(robot).boundary_constants, (poses,), args, outs)
     return PoseConstants(index, sigma_b, wa, g, universal, spherical, joint), status
 
 
-def _geometry(robot: Robot) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """|c_i| [m], a_i [m], l_i [m], each (6,)."""
+def _geometry(robot: Robot) -> tuple[FloatArray, ...]:
+    """|c_i| [m], a_i [m], l_i [m], each (6,); |c_i| alone on a 6-UPS robot."""
+    if robot.prismatic:
+        return (np.ascontiguousarray(np.linalg.norm(robot.geometry.platform_joints, axis=1)),)
     g = robot.hexa
     return (
         np.ascontiguousarray(np.linalg.norm(g.platform_joints, axis=1)),
@@ -190,7 +225,7 @@ def joint_period_bounds(
         *_ends(end),
         np.ascontiguousarray(travel_end),
     )
-    run_rows(joint_period_kernel, rows, (mode, *_geometry(robot)), (index, cone))
+    run_rows(_kernels(robot).joint_period, rows, (mode, *_geometry(robot)), (index, cone))
     return _fail_closed(index), _fail_closed(cone)
 
 
@@ -224,7 +259,7 @@ def joint_windows_bounds(
         np.ascontiguousarray(low, dtype=np.float64),
         np.ascontiguousarray(high, dtype=np.float64),
     )
-    run_rows(joint_windows_kernel, rows, _geometry(robot), (index, cone))
+    run_rows(_kernels(robot).joint_windows, rows, _geometry(robot), (index, cone))
     return _fail_closed(index), _fail_closed(cone)
 
 
@@ -252,7 +287,7 @@ def pose_period_bounds(
         np.ascontiguousarray(length_rot, dtype=np.float64),
         np.ascontiguousarray(mode, dtype=np.int8),
     )
-    run_rows(pose_period_kernel, rows, _geometry(robot), (index, cone, joint))
+    run_rows(_kernels(robot).pose_period, rows, _geometry(robot), (index, cone, joint))
     return _fail_closed(index), _fail_closed(cone), _fail_closed(joint)
 
 

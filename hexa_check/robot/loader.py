@@ -371,9 +371,7 @@ def _joint_limits(limits: LocatedDict, units: Units, file: str) -> np.ndarray:
 MAX_AXIS_LIMITS_SI = {"velocity": 1e3, "acceleration": 1e6, "jerk": 1e9}
 
 
-def _axis_limits(
-    actuators: LocatedDict, key: str, units: Units, file: str, prismatic: bool = False
-) -> AxisLimits:
+def _axis_limits(actuators: LocatedDict, key: str, units: Units, file: str, prismatic: bool = False) -> AxisLimits:
     """``actuators.motion`` / ``actuators.braking``: in the file's angle unit per s^k, or its length
     unit per s^k for prismatic actuators (``prismatic``)."""
     if prismatic:

@@ -94,14 +94,16 @@ def _index_plot(samples: Any, braking: Any, windows: list[tuple[int, int]], digi
 
 def _joint_plot(samples: Any, windows: list[tuple[int, int]], digits: int) -> dict[str, Any]:
     colours = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
+    prismatic = samples.robot.prismatic  # 6-UPS: the actuators are leg lengths
+    scale = MM if prismatic else DEG
     columns = [
-        ({"name": f"q{i + 1}", "color": colours[i], "width": 1.2, "digits": 2}, samples.joints[:, i] * DEG)
+        ({"name": f"q{i + 1}", "color": colours[i], "width": 1.2, "digits": 2}, samples.joints[:, i] * scale)
         for i in range(samples.joints.shape[1])
     ]
-    limits = np.asarray(samples.robot.joint_limits) * DEG
+    limits = np.asarray(samples.robot.joint_limits) * scale
     return {
         **_time_plot(samples.times, columns, windows, digits),
-        "ylabel": "joint angle [deg]",
+        "ylabel": "leg length [mm]" if prismatic else "joint angle [deg]",
         "limits": [numbers(row, 2) for row in limits],
     }
 
