@@ -1,4 +1,4 @@
-"""Index throughput on one core against the literal per-sample M^-1 D form, plus peak memory.
+"""Index throughput on one core against the literal per-sample M^-1 D form, per architecture, plus peak memory.
 
 Run with ``make bench``. Every figure is measured in this run; ratios compare two timings
 taken here, on this machine.
@@ -52,30 +52,41 @@ def help_time() -> float:
     return min(times)
 
 
-def main() -> None:
-    robot = hexa_check.load_robot("hexa")
-    n = 1_000_000
-    poses = random_poses(n)
+def architecture_figures(name: str, poses: np.ndarray) -> tuple[float, float, float]:
+    """Seconds per pose on robot ``name``: I alone, I with gradient, the literal M^-1 D form."""
+    robot = hexa_check.load_robot(name)
     index_with_status(robot, poses[:10])  # load the compiled kernels
     index_detail(robot, poses[:10])
+    n = poses.shape[0]
     t_index = best_of(lambda: index_with_status(robot, poses), 3)
     t_grad = best_of(lambda: index_detail(robot, poses, gradient=True), 3)
     n_lit = 3000
-    lit_poses = poses[:n_lit]
-    t_lit = best_of(lambda: [literal_lambdas(robot, p) for p in lit_poses], 1)
-    per_lit = t_lit / n_lit
-    per_index = t_index / n
-    per_grad = t_grad / n
-    peak_mib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    t_lit = best_of(lambda: [literal_lambdas(robot, p) for p in poses[:n_lit]], 1)
+    return t_index / n, t_grad / n, t_lit / n_lit
+
+
+#: robot -> offset of the random poses from the Hexa's workspace centre [m, rad] (the hexapod's home is 0.1 m higher)
+ARCHITECTURES = {"hexa": ("6-RUS", 0.0), "hexapod": ("6-UPS", 0.1)}
+
+
+def main() -> None:
+    n = 1_000_000
     print("hexa-check index benchmark (one core)")
-    print(f"  I alone          {n / t_index / 1e6:6.2f} M poses/s   ({per_index * 1e9:6.0f} ns/pose)   target >= 3 M/s")
-    print(f"  I with gradient  {n / t_grad / 1e6:6.2f} M poses/s   ({per_grad * 1e9:6.0f} ns/pose)   target >= 1 M/s")
-    print(f"  literal M^-1 D   {1 / per_lit / 1e3:6.2f} k poses/s   ({per_lit * 1e6:6.1f} us/pose, {n_lit} poses)")
-    print(f"  ratio I / literal          {per_lit / per_index:7.0f}x   target >= 300x")
-    print(f"  ratio I+grad / literal     {per_lit / per_grad:7.0f}x")
+    for name, (architecture, dz) in ARCHITECTURES.items():
+        poses = random_poses(n)
+        poses[:, 2] += dz
+        per_index, per_grad, per_lit = architecture_figures(name, poses)
+        print(f"{architecture} ({name})")
+        rate, ns = 1 / per_index / 1e6, per_index * 1e9
+        print(f"  I alone          {rate:6.2f} M poses/s   ({ns:6.0f} ns/pose)   target >= 3 M/s")
+        rate, ns = 1 / per_grad / 1e6, per_grad * 1e9
+        print(f"  I with gradient  {rate:6.2f} M poses/s   ({ns:6.0f} ns/pose)   target >= 1 M/s")
+        print(f"  literal M^-1 D   {1 / per_lit / 1e3:6.2f} k poses/s   ({per_lit * 1e6:6.1f} us/pose, 3000 poses)")
+        print(f"  ratio I / literal          {per_lit / per_index:7.0f}x   target >= 300x")
+        print(f"  ratio I+grad / literal     {per_lit / per_grad:7.0f}x")
+    peak_mib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"  peak RSS                   {peak_mib:7.0f} MiB ({n} poses)")
     print(f"  hexa-check --help          {help_time() * 1e3:7.0f} ms    target < 300 ms")
-
 
 if __name__ == "__main__":
     main()
