@@ -28,7 +28,7 @@ demo: $(STAMP) ## Validate the shipped example trajectories, simulate one in MuJ
 	$(BIN)/hexa-check robot show --robot hexa
 	@$(BIN)/hexa-check inspect --pose 0 0 410 20 20 0 --units mm,deg; echo "  -> exit $$? (1: this pose is below the stop threshold)"
 	@$(BIN)/hexa-check validate trajectories/*.yaml --propose reports/proposals --html reports; \
-	 echo "  -> exit $$? (1: findings; the examples are unsafe on purpose but pick_place_safe, circle_safe and hexapod_safe)"
+	 echo "  -> exit $$? (1: findings; the examples are unsafe on purpose but pick_place_safe, circle_safe, hexapod_safe and linear_hexa_safe)"
 	@$(BIN)/hexa-check simulate trajectories/fig3_escape.yaml --backend mujoco --html reports/mujoco; \
 	 echo "  -> exit $$? (1: the supervisor trips; physics figures above, page in reports/mujoco/)"
 	@$(BIN)/hexa-check validate trajectories/*.yaml --format json -o reports/validate.json; \

@@ -88,5 +88,6 @@ def main() -> None:
     print(f"  peak RSS                   {peak_mib:7.0f} MiB ({n} poses)")
     print(f"  hexa-check --help          {help_time() * 1e3:7.0f} ms    target < 300 ms")
 
+
 if __name__ == "__main__":
     main()

@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.inverse import LegLimits
-from hexa_check.robot.model import Robot
+from hexa_check.robot.model import PusGeometry, Robot, UpsGeometry
 
 FloatArray = NDArray[np.float64]
 
@@ -82,7 +82,16 @@ def reach_text(robot: Robot, pose: FloatArray, status: int) -> str:
 
     if status == kernels.STATUS_NOT_FINITE or not np.all(np.isfinite(pose)):
         return "the pose is not finite"
-    if robot.prismatic:  # a 6-UPS leg closes at any length but zero (ups_kernels.MIN_LEG_LENGTH_M)
+    if isinstance(robot.geometry, PusGeometry):  # (d.u)^2 - |d|^2 + l^2 < 0: the rod cannot reach the rail
+        pus = robot.geometry
+        d = pose[:3] + pus.platform_joints @ rpy_to_matrix(pose[3:]).T - pus.rail_points
+        du = np.einsum("ij,ij->i", d, pus.rail_directions)
+        disc = (du**2 - np.einsum("ij,ij->i", d, d)) / pus.rod_lengths**2 + 1.0
+        if status == kernels.STATUS_LEG_SINGULAR:
+            legs = np.flatnonzero(disc <= 1e3 * kernels.LEG_SINGULAR_MARGIN)
+            return f"{_legs(legs, 'a leg')} on a leg (inverse) singularity (rod perpendicular to its rail)"
+        return f"{_legs(np.flatnonzero(~(disc >= 0.0)), 'a leg')} cannot close"
+    if isinstance(robot.geometry, UpsGeometry):  # closes at any length but zero (ups_kernels.MIN_LEG_LENGTH_M)
         ups = robot.geometry
         d = pose[:3] + ups.platform_joints @ rpy_to_matrix(pose[3:]).T - ups.base_joints
         return f"{_legs(np.flatnonzero(~(np.linalg.norm(d, axis=1) > 1e-9)), 'a leg')} has zero length"

@@ -259,6 +259,8 @@ def test_screen_equals_exhaustive_on_shipped(path: Path) -> None:
         "joint_move_singular": ["index", "index"],
         "hexapod_safe": [],
         "hexapod_fichter": ["index"],
+        "linear_hexa_safe": [],
+        "linear_hexa_tilt": ["index"],
     }
     assert [f.cause for f in screened.findings] == expected[path.stem]
     assert int(full.braking.evaluated.sum()) == full.samples

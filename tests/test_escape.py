@@ -127,6 +127,8 @@ def test_proposal_kinds_in_json(proposals) -> None:  # type: ignore[no-untyped-d
         "fig3_escape.yaml": ["reshape"],
         "hexapod_fichter.yaml": ["none"],  # no free tolerances: nothing to reshape, a yaw towards 90 deg
         "hexapod_safe.yaml": [],
+        "linear_hexa_safe.yaml": [],
+        "linear_hexa_tilt.yaml": ["none"],  # no free tolerances
         "joint_move_singular.yaml": ["none", "none"],  # joint moves are not reshaped (the path is the joints')
         "pick_place_safe.yaml": [],
         "singular_crossing.yaml": ["reshape"],

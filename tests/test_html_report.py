@@ -114,9 +114,9 @@ def test_index_page_lists_every_trajectory(shipped: tuple[list[TrajectoryResult]
     html = (folder / "index.html").read_text("utf-8")
     for page in page_names(results):
         assert f'href="{page}"' in html
-    assert html.count('class="badge unsafe"') == sum(r.status == "unsafe" for r in results) == 5
+    assert html.count('class="badge unsafe"') == sum(r.status == "unsafe" for r in results) == 6
     assert "19.87" in html  # fig3_escape's lowest I [mm]
-    assert "8 trajectories: 3 safe, 5 unsafe (6 findings), 0 errors" in html
+    assert "10 trajectories: 4 safe, 6 unsafe (7 findings), 0 errors" in html
 
 
 def test_page_shows_findings_escapes_and_proposals(shipped: tuple[list[TrajectoryResult], Path]) -> None:

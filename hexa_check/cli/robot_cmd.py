@@ -121,36 +121,45 @@ def _vec(v: np.ndarray, digits: int = 4) -> str:
 
 
 def _show_ups(model, console) -> ExitCode:  # type: ignore[no-untyped-def]
-    """``robot show`` of a 6-UPS robot: leg lines, stroke, limits in length units."""
+    """``robot show`` of a robot with prismatic actuators (6-UPS, 6-PUS): legs, limits in length units."""
     from rich.table import Table
 
     from hexa_check.index.measure import singularity_index
     from hexa_check.kinematics.inverse import solve_legs
+    from hexa_check.robot.model import PusGeometry
 
     g = model.geometry
+    pus = isinstance(g, PusGeometry)
     table = Table(header_style="bold")
-    for column in ("leg", "base joint A \\[m]", "platform joint c \\[m]", "length at home \\[m]", "stroke \\[m]"):
+    columns = (
+        ("leg", "rail point A \\[m]", "rail direction u", "rod \\[m]", "platform joint c \\[m]", "slider at home \\[m]",
+         "slider limits \\[m]")
+        if pus
+        else ("leg", "base joint A \\[m]", "platform joint c \\[m]", "length at home \\[m]", "stroke \\[m]")
+    )  # fmt: skip
+    for column in columns:
         table.add_column(column, justify="right")
     home = solve_legs(model, model.home_pose).joints[0]
     for i in range(6):
-        table.add_row(
-            str(i + 1),
-            _vec(g.base_joints[i]),
-            _vec(g.platform_joints[i]),
-            f"{home[i]:.4f}",
-            f"{model.joint_limits[i, 0]:.4g}..{model.joint_limits[i, 1]:.4g}",
-        )
+        limits = f"{model.joint_limits[i, 0]:.4g}..{model.joint_limits[i, 1]:.4g}"
+        if pus:
+            row = (_vec(g.rail_points[i]), _vec(g.rail_directions[i], 3), f"{g.rod_lengths[i]:.4g}")
+            table.add_row(str(i + 1), *row, _vec(g.platform_joints[i]), f"{home[i]:.4f}", limits)
+        else:
+            table.add_row(str(i + 1), _vec(g.base_joints[i]), _vec(g.platform_joints[i]), f"{home[i]:.4f}", limits)
     console.print(f"architecture {model.architecture}")
     console.print(table)
     home_index = float(singularity_index(model, model.home_pose)[0])
     m, b = model.motion_limits, model.braking_limits
+    branch = f"slider branch {int(g.slider_branch):+d}   " if pus else ""
+    cones = "rod directions at home" if pus else "base and platform normals"
     console.print(
-        f"home {_vec(model.home_pose)} (I = {home_index:.4f} m)\n"
+        f"{branch}home {_vec(model.home_pose)} (I = {home_index:.4f} m)\n"
         f"thresholds: stop {model.stop_threshold_m} m, release {model.release_threshold_m} m   "
         f"controller {model.rate_hz:g} Hz\n"
         f"motion limits: {m.velocity.max():g} m/s, {m.acceleration.max():g} m/s^2, {m.jerk.max():g} m/s^3\n"
         f"braking limits: {b.acceleration.max():g} m/s^2, {b.jerk.max():g} m/s^3\n"
-        f"passive cones (about the base and platform normals): universal "
+        f"passive cones (about the {cones}): universal "
         f"{np.degrees(model.universal_cone_half_angle):.0f} deg, "
         f"spherical {np.degrees(model.spherical_cone_half_angle):.0f} deg"
     )

@@ -29,7 +29,8 @@ The maths (README, "What the verdict rests on"; docs/certified_bounds.md):
 
 The kernels are hexa_check.kinematics.bounds_kernel; -inf bounds mean "not proven" (fail closed).
 On a 6-UPS robot the kernels are hexa_check.kinematics.ups_bounds_kernel (the same contracts, the
-leg geometry of a Gough-Stewart leg; docs/certified_bounds.md, section 9). On an architecture
+leg geometry of a Gough-Stewart leg; docs/certified_bounds.md, section 9); on a 6-PUS robot the
+Hexa's period kernels with a_i = 1 and the constants of pus_bounds_kernel (section 10). On an architecture
 without proven bounds (not in :data:`CERTIFIED_ARCHITECTURES`) every bound here is -inf, so the
 gate reports each stretch ``uncertified`` instead of calling it safe without a proof.
 """
@@ -55,11 +56,11 @@ from hexa_check.kinematics.bounds_kernel import (
 )
 from hexa_check.kinematics.poses import as_pose_array
 from hexa_check.kinematics.threads import run_rows
-from hexa_check.robot.model import Robot
+from hexa_check.robot.model import PusGeometry, Robot
 
 FloatArray = NDArray[np.float64]
 
-CERTIFIED_ARCHITECTURES = ("6-RUS", "6-UPS")  #: architectures with proven bounds; others are never certified
+CERTIFIED_ARCHITECTURES = ("6-RUS", "6-UPS", "6-PUS")  #: architectures with proven bounds; others are never certified
 
 
 class _BoundKernels(NamedTuple):
@@ -72,7 +73,7 @@ class _BoundKernels(NamedTuple):
 
 def _kernels(robot: Robot) -> _BoundKernels:
     """The bound kernels of ``robot``'s architecture (bounds_kernel: 6-RUS; ups_bounds_kernel: 6-UPS)."""
-    if robot.prismatic:
+    if robot.architecture == "6-UPS":
         from hexa_check.kinematics import ups_bounds_kernel as ups
 
         return _BoundKernels(
@@ -81,6 +82,16 @@ def _kernels(robot: Robot) -> _BoundKernels:
             ups.joint_period_kernel,
             ups.joint_windows_kernel,
             ups.pose_period_kernel,
+        )
+    if robot.architecture == "6-PUS":  # the Hexa's period bounds with a_i = 1 (section 10)
+        from hexa_check.kinematics import pus_bounds_kernel as pus
+
+        return _BoundKernels(
+            pus.neighbourhood_kernel,
+            pus.boundary_constants_kernel,
+            joint_period_kernel,
+            joint_windows_kernel,
+            pose_period_kernel,
         )
     return _BoundKernels(
         neighbourhood_kernel,
@@ -182,8 +193,15 @@ def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, 
 
 def _geometry(robot: Robot) -> tuple[FloatArray, ...]:
     """|c_i| [m], a_i [m], l_i [m], each (6,); |c_i| alone on a 6-UPS robot."""
-    if robot.prismatic:
+    if robot.architecture == "6-UPS":
         return (np.ascontiguousarray(np.linalg.norm(robot.geometry.platform_joints, axis=1)),)
+    if isinstance(robot.geometry, PusGeometry):  # a slider moves exactly |dq|: a_i = 1
+        pus = robot.geometry
+        return (
+            np.ascontiguousarray(np.linalg.norm(pus.platform_joints, axis=1)),
+            np.ones(6),
+            np.ascontiguousarray(pus.rod_lengths, dtype=np.float64),
+        )
     g = robot.hexa
     return (
         np.ascontiguousarray(np.linalg.norm(g.platform_joints, axis=1)),

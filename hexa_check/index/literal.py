@@ -12,7 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hexa_check.kinematics.rotation import rpy_to_matrix
-from hexa_check.robot.model import Robot
+from hexa_check.robot.model import PusGeometry, Robot, UpsGeometry
 
 D = np.diag([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
 
@@ -24,7 +24,18 @@ def literal_wrenches(robot: Robot, pose: ArrayLike) -> NDArray[np.float64] | Non
     """
     pose = np.asarray(pose, dtype=float)
     R = rpy_to_matrix(pose[3:])
-    if robot.prismatic:
+    if isinstance(robot.geometry, PusGeometry):  # slider q = d.u + branch sqrt((d.u)^2 - |d|^2 + l^2)
+        pus = robot.geometry
+        C = pose[:3] + pus.platform_joints @ R.T
+        d = C - pus.rail_points
+        du = np.sum(d * pus.rail_directions, axis=1)
+        disc = du**2 - np.sum(d * d, axis=1) + pus.rod_lengths**2
+        if np.any(disc < 0):
+            return None
+        q = du + pus.slider_branch * np.sqrt(disc)
+        s = (d - q[:, None] * pus.rail_directions) / pus.rod_lengths[:, None]
+        return np.hstack([np.cross(C, s), s])
+    if isinstance(robot.geometry, UpsGeometry):
         ups = robot.geometry
         C = pose[:3] + ups.platform_joints @ R.T
         s = C - ups.base_joints

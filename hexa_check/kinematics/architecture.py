@@ -3,7 +3,8 @@
 Every caller runs ``kinematics_of(robot).index`` (and so on) with ``robot.geometry`` as the
 geometry arguments: the 6-RUS Hexa's kernels (:mod:`hexa_check.kinematics.kernels`) take its
 eight Geometry arrays, the 6-UPS hexapod's (:mod:`hexa_check.kinematics.ups_kernels`) its two
-UpsGeometry arrays. The kernels of one family share signatures apart from the geometry, so the
+UpsGeometry arrays, the 6-PUS robot's (:mod:`hexa_check.kinematics.pus_kernels`) its
+PusGeometry. The kernels of one family share signatures apart from the geometry, so the
 Hexa's path stays exactly as it was, with no branch inside its kernels.
 """
 
@@ -52,7 +53,20 @@ def _ups() -> Kinematics:
     )
 
 
-_FACTORIES: dict[str, Callable[[], Kinematics]] = {"6-RUS": _rus, "6-UPS": _ups}
+def _pus() -> Kinematics:
+    from hexa_check.kinematics import pus_direct_kernel, pus_kernels
+
+    return Kinematics(
+        pus_kernels.index_kernel,
+        pus_kernels.index_detail_kernel,
+        pus_kernels.leg_kernel,
+        pus_kernels.limits_kernel,
+        pus_kernels.joint_derivatives_kernel,
+        pus_direct_kernel.direct_kernel,
+    )
+
+
+_FACTORIES: dict[str, Callable[[], Kinematics]] = {"6-RUS": _rus, "6-UPS": _ups, "6-PUS": _pus}
 _TABLES: dict[str, Kinematics] = {}
 
 

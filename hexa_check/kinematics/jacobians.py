@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 
 from hexa_check.kinematics.inverse import LegSolution
 from hexa_check.kinematics.rotation import angular_velocity_basis
-from hexa_check.robot.model import Robot
+from hexa_check.robot.model import PusGeometry, Robot
 
 FloatArray = NDArray[np.float64]
 
@@ -25,7 +25,10 @@ def direct_jacobian(legs: LegSolution) -> FloatArray:
 
 def inverse_jacobian_diagonal(robot: Robot, legs: LegSolution) -> FloatArray:
     """Diagonal of J_q, shape (N, 6): s_i . a_i (-sin q_i e1_i + cos q_i e2_i) [m/rad] on a 6-RUS
-    robot; 1 on a 6-UPS robot (the actuator rate is the leg's length rate, s_i . dC_i/dt)."""
+    robot; 1 on a 6-UPS robot (the actuator rate is the leg's length rate, s_i . dC_i/dt); s_i . u_i
+    on a 6-PUS robot (the slider's rail direction)."""
+    if isinstance(robot.geometry, PusGeometry):
+        return np.sum(legs.rods * robot.geometry.rail_directions, axis=-1)
     if robot.prismatic:
         return np.ones(legs.joints.shape)
     g = robot.hexa

@@ -34,7 +34,7 @@ from hexa_check.yaml_source import (
     require_mapping,
 )
 
-BUILTIN_ROBOTS = ("hexa", "hexapod")
+BUILTIN_ROBOTS = ("hexa", "hexapod", "linear_hexa")
 _CACHE: dict[str, Robot] = {}
 
 
@@ -129,6 +129,10 @@ def parse_robot(doc: Any, file: str) -> Robot:
         from hexa_check.robot.ups_loader import parse_ups_robot
 
         return parse_ups_robot(doc, file)
+    if architecture == "6-PUS":
+        from hexa_check.robot.pus_loader import parse_pus_robot
+
+        return parse_pus_robot(doc, file)
     check_keys(
         doc,
         "robot",

@@ -43,7 +43,21 @@ class UpsGeometry(NamedTuple):
     platform_joints: FloatArray  #: c_i in the platform frame, shape (6, 3) [m]
 
 
-ARCHITECTURES = ("6-RUS", "6-UPS")  #: robot file ``architecture`` values; 6-RUS (the Hexa) is the default
+class PusGeometry(NamedTuple):
+    """A 6-PUS robot's legs for the numerical kernels, SI, leg-major.
+
+    Leg i: a slider on the rail through A_i with unit direction u_i, at q_i [m] (B_i = A_i + q_i u_i,
+    the universal joint), and a rod of length l_i to the spherical joint c_i (platform frame).
+    """
+
+    rail_points: FloatArray  #: A_i, shape (6, 3) [m]
+    rail_directions: FloatArray  #: u_i, shape (6, 3), unit
+    rod_lengths: FloatArray  #: l_i, shape (6,) [m]
+    platform_joints: FloatArray  #: c_i in the platform frame, shape (6, 3) [m]
+    slider_branch: float  #: sign in q = d.u + sign * sqrt((d.u)^2 - |d|^2 + l^2)
+
+
+ARCHITECTURES = ("6-RUS", "6-UPS", "6-PUS")  #: robot file ``architecture`` values; 6-RUS (the Hexa) is the default
 
 
 @dataclass(frozen=True)
@@ -98,7 +112,7 @@ class Robot:
     name: str
     source: str  #: where the numbers come from
     file: str  #: the robot file, or ``builtin:NAME``
-    geometry: Geometry | UpsGeometry  #: Geometry on a 6-RUS robot, UpsGeometry on a 6-UPS one
+    geometry: Geometry | UpsGeometry | PusGeometry  #: by architecture: 6-RUS, 6-UPS, 6-PUS
     home_pose: FloatArray  #: [x y z roll pitch yaw], shape (6,) [m, rad]
     joint_limits: FloatArray  #: active joint range [rad] (6-RUS) or leg stroke [m] (6-UPS), shape (6, 2)
     #: cone axis of the base-side universal joint, shape (6, 3): in the arm frame (x_arm, u x x_arm, u)
@@ -143,19 +157,24 @@ class Robot:
     def size_m(self) -> float:
         """The robot's length scale for unit-slip checks [m]: its shortest rod (6-RUS) or the
         shortest leg length its stroke allows (6-UPS)."""
-        if isinstance(self.geometry, Geometry):
+        if isinstance(self.geometry, Geometry | PusGeometry):
             return float(np.min(self.geometry.rod_lengths))
         return float(np.min(self.joint_limits[:, 0]))
 
     @property
     def size_name(self) -> str:
         """What :attr:`size_m` measures, in words ("shortest rod", "shortest leg")."""
-        return "shortest rod" if isinstance(self.geometry, Geometry) else "shortest leg"
+        return "shortest leg" if isinstance(self.geometry, UpsGeometry) else "shortest rod"
+
+    @property
+    def joint_name(self) -> str:
+        """What an actuator value is, in words: "joint angle", "leg length" or "slider position"."""
+        return {"6-UPS": "leg length", "6-PUS": "slider position"}.get(self.architecture, "joint angle")
 
     @property
     def prismatic(self) -> bool:
         """Whether the actuators are prismatic (leg lengths [m]) rather than revolute ([rad])."""
-        return self.architecture == "6-UPS"
+        return self.architecture in ("6-UPS", "6-PUS")
 
     @property
     def reaction_s(self) -> float:
@@ -170,8 +189,17 @@ class Robot:
     def as_json(self) -> dict[str, object]:
         """The robot's SI description for ``robot show --json``."""
         g = self.geometry
-        if isinstance(g, UpsGeometry):
+        if isinstance(g, PusGeometry):
             geometry: dict[str, object] = {
+                "rail_points": g.rail_points.tolist(),
+                "rail_directions": g.rail_directions.tolist(),
+                "rod_lengths": g.rod_lengths.tolist(),
+                "platform_joints": g.platform_joints.tolist(),
+                "slider_branch": int(g.slider_branch),
+                "slider_limits": self.joint_limits.tolist(),
+            }
+        elif isinstance(g, UpsGeometry):
+            geometry = {
                 "base_joints": g.base_joints.tolist(),
                 "platform_joints": g.platform_joints.tolist(),
                 "leg_length_limits": self.joint_limits.tolist(),

@@ -186,6 +186,8 @@ def _plots(result: TrajectoryResult, data: dict[str, Any]) -> str:
         joints = "Active joint angles q1..q6 against time; dashed lines: the joint limits."
         if data.get("joints", {}).get("ylabel", "").startswith("leg length"):
             joints = "Leg lengths q1..q6 against time; dashed lines: the stroke ends."
+        elif data.get("joints", {}).get("ylabel", "").startswith("slider"):
+            joints = "Slider positions q1..q6 against time; dashed lines: the slider limits."
         path = "Platform position coloured by I (same colours as the maps). Drag to rotate, wheel to zoom."
         figures.append(_figure("Index along the path", "index", INDEX_CAPTION, wide=True))
         figures.append(_figure("Joint angles", "joints", joints, wide=True))

@@ -103,7 +103,7 @@ def _joint_plot(samples: Any, windows: list[tuple[int, int]], digits: int) -> di
     limits = np.asarray(samples.robot.joint_limits) * scale
     return {
         **_time_plot(samples.times, columns, windows, digits),
-        "ylabel": "leg length [mm]" if prismatic else "joint angle [deg]",
+        "ylabel": f"{samples.robot.joint_name} [{'mm' if prismatic else 'deg'}]",
         "limits": [numbers(row, 2) for row in limits],
     }
 
