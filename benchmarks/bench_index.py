@@ -66,7 +66,7 @@ def architecture_figures(name: str, poses: np.ndarray) -> tuple[float, float, fl
 
 
 #: robot -> offset of the random poses from the Hexa's workspace centre [m, rad] (the hexapod's home is 0.1 m higher)
-ARCHITECTURES = {"hexa": ("6-RUS", 0.0), "hexapod": ("6-UPS", 0.1)}
+ARCHITECTURES = {"hexa": ("6-RUS", 0.0), "hexapod": ("6-UPS", 0.1), "linear_hexa": ("6-PUS", 0.1)}
 
 
 def main() -> None:
