@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 
 from hexa_check.errors import InputError
 from hexa_check.safe_text import token
-from hexa_check.units import ANGLE_UNITS_RAD
+from hexa_check.units import ANGLE_UNITS_RAD, LENGTH_UNITS_M
 from hexa_check.yaml_source import read_text
 
 TIME_UNITS_S = {"s": 1.0, "ms": 1e-3}
@@ -39,8 +39,14 @@ class JointLog:
     lines: NDArray[np.int64]  #: file line of each row
 
 
-def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
-    """Read a joint log; ``angle_unit`` ("rad"/"deg") applies when the file declares none."""
+def read_joint_log(path: str | Path, angle_unit: str | None = None, prismatic: bool = False) -> JointLog:
+    """Read a joint log; ``angle_unit`` ("rad"/"deg") applies when the file declares none.
+
+    ``prismatic``: the robot's actuators are lengths (6-UPS, 6-PUS): the log's unit must then be a
+    length unit (m, mm, cm), and the joints come out in metres.
+    """
+    table = LENGTH_UNITS_M if prismatic else ANGLE_UNITS_RAD
+    kind, choices = ("length", "m, mm or cm") if prismatic else ("angle", "rad or deg")
     text = read_text(path, "joint log")
     declared: str | None = None
     header: list[str] | None = None
@@ -55,9 +61,11 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
             match = re.match(r"#\s*units\s*:\s*(\w+)\s*$", stripped)
             if match:
                 declared = match.group(1)
-                if declared not in ANGLE_UNITS_RAD:
+                if declared not in table:
                     raise InputError(
-                        f"units: {token(declared)} is not an angle unit, expected rad or deg", path, number
+                        f"units: {token(declared)} is not {'a' if prismatic else 'an'} {kind} unit, expected {choices}",
+                        path,
+                        number,
                     )
             continue
         if not stripped:
@@ -65,30 +73,34 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
         fields = [f for f in re.split(r"[,;\s]+", stripped) if f]
         if header is None:
             header_line = number
-            header, units = _header(fields, path, number)
+            header, units = _header(fields, path, number, table, kind, choices)
             time_scale = TIME_UNITS_S[units[0] or "s"]
             column_unit = {u for u in units[1:] if u}
             if len(column_unit) > 1:
-                raise InputError("joint columns declare different units, expected one angle unit", path, number)
+                raise InputError(f"joint columns declare different units, expected one {kind} unit", path, number)
             if column_unit:
                 column = column_unit.pop()
                 if declared and declared != column:
                     raise InputError(
-                        f"units: the comment says {declared} but the columns say {column}, expected one angle unit",
+                        f"units: the comment says {declared} but the columns say {column}, expected one {kind} unit",
                         path,
                         number,
                     )
                 declared = column
             unit = declared or angle_unit
+            if angle_unit is not None and angle_unit not in table:
+                raise InputError(f"--units {angle_unit}: expected {choices} for this robot's actuators", path, number)
             if declared and angle_unit and declared != angle_unit:
                 raise InputError(f"the file declares {declared} but --units says {angle_unit}", path, number)
             if unit is None:
                 raise InputError(
-                    "no angle unit: add '# units: deg' (or rad) or column units like q1[deg], or pass --units",
+                    "no length unit: add '# units: mm' (or m, cm) or column units like q1[mm], or pass --units"
+                    if prismatic
+                    else "no angle unit: add '# units: deg' (or rad) or column units like q1[deg], or pass --units",
                     path,
                     number,
                 )
-            angle_scale = ANGLE_UNITS_RAD[unit]
+            angle_scale = table[unit]
             continue
         if len(fields) != 7:
             raise InputError(f"expected 7 values (t and q1..q6), got {len(fields)}", path, number)
@@ -124,7 +136,14 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
     return JointLog(str(path), data[:, 0].copy(), data[:, 1:] * angle_scale, np.array(lines))
 
 
-def _header(fields: list[str], path: str | Path, number: int) -> tuple[list[str], list[str | None]]:
+def _header(
+    fields: list[str],
+    path: str | Path,
+    number: int,
+    table: dict[str, float] = ANGLE_UNITS_RAD,
+    kind: str = "angle",
+    choices: str = "rad or deg",
+) -> tuple[list[str], list[str | None]]:
     names, units = [], []
     for field in fields:
         match = _COLUMN.match(field)
@@ -140,6 +159,6 @@ def _header(fields: list[str], path: str | Path, number: int) -> tuple[list[str]
     if units[0] not in (None, *TIME_UNITS_S):
         raise InputError(f"header: time unit {units[0]!r}, expected s or ms", path, number)
     for unit in units[1:]:
-        if unit is not None and unit not in ANGLE_UNITS_RAD:
-            raise InputError(f"header: angle unit {unit!r}, expected rad or deg", path, number)
+        if unit is not None and unit not in table:
+            raise InputError(f"header: {kind} unit {unit!r}, expected {choices}", path, number)
     return names, units

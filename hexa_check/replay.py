@@ -99,7 +99,7 @@ def _replay_file(path: str, options: ValidationOptions | None, angle_unit: str |
     try:
         start = time.perf_counter()
         robot = load_robot(options.robot or "hexa")
-        log = read_joint_log(path, angle_unit)
+        log = read_joint_log(path, angle_unit, prismatic=robot.prismatic)
         physics = None
         if (options.backend or "kinematic") == "mujoco":
             from hexa_check.physics.replay import simulate_log

@@ -316,3 +316,21 @@ def test_hexapod_texts_use_leg_lengths(tmp_path: Path) -> None:
     )
     assert bad.returncode == 2
     assert "stroke.yaml:6: segments[0].joint.to: joint 6 at 1200 mm is outside its limits [400, 1100] mm" in bad.stderr
+
+
+def test_replay_reads_leg_lengths_in_length_units(hexapod, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    t = np.arange(0.0, 2.0, 0.001)
+    poses = np.zeros((t.size, 6))
+    poses[:, 2] = 0.5
+    poses[:, 5] = np.radians(89.5) * 0.5 * (1 - np.cos(np.pi * t / 2.0))  # towards Fichter's singularity
+    lengths_mm = solve_legs(hexapod, poses).joints * 1e3
+    rows = "\n".join(",".join(f"{v:.9f}" for v in (ti, *q)) for ti, q in zip(t, lengths_mm, strict=True))
+    log = tmp_path / "run.csv"
+    log.write_text("# units: mm\nt,q1,q2,q3,q4,q5,q6\n" + rows + "\n")
+    cmd = [sys.executable, "-m", "hexa_check.cli.main", "replay", "--robot", "hexapod", "--format", "json"]
+    out = subprocess.run([*cmd, str(log)], cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 1 and '"cause": "index"' in out.stdout, out.stderr  # I -> 0 near yaw 90 deg
+    log.write_text("# units: deg\nt,q1,q2,q3,q4,q5,q6\n" + rows + "\n")
+    wrong = subprocess.run([*cmd, str(log)], cwd=ROOT, capture_output=True, text=True)
+    assert wrong.returncode == 2
+    assert "run.csv:1: units: 'deg' is not a length unit, expected m, mm or cm" in wrong.stderr, wrong.stderr

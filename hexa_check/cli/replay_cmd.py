@@ -23,9 +23,9 @@ Exit codes: 0 safe, 1 findings, 2 input, usage or internal error."""
 @click.option(
     "--units",
     "angle_unit",
-    type=click.Choice(["rad", "deg"]),
+    type=click.Choice(["rad", "deg", "m", "mm"]),
     default=None,
-    help="Angle unit when the log declares none.",
+    help="Joint unit when the log declares none (a length unit for prismatic actuators: 6-UPS, 6-PUS).",
 )
 @report_options
 @html_option
