@@ -82,13 +82,13 @@ def mjcf_text(robot: Robot, options: ModelOptions | None = None) -> str:
     from hexa_check.kinematics.rotation import rpy_to_matrix
 
     options = options or ModelOptions()
+    g = robot.hexa  # 6-RUS only so far: an error naming the architecture on any other
     dyn = robot.dynamics
     if dyn is None:
         raise HexaCheckError(
             f"{robot.file}: the robot file has no 'dynamics' block (masses and inertias); "
             "a physics model needs one, see robot/builtin/hexa.yaml"
         )
-    g = robot.hexa
     kp = robot.servo.stiffness if options.stiffness is None else options.stiffness
     kd = robot.servo.damping if options.damping is None else options.damping
     limits = _torque_limits(robot, options)
