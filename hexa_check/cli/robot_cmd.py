@@ -22,10 +22,14 @@ def robot() -> None:
 def show(robot_ref: str, as_json: bool) -> int:
     """Print the robot's geometry, limits and thresholds (JSON in SI units)."""
     from hexa_check.robot.loader import load_robot
+    from hexa_check.robot.workspace import workspace_box
 
     model = load_robot(robot_ref)
+    box = workspace_box(model)
     if as_json:
-        click.echo(json.dumps(model.as_json(), indent=2))
+        out = model.as_json()
+        out["workspace_box"] = {"lower_m": box.lower.tolist(), "upper_m": box.upper.tolist(), "attitude": "home"}
+        click.echo(json.dumps(out, indent=2))
         return ExitCode.SAFE
     from rich.table import Table
 
@@ -62,6 +66,7 @@ def show(robot_ref: str, as_json: bool) -> int:
     m, b = model.motion_limits, model.braking_limits
     console.print(
         f"elbow branch {int(g.elbow_branch):+d}   home {_vec(model.home_pose)} (I = {home_index:.4f} m)\n"
+        f"reach through home at the home attitude (joints inside their limits; I not checked): {box.text()}\n"
         f"thresholds: stop {model.stop_threshold_m} m, release {model.release_threshold_m} m   "
         f"controller {model.rate_hz:g} Hz\n"
         f"motion limits: {np.degrees(m.velocity).max():.0f} deg/s, {np.degrees(m.acceleration).max():.0f} deg/s^2, "
