@@ -33,7 +33,8 @@ demo: $(STAMP) ## Validate the shipped example trajectories, simulate one in MuJ
 	 echo "  -> exit $$? (1: the supervisor trips; physics figures above, page in reports/mujoco/)"
 	@$(BIN)/hexa-check validate trajectories/*.yaml --format json -o reports/validate.json; \
 	 $(BIN)/hexa-check validate trajectories/*.yaml --format junit -o reports/validate.junit.xml; \
-	 echo "reports written: reports/index.html (open it in a browser), reports/validate.json, reports/validate.junit.xml, reports/proposals/"
+	 echo "reports written: reports/index.html (open it in a browser), reports/validate.json, reports/validate.junit.xml, reports/proposals/"; \
+	 echo "next: source $(VENV)/bin/activate (or call $(BIN)/hexa-check) to run the README's hexa-check commands"
 
 test: $(STAMP) browser ## Run the whole test suite
 	$(BIN)/python -m pytest -q

@@ -40,7 +40,7 @@ PYPROJECT = "pyproject.toml"
 TABLE = ("tool", "hexa-check")  #: the table in pyproject.toml
 
 KEYS = ("robot", "rate", "stop_model", "locks", "format", "exhaustive", "stop_threshold", "release_threshold")
-FORMATS = ("terminal", "json", "junit", "github")
+FORMATS = ("terminal", "json", "junit", "github", "sarif", "gitlab", "markdown")
 STOP_MODELS = ("independent", "phase", "path")
 AXES = ("x", "y", "z", "roll", "pitch", "yaw")
 BUILTIN_ROBOTS = ("hexa",)

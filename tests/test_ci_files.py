@@ -73,3 +73,38 @@ def test_exit_codes_stated() -> None:
     text = CI_DOC.read_text("utf-8")
     for phrase in ("exit **0**", "**1**", "**2**"):
         assert phrase in text
+
+
+def test_ci_examples_install_from_a_checked_out_copy_and_upload_every_format() -> None:
+    """No placeholder URL in what a job runs: hexa-check is installed from a path (a submodule)."""
+    github, gitlab = (yaml.safe_load(block) for block in _blocks("yaml")[1:])
+    steps = github["jobs"]["hexa-check"]["steps"]
+    runs = [line for step in steps if "run" in step for line in step["run"].splitlines()]
+    script = gitlab["hexa-check"]["script"]
+    installs = [line for line in [*runs, *script] if line.startswith("pip install")]
+    assert installs == ["pip install ./tools/hexa-check", "pip install ./tools/hexa-check"]
+    assert all("<" not in line for line in [*runs, *script])
+    assert steps[0]["with"]["submodules"] is True
+    assert gitlab["hexa-check"]["variables"]["GIT_SUBMODULE_STRATEGY"] == "recursive"
+    assert any("--format sarif -o reports/validate.sarif" in line for line in runs)
+    upload = next(step for step in steps if step.get("uses", "").startswith("github/codeql-action/upload-sarif"))
+    assert upload["with"]["sarif_file"] == "reports/validate.sarif"
+    assert gitlab["hexa-check"]["artifacts"]["reports"]["codequality"] == "gl-code-quality.json"
+    assert any("--format gitlab -o gl-code-quality.json" in line for line in script)
+    options = {opt for param in validate.params for opt in getattr(param, "opts", [])}
+    for line in [*runs, *script]:
+        if line.startswith("hexa-check validate"):
+            used = {w for w in shlex.split(line.split("||")[0]) if w.startswith("-")}
+            assert used <= options, used - options
+
+
+def test_package_metadata_uses_an_spdx_licence() -> None:
+    """``license = "MIT"`` (PEP 639): setuptools' ``project.license`` table form is deprecated."""
+    try:
+        import tomllib
+    except ImportError:  # Python 3.10
+        import tomli as tomllib  # type: ignore[no-redef]
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text("utf-8"))
+    assert project["project"]["license"] == "MIT"
+    assert project["build-system"]["requires"] == ["setuptools>=77"]

@@ -21,8 +21,11 @@ import pytest
 
 from hexa_check import __version__
 from hexa_check.report.github import render_github
+from hexa_check.report.gitlab import render_gitlab
 from hexa_check.report.json_report import render_json
 from hexa_check.report.junit import render_junit
+from hexa_check.report.markdown import render_markdown
+from hexa_check.report.sarif import render_sarif
 from hexa_check.report.terminal import render_terminal
 from hexa_check.validation import TrajectoryResult, validate_file
 
@@ -65,11 +68,26 @@ def scrub_json(text: str) -> str:
     return json.dumps(report, indent=2) + "\n"
 
 
+def scrub_junit(text: str) -> str:
+    """Text scrub, then the wall times (``time="1.234"``) -> ``time="<s>"``."""
+    return re.sub(r'time="[0-9.]+"', 'time="<s>"', scrub_text(text))
+
+
+def scrub_sarif(text: str) -> str:
+    """Text scrub, then the tool version."""
+    log = json.loads(scrub_text(text))
+    log["runs"][0]["tool"]["driver"]["version"] = VERSION
+    return json.dumps(log, indent=2) + "\n"
+
+
 FORMATS: dict[str, tuple[Callable[[Sequence[TrajectoryResult]], str], Callable[[str], str]]] = {
     "validate.txt": (lambda results: render_terminal(results, plain=True), scrub_text),
     "validate.json": (render_json, scrub_json),
-    "validate.junit.xml": (render_junit, scrub_text),
+    "validate.junit.xml": (render_junit, scrub_junit),
     "validate.github.txt": (render_github, scrub_text),
+    "validate.sarif": (render_sarif, scrub_sarif),
+    "validate.gitlab.json": (render_gitlab, scrub_text),
+    "validate.md": (render_markdown, scrub_text),
 }
 
 
@@ -95,7 +113,9 @@ def test_inputs_give_safe_unsafe_error(results: list[TrajectoryResult]) -> None:
 @pytest.mark.parametrize("name", list(FORMATS))
 def test_report_matches_golden(results: list[TrajectoryResult], name: str) -> None:
     render, scrub = FORMATS[name]
-    actual = scrub(render(results))
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(ROOT)  # (SARIF, GitLab and Markdown paths are relative to the current folder)
+        actual = scrub(render(results))
     assert str(ROOT) not in actual
     if name == "validate.json":
         assert f'"version": "{VERSION}"' in actual
@@ -144,4 +164,5 @@ def test_json_report_shape(results: list[TrajectoryResult]) -> None:
     safe, unsafe, error = report["trajectories"]
     assert (safe["segments"], safe["samples"]) == ([], results[0].samples)
     assert [s["cause"] for s in unsafe["segments"]] == ["index"]
-    assert set(error) == {"file", "status", "error", "line"}
+    assert set(error) == set(safe) == set(unsafe)  # one shape: the error's fields are null
+    assert {k for k, v in error.items() if v not in (None, [], 0, "")} == {"file", "status", "error", "line", "kind"}

@@ -7,16 +7,31 @@ from typing import Any
 
 import click
 
+QUIET = "hexa_check.quiet"  #: click context meta key set by ``--quiet``
+
+
+def _note_quiet(ctx: click.Context, param: click.Parameter, value: bool) -> bool:
+    ctx.meta[QUIET] = value
+    return value
+
 
 def report_options(func: Callable[..., Any]) -> Callable[..., Any]:
-    """``--format`` and ``-o/--output``."""
+    """``--format``, ``-o/--output`` and ``-q/--quiet``."""
+    func = click.option(
+        "-q",
+        "--quiet",
+        is_flag=True,
+        expose_value=False,
+        callback=_note_quiet,
+        help="Terminal: only a file:line line per finding or bad file, and the summary; no summary on stderr.",
+    )(func)
     func = click.option(
         "-o", "--output", type=click.Path(dir_okay=False), help="Write the report to FILE (whole or not at all)."
     )(func)
     return click.option(
         "--format",
         "fmt",
-        type=click.Choice(["terminal", "json", "junit", "github"]),
+        type=click.Choice(["terminal", "json", "junit", "github", "sarif", "gitlab", "markdown"]),
         default="terminal",
         show_default=True,
         help="Report format (machine formats are never coloured).",
@@ -43,7 +58,8 @@ def write_html(results: Sequence[Any], html_dir: str | None, pages: list[str | N
 
     with progress_steps("writing HTML", len(results)) as step:
         index = write_html_report(results, html_dir, progress=lambda done, total, name: step(name), rendered=pages)
-    click.echo(f"HTML report: {index}", err=True)
+    if not click.get_current_context().meta.get(QUIET):
+        click.echo(f"HTML report: {index}", err=True)
 
 
 def finish_report(results: Sequence[Any], fmt: str, output: str | None) -> int:
@@ -61,8 +77,35 @@ def finish_report(results: Sequence[Any], fmt: str, output: str | None) -> int:
 
         for result in results:
             click.echo(printable(result.error or ""), err=True)
+        append_step_summary(results)
         return int(ExitCode.ERROR)
-    render_report(results, fmt, output)
-    if fmt != "terminal" or output:
+    quiet = bool(click.get_current_context().meta.get(QUIET))
+    if quiet and fmt == "terminal" and not output:
+        from hexa_check.report.quiet import render_quiet
+        from hexa_check.safe_text import clean_texts
+
+        click.echo(render_quiet(clean_texts(tuple(results))), nl=False)
+    else:
+        render_report(results, fmt, output)
+    if (fmt != "terminal" or output) and not quiet:
         click.echo(summary_line(results), err=True)
+    append_step_summary(results)
     return int(exit_code(r.status for r in results))
+
+
+def append_step_summary(results: Sequence[Any]) -> None:
+    """With ``GITHUB_STEP_SUMMARY`` set (GitHub Actions), append the Markdown report to that file."""
+    import os
+
+    path = os.environ.get("GITHUB_STEP_SUMMARY")
+    if not path:
+        return
+    from hexa_check.report.markdown import render_markdown
+    from hexa_check.safe_text import clean_texts
+
+    text = render_markdown(clean_texts(tuple(results)))
+    try:
+        with open(path, "a", encoding="utf-8") as summary:  # GitHub's protocol: append, one file per step
+            summary.write(text + "\n")
+    except OSError as exc:
+        click.echo(f"hexa-check: warning: could not append to GITHUB_STEP_SUMMARY {path}: {exc.strerror}", err=True)

@@ -9,11 +9,18 @@ import click
 from hexa_check.exit_codes import ExitCode
 
 
-@click.command(epilog="Example:\n\n  hexa-check schema -o trajectory.schema.json")
+@click.command(
+    epilog="Examples:\n\n  hexa-check schema -o trajectory.schema.json\n\n"
+    "  hexa-check schema --report -o report.schema.json   # of validate --format json"
+)
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE instead of stdout.")
-def schema(output: str | None) -> int:
-    """Print the JSON Schema (draft 2020-12) of trajectory files."""
-    from hexa_check.trajectory.schema import json_schema
+@click.option("--report", is_flag=True, help="The schema of the JSON report (--format json) instead.")
+def schema(output: str | None, report: bool) -> int:
+    """Print the JSON Schema (draft 2020-12) of trajectory files, or of the JSON report."""
+    if report:
+        from hexa_check.report.report_schema import report_schema as json_schema
+    else:
+        from hexa_check.trajectory.schema import json_schema
 
     text = json.dumps(json_schema(), indent=2) + "\n"
     if output:

@@ -7,7 +7,7 @@ from collections.abc import Callable, Sequence
 
 from hexa_check.validation import TrajectoryResult
 
-FORMATS = ("terminal", "json", "junit", "github")
+FORMATS = ("terminal", "json", "junit", "github", "sarif", "gitlab", "markdown")
 
 
 def summary_line(results: Sequence[TrajectoryResult]) -> str:
@@ -37,6 +37,10 @@ def renderer(fmt: str) -> Callable[[Sequence[TrajectoryResult]], str]:
         from hexa_check.report.github import render_github
 
         return render_github
+    if fmt in ("sarif", "gitlab", "markdown"):  # one module each: render_<format>(results) -> str
+        from importlib import import_module
+
+        return getattr(import_module(f"hexa_check.report.{fmt}"), f"render_{fmt}")  # type: ignore[no-any-return]
     raise ValueError(f"unknown format {fmt!r}")
 
 

@@ -13,6 +13,13 @@ from hexa_check.validation import TrajectoryResult
 
 FORMAT_VERSION = 1
 
+#: the keys of every trajectory entry besides file, status, error and line (null when not evaluated)
+TRAJECTORY_KEYS = (
+    "name", "robot", "robot_sha256", "samples", "rate_hz", "duration_s", "index_min", "index_min_s",
+    "stop_threshold_m", "release_threshold_m", "stop_model", "stop_models", "certified", "certified_margin_m",
+    "segments", "kind", "policy",
+)  # fmt: skip
+
 
 def _num(value: float | None) -> float | None:
     if value is None or not math.isfinite(value):
@@ -50,9 +57,11 @@ def finding_json(finding: Finding) -> dict[str, Any]:
 def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
     """One trajectory's verdict as JSON."""
     out: dict[str, Any] = {"file": result.file, "status": result.status}
+    out["error"] = result.error  # (null unless status is "error": every entry has the same keys)
+    out["line"] = result.error_line
     if result.status == "error":
-        out["error"] = result.error
-        out["line"] = result.error_line
+        out.update(dict.fromkeys(TRAJECTORY_KEYS))
+        out.update({"name": result.name, "samples": 0, "stop_models": [], "segments": [], "kind": result.kind})
         return out
     out.update(
         {
@@ -74,8 +83,7 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
         }
     )
     out["kind"] = result.kind
-    if result.policy is not None:
-        out["policy"] = result.policy.as_json()
+    out["policy"] = result.policy.as_json() if result.policy is not None else None
     if result.kind in ("simulate", "replay"):
         out.update(physics_json(result))
     if result.torques is not None:
@@ -110,12 +118,27 @@ def _segment(result: TrajectoryResult, n: int) -> dict[str, Any]:
     return out
 
 
+def summary_json(results: Sequence[TrajectoryResult]) -> dict[str, Any]:
+    """Counts and the gate's exit code, as the summary line says them."""
+    from hexa_check.gate import exit_code
+
+    return {
+        "trajectories": len(results),
+        "safe": sum(r.status == "safe" for r in results),
+        "unsafe": sum(r.status == "unsafe" for r in results),
+        "error": sum(r.status == "error" for r in results),
+        "findings": sum(len(r.findings) for r in results),
+        "exit_code": int(exit_code(r.status for r in results)),
+    }
+
+
 def report_json(results: Sequence[TrajectoryResult]) -> dict[str, Any]:
-    """The whole report as a JSON-ready dict."""
+    """The whole report as a JSON-ready dict (its JSON Schema: hexa_check.report.report_schema)."""
     return {
         "format_version": FORMAT_VERSION,
         "tool": {"name": "hexa-check", "version": __version__},
         "units": {"length": "m", "angle": "rad", "time": "s"},
+        "summary": summary_json(results),
         "trajectories": [trajectory_json(r) for r in results],
     }
 

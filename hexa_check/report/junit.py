@@ -30,19 +30,28 @@ def _properties(result: TrajectoryResult) -> list[str]:
     return ["      <properties>", *rows, "      </properties>"]
 
 
+def wall_time_s(result: TrajectoryResult) -> float:
+    """The wall time spent on ``result`` [s]: the sum of its stages (0 for a file that did not load)."""
+    return float(sum(result.seconds.values()))
+
+
 def render_junit(results: Sequence[TrajectoryResult]) -> str:
-    """The JUnit XML text (time attributes are 0: reports stay reproducible)."""
+    """The JUnit XML text; ``time`` attributes are each trajectory's wall time [s] (the suite's: their sum)."""
     failures = sum(r.status == "unsafe" for r in results)
     errors = sum(r.status == "error" for r in results)
+    total = sum(wall_time_s(r) for r in results)
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
-        f'<testsuites name="hexa-check" tests="{len(results)}" failures="{failures}" errors="{errors}">',
+        f'<testsuites name="hexa-check" tests="{len(results)}" failures="{failures}" errors="{errors}" '
+        f'time="{total:.3f}">',
         f'  <testsuite name="hexa-check validate" tests="{len(results)}" failures="{failures}" '
-        f'errors="{errors}" time="0">',
+        f'errors="{errors}" time="{total:.3f}">',
     ]
     for result in results:
         name = quoteattr(result.file)
-        lines.append(f'    <testcase classname="hexa-check" name={name} file={name} time="0">')
+        lines.append(
+            f'    <testcase classname="hexa-check" name={name} file={name} time="{wall_time_s(result):.3f}">'
+        )
         lines += _properties(result)
         if result.status == "unsafe":
             first = result.findings[0]

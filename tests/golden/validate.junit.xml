@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="hexa-check" tests="3" failures="1" errors="1">
-  <testsuite name="hexa-check validate" tests="3" failures="1" errors="1" time="0">
-    <testcase classname="hexa-check" name="tests/data/golden_safe.yaml" file="tests/data/golden_safe.yaml" time="0">
+<testsuites name="hexa-check" tests="3" failures="1" errors="1" time="<s>">
+  <testsuite name="hexa-check validate" tests="3" failures="1" errors="1" time="<s>">
+    <testcase classname="hexa-check" name="tests/data/golden_safe.yaml" file="tests/data/golden_safe.yaml" time="<s>">
       <properties>
         <property name="policy" value="robot builtin:hexa (sha256 b0c16133ab0a); stop 0.029 m, release 0.031 m, margin 0 m; rate 1000 Hz; stops path+independent; reaction 1 ms (1 sample)"/>
         <property name="robot" value="builtin:hexa"/>
@@ -15,7 +15,7 @@
         <property name="config_file" value=""/>
       </properties>
     </testcase>
-    <testcase classname="hexa-check" name="tests/data/golden_index.yaml" file="tests/data/golden_index.yaml" time="0">
+    <testcase classname="hexa-check" name="tests/data/golden_index.yaml" file="tests/data/golden_index.yaml" time="<s>">
       <properties>
         <property name="policy" value="robot builtin:hexa (sha256 b0c16133ab0a); stop 0.029 m, release 0.031 m, margin 0 m; rate 1000 Hz; stops path+independent; reaction 1 ms (1 sample)"/>
         <property name="robot" value="builtin:hexa"/>
@@ -30,7 +30,7 @@
       </properties>
       <failure message="1 unsafe segment(s); first at line 8: index" type="unsafe">tests/data/golden_index.yaml:8: index: 0.273-0.484 s: I falls to 0.0232 m at t = 0.384 s (stop threshold 0.029 m); latest safe trip at t = 0.272 s (stop 22 ms, 0.0 mm)</failure>
     </testcase>
-    <testcase classname="hexa-check" name="tests/data/golden_error.yaml" file="tests/data/golden_error.yaml" time="0">
+    <testcase classname="hexa-check" name="tests/data/golden_error.yaml" file="tests/data/golden_error.yaml" time="<s>">
       <error message="tests/data/golden_error.yaml:8: segments[0].linear: unknown key 'sped'; did you mean 'speed'?" type="input"/>
     </testcase>
   </testsuite>

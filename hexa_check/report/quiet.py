@@ -1,0 +1,23 @@
+"""``--quiet`` terminal output: one ``file:line: ...`` line per finding or bad file, then the summary."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from hexa_check.report.core import summary_line
+from hexa_check.validation import TrajectoryResult
+
+
+def render_quiet(results: Sequence[TrajectoryResult]) -> str:
+    """Nothing for a safe trajectory; a line per finding and per input error; the summary line."""
+    lines = []
+    for result in results:
+        if result.status == "error":
+            lines.append(result.error or f"{result.file}: error")
+        for f in result.findings:
+            models = f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else ""
+            lines.append(
+                f"{f.file or result.file}:{f.line}: {f.cause}: {f.start_s:.3f}-{f.end_s:.3f} s: {f.message}{models}"
+            )
+    lines.append(summary_line(results))
+    return "".join(line + "\n" for line in lines)

@@ -1,0 +1,258 @@
+"""CI formats: SARIF 2.1.0, GitLab Code Quality, Markdown and the step summary, JUnit, the JSON report's
+schema, FORCE_COLOR and --quiet."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+from pathlib import Path
+
+import jsonschema
+import pytest
+
+from hexa_check.cli.main import run
+from hexa_check.findings import CAUSES
+from hexa_check.report.gitlab import render_gitlab
+from hexa_check.report.json_report import render_json
+from hexa_check.report.junit import render_junit
+from hexa_check.report.report_schema import report_schema
+from hexa_check.report.sarif import FINGERPRINT_KEY, render_sarif
+from hexa_check.validation import TrajectoryResult, ValidationOptions, validate_file
+
+ROOT = Path(__file__).resolve().parents[1]
+SARIF_SCHEMA = Path(__file__).resolve().parent / "schemas" / "sarif-schema-2.1.0.json"
+INPUTS = ("tests/data/golden_safe.yaml", "tests/data/golden_index.yaml", "tests/data/golden_error.yaml")
+SHIPPED = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "trajectories").glob("*.yaml"))
+
+
+@pytest.fixture(scope="module")
+def results() -> list[TrajectoryResult]:
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(ROOT)
+        return [validate_file(path) for path in INPUTS]
+
+
+@pytest.fixture(scope="module")
+def shipped(tmp_path_factory: pytest.TempPathFactory) -> list[TrajectoryResult]:
+    """Every shipped programme validated, with proposals (written to a scratch folder)."""
+    proposals = tmp_path_factory.mktemp("proposals")
+    options = ValidationOptions(propose_dir=str(proposals), inputs=tuple(SHIPPED))
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(ROOT)
+        return [validate_file(path, options) for path in SHIPPED]
+
+
+def _in_root(render, results):  # type: ignore[no-untyped-def]
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(ROOT)
+        return render(results)
+
+
+# --- SARIF ---------------------------------------------------------------------------------------
+
+
+def test_sarif_validates_against_the_official_schema(results: list[TrajectoryResult]) -> None:
+    log = json.loads(_in_root(render_sarif, results))
+    schema = json.loads(SARIF_SCHEMA.read_text("utf-8"))
+    jsonschema.Draft4Validator(schema, format_checker=jsonschema.FormatChecker()).validate(log)
+    assert log["version"] == "2.1.0"
+
+
+def test_sarif_rules_results_and_locations(results: list[TrajectoryResult]) -> None:
+    run_ = json.loads(_in_root(render_sarif, results))["runs"][0]
+    rules = run_["tool"]["driver"]["rules"]
+    assert [r["id"] for r in rules] == [*CAUSES, "input-error", "policy-weakened"]  # one rule per cause
+    assert len({r["id"] for r in rules}) == len(rules)
+    found = run_["results"]
+    assert [(r["ruleId"], r["level"]) for r in found] == [("index", "error"), ("input-error", "error")]
+    for r in found:
+        assert rules[r["ruleIndex"]]["id"] == r["ruleId"]
+        location = r["locations"][0]["physicalLocation"]
+        assert not location["artifactLocation"]["uri"].startswith(("/", "file:"))
+    index, error = found
+    assert index["locations"][0]["physicalLocation"]["artifactLocation"]["uri"] == "tests/data/golden_index.yaml"
+    assert index["locations"][0]["physicalLocation"]["region"] == {"startLine": 8}
+    assert index["message"]["text"].startswith("index: 0.273-0.484 s: I falls to 0.0232 m")
+    assert error["message"]["text"] == "segments[0].linear: unknown key 'sped'; did you mean 'speed'?"
+    assert error["locations"][0]["physicalLocation"]["region"] == {"startLine": 8}
+    assert run_["invocations"] == [{"executionSuccessful": False}]
+
+
+def test_fingerprints_are_stable_and_independent_of_how_the_path_was_given(results: list[TrajectoryResult]) -> None:
+    """Same issues, files given by absolute path, rendered from the repository root: same fingerprints."""
+    absolute = [validate_file(str(ROOT / path)) for path in INPUTS]
+
+    def prints(rs: list[TrajectoryResult]) -> list[str]:
+        log = json.loads(_in_root(render_sarif, rs))
+        return [r["partialFingerprints"][FINGERPRINT_KEY] for r in log["runs"][0]["results"]]
+
+    first = prints(results)
+    assert first == prints(results) == prints(absolute)
+    assert len(set(first)) == len(first) and all(re.fullmatch("[0-9a-f]{64}", p) for p in first)
+
+
+def test_sarif_of_every_shipped_programme_validates(shipped: list[TrajectoryResult]) -> None:
+    log = json.loads(_in_root(render_sarif, shipped))
+    schema = json.loads(SARIF_SCHEMA.read_text("utf-8"))
+    jsonschema.Draft4Validator(schema, format_checker=jsonschema.FormatChecker()).validate(log)
+    found = log["runs"][0]["results"]
+    assert len(found) == sum(len(r.findings) for r in shipped) > 0
+    uris = {r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"] for r in found}
+    assert uris <= set(SHIPPED)
+
+
+# --- GitLab Code Quality -------------------------------------------------------------------------
+
+
+def test_gitlab_code_quality_has_the_documented_fields(results: list[TrajectoryResult]) -> None:
+    entries = json.loads(_in_root(render_gitlab, results))
+    assert isinstance(entries, list) and len(entries) == 2
+    for entry in entries:
+        assert set(entry) == {"description", "check_name", "fingerprint", "severity", "location"}
+        assert isinstance(entry["description"], str) and entry["description"]
+        assert entry["severity"] in ("info", "minor", "major", "critical", "blocker")
+        assert set(entry["location"]) == {"path", "lines"}
+        assert isinstance(entry["location"]["lines"]["begin"], int) and entry["location"]["lines"]["begin"] >= 1
+        assert not entry["location"]["path"].startswith("/")
+    index, error = entries
+    assert (index["check_name"], index["severity"]) == ("hexa-check/index", "critical")
+    assert index["location"] == {"path": "tests/data/golden_index.yaml", "lines": {"begin": 8}}
+    assert (error["check_name"], error["severity"]) == ("hexa-check/input-error", "blocker")
+    assert len({e["fingerprint"] for e in entries}) == 2
+
+
+# --- JUnit ---------------------------------------------------------------------------------------
+
+
+def test_junit_parses_with_junitparser_and_carries_time_and_policy(results: list[TrajectoryResult]) -> None:
+    junitparser = pytest.importorskip("junitparser")
+    text = render_junit(results)
+    assert text.endswith("</testsuites>\n")
+    xml = junitparser.JUnitXml.fromstring(text)
+    (suite,) = list(xml)
+    cases = list(suite)
+    assert [c.name for c in cases] == list(INPUTS)
+    for case, result in zip(cases, results, strict=True):
+        assert case.time == pytest.approx(sum(result.seconds.values()), abs=1e-3)
+    assert cases[1].time > 0 and suite.time == pytest.approx(sum(c.time for c in cases), abs=3e-3)
+    assert [type(r).__name__ for c in cases for r in c.result] == ["Failure", "Error"]
+    properties = {p.name: p.value for p in suite.properties()} if suite.properties() else {}
+    assert properties == {}  # the policy is each case's own (they may differ)
+    root = __import__("xml.etree.ElementTree", fromlist=["ElementTree"]).fromstring(text)
+    case_properties = {
+        p.get("name"): p.get("value") for p in root.findall("./testsuite/testcase[1]/properties/property")
+    }
+    assert case_properties["stop_threshold_m"] == "0.029" and case_properties["rate_hz"] == "1000"
+    assert case_properties["stop_models"] == "path+independent"
+
+
+# --- JSON report and its schema ------------------------------------------------------------------
+
+
+def test_report_schema_is_a_valid_schema_and_the_cli_prints_it(capsys: pytest.CaptureFixture[str]) -> None:
+    jsonschema.Draft202012Validator.check_schema(report_schema())
+    assert run(["schema", "--report"]) == 0
+    assert json.loads(capsys.readouterr().out) == report_schema()
+
+
+def test_every_shipped_programmes_json_validates(shipped: list[TrajectoryResult], results: list) -> None:  # type: ignore[type-arg]
+    validator = jsonschema.Draft202012Validator(report_schema())
+    report = json.loads(render_json([*shipped, *results]))
+    errors = [f"{e.json_path}: {e.message}" for e in validator.iter_errors(report)]
+    assert errors == []
+    assert report["summary"] == {
+        "trajectories": len(shipped) + 3,
+        "safe": sum(r.status == "safe" for r in shipped) + 1,
+        "unsafe": sum(r.status == "unsafe" for r in shipped) + 1,
+        "error": 1,
+        "findings": sum(len(r.findings) for r in shipped) + 1,
+        "exit_code": 2,
+    }
+    assert any(t.get("proposal_file") for t in report["trajectories"])  # proposals are covered too
+
+
+def test_error_entries_have_the_same_keys_as_the_others(results: list[TrajectoryResult]) -> None:
+    safe, unsafe, error = json.loads(render_json(results))["trajectories"]
+    assert list(error) == list(safe) == list(unsafe)
+    assert (error["error"], error["line"], error["segments"]) == (results[2].error, 8, [])
+    assert (safe["error"], safe["line"]) == (None, None)
+
+
+def test_simulated_json_validates() -> None:
+    from hexa_check.report.json_report import report_json
+    from hexa_check.simulation import simulate_file
+
+    result = simulate_file(str(ROOT / "trajectories" / "singular_crossing.yaml"), ValidationOptions())
+    errors = list(jsonschema.Draft202012Validator(report_schema()).iter_errors(report_json([result])))
+    assert errors == []
+
+
+def test_broken_report_fails_the_schema(results: list[TrajectoryResult]) -> None:
+    """The schema can fail: a report without summary, or a segment with an unknown cause."""
+    validator = jsonschema.Draft202012Validator(report_schema())
+    report = json.loads(render_json(results))
+    del report["summary"]
+    assert not validator.is_valid(report)
+    report = json.loads(render_json(results))
+    report["trajectories"][1]["segments"][0]["cause"] = "wobble"
+    assert not validator.is_valid(report)
+
+
+# --- Markdown, step summary, colour, quiet -------------------------------------------------------
+
+
+def test_step_summary_is_appended(tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    summary = tmp_path / "summary.md"
+    summary.write_text("earlier step\n")
+    monkeypatch.setenv("GITHUB_STEP_SUMMARY", str(summary))
+    monkeypatch.chdir(ROOT)
+    assert run(["validate", *INPUTS[:2], "--format", "github"]) == 1
+    text = summary.read_text("utf-8")
+    assert text.startswith("earlier step\n## hexa-check\n")
+    assert "| ❌ unsafe | `tests/data/golden_index.yaml` | 0.77 | 770 | 23.15 | no | 1 |" in text
+    assert "| `tests/data/golden_index.yaml:8` | index | 0.273 | 0.484 | 23.15 |" in text
+    assert capsys.readouterr().out.startswith("::notice")  # the chosen format on stdout, unchanged
+
+
+def test_markdown_cells_cannot_break_the_table() -> None:
+    from hexa_check.report.markdown import cell
+
+    assert cell("a|b\nc <x>") == "a\\|b c &lt;x&gt;"
+
+
+def test_force_color_colours_a_pipe(capsys: pytest.CaptureFixture[str], monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.chdir(ROOT)
+    monkeypatch.delenv("NO_COLOR", raising=False)
+    monkeypatch.delenv("FORCE_COLOR", raising=False)
+    run(["validate", INPUTS[0]])
+    assert "\x1b[" not in capsys.readouterr().out
+    monkeypatch.setenv("FORCE_COLOR", "1")
+    run(["validate", INPUTS[0]])
+    assert "\x1b[1;32mSAFE" in capsys.readouterr().out
+    monkeypatch.setenv("NO_COLOR", "1")  # NO_COLOR wins
+    run(["validate", INPUTS[0]])
+    assert "\x1b[" not in capsys.readouterr().out
+
+
+def test_quiet_prints_only_findings_and_the_summary(capsys: pytest.CaptureFixture[str], monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.chdir(ROOT)
+    monkeypatch.delenv("GITHUB_STEP_SUMMARY", raising=False)
+    assert run(["validate", *INPUTS, "--quiet"]) == 2
+    out, err = capsys.readouterr()
+    lines = out.splitlines()
+    assert len(lines) == 3 and err == ""
+    assert lines[0].startswith("tests/data/golden_index.yaml:8: index: 0.273-0.484 s: I falls to 0.0232 m")
+    assert lines[1] == "tests/data/golden_error.yaml:8: segments[0].linear: unknown key 'sped'; did you mean 'speed'?"
+    assert lines[2] == "3 trajectories: 1 safe, 1 unsafe (1 finding), 1 error"
+    assert run(["validate", INPUTS[1], "-q", "--format", "json"]) == 1
+    out, err = capsys.readouterr()
+    assert json.loads(out)["summary"]["findings"] == 1 and err == ""  # machine formats unchanged, stderr silent
+
+
+def test_formats_are_offered_by_the_cli_and_the_configuration() -> None:
+    from hexa_check.config import FORMATS as CONFIG_FORMATS
+    from hexa_check.report.core import FORMATS
+
+    assert {"sarif", "gitlab", "markdown"} <= set(FORMATS) == set(CONFIG_FORMATS)
+    assert os.path.exists(SARIF_SCHEMA)
