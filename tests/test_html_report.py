@@ -353,3 +353,111 @@ def test_long_page_in_chromium(long_result: TrajectoryResult, tmp_path: Path, br
     ARTIFACTS.mkdir(exist_ok=True)
     seen.page.screenshot(path=str(ARTIFACTS / "report-long.png"))
     seen.page.close()
+
+
+# --- issue 15: portable links, one unit, error rows, braking slices, badge colours ---------------
+
+
+def _hrefs(html: str) -> list[str]:
+    return re.findall(r'<a class="file" href="([^"]+)"', html)
+
+
+def test_links_are_relative_and_resolve_and_no_page_holds_a_machine_path(
+    shipped: tuple[list[TrajectoryResult], Path],
+) -> None:
+    results, folder = shipped
+    from urllib.parse import unquote
+
+    linked = 0
+    for name in ["index.html", *page_names(results)]:
+        html = (folder / name).read_text("utf-8")
+        assert "file://" not in html, name
+        text = re.sub(r'href="[^"]*"', "", html)  # (a relative link from a temporary folder climbs through "..")
+        assert str(ROOT) not in text and str(folder) not in text and str(folder.parent) not in text, name
+        for href in _hrefs(html):
+            assert not href.startswith("/") and ":" not in href.split("/")[0], href
+            assert (folder / unquote(href)).resolve().is_file(), (name, href)  # the link opens the file
+            linked += 1
+    assert linked >= 2 * len(results)  # each page's file, its findings' lines and the proposals
+
+
+def test_error_rows_show_dashes_not_zeros(tmp_path: Path) -> None:
+    from hexa_check.report.html.index_page import render_index
+
+    error = TrajectoryResult(file="bad.yaml", status="error", error="bad.yaml:3: unknown key 'spead'", error_line=3)
+    html = render_index([error], ["bad.html"])
+    row = re.search(r'<tr class="error">(.*?)</tr>', html, re.S)
+    assert row is not None
+    cells = re.findall(r"<td>(.*?)</td>", row.group(1), re.S)
+    assert cells[2:7] == ["–", "–", "–", "–", "–"]  # duration, samples, lowest I, findings, proposal
+
+
+def test_one_length_unit_per_page(shipped: tuple[list[TrajectoryResult], Path]) -> None:
+    from hexa_check.report.html.markup import lengths_in_mm
+
+    assert lengths_in_mm("I falls to 0.0232 m at t = 0.384 s (stop threshold 0.029 m)") == (
+        "I falls to 23.2 mm at t = 0.384 s (stop threshold 29 mm)"
+    )
+    assert lengths_in_mm("x 5 mm, 1.8 N m, 0.5 m/s, 3 m^2") == "x 5 mm, 1.8 N m, 0.5 m/s, 3 m^2"
+    results, folder = shipped
+    for name in page_names(results):
+        html = (folder / name).read_text("utf-8")
+        body = re.sub(r"<script.*?</script>", "", html, flags=re.S)
+        assert not re.search(r"\d m\b(?![/^])", body), (name, re.findall(r".{40}\d m\b.{10}", body)[:3])
+        assert "wall time" not in body  # it included the JIT compilation: left out
+
+
+def test_braking_slices_go_through_the_critical_stops_worst_pose(shipped: tuple[list[TrajectoryResult], Path]) -> None:
+    from hexa_check.index.measure import singularity_index
+
+    results, folder = shipped
+    result = next(r for r in results if r.name == "braking_fast_approach")
+    (finding,) = result.findings
+    assert finding.cause == "braking" and finding.stop_index_min is not None
+    data = embedded((folder / "braking_fast_approach.html").read_text("utf-8"))
+    for smap in data["maps"]:
+        assert f"worst pose of the stop from t = {finding.stop_index_min_from_s:.3f} s" in smap["title"]
+        pose = {axis: value for axis, value, _ in smap["fixed"]}
+        pose.update(zip(smap["axes"], smap["centre"], strict=True))
+        shown = np.array([pose[a] for a in ("x", "y", "z", "roll", "pitch", "yaw")])  # [mm, deg]
+        si = shown * np.array([1e-3] * 3 + [np.pi / 180] * 3)
+        index = float(singularity_index(result.sampled.robot, si)[0])  # type: ignore[union-attr]
+        # the braking check's lowest I of that stop (rounding of the shown pose: 0.001 mm, 0.001 deg)
+        assert index == pytest.approx(finding.stop_index_min, abs=2e-5)
+        assert index < result.stop_threshold_m < result.index_min  # type: ignore[operator]  (not the path's lowest)
+    assert data["index"]["trips"] == [
+        [finding.latest_safe_trip_s, f"latest safe trip {finding.latest_safe_trip_s:.3f} s (line {finding.line})"]
+    ]
+    other = embedded((folder / "fig3_escape.html").read_text("utf-8"))  # an index finding: through the path's lowest I
+    assert all("slice through the lowest I" in m["title"] for m in other["maps"]) and other["index"]["trips"] == []
+
+
+@needs_chromium
+def test_badges_and_braking_page_in_chromium(
+    shipped: tuple[list[TrajectoryResult], Path],
+    browser: Any,  # noqa: F811
+    tmp_path: Path,
+) -> None:
+    results, _ = shipped
+    error = TrajectoryResult(file="bad.yaml", status="error", error="bad.yaml:3: unknown key 'spead'", error_line=3)
+    braking = next(r for r in results if r.name == "braking_fast_approach")
+    write_html_report([braking, error], tmp_path)
+    index = visit(browser, tmp_path / "index.html")
+    colours = index.page.eval_on_selector_all(
+        ".badge", "els => els.map(e => [e.textContent, getComputedStyle(e).color, getComputedStyle(e).backgroundColor])"
+    )
+    assert colours == [
+        ["UNSAFE", "rgb(255, 255, 255)", "rgb(192, 57, 43)"],
+        ["SAFE", "rgb(255, 255, 255)", "rgb(30, 132, 73)"],  # the proposal, re-validated
+        ["ERROR", "rgb(255, 255, 255)", "rgb(142, 68, 173)"],  # was purple on purple
+    ]
+    assert index.errors == [] and index.failed == []
+    ARTIFACTS.mkdir(exist_ok=True)
+    index.page.screenshot(path=str(ARTIFACTS / "report-index-error.png"), full_page=True)
+    index.page.close()
+    seen = visit(browser, tmp_path / "braking_fast_approach.html")
+    titles = seen.page.eval_on_selector_all("figure h3", "els => els.map(e => e.textContent)")
+    assert sum("worst pose of the stop from t = 0.348 s" in t for t in titles) == 2
+    assert len(seen.plots()["map"]) == 2 and seen.errors == [] and seen.failed == []
+    seen.page.screenshot(path=str(ARTIFACTS / "report-braking.png"), full_page=True)
+    seen.page.close()

@@ -135,7 +135,9 @@ def validate(
     pages: list[str | None] | None = [None] * len(paths) if html_dir else None
     following = dict(zip(paths, [*paths[1:], ""], strict=True))  # the bar names the file in work
     with progress_steps("validating", len(paths), first=paths[0] if paths else "") as step:
-        results = run_validation(paths, options, jobs, on_done=lambda path: step(following[path]), pages=pages)
+        results = run_validation(
+            paths, options, jobs, on_done=lambda path: step(following[path]), pages=pages, page_dir=html_dir
+        )
     write_html(results, html_dir, pages)
     return finish_report(results, fmt, output)
 
@@ -167,11 +169,13 @@ def run_validation(
     jobs: int,
     on_done: Callable[[str], None] | None = None,
     pages: list[str | None] | None = None,
+    page_dir: str | None = None,
 ) -> list:  # type: ignore[type-arg]
     """Validate ``paths``, in parallel processes when ``jobs`` > 1; results in input order.
 
     ``on_done(path)`` is called as each file finishes. With ``pages`` (one slot per path),
-    parallel workers render each HTML page before dropping the per-sample arrays.
+    parallel workers render each HTML page for the folder ``page_dir`` before dropping the
+    per-sample arrays.
     """
     import os
 
@@ -193,7 +197,8 @@ def run_validation(
 
     workers = min(jobs, len(paths), os.cpu_count() or 1)  # more processes than cores only cost memory
     with ProcessPoolExecutor(max_workers=workers, initializer=set_jobs, initargs=(workers,)) as pool:
-        futures = {pool.submit(_validate_light, path, options, pages is not None): k for k, path in enumerate(paths)}
+        render_dir = page_dir if pages is not None else None
+        futures = {pool.submit(_validate_light, path, options, render_dir): k for k, path in enumerate(paths)}
         for future in as_completed(futures):
             k = futures[future]
             out[k], page, noted = future.result()
@@ -204,9 +209,9 @@ def run_validation(
     return out
 
 
-def _validate_light(path: str, options: object, render_page: bool = False):  # type: ignore[no-untyped-def]
-    """Validate in a worker, render its HTML page if asked, and drop the per-sample arrays
-    before sending the result back: (result, page HTML or None, the inputs the worker read)."""
+def _validate_light(path: str, options: object, page_dir: str | None = None):  # type: ignore[no-untyped-def]
+    """Validate in a worker, render its HTML page (for the folder ``page_dir``) if asked, and drop the
+    per-sample arrays before sending the result back: (result, page HTML or None, the inputs the worker read)."""
     from dataclasses import replace
 
     from hexa_check.input_files import inputs_read
@@ -214,10 +219,10 @@ def _validate_light(path: str, options: object, render_page: bool = False):  # t
 
     result = validate_file(path, options)  # type: ignore[arg-type]
     page = None
-    if render_page:
+    if page_dir is not None:
         from hexa_check.report.html.page import render_page as render
 
-        page = render(result)
+        page = render(result, page_dir)
     return replace(result, sampled=None, braking=None), page, inputs_read()
 
 

@@ -1,6 +1,6 @@
 """One colour scale for the index I, shared by every picture (HTML canvas, SVG, PNG).
 
-Red below the stop threshold (darker towards I = 0), amber between the stop and the release
+Red below the stop threshold (darker towards I = 0), light amber between the stop and the release
 threshold, blue above (darker = more margin). Edges at the thresholds are hard, so the
 singular region reads as a region, not a gradient.
 """
@@ -22,11 +22,11 @@ RELEASE_CONTOUR = "#6b6b6b"  #: the line I = release threshold (thinner)
 def index_stops(stop_m: float, release_m: float, top_m: float) -> list[tuple[float, str]]:
     """Colour stops (I [m], "#rrggbb"), non-decreasing in I; a repeated I is a hard edge."""
     top = max(top_m, release_m * 1.5)
-    return [
+    return [  # red and amber differ in hue and lightness at the stop edge (was salmon against orange)
         (0.0, "#67000d"),
-        (stop_m, "#fb6a4a"),
-        (stop_m, "#fd8d3c"),
-        (release_m, "#fdae6b"),
+        (stop_m, "#e31a1c"),
+        (stop_m, "#fec44f"),
+        (release_m, "#fee391"),
         (release_m, "#c6dbef"),
         (top, "#08306b"),
     ]

@@ -59,7 +59,7 @@ def write_html_report(
     names = page_names(results)
     for n, (result, name) in enumerate(zip(results, names, strict=True)):
         page = rendered[n] if rendered is not None and n < len(rendered) else None
-        write_text_atomic(folder / name, page if page is not None else render_page(result))
+        write_text_atomic(folder / name, page if page is not None else render_page(result, folder))
         if progress is not None:
             progress(n + 1, len(results), name)
     return write_text_atomic(folder / INDEX_NAME, render_index(results, names))

@@ -172,11 +172,34 @@
       c.strokeStyle = "#e6e6e6";
       c.lineWidth = 1;
       niceTicks(yr[0], yr[1], 6).forEach(function (y) { c.beginPath(); c.moveTo(pad.l, py(y)); c.lineTo(s.w - pad.r, py(y)); c.stroke(); });
+      var labels = [];  // boxes of the labels drawn so far: a later label moves to where it overlaps none
+      function box(text, x, y, align) {
+        var w = c.measureText(text).width, x0 = align === "right" ? x - w : x;
+        return { x0: x0 - 2, x1: x0 + w + 2, y0: y - 11, y1: y + 3 };
+      }
+      function free(b) {
+        return labels.every(function (o) { return b.x1 < o.x0 || b.x0 > o.x1 || b.y1 < o.y0 || b.y0 > o.y1; });
+      }
       (spec.hlines || []).forEach(function (line) {
         c.strokeStyle = line.color; c.setLineDash(line.dash || [6, 4]); c.lineWidth = 1.2;
         c.beginPath(); c.moveTo(pad.l, py(line.y)); c.lineTo(s.w - pad.r, py(line.y)); c.stroke();
         c.setLineDash([]);
-        if (line.label) { c.fillStyle = line.color; c.textAlign = "right"; c.fillText(line.label, s.w - pad.r - 4, py(line.y) + (line.below ? 13 : -4)); }
+        if (line.label) {
+          var ly = py(line.y) + (line.below ? 13 : -4);
+          c.fillStyle = line.color; c.textAlign = "right"; c.fillText(line.label, s.w - pad.r - 4, ly);
+          labels.push(box(line.label, s.w - pad.r - 4, ly, "right"));
+        }
+      });
+      (spec.markers || []).forEach(function (marker) {  // [t, label]: e.g. the latest safe trip of a braking finding
+        var x = px(marker[0]);
+        if (x < pad.l || x > s.w - pad.r) { return; }
+        c.strokeStyle = "#222"; c.setLineDash([2, 3]); c.lineWidth = 1.2;
+        c.beginPath(); c.moveTo(x, pad.t); c.lineTo(x, s.h - pad.b); c.stroke();
+        c.setLineDash([]);
+        var align = x > s.w - 170 ? "right" : "left", tx = x + (align === "left" ? 4 : -4), ty = pad.t + 12;
+        while (!free(box(marker[1], tx, ty, align)) && ty < s.h - pad.b - 14) { ty += 14; }
+        c.fillStyle = "#222"; c.textAlign = align; c.fillText(marker[1], tx, ty);
+        labels.push(box(marker[1], tx, ty, align));
       });
       spec.series.forEach(function (series) {
         c.strokeStyle = series.color; c.lineWidth = series.width || 1.2; c.setLineDash(series.dash || []);
@@ -194,10 +217,24 @@
       if (spec.minimum) {
         c.strokeStyle = "#000"; c.lineWidth = 1.5;
         c.beginPath(); c.arc(px(spec.minimum[0]), py(spec.minimum[1]), 5, 0, 2 * Math.PI); c.stroke();
-        c.fillStyle = "#000"; c.textAlign = "left";
-        var below = py(spec.minimum[1]) < s.h - pad.b - 20;
-        c.textAlign = px(spec.minimum[0]) > s.w - 140 ? "right" : "left";
-        c.fillText("lowest I " + fmt(spec.minimum[1], 2), px(spec.minimum[0]) + (c.textAlign === "left" ? 8 : -8), py(spec.minimum[1]) + (below ? 16 : -8));
+        c.fillStyle = "#000";
+        var text = "lowest I " + fmt(spec.minimum[1], 2), mx = px(spec.minimum[0]), my = py(spec.minimum[1]);
+        var right = mx > s.w - 140, room = my < s.h - pad.b - 20;
+        var offsets = room ? [16, -8, 30, -22, 44, -36] : [-8, -22, -36, 16];
+        var tries = [];
+        [right, !right].forEach(function (r) { offsets.forEach(function (dy) { tries.push([r, dy]); }); });
+        var pick = null, inside = null;
+        for (var k = 0; k < tries.length && pick === null; k++) {  // the first place clear of the other labels
+          var al = tries[k][0] ? "right" : "left", b = box(text, mx + (tries[k][0] ? -8 : 8), my + tries[k][1], al);
+          if (b.x0 >= pad.l && b.x1 <= s.w - pad.r && b.y0 >= pad.t && b.y1 <= s.h - pad.b) {
+            if (inside === null) { inside = tries[k]; }
+            if (free(b)) { pick = tries[k]; }
+          }
+        }
+        pick = pick || inside || [right, room ? 16 : -8];
+        c.textAlign = pick[0] ? "right" : "left";
+        c.fillText(text, mx + (pick[0] ? -8 : 8), my + pick[1]);
+        labels.push(box(text, mx + (pick[0] ? -8 : 8), my + pick[1], c.textAlign));
       }
       c.restore();
       c.strokeStyle = "#999"; c.lineWidth = 1;
@@ -523,7 +560,7 @@
     var style = data.map_style;
     if (kind === "index") {
       return TimeChart(element, { kind: "index", t: data.index.t, series: data.index.series, hlines: thresholdLines(data), spans: data.spans,
-        minimum: data.index.minimum, ylabel: "I [mm]", unit: "mm", digits: 3 });
+        markers: data.index.trips || [], minimum: data.index.minimum, ylabel: "I [mm]", unit: "mm", digits: 3 });
     }
     if (kind === "joints") {
       var seen = {}, lines = [];

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from html import escape
 
 from hexa_check.report.core import summary_line
-from hexa_check.report.html.markup import badge, mm, shell
+from hexa_check.report.html.markup import badge, display_path, mm, shell
 from hexa_check.validation import TrajectoryResult
 
 COLUMNS = (
@@ -21,21 +21,25 @@ COLUMNS = (
 )
 
 
+NONE = "–"  #: a figure a file in error does not have
+
+
 def _row(result: TrajectoryResult, page: str) -> str:
-    worst = "-" if result.index_min is None else mm(result.index_min, 2)
+    worst = NONE if result.index_min is None else mm(result.index_min, 2)
     if result.index_min_s is not None:
         worst += f" <small>at {result.index_min_s:.3f} s</small>"
     below = result.index_min is not None and result.index_min < result.stop_threshold_m
     link = f'<a href="{escape(page)}">{escape(result.name or result.file)}</a>'
-    name = f"{link}<br><small><code>{escape(result.file)}</code></small>"
+    name = f"{link}<br><small><code>{escape(display_path(result.file))}</code></small>"
+    checked = result.status != "error"
     cells = [
         badge(result.status),
         name,
-        f"{result.duration_s:.2f}",
-        str(result.samples),
+        f"{result.duration_s:.2f}" if checked else NONE,
+        str(result.samples) if checked else NONE,
         f'<span class="bad">{worst}</span>' if below else worst,
-        str(len(result.findings)),
-        badge(result.proposal_status or "error") if result.proposal_file else "-",
+        str(len(result.findings)) if checked else NONE,
+        badge(result.proposal_status or "error") if result.proposal_file else NONE,
         escape(result.error or ""),
     ]
     return f'<tr class="{escape(result.status)}">' + "".join(f"<td>{c}</td>" for c in cells) + "</tr>"

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import re
 from html import escape
+from pathlib import Path
 
 from hexa_check import __version__
 from hexa_check.report.html.assets import CSS_NAME, JS_NAME
@@ -40,6 +42,54 @@ def badge(status: str) -> str:
 def mm(value_m: float | None, digits: int = 1) -> str:
     """Metres as millimetres text, '-' for None."""
     return "-" if value_m is None else f"{value_m * 1e3:.{digits}f}"
+
+
+#: a length in metres inside a message: "0.0232 m" (not "mm", "m/s", "N m" or "m^2")
+_METRES = re.compile(r"(?<![\w.])(-?\d+(?:\.(\d+))?) m(?![\w/^²³])")
+
+
+def lengths_in_mm(text: str) -> str:
+    """Every length a message gives in metres, in millimetres (one unit per page): "I = 0.0232 m" ->
+    "I = 23.2 mm", with the digits that keep the same resolution."""
+
+    def convert(match: re.Match[str]) -> str:
+        decimals = max(0, len(match.group(2) or "") - 3)
+        return f"{float(match.group(1)) * 1e3:.{decimals}f} mm"
+
+    return _METRES.sub(convert, text)
+
+
+def display_path(path: str, page_dir: str | Path | None = None) -> str:
+    """``path`` as a page shows it, never a machine's absolute path: relative to the current folder
+    when inside it, else relative to the page's folder ``page_dir`` (else the file's name)."""
+    import os
+
+    from hexa_check.report.issues import relative_path
+
+    shown = relative_path(path)
+    if not os.path.isabs(shown):
+        return shown
+    if page_dir is not None:
+        try:
+            return os.path.relpath(os.path.abspath(path), os.path.abspath(page_dir)).replace(os.sep, "/")
+        except ValueError:
+            pass
+    return os.path.basename(path)
+
+
+def relative_href(path: str, page_dir: str | Path | None) -> str | None:
+    """A link from a page in ``page_dir`` to ``path``: relative, "/" separated, URL-quoted (None
+    without ``page_dir``, or across drives). Never ``file://``: the folder may be moved (a CI artefact)."""
+    import os
+    from urllib.parse import quote
+
+    if page_dir is None:
+        return None
+    try:
+        rel = os.path.relpath(os.path.abspath(path), os.path.abspath(page_dir))
+    except ValueError:
+        return None
+    return quote(rel.replace(os.sep, "/"))
 
 
 def seconds(value_s: float | None, digits: int = 3) -> str:

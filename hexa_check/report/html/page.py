@@ -9,7 +9,7 @@ from typing import Any
 
 from hexa_check.findings import CAUSE_TEXT
 from hexa_check.report.html.jsonable import script_json
-from hexa_check.report.html.markup import badge, mm, seconds, shell
+from hexa_check.report.html.markup import badge, display_path, lengths_in_mm, mm, relative_href, seconds, shell
 from hexa_check.report.html.page_data import MAX_ESCAPE_PLOTS, page_data
 from hexa_check.report.terminal import certified_text
 from hexa_check.robot.model import POSE_AXES
@@ -20,29 +20,32 @@ FINDING_COLUMNS = (
     "latest safe<br>trip [s]", "stop<br>[ms / mm]", "what",
 )  # fmt: skip
 MAP_CAPTION = (
-    "I over two pose axes, the other four fixed at the pose of the lowest I (+); the path is projected on the "
+    "I over two pose axes, the other four fixed at the pose the title names (+): the lowest I on the path, or for "
+    "braking findings the worst pose of the most critical stop; the path is projected on the "
     "slice (its other axes vary). Red: below the stop threshold; amber: below release; light grey: outside the "
     "joint limits; dark grey: unreachable."
 )
 INDEX_CAPTION = (
     "I(t) on the programmed path, and from each sample the lowest I a stop started there reaches (solid: followed "
-    "cycle by cycle; dashed: the screen's estimate). Lines: stop and release thresholds; shaded: the findings. "
+    "cycle by cycle; dashed: the screen's estimate). Lines: stop and release thresholds; shaded: the findings; "
+    "dotted vertical: the latest safe trip of each braking finding. "
     "Drag to zoom, double-click to reset."
 )
 
 
-def file_link(path: str, line: int | None = None) -> str:
-    """``path:line`` as a link to the file (file:// URI; the line is shown, not linked)."""
-    text = escape(path + (f":{line}" if line is not None else ""))
-    try:
-        uri = Path(path).resolve().as_uri()
-    except ValueError:
+def file_link(path: str, line: int | None = None, page_dir: str | Path | None = None) -> str:
+    """``path:line`` as a link relative to the page's folder ``page_dir`` (the line is shown, not
+    linked); plain text without ``page_dir``. The text is the path relative to the current folder."""
+    text = escape(display_path(path, page_dir) + (f":{line}" if line is not None else ""))
+    href = relative_href(path, page_dir)
+    if href is None:
         return f"<code>{text}</code>"
-    return f'<a class="file" href="{escape(uri)}"><code>{text}</code></a>'
+    return f'<a class="file" href="{escape(href)}"><code>{text}</code></a>'
 
 
-def render_page(result: TrajectoryResult) -> str:
-    """The HTML of ``result``'s page (assets and data as the shell embeds them)."""
+def render_page(result: TrajectoryResult, page_dir: str | Path | None = None) -> str:
+    """The HTML of ``result``'s page (assets and data as the shell embeds them); links to the
+    trajectory and proposal files are relative to ``page_dir``, the folder the page is written to."""
     from hexa_check.safe_text import clean_texts
 
     result = clean_texts(result)  # printable names and messages (a worker renders pages too)
@@ -51,20 +54,21 @@ def render_page(result: TrajectoryResult) -> str:
         f'<nav><a href="index.html">&larr; all trajectories</a></nav>\n<h1>{badge(result.status)} {escape(title)}</h1>'
     )
     if result.status == "error":
-        where = f'<p class="file">{file_link(result.file, result.error_line)}</p>'
+        where = f'<p class="file">{file_link(result.file, result.error_line, page_dir)}</p>'
         return shell(f"hexa-check: {title}", f'{head}\n{where}\n<p class="error">{escape(result.error or "")}</p>')
     data = page_data(result)
-    parts = [head, _summary(result), _findings(result), _escapes(result), _plots(result, data)]
+    parts = [head, _summary(result, page_dir), _findings(result, page_dir), _escapes(result, page_dir)]
+    parts.append(_plots(result, data))
     return shell(f"hexa-check: {title}", "\n".join(parts), script_json(data))
 
 
-def _summary(result: TrajectoryResult) -> str:
+def _summary(result: TrajectoryResult, page_dir: str | Path | None) -> str:
     lowest = f"{mm(result.index_min, 2)} mm"
     if result.index_min_s is not None:
         lowest += f" at t = {result.index_min_s:.3f} s"
     rows = [
-        ("file", file_link(result.file)),
-        ("robot", escape(result.robot)),
+        ("file", file_link(result.file, None, page_dir)),
+        ("robot", escape(display_path(result.robot, page_dir))),
         ("duration", f"{result.duration_s:.3f} s, {result.samples} samples at {result.rate_hz:g} Hz"),
         ("lowest I", lowest),
         ("thresholds", f"stop {mm(result.stop_threshold_m, 1)} mm, release {mm(result.release_threshold_m, 1)} mm"),
@@ -79,17 +83,15 @@ def _summary(result: TrajectoryResult) -> str:
     if kind != "validate" and result.backend != "kinematic" and result.physics:
         from hexa_check.report.terminal import physics_lines
 
-        rows.append(("physics", "<br>".join(escape(text) for text in physics_lines(result))))
+        rows.append(("physics", "<br>".join(escape(lengths_in_mm(text)) for text in physics_lines(result))))
     if result.proposal_file:
         status = badge(result.proposal_status or "error")
-        rows.append(("proposal", f"{file_link(result.proposal_file)} (re-validated: {status})"))
-    if result.seconds:
-        rows.append(("wall time", ", ".join(f"{escape(k)} {v:.2f} s" for k, v in result.seconds.items())))
+        rows.append(("proposal", f"{file_link(result.proposal_file, None, page_dir)} (re-validated: {status})"))
     items = "".join(f"<dt>{k}</dt><dd>{v}</dd>" for k, v in rows)
     return f'<section class="summary"><dl>{items}</dl></section>'
 
 
-def _findings(result: TrajectoryResult) -> str:
+def _findings(result: TrajectoryResult, page_dir: str | Path | None) -> str:
     if not result.findings:
         clear = "None: every sample is clear, and so is a stop started from it."
         return f'<section><h2>Findings</h2><p class="ok">{clear}</p></section>'
@@ -102,7 +104,7 @@ def _findings(result: TrajectoryResult) -> str:
         cause = f'<span class="cause" title="{escape(CAUSE_TEXT.get(f.cause, ""))}">{escape(f.cause)}</span>'
         cells = [
             str(n + 1),
-            file_link(f.file or result.file, f.line),
+            file_link(f.file or result.file, f.line, page_dir),
             cause,
             seconds(f.start_s),
             seconds(f.end_s),
@@ -110,7 +112,7 @@ def _findings(result: TrajectoryResult) -> str:
             mm(f.stop_index_min, 2),
             seconds(f.latest_safe_trip_s),
             stop,
-            escape(f.message + (f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else "")),
+            escape(lengths_in_mm(f.message) + (f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else "")),
         ]
         row = "".join(f"<td>{c}</td>" for c in cells)
         rows.append(f'<tr data-t0="{f.start_s}" data-t1="{f.end_s}" id="finding-{n + 1}">{row}</tr>')
@@ -133,23 +135,23 @@ def _escape_text(way_out: Any) -> str:
     verdict = "escape" if way_out.ok else '<span class="bad">no escape</span>'
     return (
         f"{verdict} in {way_out.duration_s:.2f} s to I = {mm(way_out.final_index, 2)} mm: {moved}"
-        f"<br><small>{escape(way_out.message)}</small>"
+        f"<br><small>{escape(lengths_in_mm(way_out.message))}</small>"
     )
 
 
-def _proposal_text(proposal: Any) -> str:
+def _proposal_text(proposal: Any, page_dir: str | Path | None) -> str:
     """One proposal (a Proposal): kind, the adjusted file, what changed."""
-    where = f" in {file_link(proposal.file)}" if proposal.file else ""
-    return f"proposal ({escape(proposal.kind)}){where}: {escape(proposal.summary)}"
+    where = f" in {file_link(proposal.file, None, page_dir)}" if proposal.file else ""
+    return f"proposal ({escape(proposal.kind)}){where}: {escape(lengths_in_mm(proposal.summary))}"
 
 
-def _escapes(result: TrajectoryResult) -> str:
+def _escapes(result: TrajectoryResult, page_dir: str | Path | None) -> str:
     items = []
     for n, f in enumerate(result.findings):
         way_out = result.escapes[n] if n < len(result.escapes) else None
         proposal = result.proposals[n] if n < len(result.proposals) else None
         lines = [_escape_text(way_out)] if way_out is not None else []
-        lines += [_proposal_text(proposal)] if proposal is not None else []
+        lines += [_proposal_text(proposal, page_dir)] if proposal is not None else []
         if lines:
             what = f'<a href="#finding-{n + 1}">finding {n + 1}</a> ({escape(f.cause)}, line {f.line})'
             items.append(f"<li>{what}: " + "<br>".join(lines) + "</li>")

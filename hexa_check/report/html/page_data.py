@@ -58,9 +58,14 @@ def page_data(result: TrajectoryResult) -> dict[str, Any]:
         windows = [(f.start_sample, f.end_sample) for f in result.findings]
         digits = time_digits(result.rate_hz or 1000.0)
         data["index"] = _index_plot(samples, braking, windows, digits)
+        data["index"]["trips"] = [  # where an online supervisor must trip by, for each braking finding
+            [f.latest_safe_trip_s, f"latest safe trip {f.latest_safe_trip_s:.3f} s (line {f.line})"]
+            for f in result.findings
+            if f.cause == "braking" and f.latest_safe_trip_s is not None
+        ]
         data["joints"] = _joint_plot(samples, windows, digits)
         data["path3d"] = _path_plot(samples, _path_rows(samples, windows, samples.poses[:, :3]), digits)
-        data["maps"] = _maps(samples, windows)
+        data["maps"] = _maps(samples, windows, _slice_pose(result))
     data["escapes"] = _escapes(result)
     return data
 
@@ -128,22 +133,47 @@ def _path_plot(samples: Any, rows: NDArray[np.intp], digits: int) -> dict[str, A
     }
 
 
-def _maps(samples: Any, windows: list[tuple[int, int]]) -> list[dict[str, Any]]:
+def _slice_pose(result: TrajectoryResult) -> tuple[FloatArray, str] | None:
+    """For a page whose path never dips (braking findings only): the worst pose of its most critical
+    stop, and the slice title's words for it; None: slice through the lowest I on the path."""
+    from hexa_check.braking.worst_pose import stop_worst_pose
+
+    samples, braking = result.sampled, result.braking
+    braking_findings = [f for f in result.findings if f.cause == "braking" and f.stop_index_min_from_s is not None]
+    if samples is None or braking is None or not braking_findings or any(f.cause == "index" for f in result.findings):
+        return None
+    critical = min(braking_findings, key=lambda f: math.inf if f.stop_index_min is None else f.stop_index_min)
+    trip_s = float(critical.stop_index_min_from_s or 0.0)  # (braking findings above all have it)
+    trip = int(np.clip(np.searchsorted(samples.times, trip_s), 0, samples.times.size - 1))
+    begin = trip if braking.stop_start is None else int(braking.stop_start[trip])
+    worst = stop_worst_pose(samples, tuple(braking.model.split("+")), begin)
+    if worst is None:
+        return None
+    words = (
+        f"the worst pose of the stop from t = {samples.times[trip]:.3f} s ({worst.model}, "
+        f"{worst.into_s * 1e3:.0f} ms into it, I = {worst.index * MM:.2f} mm)"
+    )
+    return worst.pose, words
+
+
+def _maps(
+    samples: Any, windows: list[tuple[int, int]], through: tuple[FloatArray, str] | None = None
+) -> list[dict[str, Any]]:
+    """The two slices, through the lowest I on the path, or through ``through`` (pose, words)."""
     from hexa_check.report.html.map_data import map_json
     from hexa_check.report.map import slice_around
 
     index = samples.index
     worst = int(np.nanargmin(index)) if np.isfinite(index).any() else index.size // 2
-    pose = samples.poses[worst]
+    pose = samples.poses[worst] if through is None else through[0]
+    where = f"the lowest I (t = {samples.times[worst]:.3f} s)" if through is None else through[1]
     maps = []
     for axes in MAP_AXES:
         path = samples.poses[_path_rows(samples, windows, samples.poses[:, list(axes)])]
         smap = slice_around(samples.robot, pose, path, axes, MAP_RESOLUTION)
         entry = map_json(smap, path)
         entry["path_mode"] = "line" if samples.times.size <= LINE_SAMPLES else "dots"
-        entry["title"] = (
-            f"{POSE_AXES[axes[0]]}-{POSE_AXES[axes[1]]} slice through the lowest I (t = {samples.times[worst]:.3f} s)"
-        )
+        entry["title"] = f"{POSE_AXES[axes[0]]}-{POSE_AXES[axes[1]]} slice through {where}"
         maps.append(entry)
     return maps
 
