@@ -155,6 +155,9 @@ def test_slowdown_is_the_smallest_that_works(proposals) -> None:  # type: ignore
 
 
 def test_reshape_changes_only_free_axes_within_tolerance(proposals) -> None:  # type: ignore[no-untyped-def]
+    """The reshape is written as blended linear moves whose via points lie on the reshaped path:
+    each via differs from the programmed path (at its path parameter) only in the free axes, within
+    their tolerances."""
     folder, *_ = proposals
     from hexa_check.sampling import sample_trajectory
     from hexa_check.trajectory import load_trajectory
@@ -162,25 +165,21 @@ def test_reshape_changes_only_free_axes_within_tolerance(proposals) -> None:  # 
     robot = load_robot("hexa")
     original = sample_trajectory(robot, load_trajectory(ROOT / "trajectories" / "singular_crossing.yaml"))
     proposed = load_trajectory(folder / "out" / "singular_crossing.proposed.yaml")
-    step = proposed.steps[1]
-    assert step.kind == "samples"
+    moves = [s for s in proposed.steps if (s.name or "").startswith("deburr pass (")]
+    assert 2 <= len(moves) <= 4 and all(m.kind == "linear" for m in moves)
+    assert moves[0].blend_m is not None and moves[0].blend_m > 0 and moves[-1].blend_m is None
     piece = original.pieces[1]
-    # on the original move's timing, stretched by the slowdown the re-check may add (the spline's
-    # jerk through a jerk-limited profile can exceed the limit by a few %: a `limits` finding)
-    stretch = piece.duration_s / step.times_s[-1]
-    assert 0.9 < stretch <= 1.0
-    base = piece.path.poses(piece.profile.evaluate(step.times_s * stretch)[0])
-    offset = step.poses - base
     free = original.trajectory.steps[1].free
+    vias = np.array([m.target for m in moves])
+    base = piece.path.poses(np.arange(1, len(moves) + 1) / len(moves))
+    offset = vias - base
     for i, axis in enumerate(POSE_AXES):
         bound = free.get(axis, 0.0)
-        assert np.abs(offset[:, i]).max() <= bound + 1e-9, axis
-    assert np.abs(offset[0]).max() < 1e-9  # blends in from the programmed start
+        # written to 6 significant digits: 1e-6 m, 2e-6 rad
+        assert np.abs(offset[:, i]).max() <= bound + 2e-6, axis
     # the pass dips at its very end (its target is below the threshold): the end pose moves too,
-    # and the next step starts from there; velocity stays continuous (rest at both ends)
+    # and the next step starts from there
     assert np.abs(offset[-1]).max() > 1e-3
-    steps = np.abs(np.diff(step.poses, axis=0)).max(axis=1)
-    assert steps[0] < 0.05 * steps.max() and steps[-1] < 0.05 * steps.max()  # starts and ends at rest
 
 
 def test_an_escape_from_a_pose_above_release_is_not_needed() -> None:

@@ -71,6 +71,13 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
     help="Write an adjusted, re-validated trajectory per unsafe input into DIR.",
 )
 @click.option(
+    "--diff",
+    "show_diff",
+    is_flag=True,
+    help="With --propose: print each proposal as a unified diff against its input (after a terminal report; "
+    "on stderr with a machine format or -o).",
+)
+@click.option(
     "--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw), overriding the files'."
 )
 @click.option("--no-escape", is_flag=True, help="Skip the escape computed for each finding.")
@@ -94,6 +101,7 @@ def validate(
     release_threshold_m: float | None,
     exhaustive: bool,
     propose_dir: str | None,
+    show_diff: bool,
     locks: tuple[str, ...],
     no_escape: bool,
     jobs: int,
@@ -139,7 +147,30 @@ def validate(
             paths, options, jobs, on_done=lambda path: step(following[path]), pages=pages, page_dir=html_dir
         )
     write_html(results, html_dir, pages)
-    return finish_report(results, fmt, output)
+    code = finish_report(results, fmt, output)
+    if show_diff:
+        print_diffs(results, to_stderr=fmt != "terminal" or bool(output))
+    return code
+
+
+def print_diffs(results: list, to_stderr: bool) -> None:  # type: ignore[type-arg]
+    """Each written proposal as ``diff -u`` against its input."""
+    from pathlib import Path
+
+    from hexa_check.proposals.text_edit import unified_diff
+    from hexa_check.safe_text import printable
+
+    for result in results:
+        if not result.proposal_file:
+            continue
+        try:
+            before = Path(result.file).read_text(encoding="utf-8")
+            after = Path(result.proposal_file).read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            click.echo(f"{printable(result.file)}: cannot diff the proposal: {exc}", err=True)
+            continue
+        diff = unified_diff(before, after, printable(result.file), printable(result.proposal_file))
+        click.echo("".join(printable(line.rstrip("\n")) + "\n" for line in diff.splitlines()), nl=False, err=to_stderr)
 
 
 def expand_paths(patterns: tuple[str, ...]) -> list[str]:

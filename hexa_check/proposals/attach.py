@@ -46,21 +46,51 @@ def _propose(
     assert options.propose_dir is not None
     out_dir = Path(options.propose_dir)
     run_options = proposal_options(result, options)
-    proposals, adjusted, notes = propose_for(robot, trajectory, result.sampled, result.findings, run_options)
+    proposals, adjusted, notes, changes = propose_for(robot, trajectory, result.sampled, result.findings, run_options)
     if adjusted is None:
         return replace(result, proposals=tuple(proposals))
     inputs = {Path(p).resolve() for p in (*options.inputs, result.file)}
     target = proposal_path(out_dir, Path(result.file), inputs, tuple(options.inputs))
-    check = validate_trajectory(robot, adjusted, run_options)
-    status = check.status
-    text = dump_trajectory_yaml(
-        replace(adjusted, name=f"{trajectory.name} (proposed)"),
-        header(result.file, notes, status, result.findings),
-        robot=robot_reference(trajectory, out_dir),
-    )
+    edited = _edited(trajectory, changes, str(target))  # the input's text, changed lines only
+    if edited is not None:
+        body, adjusted = edited
+        status = validate_trajectory(robot, adjusted, run_options).status  # of the text as written
+        comment = header(result.file, notes, status, result.findings)
+        text = "".join(f"# {line}".rstrip() + "\n" for line in comment.splitlines()) + body
+    else:
+        status = validate_trajectory(robot, adjusted, run_options).status
+        text = dump_trajectory_yaml(
+            replace(adjusted, name=f"{trajectory.name} (proposed)"),
+            header(result.file, notes, status, result.findings),
+            robot=robot_reference(trajectory, out_dir),
+        )
     write_text_atomic(target, text)
     proposals = [replace(p, file=str(target)) if p.kind != "none" else p for p in proposals]
     return replace(result, proposals=tuple(proposals), proposal_file=str(target), proposal_status=status)
+
+
+def _edited(trajectory: Trajectory, changes: dict, target: str) -> tuple[str, Trajectory] | None:  # type: ignore[type-arg]
+    """The input's own text with only the changed segments' lines rewritten, and that text loaded
+    again (what is validated is what is written); None when an in-place edit is not possible."""
+    from hexa_check.errors import HexaCheckError
+    from hexa_check.proposals.text_edit import edited_text
+    from hexa_check.trajectory.loader import parse_trajectory
+    from hexa_check.yaml_source import load_yaml_text
+
+    try:
+        source = Path(trajectory.file).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+    body = edited_text(source, trajectory, changes, "")
+    if body is None:
+        return None
+    try:
+        reloaded = parse_trajectory(load_yaml_text(body, target, "trajectory file"), target)
+    except HexaCheckError:
+        return None
+    if len(reloaded.steps) != len(trajectory.steps) + sum(len(c) - 1 for c in changes.values() if isinstance(c, tuple)):
+        return None
+    return body, reloaded
 
 
 def proposal_options(result: TrajectoryResult, options: ValidationOptions) -> ValidationOptions:

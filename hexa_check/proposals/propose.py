@@ -34,15 +34,16 @@ class Proposal:
 
 def propose_for(
     robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], options: ValidationOptions
-) -> tuple[list[Proposal], Trajectory | None, list[str]]:
-    """Per-finding proposals and the adjusted trajectory (None when nothing could be changed).
+) -> tuple[list[Proposal], Trajectory | None, list[str], dict[int, Step | tuple[Step, ...]]]:
+    """Per-finding proposals, the adjusted trajectory (None when nothing could be changed), the notes
+    on what changed, and the changes: the input's step index -> its new step (or moves).
 
     ``options`` are the run's (rate, stop model, ``--exhaustive``); every validation a
     proposal makes uses them, with the trajectory's own margin.
     """
     from hexa_check.validation import validate_trajectory
 
-    changes: dict[int, Step] = {}
+    changes: dict[int, Step | tuple[Step, ...]] = {}
     notes: list[str] = []
     proposals: list[Proposal] = []
     for finding in findings:
@@ -67,9 +68,18 @@ def propose_for(
             if reshape.step is None:
                 proposals.append(Proposal("none", reshape.summary))
                 continue
-            changes[index] = reshape.step
-            proposals.append(Proposal("reshape", reshape.summary))
-            notes.append(reshape.summary)
+            from hexa_check.proposals.via_points import find_via_moves
+
+            piece = samples.pieces[index]  # type: ignore[attr-defined]
+            moves = find_via_moves(robot, trajectory, index, piece.path, reshape.offset, reshape.peak, options)
+            summary = reshape.summary
+            if moves is not None:  # a few blended linear moves instead of hundreds of samples
+                blends = [m.blend_m / trajectory.units.length_to_m for m in moves if m.blend_m]
+                corner = f", corners blended {min(blends):.3g} {trajectory.units.length} or more" if blends else ""
+                summary += f"; written as {len(moves)} linear moves through via points on the reshaped path{corner}"
+            changes[index] = moves if moves is not None else reshape.step
+            proposals.append(Proposal("reshape", summary))
+            notes.append(summary)
         else:
             slowdown = find_slowdown(robot, trajectory, index, options)
             if slowdown is None:
@@ -81,31 +91,47 @@ def propose_for(
             proposals.append(Proposal("slowdown", slowdown.summary))
             notes.append(slowdown.summary)
     if not changes:
-        return proposals, None, notes
+        return proposals, None, notes, changes
     adjusted = _with(trajectory, changes)
     for _ in range(MAX_ROUNDS):  # a reshaped step may still brake badly: slow it down too
         check = validate_trajectory(robot, adjusted, options)
         if check.status == "safe":
             break
         slower = ("braking", "limits", "uncertified")  # what a slower step can fix
-        fixable = [f for f in check.findings if f.cause in slower and f.step_index in changes]
+        origin = _origins(trajectory, changes)  # adjusted step -> the input's step it replaces
+        fixable = [
+            f for f in check.findings if f.cause in slower and isinstance(changes.get(origin[f.step_index]), Step)
+        ]
         if not fixable:
             break
         for finding in fixable:
             slowdown = find_slowdown(robot, adjusted, finding.step_index, options)
             if slowdown is not None:
-                changes[finding.step_index] = slowdown.step
+                changes[origin[finding.step_index]] = slowdown.step
                 notes.append(slowdown.summary)
         adjusted = _with(trajectory, changes)
-    return proposals, adjusted, notes
+    return proposals, adjusted, notes, changes
 
 
-def _kind(new: Step, old: Step) -> str:
-    return "reshape" if new.kind != old.kind else "slowdown"
+def _kind(new: Step | tuple[Step, ...], old: Step) -> str:
+    return "reshape" if not isinstance(new, Step) or new.kind != old.kind else "slowdown"
 
 
-def _with(trajectory: Trajectory, changes: dict[int, Step]) -> Trajectory:
-    steps = tuple(changes.get(i, step) for i, step in enumerate(trajectory.steps))
+def _replacements(trajectory: Trajectory, changes: dict[int, Step | tuple[Step, ...]]) -> list[tuple[int, Step]]:
+    """(the input's step index, step) per step of the adjusted trajectory: a change may be several moves."""
+    out: list[tuple[int, Step]] = []
+    for i, step in enumerate(trajectory.steps):
+        new = changes.get(i, step)
+        out += [(i, s) for s in ((new,) if isinstance(new, Step) else new)]
+    return out
+
+
+def _origins(trajectory: Trajectory, changes: dict[int, Step | tuple[Step, ...]]) -> list[int]:
+    return [i for i, _ in _replacements(trajectory, changes)]
+
+
+def _with(trajectory: Trajectory, changes: dict[int, Step | tuple[Step, ...]]) -> Trajectory:
+    steps = tuple(replace(step, index=k) for k, (_, step) in enumerate(_replacements(trajectory, changes)))
     return replace(trajectory, steps=steps)
 
 

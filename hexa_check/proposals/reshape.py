@@ -6,7 +6,9 @@ curvature at both ends, so the reshaped step blends in and out with continuous v
 acceleration) peaking where the path dips, or a smoothstep when the dip is at the step's end.
 delta grows along the tolerance-scaled gradient of I at the worst pose, each time by the least
 amount that lifts the minimum of I to the target (bisection): the least deviation in that
-direction. The result is written as a ``samples`` step on the original timing.
+direction. The proposal writes it as a few blended ``linear`` moves through via points on
+the offset path (:mod:`hexa_check.proposals.via_points`), or, when none of those validates,
+as the ``samples`` step built here on the original timing.
 """
 
 from __future__ import annotations
@@ -40,6 +42,7 @@ class Reshape:
     offset: FloatArray  #: delta per axis [m, rad]
     index_min: float  #: lowest I on the reshaped step [m]
     summary: str
+    peak: float = 1.0  #: path parameter s of the bump's peak (1: the end pose moves too)
 
 
 def bump(s: FloatArray, peak: float) -> FloatArray:
@@ -94,7 +97,7 @@ def find_reshape(robot: Robot, samples: SampledTrajectory, index: int, margin_m:
         f"line {step.line}: reshaped within free tolerances (peak offset {', '.join(parts)}); "
         f"lowest I on the step {low:.4f} m >= {target:.3f} m"
     )
-    return Reshape(new_step, delta, low, summary)
+    return Reshape(new_step, delta, low, summary, float(s[worst]))
 
 
 def _lowest(robot: Robot, poses: FloatArray) -> float:

@@ -1,0 +1,95 @@
+"""A reshape written as a few ``linear`` moves through via points, with ``blend``: reviewable in a diff.
+
+The reshaped path of :mod:`hexa_check.proposals.reshape` is p(s) = path(s) + w(s) delta. Via
+points are taken on it at s = k / (K + 1), k = 1..K; the moves between them keep the programmed
+move's speeds (or share its duration by path parameter), and each corner is blended with the
+largest radius allowed (half the shorter neighbouring move) or a fraction of it. Candidates go
+from the fewest moves and the roundest corners up; the first whose moves validate safe on their
+own (from the step's start pose, at the run's options) is taken. None: no candidate does, and the
+reshape stays a ``samples`` step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hexa_check.errors import HexaCheckError
+from hexa_check.proposals.reshape import bump
+from hexa_check.trajectory.model import Step, Trajectory, frozen_array, frozen_mapping
+
+if TYPE_CHECKING:
+    from hexa_check.robot.model import Robot
+    from hexa_check.validation import ValidationOptions
+
+FloatArray = NDArray[np.float64]
+
+VIA_COUNTS = (1, 2, 3, 4)  #: via points tried, fewest first
+BLEND_SHARES = (0.9, 0.5, 0.0)  #: share of the largest blend radius tried per count (0: stop at each via)
+
+
+def via_poses(path: object, delta: FloatArray, peak: float, count: int) -> FloatArray:
+    """``count`` poses on the reshaped path at s = k / (count + 1), then its end, shape (count + 1, 6) [m, rad]."""
+    s = np.append(np.arange(1, count + 1) / (count + 1), 1.0)
+    return np.asarray(path.poses(s), dtype=np.float64) + bump(s, peak)[:, None] * delta  # type: ignore[attr-defined]
+
+
+def via_moves(step: Step, start: FloatArray, poses: FloatArray, blend_share: float) -> tuple[Step, ...]:
+    """Linear moves from ``start`` through ``poses`` (the last is the end), timed as ``step``."""
+    points = np.vstack([start, poses])
+    lengths = np.linalg.norm(np.diff(points[:, :3], axis=0), axis=1)
+    moves = []
+    for k in range(poses.shape[0]):
+        blend = None
+        if k < poses.shape[0] - 1 and blend_share > 0:
+            radius = blend_share * 0.5 * min(lengths[k], lengths[k + 1])
+            blend = float(radius) if radius > 1e-6 else None
+        duration = None if step.duration_s is None else float(step.duration_s) / poses.shape[0]  # equal s shares
+        name = f"{step.name or 'reshaped'} ({k + 1}/{poses.shape[0]})"
+        moves.append(
+            replace(
+                step,
+                name=name,
+                target=frozen_array(poses[k]),
+                duration_s=duration,
+                free=frozen_mapping(),
+                blend_m=blend,
+            )
+        )
+    return tuple(moves)
+
+
+def find_via_moves(
+    robot: Robot,
+    trajectory: Trajectory,
+    index: int,
+    path: object,
+    delta: FloatArray,
+    peak: float,
+    options: ValidationOptions,
+) -> tuple[Step, ...] | None:
+    """The fewest blended linear moves along the reshape of step ``index`` that validate safe, or None."""
+    from hexa_check.proposals.slowdown import step_start_pose
+    from hexa_check.validation import validate_trajectory
+
+    step = trajectory.steps[index]
+    start = step_start_pose(trajectory, index)
+    for count in VIA_COUNTS:
+        poses = via_poses(path, delta, peak, count)
+        for share in BLEND_SHARES:
+            moves = via_moves(step, start, poses, share)
+            alone = replace(
+                trajectory,
+                start=start,
+                steps=tuple(replace(move, index=k) for k, move in enumerate(moves)),
+            )
+            try:
+                status = validate_trajectory(robot, alone, options).status
+            except HexaCheckError:  # a candidate the timing refuses (e.g. a blend too large): try the next
+                continue
+            if status == "safe":
+                return moves
+    return None

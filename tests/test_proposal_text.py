@@ -1,0 +1,113 @@
+"""Proposals people can review: the input's text with only the changed segments rewritten, reshapes
+as a few blended linear moves, a unified diff under 30 lines (``--diff``), and every proposal
+re-validates safe."""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+
+from hexa_check.cli.main import run
+from hexa_check.proposals.text_edit import edited_text, linear_item, unified_diff
+from hexa_check.trajectory import load_trajectory
+from hexa_check.validation import ValidationOptions, validate_file
+
+ROOT = Path(__file__).resolve().parents[1]
+UNSAFE_WITH_PROPOSALS = ("braking_fast_approach", "fig3_escape", "singular_crossing")
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, str]:
+    folder = tmp_path_factory.mktemp("text")
+    inputs = folder / "in"
+    shutil.copytree(ROOT / "trajectories", inputs)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(folder)
+        import io
+        from contextlib import redirect_stdout
+
+        out = io.StringIO()
+        with redirect_stdout(out):
+            code = run(["validate", "in/*.yaml", "--propose", "out", "--diff", "--no-escape", "-q"])
+    assert code == 1
+    return inputs, folder / "out", out.getvalue()
+
+
+@pytest.mark.parametrize("name", UNSAFE_WITH_PROPOSALS)
+def test_each_proposal_is_a_small_diff_that_revalidates_safe(written: tuple[Path, Path, str], name: str) -> None:
+    inputs, out, _ = written
+    before = (inputs / f"{name}.yaml").read_text("utf-8")
+    after = (out / f"{name}.proposed.yaml").read_text("utf-8")
+    diff = unified_diff(before, after, "a", "b")
+    assert 0 < len(diff.splitlines()) < 30, diff
+    assert validate_file(str(out / f"{name}.proposed.yaml"), ValidationOptions(escapes=False)).status == "safe"
+    # every comment and every unchanged line of the input is kept, in order
+    kept = [line for line in before.splitlines() if line not in {d[1:] for d in diff.splitlines() if d[:1] == "-"}]
+    assert [line for line in after.splitlines() if line in set(kept)][-len(kept) :] == kept
+    removed = [d for d in diff.splitlines() if d.startswith("-") and not d.startswith("---")]
+    assert len(removed) == 1 and removed[0].lstrip("- ").startswith("linear:")  # one segment line changed
+    assert all(not line.startswith("#") for line in before.splitlines() if f"-{line}" in removed)
+
+
+def test_reshapes_are_blended_linear_moves_not_samples(written: tuple[Path, Path, str]) -> None:
+    _, out, _ = written
+    for name in ("fig3_escape", "singular_crossing"):
+        steps = load_trajectory(out / f"{name}.proposed.yaml").steps
+        assert all(step.kind != "samples" for step in steps)
+        moves = [s for s in steps if s.name and re.search(r"\(\d/\d\)$", s.name)]
+        assert 2 <= len(moves) <= 4 and any(m.blend_m for m in moves)
+
+
+def test_diff_option_prints_each_diff(written: tuple[Path, Path, str]) -> None:
+    _, _, printed = written
+    for name in UNSAFE_WITH_PROPOSALS:
+        assert f"--- in/{name}.yaml\n+++ out/{name}.proposed.yaml\n" in printed
+    assert "+  - linear: {to: [-35.6, -43.6, 461.1, -23.1, -15.9, 15.2], speed: 84.816, name: fast approach}" in printed
+
+
+def test_a_segment_over_several_lines_is_not_edited_in_place(tmp_path: Path) -> None:
+    text = (
+        "version: 1\nrobot: hexa\nunits: {length: mm, angle: deg}\nstart: [0, 0, 450, 0, 0, 0]\nsegments:\n"
+        "  - linear:\n      to: [0, 0, 440, 0, 0, 0]\n      speed: 50\n"
+    )
+    path = tmp_path / "block.yaml"
+    path.write_text(text)
+    trajectory = load_trajectory(path)
+    from dataclasses import replace
+
+    slower = replace(trajectory.steps[0], speed_mps=0.025)
+    assert edited_text(text, trajectory, {0: slower}, "") is None  # the caller writes the whole programme
+    flow = text.replace(
+        "  - linear:\n      to: [0, 0, 440, 0, 0, 0]\n      speed: 50\n",
+        "  - linear: {to: [0, 0, 440, 0, 0, 0], speed: 50}  # keep\n",
+    )
+    path.write_text(flow)
+    trajectory = load_trajectory(path)
+    edited = edited_text(flow, trajectory, {0: replace(trajectory.steps[0], speed_mps=0.025)}, "note")
+    assert edited == "# note\n" + flow.replace("speed: 50}", "speed: 25}")
+
+
+def test_a_name_that_needs_quotes_round_trips(tmp_path: Path) -> None:
+    import numpy as np
+
+    trajectory = load_trajectory(ROOT / "trajectories" / "singular_crossing.yaml")
+    from dataclasses import replace
+
+    step = replace(
+        trajectory.steps[1],
+        name="pass: a, b {x} # y (1/2)",
+        blend_m=0.004,
+        target=np.array([0.01, 0, 0.437, 0.2, 0.2, 0]),
+    )
+    item = linear_item(step, trajectory.units)
+    path = tmp_path / "q.yaml"
+    path.write_text(
+        "version: 1\nrobot: hexa\nunits: {length: mm, angle: deg}\nstart: [0, 0, 450, 0, 0, 0]\nsegments:\n"
+        f"  - linear: {item}\n  - linear: {{to: [0, 0, 450, 0, 0, 0], speed: 50}}\n"
+    )
+    loaded = load_trajectory(path).steps[0]
+    assert loaded.name == step.name and loaded.blend_m == pytest.approx(0.004)
+    np.testing.assert_allclose(loaded.target, step.target, atol=2e-6)  # 6 significant digits [m, rad]
