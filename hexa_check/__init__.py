@@ -1,10 +1,14 @@
 """hexa-check: offline trajectory validator for the Hexa parallel robot.
 
-Public API (SI units: m, rad, s)::
+Public API (SI units: m, rad, s; docs/api.md)::
 
     import hexa_check
     robot = hexa_check.load_robot("hexa")            # or a path to a robot file
     I = hexa_check.singularity_index(robot, poses)   # poses (N, 6) -> I (N,) [m]
+    result = hexa_check.validate("prog.yaml")        # TrajectoryResult: status, findings, ...
+    hexa_check.as_dict(result)                       # plain data (the JSON report's entry)
+
+Also ``load_trajectory``, ``sample``, ``escape_from``, ``simulate``, ``as_arrays`` (hexa_check.api).
 
 Heavy modules (numba kernels, Pinocchio, TOPP-RA) load on first use, not on import.
 """
@@ -21,7 +25,20 @@ if TYPE_CHECKING:
 
     from hexa_check.robot.model import Robot
 
-__all__ = ["__version__", "load_robot", "singularity_index"]
+__all__ = [
+    "__version__",
+    "as_arrays",
+    "as_dict",
+    "escape_from",
+    "load_robot",
+    "load_trajectory",
+    "sample",
+    "simulate",
+    "singularity_index",
+    "validate",
+]
+#: the names hexa_check.api defines
+_API = ("as_arrays", "as_dict", "escape_from", "load_trajectory", "sample", "simulate", "validate")
 
 
 def _numba_cache() -> None:
@@ -51,4 +68,8 @@ def singularity_index(robot: "Robot", poses: "ArrayLike") -> "NDArray[np.float64
 
 
 def __getattr__(name: str) -> Any:
+    if name in _API:  # imported on first use: `import hexa_check` stays light
+        from hexa_check import api
+
+        return getattr(api, name)
     raise AttributeError(f"module 'hexa_check' has no attribute {name!r}")
