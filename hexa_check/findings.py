@@ -61,6 +61,12 @@ class Finding:
     message: str
     stop_models: tuple[str, ...] = ()  #: the stop models whose stops fail in the segment (braking findings)
     file: str | None = None  #: the file of ``line`` when not the trajectory's (a samples CSV)
+    step_name: str | None = None  #: the ``name:`` of the step at ``line``, if it has one
+
+    @property
+    def label(self) -> str:
+        """`` (name)`` after a ``file:line`` when the step has a name, else ""."""
+        return f" ({self.step_name})" if self.step_name else ""
 
     @property
     def worst_pose_sample(self) -> int:
@@ -188,6 +194,7 @@ def _finding(
         latest_safe_stop_distance_m=float(braking.distance_m[trip]) if trip is not None else None,
         latest_safe_stop_pose=braking.end_poses[trip].copy() if trip is not None else None,
         message=message,
+        step_name=samples.trajectory.steps[step_index].name,
     )
 
 
@@ -341,6 +348,7 @@ def plain_finding(
     message: str,
     index: FloatArray | None = None,
     file: str | None = None,
+    step_name: str | None = None,
 ) -> Finding:
     """A finding that is not a braking-aware run (timing, torque): no trip or stop figures."""
     low, low_s = None, None
@@ -370,6 +378,7 @@ def plain_finding(
         latest_safe_stop_pose=None,
         message=message,
         file=file,
+        step_name=step_name,
     )
 
 
@@ -403,6 +412,7 @@ def _timing_findings(samples: SampledTrajectory, braking: BrakingResult, thresho
                     note.message,
                     samples.index,
                     note.file,
+                    samples.trajectory.steps[note.step_index].name,
                 )
             )
     return out

@@ -73,7 +73,7 @@ def test_sarif_rules_results_and_locations(results: list[TrajectoryResult]) -> N
     index, error = found
     assert index["locations"][0]["physicalLocation"]["artifactLocation"]["uri"] == "tests/data/golden_index.yaml"
     assert index["locations"][0]["physicalLocation"]["region"] == {"startLine": 8}
-    assert index["message"]["text"].startswith("index: 0.273-0.484 s: I falls to 0.0232 m")
+    assert index["message"]["text"].startswith("index (tilt in): 0.273-0.484 s: I falls to 0.0232 m")
     assert error["message"]["text"] == "segments[0].linear: unknown key 'sped'; did you mean 'speed'?"
     assert error["locations"][0]["physicalLocation"]["region"] == {"startLine": 8}
     assert run_["invocations"] == [{"executionSuccessful": False}]
@@ -211,7 +211,7 @@ def test_step_summary_is_appended(tmp_path: Path, capsys: pytest.CaptureFixture[
     text = summary.read_text("utf-8")
     assert text.startswith("earlier step\n## hexa-check\n")
     assert "| ❌ unsafe | `tests/data/golden_index.yaml` | 0.77 | 770 | 23.15 | no | 1 |" in text
-    assert "| `tests/data/golden_index.yaml:8` | index | 0.273 | 0.484 | 23.15 |" in text
+    assert "| `tests/data/golden_index.yaml:8` tilt in | index | 0.273 | 0.484 | 23.15 |" in text
     assert capsys.readouterr().out.startswith("::notice")  # the chosen format on stdout, unchanged
 
 
@@ -242,7 +242,7 @@ def test_quiet_prints_only_findings_and_the_summary(capsys: pytest.CaptureFixtur
     out, err = capsys.readouterr()
     lines = out.splitlines()
     assert len(lines) == 3 and err == ""
-    assert lines[0].startswith("tests/data/golden_index.yaml:8: index: 0.273-0.484 s: I falls to 0.0232 m")
+    assert lines[0].startswith("tests/data/golden_index.yaml:8 (tilt in): index: 0.273-0.484 s: I falls to 0.0232 m")
     assert lines[1] == "tests/data/golden_error.yaml:8: segments[0].linear: unknown key 'sped'; did you mean 'speed'?"
     assert lines[2] == "3 trajectories: 1 safe, 1 unsafe (1 finding), 1 error"
     assert run(["validate", INPUTS[1], "-q", "--format", "json"]) == 1
@@ -256,3 +256,19 @@ def test_formats_are_offered_by_the_cli_and_the_configuration() -> None:
 
     assert {"sarif", "gitlab", "markdown"} <= set(FORMATS) == set(CONFIG_FORMATS)
     assert os.path.exists(SARIF_SCHEMA)
+
+
+def test_step_names_show_wherever_a_line_is_shown(results: list[TrajectoryResult]) -> None:
+    """The move's `name:` (the schema says "used in reports") next to its line in every format."""
+    from hexa_check.report.github import render_github
+    from hexa_check.report.markdown import render_markdown
+    from hexa_check.report.terminal import render_terminal
+
+    (finding,) = results[1].findings
+    assert finding.step_name == "tilt in"  # tests/data/golden_index.yaml line 8: name: tilt in
+    assert "golden_index.yaml:8 (tilt in): index" in render_terminal(results, plain=True).replace("\n", " ")
+    assert "title=hexa-check index::tilt in: 0.273" in render_github(results)
+    assert "golden_index.yaml:8 (tilt in): index" in render_junit(results)
+    assert json.loads(render_json(results))["trajectories"][1]["segments"][0]["step_name"] == "tilt in"
+    assert "`tests/data/golden_index.yaml:8` tilt in |" in _in_root(render_markdown, results)
+    assert "index (tilt in):" in json.loads(_in_root(render_gitlab, results))[0]["description"]

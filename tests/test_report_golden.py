@@ -140,7 +140,7 @@ def test_junit_parses_with_one_testcase_per_trajectory(results: list[TrajectoryR
     failure = cases[1].find("failure")
     assert failure is not None
     assert failure.get("message") == "1 unsafe segment(s); first at line 8: index"
-    assert failure.text is not None and failure.text.startswith("tests/data/golden_index.yaml:8: index: ")
+    assert failure.text is not None and failure.text.startswith("tests/data/golden_index.yaml:8 (tilt in): index: ")
 
 
 def test_github_lines_are_annotations(results: list[TrajectoryResult]) -> None:

@@ -30,7 +30,8 @@ def render_github(results: Sequence[TrajectoryResult]) -> str:
                 out.append(f"::warning file={file},title=hexa-check policy weakened::{_escape_data(warning)}")
         for f in result.findings:
             title = _escape_property(f"hexa-check {f.cause}")
-            text = _escape_data(f"{f.start_s:.3f}-{f.end_s:.3f} s: {f.message}")
+            named = f"{f.step_name}: " if f.step_name else ""
+            text = _escape_data(f"{named}{f.start_s:.3f}-{f.end_s:.3f} s: {f.message}")
             where = file if f.file is None else _escape_property(f.file)
             out.append(f"::error file={where},line={f.line},title={title}::{text}")
     return "".join(line + "\n" for line in out)

@@ -47,6 +47,7 @@ def finding_json(finding: Finding) -> dict[str, Any]:
         "latest_safe_stop_distance_m": _num(finding.latest_safe_stop_distance_m),
         "threshold_m": finding.threshold_m,
         "line": finding.line,
+        "step_name": finding.step_name,
         "lines": list(finding.lines),
         "message": finding.message,
         "stop_models": list(finding.stop_models),

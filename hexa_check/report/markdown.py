@@ -59,8 +59,9 @@ def render_markdown(results: Sequence[TrajectoryResult], root: str | None = None
         ]
         for r, f in findings:
             where = cell(f"{relative_path(f.file or r.file, root)}:{f.line}")
+            named = f" {cell(f.step_name)}" if f.step_name else ""
             out.append(
-                f"| `{where}` | {f.cause} | {f.start_s:.3f} | {f.end_s:.3f} | {_mm(f.index_min)} | "
+                f"| `{where}`{named} | {f.cause} | {f.start_s:.3f} | {f.end_s:.3f} | {_mm(f.index_min)} | "
                 f"{_mm(f.stop_index_min)} | {_s(f.latest_safe_trip_s)} | {cell(f.message)} |"
             )
     errors = [r for r in results if r.status == "error"]

@@ -17,7 +17,8 @@ def render_quiet(results: Sequence[TrajectoryResult]) -> str:
         for f in result.findings:
             models = f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else ""
             lines.append(
-                f"{f.file or result.file}:{f.line}: {f.cause}: {f.start_s:.3f}-{f.end_s:.3f} s: {f.message}{models}"
+                f"{f.file or result.file}:{f.line}{f.label}: {f.cause}: {f.start_s:.3f}-{f.end_s:.3f} s: "
+                f"{f.message}{models}"
             )
     lines.append(summary_line(results))
     return "".join(line + "\n" for line in lines)

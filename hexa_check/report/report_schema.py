@@ -38,6 +38,7 @@ def _segment() -> dict[str, Any]:
         "latest_safe_stop_distance_m": _NUMBER_OR_NULL,
         "threshold_m": {"type": "number", "description": "stop threshold plus the file's margin [m]"},
         "line": {"type": "integer", "minimum": 0},
+        "step_name": {**_STRING_OR_NULL, "description": "the name: of the step at line"},
         "lines": {"type": "array", "items": {"type": "integer"}},
         "message": {"type": "string"},
         "stop_models": {"type": "array", "items": {"type": "string"}},

@@ -158,7 +158,8 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
             models = f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else ""
             where = escape(f.file or result.file)
             console.print(
-                f"  {where}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}" + escape(models)
+                f"  {where}:{f.line}{escape(f.label)}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}"
+                + escape(models)
             )
             way_out = result.escapes[n] if n < len(result.escapes) else None
             if way_out is not None and not way_out.needed:  # type: ignore[attr-defined]

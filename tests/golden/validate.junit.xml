@@ -28,7 +28,7 @@
         <property name="reaction_time_s" value="0.001"/>
         <property name="config_file" value=""/>
       </properties>
-      <failure message="1 unsafe segment(s); first at line 8: index" type="unsafe">tests/data/golden_index.yaml:8: index: 0.273-0.484 s: I falls to 0.0232 m at t = 0.384 s (stop threshold 0.029 m); latest safe trip at t = 0.272 s (stop 22 ms, 0.0 mm)</failure>
+      <failure message="1 unsafe segment(s); first at line 8: index" type="unsafe">tests/data/golden_index.yaml:8 (tilt in): index: 0.273-0.484 s: I falls to 0.0232 m at t = 0.384 s (stop threshold 0.029 m); latest safe trip at t = 0.272 s (stop 22 ms, 0.0 mm)</failure>
     </testcase>
     <testcase classname="hexa-check" name="tests/data/golden_error.yaml" file="tests/data/golden_error.yaml" time="<s>">
       <error message="tests/data/golden_error.yaml:8: segments[0].linear: unknown key 'sped'; did you mean 'speed'?" type="input"/>

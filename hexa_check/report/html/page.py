@@ -102,9 +102,10 @@ def _findings(result: TrajectoryResult, page_dir: str | Path | None) -> str:
         if f.latest_safe_stop_time_s is not None:
             stop = f"{f.latest_safe_stop_time_s * 1e3:.0f} / {mm(f.latest_safe_stop_distance_m)}"
         cause = f'<span class="cause" title="{escape(CAUSE_TEXT.get(f.cause, ""))}">{escape(f.cause)}</span>'
+        named = f"<br><small>{escape(f.step_name)}</small>" if f.step_name else ""
         cells = [
             str(n + 1),
-            file_link(f.file or result.file, f.line, page_dir),
+            file_link(f.file or result.file, f.line, page_dir) + named,
             cause,
             seconds(f.start_s),
             seconds(f.end_s),
@@ -153,7 +154,7 @@ def _escapes(result: TrajectoryResult, page_dir: str | Path | None) -> str:
         lines = [_escape_text(way_out)] if way_out is not None else []
         lines += [_proposal_text(proposal, page_dir)] if proposal is not None else []
         if lines:
-            what = f'<a href="#finding-{n + 1}">finding {n + 1}</a> ({escape(f.cause)}, line {f.line})'
+            what = f'<a href="#finding-{n + 1}">finding {n + 1}</a> ({escape(f.cause)}, line {f.line}{escape(f.label)})'
             items.append(f"<li>{what}: " + "<br>".join(lines) + "</li>")
     if not items:
         return ""
