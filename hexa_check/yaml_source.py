@@ -86,6 +86,19 @@ def load_yaml(path: str | Path, what: str = "YAML file") -> Any:
     return load_yaml_text(text, str(path), what)
 
 
+def _tab_indented(text: str, line: int | None) -> int | None:
+    """The line (1-based) at or just before ``line`` whose indentation holds a tab, if any."""
+    if line is None:
+        return None
+    rows = text.splitlines()
+    for row in (line, line - 1):
+        if 0 < row <= len(rows):
+            content = rows[row - 1]
+            if "\t" in content[: len(content) - len(content.lstrip(" \t"))]:
+                return row
+    return None
+
+
 def load_yaml_text(text: str, file: str, what: str = "YAML file") -> Any:
     """Load one YAML document from ``text``; ``file`` names it in errors, ``what`` says what it should be."""
     import yaml
@@ -99,6 +112,9 @@ def load_yaml_text(text: str, file: str, what: str = "YAML file") -> Any:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else None
         problem = exc.problem or exc.context or "malformed YAML"
+        tab = _tab_indented(text, line)
+        if tab is not None:
+            raise InputError("tabs are not allowed in YAML indentation, expected spaces", file, tab) from None
         raise InputError(f"malformed YAML: {problem}", file, line) from None
     except yaml.reader.ReaderError as exc:  # a character YAML does not allow
         line = text[: exc.position].count("\n") + 1
@@ -282,7 +298,8 @@ def check_keys(mapping: LocatedDict, what: str, required: Iterable[str], optiona
     for key in mapping:
         if key not in allowed:
             hint = difflib.get_close_matches(key, allowed, n=1)
-            suggestion = f"; did you mean {hint[0]!r}?" if hint else f"; expected one of {', '.join(allowed)}"
+            known = ", ".join(dict.fromkeys(allowed))  # (a key may be both required and optional)
+            suggestion = f"; did you mean {hint[0]!r}?" if hint else f"; expected one of {known}"
             raise InputError(f"{what}: unknown key {key!r}{suggestion}", mapping.file, line_of(mapping, key))
     for key in required:
         if key not in mapping:

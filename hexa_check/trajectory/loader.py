@@ -59,6 +59,12 @@ def parse_trajectory(doc: Any, file: str) -> Trajectory:
                 line_of(doc, "version"),
             )
     check_keys(doc, "trajectory", required=spec.TOP_REQUIRED, optional=spec.TOP_OPTIONAL)
+    if "$schema" in doc and not isinstance(doc["$schema"], str):  # for editors only: not read further
+        raise InputError(
+            f"$schema: expected the schema's path or URL as text, got {token(doc['$schema'])}",
+            file,
+            line_of(doc, "$schema"),
+        )
     units = _units(doc, file)
     robot_ref, robot_path = _robot(doc, file)
     start_line = line_of(doc, "start") or doc.line
@@ -99,7 +105,18 @@ def parse_trajectory(doc: Any, file: str) -> Trajectory:
 
 
 def _units(doc: LocatedDict, file: str) -> Units:
-    block = require_mapping(doc["units"], "units", file, line_of(doc, "units"))
+    value = doc["units"]
+    if isinstance(value, str):  # `units: mm` or `units: mm,deg`: say the form that is meant
+        words = [w for w in value.replace(",", " ").split() if w]
+        length = next((w for w in words if w in spec.LENGTH_UNITS), "mm")
+        angle = next((w for w in words if w in spec.ANGLE_UNITS), "deg")
+        raise InputError(
+            f"units: expected a mapping of both units, e.g. units: {{length: {length}, angle: {angle}}}, "
+            f"got the text {token(value)}",
+            file,
+            line_of(doc, "units"),
+        )
+    block = require_mapping(value, "units", file, line_of(doc, "units"))
     check_keys(block, "units", required=["length", "angle"])
     for key, probe in (("length", (block["length"], "rad")), ("angle", ("m", block["angle"]))):
         if not isinstance(block[key], str):  # make_units would fail on an unhashable list

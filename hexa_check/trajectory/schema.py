@@ -270,6 +270,7 @@ def json_schema() -> dict[str, Any]:
             "maxItems": len(spec.AXES) - 1,
         },
         "margin": _number("Index margin [file length unit].", minimum=0),
+        "$schema": _text("This schema's path or URL, for editors (hexa-check does not read it)."),
         "tool": {
             "$ref": "#/$defs/pose",
             "description": (

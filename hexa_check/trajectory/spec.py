@@ -13,7 +13,7 @@ from hexa_check.units import ANGLE_UNITS_RAD, LENGTH_UNITS_M
 FORMAT_VERSION = 1
 
 TOP_REQUIRED = ("version", "robot", "units", "start", "segments")
-TOP_OPTIONAL = ("name", "description", "rate", "stop_model", "lock", "margin", "tool")
+TOP_OPTIONAL = ("name", "description", "rate", "stop_model", "lock", "margin", "tool", "$schema")  #: $schema: editors
 
 LENGTH_UNITS = tuple(LENGTH_UNITS_M)  #: m, mm, cm
 ANGLE_UNITS = tuple(ANGLE_UNITS_RAD)  #: rad, deg

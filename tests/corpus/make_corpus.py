@@ -32,7 +32,12 @@ T = {
         "malformed YAML",
         prog("  - linear: {to: [10, 0, 420, 0, 0, 0, speed: 100}", "  - dwell: 1"),
     ),
-    "malformed_tab_indent": ("malformed YAML: a tab used for indentation", 8, "malformed YAML", prog("\t- dwell: 1")),
+    "malformed_tab_indent": (
+        "malformed YAML: a tab used for indentation",
+        8,
+        "tabs are not allowed in YAML indentation",
+        prog("\t- dwell: 1"),
+    ),
     "not_a_mapping": (
         "a YAML list where the trajectory mapping belongs",
         3,

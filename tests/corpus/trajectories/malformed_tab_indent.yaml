@@ -1,5 +1,5 @@
 # malformed YAML: a tab used for indentation
-# expect: 8: malformed YAML
+# expect: 8: tabs are not allowed in YAML indentation
 version: 1
 robot: hexa
 units: {length: mm, angle: deg}
