@@ -4,7 +4,8 @@ CSV, comma or whitespace separated, ``#`` comments. The first non-comment line i
 ``t,q1,q2,q3,q4,q5,q6`` (``time`` is accepted for ``t``). Units are declared per column in
 brackets (``t[s],q1[deg],...``), by a comment line ``# units: deg`` (or ``rad``), or by the
 caller (``--units``); a declared unit that contradicts the option is an error. Times are in
-seconds (or ``ms``), strictly increasing.
+seconds (or ``ms``), strictly increasing. The CSV log ``simulate --log-dir`` writes
+(``t_s,state,index_m,...,q1_rad..q6_rad``) is read too: its time and joint columns, in SI.
 """
 
 from __future__ import annotations
@@ -49,6 +50,7 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
     angle_scale: float | None = None
     rows: list[list[float]] = []
     lines: list[int] = []
+    picked: list[int] | None = None  #: the columns t, q1..q6 of a simulation log
     for number, raw in enumerate(text.splitlines(), start=1):
         stripped = raw.strip()
         if stripped.startswith("#"):
@@ -63,6 +65,16 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
         if not stripped:
             continue
         fields = [f for f in re.split(r"[,;\s]+", stripped) if f]
+        if header is None and _sim_columns(fields) is not None:  # a `simulate --log-dir` log: SI columns
+            if (angle_unit or declared or "rad") != "rad":
+                raise InputError(
+                    f"a simulation log's joint columns are in rad (q1_rad..q6_rad), not {angle_unit or declared}",
+                    path,
+                    number,
+                )
+            header_line, header, picked = number, fields, _sim_columns(fields)
+            angle_scale = 1.0
+            continue
         if header is None:
             header_line = number
             header, units = _header(fields, path, number)
@@ -90,6 +102,10 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
                 )
             angle_scale = ANGLE_UNITS_RAD[unit]
             continue
+        if picked is not None:  # the simulation log's own row: its time and q1..q6 [rad] columns
+            if len(fields) != len(header):
+                raise InputError(f"expected {len(header)} values as in the header, got {len(fields)}", path, number)
+            fields = [fields[k] for k in picked]
         if len(fields) != 7:
             raise InputError(f"expected 7 values (t and q1..q6), got {len(fields)}", path, number)
         try:
@@ -122,6 +138,18 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None) -> JointLog:
     data = np.array(rows)
     assert angle_scale is not None
     return JointLog(str(path), data[:, 0].copy(), data[:, 1:] * angle_scale, np.array(lines))
+
+
+SIM_LOG_COLUMNS = ("t_s", *(f"q{i}_rad" for i in range(1, 7)))  #: what replay takes from a simulation log
+
+
+def _sim_columns(fields: list[str]) -> list[int] | None:
+    """The positions of t_s and q1_rad..q6_rad in a ``simulate --log-dir`` header (hexa_check.sim_log),
+    or None when ``fields`` is not such a header."""
+    names = [f.strip().lower() for f in fields]
+    if not names or names[0] != "t_s" or "state" not in names or not set(SIM_LOG_COLUMNS) <= set(names):
+        return None
+    return [names.index(column) for column in SIM_LOG_COLUMNS]
 
 
 def _header(fields: list[str], path: str | Path, number: int) -> tuple[list[str], list[str | None]]:
