@@ -71,6 +71,13 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
     help="Write an adjusted, re-validated trajectory per unsafe input into DIR.",
 )
 @click.option(
+    "--diff",
+    "show_diff",
+    is_flag=True,
+    help="With --propose: print each proposal as a unified diff against its input (after a terminal report; "
+    "on stderr with a machine format or -o).",
+)
+@click.option(
     "--lock", "locks", multiple=True, metavar="AXIS", help="Escape locks (x y z roll pitch yaw), overriding the files'."
 )
 @click.option("--no-escape", is_flag=True, help="Skip the escape computed for each finding.")
@@ -94,6 +101,7 @@ def validate(
     release_threshold_m: float | None,
     exhaustive: bool,
     propose_dir: str | None,
+    show_diff: bool,
     locks: tuple[str, ...],
     no_escape: bool,
     jobs: int,
@@ -135,9 +143,34 @@ def validate(
     pages: list[str | None] | None = [None] * len(paths) if html_dir else None
     following = dict(zip(paths, [*paths[1:], ""], strict=True))  # the bar names the file in work
     with progress_steps("validating", len(paths), first=paths[0] if paths else "") as step:
-        results = run_validation(paths, options, jobs, on_done=lambda path: step(following[path]), pages=pages)
+        results = run_validation(
+            paths, options, jobs, on_done=lambda path: step(following[path]), pages=pages, page_dir=html_dir
+        )
     write_html(results, html_dir, pages)
-    return finish_report(results, fmt, output)
+    code = finish_report(results, fmt, output)
+    if show_diff:
+        print_diffs(results, to_stderr=fmt != "terminal" or bool(output))
+    return code
+
+
+def print_diffs(results: list, to_stderr: bool) -> None:  # type: ignore[type-arg]
+    """Each written proposal as ``diff -u`` against its input."""
+    from pathlib import Path
+
+    from hexa_check.proposals.text_edit import unified_diff
+    from hexa_check.safe_text import printable
+
+    for result in results:
+        if not result.proposal_file:
+            continue
+        try:
+            before = Path(result.file).read_text(encoding="utf-8")
+            after = Path(result.proposal_file).read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            click.echo(f"{printable(result.file)}: cannot diff the proposal: {exc}", err=True)
+            continue
+        diff = unified_diff(before, after, printable(result.file), printable(result.proposal_file))
+        click.echo("".join(printable(line.rstrip("\n")) + "\n" for line in diff.splitlines()), nl=False, err=to_stderr)
 
 
 def expand_paths(patterns: tuple[str, ...]) -> list[str]:
@@ -167,11 +200,13 @@ def run_validation(
     jobs: int,
     on_done: Callable[[str], None] | None = None,
     pages: list[str | None] | None = None,
+    page_dir: str | None = None,
 ) -> list:  # type: ignore[type-arg]
     """Validate ``paths``, in parallel processes when ``jobs`` > 1; results in input order.
 
     ``on_done(path)`` is called as each file finishes. With ``pages`` (one slot per path),
-    parallel workers render each HTML page before dropping the per-sample arrays.
+    parallel workers render each HTML page for the folder ``page_dir`` before dropping the
+    per-sample arrays.
     """
     import os
 
@@ -193,7 +228,8 @@ def run_validation(
 
     workers = min(jobs, len(paths), os.cpu_count() or 1)  # more processes than cores only cost memory
     with ProcessPoolExecutor(max_workers=workers, initializer=set_jobs, initargs=(workers,)) as pool:
-        futures = {pool.submit(_validate_light, path, options, pages is not None): k for k, path in enumerate(paths)}
+        render_dir = page_dir if pages is not None else None
+        futures = {pool.submit(_validate_light, path, options, render_dir): k for k, path in enumerate(paths)}
         for future in as_completed(futures):
             k = futures[future]
             out[k], page, noted = future.result()
@@ -204,9 +240,9 @@ def run_validation(
     return out
 
 
-def _validate_light(path: str, options: object, render_page: bool = False):  # type: ignore[no-untyped-def]
-    """Validate in a worker, render its HTML page if asked, and drop the per-sample arrays
-    before sending the result back: (result, page HTML or None, the inputs the worker read)."""
+def _validate_light(path: str, options: object, page_dir: str | None = None):  # type: ignore[no-untyped-def]
+    """Validate in a worker, render its HTML page (for the folder ``page_dir``) if asked, and drop the
+    per-sample arrays before sending the result back: (result, page HTML or None, the inputs the worker read)."""
     from dataclasses import replace
 
     from hexa_check.input_files import inputs_read
@@ -214,10 +250,10 @@ def _validate_light(path: str, options: object, render_page: bool = False):  # t
 
     result = validate_file(path, options)  # type: ignore[arg-type]
     page = None
-    if render_page:
+    if page_dir is not None:
         from hexa_check.report.html.page import render_page as render
 
-        page = render(result)
+        page = render(result, page_dir)
     return replace(result, sampled=None, braking=None), page, inputs_read()
 
 
