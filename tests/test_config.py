@@ -156,7 +156,11 @@ def test_builtin_robot_name_stays(tmp_path: Path) -> None:
             2,
             "release_threshold: expected more than stop_threshold",
         ),
-        ('format = "xml"\n', 1, "format: expected one of terminal, json, junit, github, sarif, gitlab, markdown, got 'xml'"),
+        (
+            'format = "xml"\n',
+            1,
+            "format: expected one of terminal, json, junit, github, sarif, gitlab, markdown, got 'xml'",
+        ),
         ('stop_model = "fastest"\n', 1, "stop_model: expected one of independent, phase, path"),
         ('exhaustive = "yes"\n', 1, "exhaustive: expected true or false"),
         ('locks = ["x", "y", "z", "roll", "pitch", "yaw"]\n', 1, "all six axes locked"),
