@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.braking.check import STOP_CLEAR, STOP_UNCERTIFIED, BrakingResult
+from hexa_check.braking.result import STOP_CLEAR, STOP_UNCERTIFIED, BrakingResult
 from hexa_check.kinematics import kernels
 from hexa_check.runs import true_runs
 from hexa_check.sampling import SampledTrajectory
@@ -274,7 +274,7 @@ def _uncertified_message(
 def _stop_text(samples: SampledTrajectory, braking: BrakingResult, start: int, end: int, stop_worst: int | None) -> str:
     """What the failing stops of a braking run do: reach a low index, leave a joint limit (which
     joint, by how much), or leave what direct kinematics can resolve."""
-    from hexa_check.braking.check import STOP_INDEX, STOP_JOINT_LIMIT
+    from hexa_check.braking.result import STOP_INDEX, STOP_JOINT_LIMIT
 
     t = samples.times
     reason = braking.reason[start : end + 1]

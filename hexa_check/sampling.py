@@ -20,49 +20,20 @@ from hexa_check.kinematics.kernels import joint_derivatives_kernel
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.kinematics.tool import is_identity, platform_to_tcp, tcp_to_platform
 from hexa_check.robot.model import Robot
-from hexa_check.timing.blend import BlendedPath, blend_pieces
+from hexa_check.timing.blend import blend_pieces
 from hexa_check.timing.circular import CircularPath
 from hexa_check.timing.joint import JointPath, end_pose_of, joint_move
 from hexa_check.timing.linear import MoveTiming, time_linear_move
 from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
-from hexa_check.timing.profile import PathProfile
+from hexa_check.timing.piece import LimitNote, Piece  # re-exported: where they lived before
 from hexa_check.timing.samples_motion import join_samples, samples_motion_notes
-from hexa_check.trajectory.model import Step, Trajectory
+from hexa_check.trajectory.model import Trajectory
 
 FloatArray = NDArray[np.float64]
 
 MAX_SAMPLES = 5_000_000  #: one validation holds at most this many samples (about 6 GB at the peak)
 POSE_STEP = 1e-5  #: finite-difference step along the path, in pose units [m or rad]
 TIME_STEP_S = 1e-4  #: finite-difference step of a samples segment [s]
-
-
-@dataclass(frozen=True)
-class LimitNote:
-    """A step the robot cannot follow as written (timing), with its file line.
-
-    ``from_s`` / ``to_s`` narrow the finding to part of the programme [s] (None: the whole
-    step); ``file`` is the file of ``line`` when it is not the trajectory file (a samples CSV);
-    ``cause`` is the finding's: "limits", or "unreachable" for a samples path between rows.
-    """
-
-    step_index: int
-    line: int
-    message: str
-    from_s: float | None = None
-    to_s: float | None = None
-    file: str | None = None
-    cause: str = "limits"
-
-
-@dataclass(frozen=True)
-class Piece:
-    """One timed step: where it starts [s], how long it lasts [s], its path."""
-
-    step: Step
-    start_s: float
-    duration_s: float
-    path: LinearPath | SplinePath | HoldPath | BlendedPath | JointPath  #: a blended move's window of its chain
-    profile: PathProfile | None  #: the path profile of a linear or joint move (rest to rest)
 
 
 @dataclass(frozen=True)

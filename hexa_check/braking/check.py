@@ -16,12 +16,20 @@ and the whole-stop bound, so ``--exhaustive`` gives the same reasons by construc
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.braking.closed_form import independent_stops
+from hexa_check.braking.result import (  # re-exported: the stop reasons and the result live there
+    FOLLOW_ROWS,
+    STOP_CLEAR,
+    STOP_INDEX,
+    STOP_JOINT_LIMIT,
+    STOP_UNCERTIFIED,
+    STOP_UNREACHABLE,
+    BrakingResult,
+    empty_result,
+)
 from hexa_check.braking.ruckig_stop import RuckigStopper, StopPath
 from hexa_check.braking.screen import hermite_minimum, needs_full_stop
 from hexa_check.braking.windows import stop_windows
@@ -45,50 +53,10 @@ FloatArray = NDArray[np.float64]
 
 END_TOLERANCE_M = 1e-10  #: leg-length residual of the standstill poses [m]
 CHUNK_SAMPLES = 65_536  #: samples checked at once (bounds the working memory)
-FOLLOW_ROWS = 2_048  #: stops followed cycle by cycle at once
 WINDOW_BOX_RAD = 1e-3  #: joint travel per window the screen's proof starts from [rad]
 WINDOW_REFINE = 4  #: a failed proof is retried with this many times more windows
 WINDOW_MAX = 64  #: windows per stop at most; a stop not proven then is followed
 WINDOW_ROWS = 65_536  #: window boundaries proven at once (bounds the working memory)
-
-STOP_CLEAR = 0
-STOP_INDEX = 1  #: the index falls below the stop threshold during the stop
-STOP_JOINT_LIMIT = 2  #: a joint leaves its range (or a passive joint its cone) during the stop
-STOP_UNREACHABLE = 3  #: direct kinematics fails or jumps branch during the stop
-STOP_UNCERTIFIED = 4  #: every cycle clears, but no proven bound between the cycles does
-
-STOP_REASON_TEXT = {
-    STOP_CLEAR: "clear",
-    STOP_INDEX: "index below the stop threshold during the stop",
-    STOP_JOINT_LIMIT: "a joint leaves its limits during the stop",
-    STOP_UNREACHABLE: "the platform pose during the stop cannot be resolved",
-    STOP_UNCERTIFIED: "the stop clears at every cycle but is not proven clear between them",
-}
-
-
-@dataclass(frozen=True)
-class BrakingResult:
-    """A stop from every sample. Arrays have one row per sample of the sampled trajectory."""
-
-    model: str  #: "independent", "phase" or "path"
-    duration_s: FloatArray  #: (N,) stop duration [s]
-    end_joints: FloatArray  #: (N, 6) [rad] at standstill
-    end_poses: FloatArray  #: (N, 6) [m, rad] at standstill
-    end_index: FloatArray  #: (N,) [m], I at ``end_poses``
-    index_min: FloatArray  #: (N,) lowest I during the stop [m]: exact where ``evaluated``
-    index_min_time_s: FloatArray  #: (N,) time into the stop of that minimum [s] (evaluated rows)
-    evaluated: NDArray[np.bool_]  #: (N,) the stop was followed cycle by cycle
-    reason: NDArray[np.int8]  #: (N,) STOP_* per sample
-    distance_m: FloatArray  #: (N,) straight-line platform travel from trip to standstill [m]
-    joint_travel_rad: FloatArray  #: (N,) largest joint travel during the stop [rad]
-    index_bound: FloatArray  #: (N,) proven lower bound of I over the whole stop [m] (-inf: none)
-    #: (N,) the sample each row's stop begins at (None: its own sample; a reaction time shifts it)
-    stop_start: NDArray[np.intp] | None = None
-
-    @property
-    def safe(self) -> NDArray[np.bool_]:
-        """Samples from which a stop stays clear, (N,)."""
-        return self.reason == STOP_CLEAR
 
 
 def check_braking(
@@ -106,30 +74,12 @@ def check_braking(
 
         return check_path_braking(samples, exhaustive)
     n = samples.times.size
-    out = _empty_result(model, n)
+    out = empty_result(model, n)
     slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)
     stopper = RuckigStopper(samples.robot.braking_limits, model)
     for first in range(0, n, CHUNK_SAMPLES):
         _check_chunk(samples, stopper, exhaustive, slope, out, slice(first, min(first + CHUNK_SAMPLES, n)), _certify)
     return out
-
-
-def _empty_result(model: str, n: int) -> BrakingResult:
-    """A result with its (N,) and (N, 6) arrays allocated, to be filled chunk by chunk."""
-    return BrakingResult(
-        model=model,
-        duration_s=np.empty(n),
-        end_joints=np.empty((n, 6)),
-        end_poses=np.empty((n, 6)),
-        end_index=np.empty(n),
-        index_min=np.empty(n),
-        index_min_time_s=np.zeros(n),
-        evaluated=np.empty(n, dtype=np.bool_),
-        reason=np.full(n, STOP_CLEAR, dtype=np.int8),
-        distance_m=np.empty(n),
-        joint_travel_rad=np.empty(n),
-        index_bound=np.empty(n),
-    )
 
 
 def _check_chunk(

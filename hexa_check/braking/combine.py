@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.braking.check import BrakingResult
+from hexa_check.braking.result import BrakingResult
 
 
 def combine_stops(results: Sequence[BrakingResult]) -> tuple[BrakingResult, NDArray[np.intp]]:

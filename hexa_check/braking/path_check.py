@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.braking.check import (
+from hexa_check.braking.path_stop import path_stops, programme_poses, stop_advance, stop_times, stretch_bounds
+from hexa_check.braking.result import (
     FOLLOW_ROWS,
     STOP_CLEAR,
     STOP_INDEX,
@@ -19,9 +20,8 @@ from hexa_check.braking.check import (
     STOP_UNCERTIFIED,
     STOP_UNREACHABLE,
     BrakingResult,
-    _empty_result,
+    empty_result,
 )
-from hexa_check.braking.path_stop import path_stops, programme_poses, stop_advance, stop_times, stretch_bounds
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.inverse import leg_limits
@@ -36,7 +36,7 @@ def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> 
 
     robot = samples.robot
     n = samples.times.size
-    out = _empty_result("path", n)
+    out = empty_result("path", n)
     threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
     a, b, duration, advance, _ = path_stops(samples)
     refused = ~np.isfinite(duration)

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.braking.check import STOP_CLEAR, STOP_INDEX, STOP_JOINT_LIMIT, STOP_UNREACHABLE, BrakingResult
+from hexa_check.braking.result import STOP_CLEAR, STOP_INDEX, STOP_JOINT_LIMIT, STOP_UNREACHABLE, BrakingResult
 from hexa_check.kinematics import kernels
 from hexa_check.sampling import SampledTrajectory
 

@@ -29,7 +29,7 @@ from hexa_check.timing.path import LinearPath, _exp_so3, _unwrap_towards
 from hexa_check.timing.profile import PathProfile
 
 if TYPE_CHECKING:
-    from hexa_check.sampling import Piece
+    from hexa_check.timing.piece import Piece
     from hexa_check.trajectory.model import Trajectory
 
 FloatArray = NDArray[np.float64]

@@ -30,7 +30,7 @@ from hexa_check.timing.path import HoldPath, LinearPath, SplinePath
 from hexa_check.timing.profile import PathProfile
 
 if TYPE_CHECKING:
-    from hexa_check.sampling import Piece
+    from hexa_check.timing.piece import Piece
 
 FloatArray = NDArray[np.float64]
 

@@ -34,7 +34,7 @@ from hexa_check.timing.path import SplinePath
 
 if TYPE_CHECKING:
     from hexa_check.robot.model import Robot
-    from hexa_check.sampling import LimitNote, Piece
+    from hexa_check.timing.piece import LimitNote, Piece
 
 FloatArray = NDArray[np.float64]
 
@@ -156,7 +156,7 @@ def joint_rates(robot: Robot, path: SplinePath) -> tuple[FloatArray, FloatArray,
 
 
 def _group_notes(robot: Robot, group: list[Piece], file: str) -> list[LimitNote]:
-    from hexa_check.sampling import LimitNote
+    from hexa_check.timing.piece import LimitNote
 
     path = group[0].path
     assert isinstance(path, SplinePath)
