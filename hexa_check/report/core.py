@@ -5,22 +5,12 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Sequence
 
+from hexa_check.report.summary import summary_line
 from hexa_check.validation import TrajectoryResult
 
+__all__ = ["FORMATS", "render_report", "renderer", "summary_line"]  # summary_line: re-exported
+
 FORMATS = ("terminal", "json", "junit", "github")
-
-
-def summary_line(results: Sequence[TrajectoryResult]) -> str:
-    """'3 trajectories: 1 safe, 1 unsafe (2 findings), 1 error'."""
-    safe = sum(r.status == "safe" for r in results)
-    unsafe = sum(r.status == "unsafe" for r in results)
-    errors = sum(r.status == "error" for r in results)
-    findings = sum(len(r.findings) for r in results)
-    noun = "trajectory" if len(results) == 1 else "trajectories"
-    return (
-        f"{len(results)} {noun}: {safe} safe, {unsafe} unsafe ({findings} finding{'s' if findings != 1 else ''}), "
-        f"{errors} error{'s' if errors != 1 else ''}"
-    )
 
 
 def renderer(fmt: str) -> Callable[[Sequence[TrajectoryResult]], str]:
@@ -52,14 +42,9 @@ def render_report(results: Sequence[TrajectoryResult], fmt: str, output: str | N
     if fmt == "terminal":
         from hexa_check.report.terminal import render_terminal
 
-        if output:
-            from hexa_check.atomic import write_text_atomic
-
-            write_text_atomic(output, render_terminal(results, plain=True))
-        else:
-            render_terminal(results, plain=False)
-        return
-    text = renderer(fmt)(results)
+        text = render_terminal(results, plain=bool(output))  # colour only on a terminal, never in a file
+    else:
+        text = renderer(fmt)(results)
     if output:
         from hexa_check.atomic import write_text_atomic
 

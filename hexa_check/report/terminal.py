@@ -9,7 +9,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from hexa_check.findings import CAUSE_TEXT
-from hexa_check.report.core import summary_line
+from hexa_check.report.summary import summary_line
 from hexa_check.validation import TrajectoryResult
 
 STATUS_STYLE = {"safe": ("SAFE", "bold green"), "unsafe": ("UNSAFE", "bold red"), "error": ("ERROR", "bold magenta")}
@@ -75,15 +75,27 @@ def physics_lines(result: TrajectoryResult) -> list[str]:
 
 
 def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
-    """Print the report (colour on a terminal); with ``plain``, return it as text instead."""
+    """The report as text: with ``plain`` without colour at 120 columns (for a file), else as
+    stdout's console would print it (colour and width of a terminal, plain text otherwise)."""
     from rich.console import Console
+
+    from hexa_check.report.console import make_console
+
+    if plain:
+        buffer = io.StringIO()
+        console = Console(file=buffer, no_color=True, width=120, highlight=False)
+        _print_report(console, results)
+        return buffer.getvalue()
+    console = make_console()
+    with console.capture() as captured:
+        _print_report(console, results)
+    return str(captured.get())
+
+
+def _print_report(console: Any, results: Sequence[TrajectoryResult]) -> None:
     from rich.markup import escape
     from rich.table import Table
 
-    from hexa_check.cli.console import make_console
-
-    buffer = io.StringIO()
-    console = Console(file=buffer, no_color=True, width=120, highlight=False) if plain else make_console()
     for result in results:
         label, style = STATUS_STYLE[result.status]
         if result.status == "error":
@@ -189,4 +201,3 @@ def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
                 f"  adjusted trajectory: {escape(result.proposal_file)} (re-validated: {result.proposal_status})"
             )
     console.print(summary_line(results))
-    return buffer.getvalue()

@@ -5,8 +5,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from html import escape
 
-from hexa_check.report.core import summary_line
 from hexa_check.report.html.markup import badge, mm, shell
+from hexa_check.report.summary import summary_line
 from hexa_check.validation import TrajectoryResult
 
 COLUMNS = (
