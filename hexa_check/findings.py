@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -10,6 +9,8 @@ from numpy.typing import NDArray
 
 from hexa_check.braking.result import STOP_CLEAR, STOP_UNCERTIFIED, BrakingResult
 from hexa_check.kinematics import kernels
+from hexa_check.results import CAUSE_TEXT as CAUSE_TEXT  # re-exported: the result types live in results
+from hexa_check.results import CAUSES, Cause, Finding, SafeTrip
 from hexa_check.runs import true_runs
 from hexa_check.sampling import SampledTrajectory
 
@@ -18,54 +19,7 @@ if TYPE_CHECKING:
 
 FloatArray = NDArray[np.float64]
 
-#: causes in order of precedence: a run is named after the first one present in it
-#: ("torque" and "tracking" findings come from simulate and replay, separately from the runs)
-CAUSES = ("unreachable", "joint_limit", "index", "limits", "braking", "uncertified", "torque", "tracking")
-
 MAX_EXPLAINED_STOPS = 32  #: stops of a braking run followed again to name the joint limit they leave
-
-CAUSE_TEXT = {
-    "unreachable": "pose not reachable (or a leg singularity)",
-    "joint_limit": "joint outside its limits",
-    "index": "index below the stop threshold on the path",
-    "limits": "joint velocity, acceleration or jerk beyond the motion limits",
-    "braking": "a stop started here would not end clear",
-    "uncertified": "clear at the samples, but not proven clear between them",
-    "torque": "actuator torque beyond the motor limit",
-    "tracking": "the simulated robot does not follow the commanded motion within tolerance",
-}
-
-
-@dataclass(frozen=True)
-class Finding:
-    """One unsafe segment of a trajectory (SI units)."""
-
-    cause: str  #: one of CAUSES
-    start_s: float  #: first unsafe sample [s]
-    end_s: float  #: last unsafe sample [s]
-    start_sample: int
-    end_sample: int
-    start_pose: FloatArray  #: (6,) [m, rad]
-    line: int  #: trajectory-file line of the step involved
-    step_index: int
-    lines: tuple[int, ...]  #: lines of every step the segment touches
-    threshold_m: float  #: stop threshold (plus the file's margin) [m]
-    index_min: float | None  #: lowest I on the path in the segment [m] (None: not evaluable)
-    index_min_s: float | None  #: where [s]
-    stop_index_min: float | None  #: lowest I reached by a stop started in the segment [m]
-    stop_index_min_from_s: float | None  #: the trip time of that stop [s]
-    latest_safe_trip_s: float | None  #: last sample before the segment whose stop stays clear [s]
-    latest_safe_stop_time_s: float | None  #: its stopping time [s]
-    latest_safe_stop_distance_m: float | None  #: its platform travel, trip to standstill [m]
-    latest_safe_stop_pose: FloatArray | None  #: its standstill pose (6,) [m, rad]
-    message: str
-    stop_models: tuple[str, ...] = ()  #: the stop models whose stops fail in the segment (braking findings)
-    file: str | None = None  #: the file of ``line`` when not the trajectory's (a samples CSV)
-
-    @property
-    def worst_pose_sample(self) -> int:
-        """Sample to start an escape from when there is no safe trip before the segment."""
-        return self.start_sample
 
 
 def find_segments(
@@ -165,7 +119,7 @@ def _finding(
     if cause == "uncertified":
         message = _uncertified_message(samples, braking, certificate, start, end, threshold_m)
     return Finding(
-        cause=cause,
+        cause=Cause(cause),
         start_s=float(samples.times[start]),
         end_s=float(samples.times[end]),
         start_sample=start,
@@ -183,10 +137,14 @@ def _finding(
         index_min_s=float(samples.times[worst]) if finite.any() else None,
         stop_index_min=float(braking.index_min[stop_worst]) if stop_worst is not None else None,
         stop_index_min_from_s=float(samples.times[stop_worst]) if stop_worst is not None else None,
-        latest_safe_trip_s=float(samples.times[trip]) if trip is not None else None,
-        latest_safe_stop_time_s=float(braking.duration_s[trip]) if trip is not None else None,
-        latest_safe_stop_distance_m=float(braking.distance_m[trip]) if trip is not None else None,
-        latest_safe_stop_pose=braking.end_poses[trip].copy() if trip is not None else None,
+        safe_trip=None
+        if trip is None
+        else SafeTrip(
+            float(samples.times[trip]),
+            float(braking.duration_s[trip]),
+            float(braking.distance_m[trip]),
+            braking.end_poses[trip].copy(),
+        ),
         message=message,
     )
 
@@ -350,7 +308,7 @@ def plain_finding(
             worst = start + int(np.nanargmin(window))
             low, low_s = float(index[worst]), float(times[worst])
     return Finding(
-        cause=cause,
+        cause=Cause(cause),
         start_s=float(times[start]),
         end_s=float(times[end]),
         start_sample=start,
@@ -364,10 +322,7 @@ def plain_finding(
         index_min_s=low_s,
         stop_index_min=None,
         stop_index_min_from_s=None,
-        latest_safe_trip_s=None,
-        latest_safe_stop_time_s=None,
-        latest_safe_stop_distance_m=None,
-        latest_safe_stop_pose=None,
+        safe_trip=None,
         message=message,
         file=file,
     )

@@ -17,9 +17,9 @@ from typing import TYPE_CHECKING, Any
 from hexa_check.errors import InputError
 
 if TYPE_CHECKING:
+    from hexa_check.options import ValidationOptions
     from hexa_check.robot.model import Robot
     from hexa_check.trajectory.model import Trajectory
-    from hexa_check.validation import ValidationOptions
 
 ROBOT = "robot"  #: source: the robot file
 COMMAND_LINE = "command line"

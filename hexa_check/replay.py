@@ -17,12 +17,13 @@ from hexa_check.index.measure import index_with_status
 from hexa_check.joint_log import JointLog, read_joint_log
 from hexa_check.kinematics.direct import DK_OK, direct_kinematics
 from hexa_check.kinematics.inverse import leg_limits
+from hexa_check.options import ValidationOptions
+from hexa_check.results import Status, TrajectoryResult, checked_result
 from hexa_check.robot.model import Robot
 from hexa_check.sampling import Piece, SampledTrajectory
 from hexa_check.timing.path import SplinePath
 from hexa_check.trajectory.model import Step, Trajectory, frozen_array
 from hexa_check.units import SI
-from hexa_check.validation import TrajectoryResult, ValidationOptions, checked_result
 
 
 def samples_from_log(
@@ -86,7 +87,7 @@ def replay_file(path: str, options: ValidationOptions | None = None, angle_unit:
     except Exception as exc:  # our bug: this file is an error, the others are still checked
         from hexa_check.errors import internal_error_line
 
-        return TrajectoryResult(file=path, status="error", error=internal_error_line(exc, path), kind="replay")
+        return TrajectoryResult(file=path, status=Status.ERROR, error=internal_error_line(exc, path), kind="replay")
 
 
 def _replay_file(path: str, options: ValidationOptions | None, angle_unit: str | None) -> TrajectoryResult:
@@ -111,7 +112,7 @@ def _replay_file(path: str, options: ValidationOptions | None, angle_unit: str |
         braked_at = time.perf_counter()
     except HexaCheckError as exc:
         return TrajectoryResult(
-            file=path, status="error", error=str(exc), error_line=getattr(exc, "line", None), kind="replay"
+            file=path, status=Status.ERROR, error=str(exc), error_line=getattr(exc, "line", None), kind="replay"
         )
     threshold = robot.stop_threshold_m
     findings = []

@@ -10,11 +10,11 @@ import numpy as np
 from hexa_check.backends.base import Backend
 from hexa_check.backends.sim import SimBackend
 from hexa_check.errors import HexaCheckError
-from hexa_check.findings import Finding
+from hexa_check.options import ValidationOptions
+from hexa_check.results import Cause, Finding, Status, TrajectoryResult, checked_result
 from hexa_check.robot.model import Robot
 from hexa_check.supervisor import SupervisedRun, Supervisor
 from hexa_check.trajectory.model import Trajectory
-from hexa_check.validation import TrajectoryResult, ValidationOptions, checked_result
 
 if TYPE_CHECKING:
     from hexa_check.sampling import SampledTrajectory
@@ -53,7 +53,7 @@ def simulate_trajectory(
         hold = run.events[-1]
         findings = (
             Finding(
-                cause="index" if np.isfinite(stop_event.index) else "unreachable",
+                cause=Cause.INDEX if np.isfinite(stop_event.index) else Cause.UNREACHABLE,
                 start_s=float(samples.times[k]),
                 end_s=hold.t_s,
                 start_pose=samples.poses[k].copy(),
@@ -69,10 +69,7 @@ def simulate_trajectory(
                 else None,
                 stop_index_min=_lowest(log["index"][log["state"] == 1]),
                 stop_index_min_from_s=float(samples.times[k]),
-                latest_safe_trip_s=None,
-                latest_safe_stop_time_s=None,
-                latest_safe_stop_distance_m=None,
-                latest_safe_stop_pose=None,
+                safe_trip=None,
                 message=f"supervisor tripped at t = {samples.times[k]:.3f} s ({stop_event.note}); " + hold.note,
             ),
         )
@@ -188,12 +185,12 @@ def simulate_file(path: str, options: ValidationOptions | None = None) -> Trajec
         return replace(simulate_trajectory(robot, trajectory, options), file=path)
     except HexaCheckError as exc:
         return TrajectoryResult(
-            file=path, status="error", error=str(exc), error_line=getattr(exc, "line", None), kind="simulate"
+            file=path, status=Status.ERROR, error=str(exc), error_line=getattr(exc, "line", None), kind="simulate"
         )
     except Exception as exc:  # our bug: this file is an error, the others are still checked
         from hexa_check.errors import internal_error_line
 
-        return TrajectoryResult(file=path, status="error", error=internal_error_line(exc, path), kind="simulate")
+        return TrajectoryResult(file=path, status=Status.ERROR, error=internal_error_line(exc, path), kind="simulate")
 
 
 def _lowest(values: np.ndarray) -> float | None:

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-import hexa_check.validation as validation
+import hexa_check.pipeline as pipeline
 from hexa_check.trajectory import load_trajectory
 from hexa_check.validation import ValidationOptions, validate_file
 
@@ -21,13 +21,13 @@ FAST = ROOT / "trajectories" / "braking_fast_approach.yaml"
 
 def test_every_proposal_validation_uses_the_runs_options(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     seen: list[tuple[ValidationOptions | None, float | None]] = []
-    original = validation.validate_trajectory
+    original = pipeline.validate_trajectory
 
     def spy(robot, trajectory, options=None):  # type: ignore[no-untyped-def]
         seen.append((options, trajectory.margin_m))
         return original(robot, trajectory, options)
 
-    monkeypatch.setattr(validation, "validate_trajectory", spy)
+    monkeypatch.setattr(pipeline, "validate_trajectory", spy)
     source = tmp_path / "fast.yaml"
     source.write_text(FAST.read_text().replace("robot: hexa\n", "robot: hexa\nmargin: 0.5\n"))
     options = ValidationOptions(rate_hz=1250.0, exhaustive=True, propose_dir=str(tmp_path / "out"), escapes=False)
@@ -44,13 +44,13 @@ def test_every_proposal_validation_uses_the_runs_options(tmp_path: Path, monkeyp
 
 def test_the_recheck_uses_exhaustive_and_the_stop_model(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     seen: list[ValidationOptions | None] = []
-    original = validation.validate_trajectory
+    original = pipeline.validate_trajectory
 
     def spy(robot, trajectory, options=None):  # type: ignore[no-untyped-def]
         seen.append(options)
         return original(robot, trajectory, options)
 
-    monkeypatch.setattr(validation, "validate_trajectory", spy)
+    monkeypatch.setattr(pipeline, "validate_trajectory", spy)
     source = tmp_path / "fast.yaml"
     shutil.copy(FAST, source)
     options = ValidationOptions(

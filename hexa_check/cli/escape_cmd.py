@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-
 import click
 import numpy as np
 
@@ -54,7 +52,9 @@ def escape(
     lock_list = parse_lock_option(locks)
     result = run_escape(robot, np.array(units.pose_to_si(list(pose))), lock_list or robot.escape_locks, rate_hz)
     if as_json:
-        click.echo(json.dumps(result.as_json(), indent=2))
+        from hexa_check.report.json_text import json_text
+
+        click.echo(json_text(result.as_json()), nl=False)
     else:
         from hexa_check.cli.escape_view import render_escape
 

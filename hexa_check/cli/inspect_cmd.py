@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from typing import Any
 
 import click
@@ -47,7 +46,9 @@ def inspect(
     reports = inspect_poses(robot, poses)
     if as_json:
         payload: Any = [r.as_json() for r in reports] if poses_file else reports[0].as_json()
-        click.echo(json.dumps(payload, indent=2))
+        from hexa_check.report.json_text import json_text
+
+        click.echo(json_text(payload), nl=False)
     else:
         from hexa_check.cli.inspect_view import render_reports
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import click
 
 from hexa_check.cli.report_options import html_option, report_options
+from hexa_check.vocabulary import STOP_MODELS
 
 
 @click.command(
@@ -32,9 +33,7 @@ Exit codes: 0 safe, 1 findings, 2 input, usage or internal error."""
 @click.option(
     "--robot", "robot_ref", default=None, metavar="NAME|PATH", help="The robot the log comes from (default hexa)."
 )
-@click.option(
-    "--stop-model", type=click.Choice(["independent", "phase", "path"]), default=None, help="How the actuators brake."
-)
+@click.option("--stop-model", type=click.Choice(STOP_MODELS), default=None, help="How the actuators brake.")
 @click.option(
     "--backend",
     type=click.Choice(["kinematic", "mujoco"]),
@@ -55,8 +54,8 @@ def replay(
     """Direct kinematics of every logged cycle, the index, braking: findings as in validate."""
     from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.cli.validate_cmd import expand_paths
+    from hexa_check.options import ValidationOptions
     from hexa_check.replay import replay_file
-    from hexa_check.validation import ValidationOptions
 
     options = ValidationOptions(robot=robot_ref, stop_model=stop_model, backend=backend)
     results = [replay_file(p, options, angle_unit) for p in expand_paths(files)]

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-
 import click
 import numpy as np
 
@@ -25,7 +23,9 @@ def show(robot_ref: str, as_json: bool) -> int:
 
     model = load_robot(robot_ref)
     if as_json:
-        click.echo(json.dumps(model.as_json(), indent=2))
+        from hexa_check.report.json_text import json_text
+
+        click.echo(json_text(model.as_json()), nl=False)
         return ExitCode.SAFE
     from rich.table import Table
 

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-
 import click
 
 from hexa_check.exit_codes import ExitCode
@@ -13,9 +11,10 @@ from hexa_check.exit_codes import ExitCode
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE instead of stdout.")
 def schema(output: str | None) -> int:
     """Print the JSON Schema (draft 2020-12) of trajectory files."""
+    from hexa_check.report.json_text import json_text
     from hexa_check.trajectory.schema import json_schema
 
-    text = json.dumps(json_schema(), indent=2) + "\n"
+    text = json_text(json_schema())
     if output:
         from hexa_check.atomic import write_text_atomic
 

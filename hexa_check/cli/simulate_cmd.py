@@ -5,6 +5,7 @@ from __future__ import annotations
 import click
 
 from hexa_check.cli.report_options import html_option, report_options
+from hexa_check.vocabulary import STOP_MODELS
 
 
 @click.command(
@@ -37,7 +38,7 @@ Exit codes: 0 no trip, 1 a trip (unsafe), 2 input, usage or internal error."""
 )
 @click.option(
     "--stop-model",
-    type=click.Choice(["independent", "phase", "path"]),
+    type=click.Choice(STOP_MODELS),
     default=None,
     help="The stop the supervisor commands when it trips (default: the robot's first controller.stops "
     "entry; path for the built-in hexa).",
@@ -60,8 +61,8 @@ def simulate(
     from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.cli.validate_cmd import expand_paths
     from hexa_check.locks import parse_lock_option
+    from hexa_check.options import ValidationOptions
     from hexa_check.simulation import simulate_file
-    from hexa_check.validation import ValidationOptions
 
     paths = expand_paths(files)
     lock_list = parse_lock_option(locks)

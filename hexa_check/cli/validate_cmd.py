@@ -10,6 +10,7 @@ import click
 
 from hexa_check.cli.report_options import html_option, report_options
 from hexa_check.exit_codes import ExitCode
+from hexa_check.vocabulary import STOP_MODELS
 
 
 @click.command(
@@ -35,7 +36,7 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
 )
 @click.option(
     "--stop-model",
-    type=click.Choice(["independent", "phase", "path"]),
+    type=click.Choice(STOP_MODELS),
     default=None,
     help="Check only this stop model (each actuator as fast as it can: independent; synchronised: phase; "
     "along the programmed path: path). "
@@ -104,7 +105,7 @@ def validate(
     from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.input_files import note_input, refuse_input
     from hexa_check.locks import parse_lock_option
-    from hexa_check.validation import ValidationOptions
+    from hexa_check.options import ValidationOptions
 
     paths = expand_paths(files)
     for path in paths:  # -o onto a trajectory is refused now, not after the whole run
@@ -175,7 +176,7 @@ def run_validation(
     """
     import os
 
-    from hexa_check.validation import validate_file
+    from hexa_check.pipeline import validate_file
 
     done = on_done or (lambda path: None)
     if jobs == 1 or len(paths) == 1:
@@ -210,7 +211,7 @@ def _validate_light(path: str, options: object, render_page: bool = False):  # t
     from dataclasses import replace
 
     from hexa_check.input_files import inputs_read
-    from hexa_check.validation import validate_file
+    from hexa_check.pipeline import validate_file
 
     result = validate_file(path, options)  # type: ignore[arg-type]
     page = None

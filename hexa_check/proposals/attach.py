@@ -8,17 +8,22 @@ from pathlib import Path
 import numpy as np
 
 from hexa_check.escape import EscapeResult, escape
+from hexa_check.options import ValidationOptions, Validator
+from hexa_check.results import TrajectoryResult
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Trajectory, dump_trajectory_yaml
-from hexa_check.validation import TrajectoryResult, ValidationOptions
 
 MAX_ESCAPES = 20  #: escapes computed per trajectory (the first findings)
 
 
 def attach(
-    result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions
+    result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions, validate: Validator
 ) -> TrajectoryResult:
-    """``result`` with an escape per finding and, with ``options.propose_dir``, proposals."""
+    """``result`` with an escape per finding and, with ``options.propose_dir``, proposals.
+
+    ``options`` are the run's; ``validate`` is the check every proposal is searched and
+    re-validated with (the pipeline passes :func:`hexa_check.check.validate_trajectory`).
+    """
     locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
     escapes: list[EscapeResult | None] = []
     if options.escapes:
@@ -33,25 +38,25 @@ def attach(
     result = replace(result, escapes=tuple(escapes))
     if not options.propose_dir:
         return result
-    return _propose(result, robot, trajectory, options)
+    return _propose(result, robot, trajectory, options, validate)
 
 
 def _propose(
-    result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions
+    result: TrajectoryResult, robot: Robot, trajectory: Trajectory, options: ValidationOptions, validate: Validator
 ) -> TrajectoryResult:
     from hexa_check.atomic import write_text_atomic
     from hexa_check.proposals.propose import header, proposal_path, propose_for, robot_reference
-    from hexa_check.validation import validate_trajectory
 
     assert options.propose_dir is not None
+    assert result.sampled is not None  # the check keeps its samples
     out_dir = Path(options.propose_dir)
     run_options = proposal_options(result, options)
-    proposals, adjusted, notes = propose_for(robot, trajectory, result.sampled, result.findings, run_options)
+    proposals, adjusted, notes = propose_for(robot, trajectory, result.sampled, result.findings, run_options, validate)
     if adjusted is None:
         return replace(result, proposals=tuple(proposals))
     inputs = {Path(p).resolve() for p in (*options.inputs, result.file)}
     target = proposal_path(out_dir, Path(result.file), inputs, tuple(options.inputs))
-    check = validate_trajectory(robot, adjusted, run_options)
+    check = validate(robot, adjusted, run_options)
     status = check.status
     text = dump_trajectory_yaml(
         replace(adjusted, name=f"{trajectory.name} (proposed)"),

@@ -7,14 +7,15 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from hexa_check.findings import Finding
 from hexa_check.proposals.reshape import MARGIN_M, find_reshape
 from hexa_check.proposals.slowdown import find_slowdown
+from hexa_check.results import Finding
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
 
 if TYPE_CHECKING:
-    from hexa_check.validation import ValidationOptions
+    from hexa_check.options import ValidationOptions, Validator
+    from hexa_check.sampling import SampledTrajectory
 
 MAX_ROUNDS = 3
 
@@ -33,14 +34,18 @@ class Proposal:
 
 
 def propose_for(
-    robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], options: ValidationOptions
+    robot: Robot,
+    trajectory: Trajectory,
+    samples: SampledTrajectory,
+    findings: tuple[Finding, ...],
+    options: ValidationOptions,
+    validate: Validator,
 ) -> tuple[list[Proposal], Trajectory | None, list[str]]:
     """Per-finding proposals and the adjusted trajectory (None when nothing could be changed).
 
     ``options`` are the run's (rate, stop model, ``--exhaustive``); every validation a
-    proposal makes uses them, with the trajectory's own margin.
+    proposal makes uses them (through ``validate``), with the trajectory's own margin.
     """
-    from hexa_check.validation import validate_trajectory
 
     changes: dict[int, Step] = {}
     notes: list[str] = []
@@ -63,7 +68,7 @@ def propose_for(
             )
             continue
         if finding.cause == "index":
-            reshape = find_reshape(robot, samples, index, MARGIN_M + (trajectory.margin_m or 0.0))  # type: ignore[arg-type]
+            reshape = find_reshape(robot, samples, index, MARGIN_M + (trajectory.margin_m or 0.0))
             if reshape.step is None:
                 proposals.append(Proposal("none", reshape.summary))
                 continue
@@ -71,7 +76,7 @@ def propose_for(
             proposals.append(Proposal("reshape", reshape.summary))
             notes.append(reshape.summary)
         else:
-            slowdown = find_slowdown(robot, trajectory, index, options)
+            slowdown = find_slowdown(robot, trajectory, index, options, validate)
             if slowdown is None:
                 proposals.append(
                     Proposal("none", f"line {finding.line}: no speed reduction down to 2% makes this step safe")
@@ -84,7 +89,7 @@ def propose_for(
         return proposals, None, notes
     adjusted = _with(trajectory, changes)
     for _ in range(MAX_ROUNDS):  # a reshaped step may still brake badly: slow it down too
-        check = validate_trajectory(robot, adjusted, options)
+        check = validate(robot, adjusted, options)
         if check.status == "safe":
             break
         slower = ("braking", "limits", "uncertified")  # what a slower step can fix
@@ -92,7 +97,7 @@ def propose_for(
         if not fixable:
             break
         for finding in fixable:
-            slowdown = find_slowdown(robot, adjusted, finding.step_index, options)
+            slowdown = find_slowdown(robot, adjusted, finding.step_index, options, validate)
             if slowdown is not None:
                 changes[finding.step_index] = slowdown.step
                 notes.append(slowdown.summary)

@@ -17,7 +17,7 @@ from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
 
 if TYPE_CHECKING:
-    from hexa_check.validation import ValidationOptions
+    from hexa_check.options import ValidationOptions, Validator
 
 BISECTION_STEPS = 10
 MIN_FACTOR = 0.02
@@ -76,23 +76,22 @@ def alone(trajectory: Trajectory, step: Step, start: np.ndarray) -> Trajectory:
 
 
 def find_slowdown(
-    robot: Robot, trajectory: Trajectory, index: int, options: ValidationOptions | None = None
+    robot: Robot, trajectory: Trajectory, index: int, options: ValidationOptions, validate: Validator
 ) -> Slowdown | None:
     """The largest speed factor < 1 that makes step ``index`` validate safe, or None.
 
-    Every trial is validated with the run's ``options`` (rate, stop model, ``--exhaustive``)
-    and the trajectory's own margin, so the factor found is the one the run would accept.
+    Every trial is validated by ``validate`` with the run's ``options`` (rate, stop model,
+    ``--exhaustive``) and the trajectory's own margin, so the factor found is the one the run
+    would accept.
     """
-    from hexa_check.validation import ValidationOptions, validate_trajectory
 
     step = trajectory.steps[index]
     if step.kind not in ("linear", "samples", "joint", "ptp", "circular"):
         return None
     start = step_start_pose(trajectory, index)
-    options = options or ValidationOptions()
 
     def safe(factor: float) -> bool:
-        return validate_trajectory(robot, alone(trajectory, scaled_step(step, factor), start), options).status == "safe"
+        return validate(robot, alone(trajectory, scaled_step(step, factor), start), options).status == "safe"
 
     if not safe(MIN_FACTOR):
         return None

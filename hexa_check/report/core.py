@@ -1,16 +1,50 @@
-"""One place that renders a report to stdout or to a file (written whole or not at all)."""
+"""One place that renders a report to stdout or to a file (written whole or not at all).
+
+Every format is a :class:`Reporter`: ``render(results) -> str``, reading the results only; the
+text is then written here, to a file or to stdout (the terminal's in colour when stdout is one).
+"""
 
 from __future__ import annotations
 
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Protocol
 
 from hexa_check.report.summary import summary_line
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import TrajectoryResult
 
-__all__ = ["FORMATS", "render_report", "renderer", "summary_line"]  # summary_line: re-exported
+__all__ = ["FORMATS", "Reporter", "render_report", "renderer", "reporter", "summary_line"]  # summary_line: re-exported
 
 FORMATS = ("terminal", "json", "junit", "github")
+
+
+class Reporter(Protocol):
+    """One output format."""
+
+    def render(self, results: Sequence[TrajectoryResult]) -> str:
+        """The report's text (reads ``results``, computes nothing they do not hold)."""
+        ...
+
+
+@dataclass(frozen=True)
+class TextReporter:
+    """A format whose text is one function of the results (json, junit, github)."""
+
+    function: Callable[[Sequence[TrajectoryResult]], str]
+
+    def render(self, results: Sequence[TrajectoryResult]) -> str:
+        """The report's text."""
+        return self.function(results)
+
+
+def reporter(fmt: str, plain: bool = True) -> Reporter:
+    """The reporter of format ``fmt``; the terminal's as stdout's console prints it unless ``plain``."""
+    if fmt == "terminal":
+        from hexa_check.report.terminal import TerminalReporter
+
+        return TerminalReporter(plain=plain)
+    return TextReporter(renderer(fmt))
 
 
 def renderer(fmt: str) -> Callable[[Sequence[TrajectoryResult]], str]:
@@ -39,12 +73,7 @@ def render_report(results: Sequence[TrajectoryResult], fmt: str, output: str | N
     from hexa_check.safe_text import clean_texts
 
     results = clean_texts(tuple(results))
-    if fmt == "terminal":
-        from hexa_check.report.terminal import render_terminal
-
-        text = render_terminal(results, plain=bool(output))  # colour only on a terminal, never in a file
-    else:
-        text = renderer(fmt)(results)
+    text = reporter(fmt, plain=bool(output)).render(results)  # colour only on a terminal, never in a file
     if output:
         from hexa_check.atomic import write_text_atomic
 

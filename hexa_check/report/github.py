@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import TrajectoryResult
 
 
 def _escape_data(text: str) -> str:

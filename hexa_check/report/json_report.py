@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Sequence
 from typing import Any
 
 from hexa_check import __version__
-from hexa_check.findings import Finding
-from hexa_check.validation import TrajectoryResult
+from hexa_check.report.json_text import json_text
+from hexa_check.results import Finding, TrajectoryResult
 
 FORMAT_VERSION = 1
 
@@ -122,4 +121,4 @@ def report_json(results: Sequence[TrajectoryResult]) -> dict[str, Any]:
 
 def render_json(results: Sequence[TrajectoryResult]) -> str:
     """The JSON report text."""
-    return json.dumps(report_json(results), indent=2) + "\n"
+    return json_text(report_json(results))

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from xml.sax.saxutils import escape, quoteattr
 
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import TrajectoryResult
 
 
 def _properties(result: TrajectoryResult) -> list[str]:

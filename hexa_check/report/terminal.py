@@ -6,11 +6,11 @@ import io
 import math
 import os
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
-from hexa_check.findings import CAUSE_TEXT
 from hexa_check.report.summary import summary_line
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import CAUSE_TEXT, TrajectoryResult
 
 STATUS_STYLE = {"safe": ("SAFE", "bold green"), "unsafe": ("UNSAFE", "bold red"), "error": ("ERROR", "bold magenta")}
 
@@ -72,6 +72,17 @@ def physics_lines(result: TrajectoryResult) -> list[str]:
             )
         lines.append(text)
     return lines
+
+
+@dataclass(frozen=True)
+class TerminalReporter:
+    """The terminal report (:class:`hexa_check.report.core.Reporter`)."""
+
+    plain: bool = True  #: no colour, 120 columns (for a file); else as stdout's console prints
+
+    def render(self, results: Sequence[TrajectoryResult]) -> str:
+        """The report's text."""
+        return render_terminal(results, self.plain)
 
 
 def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:

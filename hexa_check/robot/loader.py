@@ -21,6 +21,7 @@ from hexa_check.robot.model import AxisLimits, BodyInertia, Dynamics, Geometry, 
 from hexa_check.robot.servo import parse_servo
 from hexa_check.safe_text import token
 from hexa_check.units import Units, make_units
+from hexa_check.vocabulary import STOP_MODELS as STOP_MODELS  # the one list
 from hexa_check.yaml_source import (
     LocatedDict,
     as_number,
@@ -400,7 +401,6 @@ def _supervision(doc: LocatedDict, units: Units, file: str) -> tuple[float, floa
     return stop, release, lin, ang * units.angle_to_rad, locks
 
 
-STOP_MODELS = ("independent", "phase", "path")  #: stop models a robot file may list under controller.stops
 MAX_REACTION_S = 1.0  #: a supervisor reacting more slowly than this is a unit slip (ms written as s)
 #: Thresholds below this fraction of the shortest rod are a unit slip (see README, "Robot files").
 MIN_THRESHOLD_PER_ROD = 1e-3

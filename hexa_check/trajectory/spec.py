@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from hexa_check.robot.model import POSE_AXES
 from hexa_check.units import ANGLE_UNITS_RAD, LENGTH_UNITS_M
+from hexa_check.vocabulary import STOP_MODELS as STOP_MODELS  # the one list
 
 FORMAT_VERSION = 1
 
@@ -19,7 +20,6 @@ LENGTH_UNITS = tuple(LENGTH_UNITS_M)  #: m, mm, cm
 ANGLE_UNITS = tuple(ANGLE_UNITS_RAD)  #: rad, deg
 AXES = POSE_AXES  #: x y z roll pitch yaw
 LENGTH_AXES = AXES[:3]
-STOP_MODELS = ("independent", "phase", "path")
 
 SEGMENT_KINDS = ("linear", "dwell", "samples", "joint", "ptp", "circular", "ros")
 LINEAR_KEYS = ("to", "speed", "duration", "angular_speed", "free", "name", "blend")

@@ -10,7 +10,7 @@ import re
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import TrajectoryResult
 
 INDEX_NAME = "index.html"
 

@@ -7,7 +7,7 @@ from html import escape
 
 from hexa_check.report.html.markup import badge, mm, shell
 from hexa_check.report.summary import summary_line
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import TrajectoryResult
 
 COLUMNS = (
     "status",

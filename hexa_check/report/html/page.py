@@ -7,13 +7,12 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
-from hexa_check.findings import CAUSE_TEXT
 from hexa_check.report.html.jsonable import script_json
 from hexa_check.report.html.markup import badge, mm, seconds, shell
 from hexa_check.report.html.page_data import MAX_ESCAPE_PLOTS, page_data
 from hexa_check.report.terminal import certified_text
+from hexa_check.results import CAUSE_TEXT, TrajectoryResult
 from hexa_check.robot.model import POSE_AXES
-from hexa_check.validation import TrajectoryResult
 
 FINDING_COLUMNS = (
     "#", "where", "cause", "from<br>[s]", "to<br>[s]", "min I<br>[mm]", "stop min I<br>[mm]",

@@ -17,8 +17,8 @@ from hexa_check.report.html.jsonable import numbers, packed
 from hexa_check.report.html.map_data import map_style
 from hexa_check.report.index_colours import index_stops
 from hexa_check.report.map_display import INDEX_TOP_M
+from hexa_check.results import TrajectoryResult
 from hexa_check.robot.model import POSE_AXES
-from hexa_check.validation import TrajectoryResult
 
 FloatArray = NDArray[np.float64]
 

@@ -1,0 +1,82 @@
+"""The check itself, pure: sample -> index -> braking -> certificate -> findings -> verdict.
+
+No file is read or written here and nothing is proposed: the caller
+(:mod:`hexa_check.pipeline`) loads the files, and attaches escapes and proposals afterwards.
+Where each stage lives: sampling and the index in :mod:`hexa_check.sampling`, a stop from
+every sample in :mod:`hexa_check.braking.check` (``path``: :mod:`hexa_check.braking.path_check`),
+the proven bounds between samples in :mod:`hexa_check.certification`, the unsafe segments in
+:mod:`hexa_check.findings`; the verdict is :func:`hexa_check.results.checked_result`'s.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+from hexa_check.options import ValidationOptions
+from hexa_check.results import Cause, TrajectoryResult, checked_result
+
+if TYPE_CHECKING:
+    from hexa_check.robot.model import Robot
+    from hexa_check.trajectory.model import Trajectory
+
+
+def validate_trajectory(
+    robot: Robot, trajectory: Trajectory, options: ValidationOptions | None = None
+) -> TrajectoryResult:
+    """Sample ``trajectory`` for ``robot``, check braking from every sample, find unsafe segments.
+
+    The policy (:func:`hexa_check.policy.resolve_policy`) sets the rate, the thresholds, the
+    stop models (each checked; a sample is unsafe if any model's stop fails) and the reaction
+    time (:func:`hexa_check.braking.reaction.with_reaction`).
+    """
+    from hexa_check.braking.check import check_braking
+    from hexa_check.braking.combine import combine_stops, failing_models
+    from hexa_check.braking.reaction import with_reaction
+    from hexa_check.certification import certified_margin, certify_path, is_certified
+    from hexa_check.findings import find_segments
+    from hexa_check.policy import policy_robot, resolve_policy
+    from hexa_check.sampling import sample_trajectory
+
+    options = options or ValidationOptions()
+    policy = resolve_policy(robot, trajectory, options)
+    robot = policy_robot(robot, policy)
+    clock = [time.perf_counter()]
+    samples = sample_trajectory(robot, trajectory, policy.rate_hz)
+    clock.append(time.perf_counter())
+    threshold = policy.threshold_m
+    per_model = [
+        with_reaction(
+            check_braking(samples, model, exhaustive=policy.exhaustive), samples, threshold, policy.reaction_samples
+        )
+        for model in policy.stop_models
+    ]
+    braking, _ = combine_stops(per_model)
+    clock.append(time.perf_counter())
+    certificate = certify_path(samples, threshold)
+    margin = certified_margin(certificate, braking.index_bound, threshold)
+    clock.append(time.perf_counter())
+    stop_causes = (Cause.BRAKING, Cause.UNCERTIFIED)  # findings of stops: name the models that fail
+    findings = tuple(
+        replace(f, stop_models=failing_models(per_model, f.start_sample, f.end_sample)) if f.cause in stop_causes else f
+        for f in find_segments(samples, braking, threshold, certificate)
+    )
+    return checked_result(
+        trajectory.file,
+        trajectory.name,
+        robot,
+        samples.times,
+        samples.index,
+        samples.rate_hz,
+        threshold,
+        findings,
+        stop_model="+".join(policy.stop_models),
+        stop_models=policy.stop_models,
+        policy=policy,
+        certified=is_certified(certificate, margin) and not findings,
+        certified_margin_m=margin,
+        seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1], "certify": clock[3] - clock[2]},
+        sampled=samples,
+        braking=braking,
+    )
