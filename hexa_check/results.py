@@ -141,6 +141,9 @@ class TrajectoryResult:
     braking: BrakingResult | None = field(default=None, repr=False, compare=False)
     policy: Policy | None = None  #: what was checked, and where each setting came from (validate)
     stop_models: tuple[str, ...] = ()  #: every stop model checked
+    #: what the HTML page draws (:func:`hexa_check.report.html.page_data.with_page_data`), computed
+    #: before reporting so that a worker process returns data and the page only reads it
+    html_data: dict[str, Any] | None = field(default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "status", Status(self.status))

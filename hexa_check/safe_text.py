@@ -56,7 +56,7 @@ def token(value: object, limit: int = MAX_TOKEN_CHARS) -> str:
     return printable(shown)
 
 
-_SKIP = frozenset({"sampled", "braking", "log"})  #: per-sample arrays: no text in them
+_SKIP = frozenset({"sampled", "braking", "log", "html_data"})  #: per-sample arrays; page data made of clean texts
 
 
 def clean_texts(obj: Any, depth: int = 0) -> Any:

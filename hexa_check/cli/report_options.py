@@ -34,15 +34,17 @@ def html_option(func: Callable[..., Any]) -> Callable[..., Any]:
     )(func)
 
 
-def write_html(results: Sequence[Any], html_dir: str | None, pages: list[str | None] | None = None) -> None:
+def write_html(results: Sequence[Any], html_dir: str | None) -> None:
     """Write the HTML report when asked (not when every input is in error: nothing to show)."""
     if not html_dir or not results or all(r.status == "error" for r in results):
         return
     from hexa_check.cli.progress import progress_steps
     from hexa_check.report.html import write_html_report
+    from hexa_check.report.html.page_data import with_page_data
 
+    results = [with_page_data(r) for r in results]  # what the pages draw, before they are rendered
     with progress_steps("writing HTML", len(results)) as step:
-        index = write_html_report(results, html_dir, progress=lambda done, total, name: step(name), rendered=pages)
+        index = write_html_report(results, html_dir, progress=lambda done, total, name: step(name))
     click.echo(f"HTML report: {index}", err=True)
 
 

@@ -5,12 +5,17 @@ from __future__ import annotations
 import glob
 import sys
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import click
 
 from hexa_check.cli.report_options import html_option, report_options
 from hexa_check.exit_codes import ExitCode
 from hexa_check.vocabulary import STOP_MODELS
+
+if TYPE_CHECKING:
+    from hexa_check.options import ValidationOptions
+    from hexa_check.results import TrajectoryResult
 
 
 @click.command(
@@ -133,11 +138,12 @@ def validate(
         inputs=tuple(paths),
         config=context.obj,
     )
-    pages: list[str | None] | None = [None] * len(paths) if html_dir else None
     following = dict(zip(paths, [*paths[1:], ""], strict=True))  # the bar names the file in work
     with progress_steps("validating", len(paths), first=paths[0] if paths else "") as step:
-        results = run_validation(paths, options, jobs, on_done=lambda path: step(following[path]), pages=pages)
-    write_html(results, html_dir, pages)
+        results = run_validation(
+            paths, options, jobs, on_done=lambda path: step(following[path]), page_data=bool(html_dir)
+        )
+    write_html(results, html_dir)
     return finish_report(results, fmt, output)
 
 
@@ -164,15 +170,15 @@ def expand_paths(patterns: tuple[str, ...]) -> list[str]:
 
 def run_validation(
     paths: list[str],
-    options: object,
+    options: ValidationOptions,
     jobs: int,
     on_done: Callable[[str], None] | None = None,
-    pages: list[str | None] | None = None,
-) -> list:  # type: ignore[type-arg]
+    page_data: bool = False,
+) -> list[TrajectoryResult]:
     """Validate ``paths``, in parallel processes when ``jobs`` > 1; results in input order.
 
-    ``on_done(path)`` is called as each file finishes. With ``pages`` (one slot per path),
-    parallel workers render each HTML page before dropping the per-sample arrays.
+    ``on_done(path)`` is called as each file finishes. With ``page_data``, parallel workers
+    compute what each HTML page draws (its ``html_data``) before dropping the per-sample arrays.
     """
     import os
 
@@ -182,44 +188,43 @@ def run_validation(
     if jobs == 1 or len(paths) == 1:
         results = []
         for path in paths:
-            results.append(validate_file(path, options))  # type: ignore[arg-type]
+            results.append(validate_file(path, options))
             done(path)
         return results
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     from hexa_check.input_files import merge_inputs
 
-    out: list = [None] * len(paths)  # type: ignore[type-arg]
+    out: list[TrajectoryResult | None] = [None] * len(paths)
     from hexa_check.memory_budget import set_jobs
 
     workers = min(jobs, len(paths), os.cpu_count() or 1)  # more processes than cores only cost memory
     with ProcessPoolExecutor(max_workers=workers, initializer=set_jobs, initargs=(workers,)) as pool:
-        futures = {pool.submit(_validate_light, path, options, pages is not None): k for k, path in enumerate(paths)}
+        futures = {pool.submit(_validate_light, path, options, page_data): k for k, path in enumerate(paths)}
         for future in as_completed(futures):
             k = futures[future]
-            out[k], page, noted = future.result()
+            out[k], noted = future.result()
             merge_inputs(noted)  # so that no report or page overwrites a file a worker read
-            if pages is not None:
-                pages[k] = page
             done(paths[k])
-    return out
+    return [r for r in out if r is not None]
 
 
-def _validate_light(path: str, options: object, render_page: bool = False):  # type: ignore[no-untyped-def]
-    """Validate in a worker, render its HTML page if asked, and drop the per-sample arrays
-    before sending the result back: (result, page HTML or None, the inputs the worker read)."""
+def _validate_light(
+    path: str, options: ValidationOptions, page_data: bool = False
+) -> tuple[TrajectoryResult, dict[tuple[int, int], str]]:
+    """Validate in a worker, compute its HTML page's data if asked, and drop the per-sample arrays
+    before sending the result back: (result, the inputs the worker read)."""
     from dataclasses import replace
 
     from hexa_check.input_files import inputs_read
     from hexa_check.pipeline import validate_file
 
-    result = validate_file(path, options)  # type: ignore[arg-type]
-    page = None
-    if render_page:
-        from hexa_check.report.html.page import render_page as render
+    result = validate_file(path, options)
+    if page_data:
+        from hexa_check.report.html.page_data import with_page_data
 
-        page = render(result)
-    return replace(result, sampled=None, braking=None), page, inputs_read()
+        result = with_page_data(result)
+    return replace(result, sampled=None, braking=None), inputs_read()
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -52,7 +52,7 @@ def render_page(result: TrajectoryResult) -> str:
     if result.status == "error":
         where = f'<p class="file">{file_link(result.file, result.error_line)}</p>'
         return shell(f"hexa-check: {title}", f'{head}\n{where}\n<p class="error">{escape(result.error or "")}</p>')
-    data = page_data(result)
+    data = result.html_data if result.html_data is not None else page_data(result)  # else: computed here
     parts = [head, _summary(result), _findings(result), _escapes(result), _plots(result, data)]
     return shell(f"hexa-check: {title}", "\n".join(parts), script_json(data))
 

@@ -1,12 +1,14 @@
 """The data one trajectory page embeds (JSON), in display units: mm, deg, s; I in mm.
 
-Only reads the validation result. Long trajectories are decimated by
+Computed from the validation result before reporting (:func:`with_page_data`, in the worker
+that validated the file), so the page itself only reads it. Long trajectories are decimated by
 :mod:`hexa_check.report.html.downsample`, so a page stays small however long the programme.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -38,6 +40,16 @@ MM, DEG = 1e3, 180.0 / math.pi
 def time_digits(rate_hz: float) -> int:
     """Decimals that resolve one controller period [s]."""
     return max(3, math.ceil(math.log10(max(rate_hz, 1.0))) + 1)
+
+
+def with_page_data(result: TrajectoryResult) -> TrajectoryResult:
+    """``result`` holding its page's data (``html_data``; index slices, decimated traces), from
+    its printable texts as the page shows them. An error result has no plots: returned as is."""
+    from hexa_check.safe_text import clean_texts
+
+    if result.status == "error" or result.html_data is not None:
+        return result
+    return replace(result, html_data=page_data(clean_texts(result)))
 
 
 def page_data(result: TrajectoryResult) -> dict[str, Any]:
