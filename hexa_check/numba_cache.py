@@ -43,5 +43,5 @@ def ensure_cache_dir() -> str | None:
     os.environ["NUMBA_CACHE_DIR"] = folder
     config = sys.modules.get("numba.core.config")
     if config is not None:  # numba already imported: tell it too
-        config.CACHE_DIR = folder  # type: ignore[attr-defined]
+        config.CACHE_DIR = folder  # type: ignore[attr-defined]  # a ModuleType has no declared attributes
     return folder

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
 if TYPE_CHECKING:
+    from hexa_check.config import Config
     from hexa_check.results import TrajectoryResult
     from hexa_check.robot.model import Robot
     from hexa_check.trajectory.model import Trajectory
@@ -23,7 +24,7 @@ class ValidationOptions:
     propose_dir: str | None = None  #: write an adjusted trajectory per unsafe input here
     locks: tuple[str, ...] | None = None  #: escape locks overriding the file's and the robot's
     inputs: tuple[str, ...] = ()  #: every input of the run (a proposal never overwrites one)
-    config: object | None = None  #: project configuration (may raise thresholds, add stop models)
+    config: Config | None = None  #: project configuration (may raise thresholds, add stop models)
     stop_threshold_m: float | None = None  #: ``--stop-threshold`` [m] (below the robot's: a policy warning)
     release_threshold_m: float | None = None  #: ``--release-threshold`` [m]
     backend: str | None = None  #: simulate/replay: "kinematic" (default) or "mujoco" (physics)

@@ -128,7 +128,7 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
     Raises :class:`InputError` at the line of any file setting that would weaken the check
     (a rate below the robot's controller rate, a threshold below the robot's).
     """
-    config: Any = options.config
+    config = options.config
     sources: dict[str, str] = {}
     warnings: list[str] = []
     used_config = False

@@ -29,6 +29,6 @@ def write_log(log: dict[str, np.ndarray], stem: Path) -> list[Path]:
         lines.append(",".join(values))
     csv_path = write_text_atomic(stem.parent / f"{stem.name}.csv", "\n".join(lines) + "\n")
     buffer = io.BytesIO()
-    np.savez_compressed(buffer, **log, states=np.array(STATES))  # type: ignore[arg-type]
+    np.savez_compressed(buffer, **log, states=np.array(STATES))  # type: ignore[arg-type]  # numpy types **kwds as allow_pickle's bool
     npz_path = write_bytes_atomic(stem.parent / f"{stem.name}.npz", buffer.getvalue())
     return [csv_path, npz_path]

@@ -161,10 +161,10 @@ def _physics(
     return result.as_json(), findings
 
 
-def _lines_of_cycles(samples: object, times: np.ndarray, trip: int | None) -> np.ndarray:
+def _lines_of_cycles(samples: SampledTrajectory, times: np.ndarray, trip: int | None) -> np.ndarray:
     """File line of the step each logged cycle belongs to (stop and escape: the tripped step)."""
-    steps = samples.trajectory.steps  # type: ignore[attr-defined]
-    which = samples.step_of_sample  # type: ignore[attr-defined]
+    steps = samples.trajectory.steps
+    which = samples.step_of_sample
     count = times.size if trip is None else trip + 1
     lines = np.array([steps[int(k)].line for k in which[: min(count, which.size)]], dtype=np.int64)
     if lines.size < times.size:

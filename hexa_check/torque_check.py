@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -32,7 +32,7 @@ def torque_findings(
     result = actuator_torques(robot, np.where(finite[:, None], poses, robot.home_pose), times)
     summary = torque_summary(result)
     findings = []
-    spans: list[dict[str, Any]] = summary["over_limit_spans"]  # type: ignore[assignment]
+    spans = cast("list[dict[str, Any]]", summary["over_limit_spans"])  # torque_summary's documented shape
     for span in spans:
         start = int(np.searchsorted(times, span["start_s"]))
         end = int(np.searchsorted(times, span["end_s"]))

@@ -36,7 +36,7 @@ MAX_NODES = 5_000_000
 MAX_DEPTH = 64
 
 
-class LocatedDict(dict):  # type: ignore[type-arg]
+class LocatedDict(dict):
     """A mapping loaded from YAML; ``line`` of the mapping, ``key_lines[key]`` of each key."""
 
     file: str
@@ -44,7 +44,7 @@ class LocatedDict(dict):  # type: ignore[type-arg]
     key_lines: dict[str, int]
 
 
-class LocatedList(list):  # type: ignore[type-arg]
+class LocatedList(list):
     """A sequence loaded from YAML; ``line`` of the sequence, ``item_lines[i]`` of each item."""
 
     file: str

@@ -22,7 +22,7 @@ from hexa_check.kinematics.threads import run_rows
 
 
 @_inline
-def _phase(x, v, a, j, t, low, high):  # type: ignore[no-untyped-def]
+def _phase(x, v, a, j, t, low, high):
     """Advance (x, v, a) by a constant-jerk phase of length t; track the lowest and highest x."""
     # interior turning points: v(tau) = v + a tau + j tau^2 / 2 = 0
     if j != 0.0:
@@ -44,7 +44,7 @@ def _phase(x, v, a, j, t, low, high):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST)
-def _stop_1d(v0, a0, a_max, j_max):  # type: ignore[no-untyped-def]
+def _stop_1d(v0, a0, a_max, j_max):
     """(duration [s], displacement [rad], lowest and highest displacement on the way [rad]).
 
     An acceleration beyond a_max is first brought back to the limit at full jerk (Ruckig's
@@ -77,7 +77,7 @@ def _stop_1d(v0, a0, a_max, j_max):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
-def stop_kernel(v0, a0, a_max, j_max, out_duration, out_displacement, out_low, out_high):  # type: ignore[no-untyped-def]
+def stop_kernel(v0, a0, a_max, j_max, out_duration, out_displacement, out_low, out_high):
     """Per-axis stops for N samples: v0, a0 (N, 6); limits (6,); outputs (N, 6)."""
     for n in range(v0.shape[0]):
         for i in range(v0.shape[1]):

@@ -38,7 +38,7 @@ def _verdict(report: PoseReport) -> tuple[str, str]:
     return "clear of both thresholds", "green"
 
 
-def _one(console, report: PoseReport, robot: Robot, units: Units) -> None:  # type: ignore[no-untyped-def]
+def _one(console, report: PoseReport, robot: Robot, units: Units) -> None:
     from rich.table import Table
 
     console.print(f"[bold]Pose[/]  {_fmt_pose(report.pose, units)}")
@@ -108,7 +108,7 @@ def _one(console, report: PoseReport, robot: Robot, units: Units) -> None:  # ty
     console.print()
 
 
-def _summary_table(console, reports: list[PoseReport], units: Units) -> None:  # type: ignore[no-untyped-def]
+def _summary_table(console, reports: list[PoseReport], units: Units) -> None:
     from rich.table import Table
 
     table = Table(header_style="bold")

@@ -75,6 +75,6 @@ def simulate(
 
         for result in results:
             if result.log is not None:
-                write_log(result.log, Path(log_dir) / f"{Path(result.file).stem}.sim")  # type: ignore[arg-type]
+                write_log(result.log, Path(log_dir) / f"{Path(result.file).stem}.sim")
     write_html(results, html_dir)
     return finish_report(results, fmt, output)

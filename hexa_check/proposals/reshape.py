@@ -21,6 +21,7 @@ from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.robot.model import POSE_AXES, Robot
 from hexa_check.sampling import SampledTrajectory
 from hexa_check.timing.path import LinearPath
+from hexa_check.timing.piece import Piece
 from hexa_check.trajectory.model import Step, frozen_array, frozen_mapping
 
 FloatArray = NDArray[np.float64]
@@ -184,12 +185,13 @@ def _needed_text(
     return f"{head}; even 50 mm / 15 deg on every axis would not lift I to {target:.3f} m: choose another path"
 
 
-def _as_samples(step: Step, piece: object, path: LinearPath, delta: FloatArray, peak: float) -> Step:
+def _as_samples(step: Step, piece: Piece, path: LinearPath, delta: FloatArray, peak: float) -> Step:
     """The reshaped step as timed samples on the original move's timing."""
-    duration = float(piece.duration_s)  # type: ignore[attr-defined]
+    duration = float(piece.duration_s)
+    assert piece.profile is not None  # a linear move is timed by its path profile
     count = max(3, int(np.ceil(duration * SAMPLE_RATE_HZ)) + 1)
     times = np.linspace(0.0, duration, count)
-    s, _, _ = piece.profile.evaluate(times)  # type: ignore[attr-defined]
+    s, _, _ = piece.profile.evaluate(times)
     poses = path.poses(s) + bump(np.clip(s, 0.0, 1.0), peak)[:, None] * delta
     name = f"{step.name} (reshaped)" if step.name else "reshaped by hexa-check"
     return replace(

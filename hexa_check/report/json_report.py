@@ -80,7 +80,7 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
     if result.torques is not None:
         out["torques"] = result.torques
     if result.events:
-        out["events"] = [event.as_json() for event in result.events]  # type: ignore[attr-defined]
+        out["events"] = [event.as_json() for event in result.events]
     if result.proposal_file is not None:
         out["proposal_file"] = result.proposal_file
         out["proposal_status"] = result.proposal_status
@@ -104,8 +104,8 @@ def _segment(result: TrajectoryResult, n: int) -> dict[str, Any]:
     out = finding_json(result.findings[n])
     escape = result.escapes[n] if n < len(result.escapes) else None
     proposal = result.proposals[n] if n < len(result.proposals) else None
-    out["escape"] = escape.as_json() if escape is not None else None  # type: ignore[attr-defined]
-    out["proposal"] = proposal.as_json() if proposal is not None else None  # type: ignore[attr-defined]
+    out["escape"] = escape.as_json() if escape is not None else None
+    out["proposal"] = proposal.as_json() if proposal is not None else None
     return out
 
 

@@ -7,10 +7,13 @@ import math
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from hexa_check.report.summary import summary_line
 from hexa_check.results import CAUSE_TEXT, TrajectoryResult
+
+if TYPE_CHECKING:
+    from rich.console import JustifyMethod
 
 STATUS_STYLE = {"safe": ("SAFE", "bold green"), "unsafe": ("UNSAFE", "bold red"), "error": ("ERROR", "bold magenta")}
 
@@ -36,7 +39,7 @@ def _m(value: float | None, digits: int = 4) -> str:
     return "-" if value is None else f"{value:.{digits}f}"
 
 
-def _band(band: dict) -> str:  # type: ignore[type-arg]
+def _band(band: dict[str, Any]) -> str:
     lo, hi = band["index_from_m"], band["index_to_m"]
     if lo is None:
         return f"I < {hi:g}"
@@ -132,7 +135,7 @@ def _print_report(console: Any, results: Sequence[TrajectoryResult]) -> None:
                 console.print(f"  [bold yellow]warning[/]: {escape(warning)}")
         if result.events:
             console.print(
-                "  supervisor: " + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)  # type: ignore[attr-defined]
+                "  supervisor: " + " -> ".join(f"{e.state} {e.t_s:.3f} s (I {_m(e.index)})" for e in result.events)
             )
         if result.backend != "kinematic" and result.physics:
             for text in physics_lines(result):
@@ -149,7 +152,7 @@ def _print_report(console: Any, results: Sequence[TrajectoryResult]) -> None:
         if not result.findings:
             continue
         table = Table(box=None, pad_edge=False, header_style="bold", show_edge=False)
-        for column, justify in (
+        columns: tuple[tuple[str, JustifyMethod], ...] = (
             ("line", "right"),
             ("cause", "left"),
             ("from \\[s]", "right"),
@@ -158,8 +161,9 @@ def _print_report(console: Any, results: Sequence[TrajectoryResult]) -> None:
             ("stop min I \\[m]", "right"),
             ("latest safe trip \\[s]", "right"),
             ("stop \\[ms / mm]", "right"),
-        ):
-            table.add_column(column, justify=justify)  # type: ignore[arg-type]
+        )
+        for column, justify in columns:
+            table.add_column(column, justify=justify)
         for f in result.findings:
             stop = (
                 "-"
@@ -184,29 +188,29 @@ def _print_report(console: Any, results: Sequence[TrajectoryResult]) -> None:
                 f"  {where}:{f.line}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}" + escape(models)
             )
             way_out = result.escapes[n] if n < len(result.escapes) else None
-            if way_out is not None and not way_out.needed:  # type: ignore[attr-defined]
+            if way_out is not None and not way_out.needed:
                 console.print(
                     f"      no escape needed: the robot stops at I = {way_out.index[0]:.4f} m, at or above the "
                     f"release threshold ({result.release_threshold_m:.3f} m)"
-                )  # type: ignore[attr-defined]
+                )
             elif way_out is not None:
                 moved = ", ".join(
                     f"{axis} {value * (1e3 if i < 3 else 57.29577951308232):+.1f}{'mm' if i < 3 else 'deg'}"
                     for i, (axis, value) in enumerate(
                         zip(("x", "y", "z", "roll", "pitch", "yaw"), way_out.displacement, strict=False)
-                    )  # type: ignore[attr-defined]
+                    )
                     if abs(value) * (1e3 if i < 3 else 57.29577951308232) >= 0.05
                 )
-                verdict = "escape" if way_out.ok else "[red]no escape[/]"  # type: ignore[attr-defined]
-                if not math.isfinite(way_out.final_index):  # type: ignore[attr-defined]
-                    console.print(f"      {verdict}: {escape(way_out.message)}")  # type: ignore[attr-defined]
+                verdict = "escape" if way_out.ok else "[red]no escape[/]"
+                if not math.isfinite(way_out.final_index):
+                    console.print(f"      {verdict}: {escape(way_out.message)}")
                 else:
                     console.print(
                         f"      {verdict} {way_out.duration_s:.2f} s to I = {way_out.final_index:.4f} m: {moved or '-'}"
-                    )  # type: ignore[attr-defined]
+                    )
             proposal = result.proposals[n] if n < len(result.proposals) else None
             if proposal is not None:
-                console.print(f"      proposal ({proposal.kind}): {escape(proposal.summary)}")  # type: ignore[attr-defined]
+                console.print(f"      proposal ({proposal.kind}): {escape(proposal.summary)}")
         if result.proposal_file:
             console.print(
                 f"  adjusted trajectory: {escape(result.proposal_file)} (re-validated: {result.proposal_status})"

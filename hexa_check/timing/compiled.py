@@ -13,7 +13,7 @@ from numba import njit
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def constant_jerk_kernel(times, starts, state, jerks, out_p, out_v, out_a):  # type: ignore[no-untyped-def]
+def constant_jerk_kernel(times, starts, state, jerks, out_p, out_v, out_a):
     """Position, velocity and acceleration at ``times`` (M,) [s] of a piecewise constant-jerk motion.
 
     Phase k starts at ``starts[k]`` [s] in state ``state[k]`` = (p, v, a) with jerk ``jerks[k]``;
@@ -36,7 +36,7 @@ def constant_jerk_kernel(times, starts, state, jerks, out_p, out_v, out_a):  # t
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def linear_poses_kernel(s, start, end, R0, rotvec, out):  # type: ignore[no-untyped-def]
+def linear_poses_kernel(s, start, end, R0, rotvec, out):
     """Poses (M, 6) [m, rad] of a linear move at path parameters ``s`` (M,).
 
     Position on the straight line from ``start`` to ``end``; orientation R0 exp(s [rotvec])
