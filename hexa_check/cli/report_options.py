@@ -7,6 +7,8 @@ from typing import Any
 
 import click
 
+from hexa_check.vocabulary import Status
+
 
 def report_options(func: Callable[..., Any]) -> Callable[..., Any]:
     """``--format`` and ``-o/--output``."""
@@ -36,7 +38,7 @@ def html_option(func: Callable[..., Any]) -> Callable[..., Any]:
 
 def write_html(results: Sequence[Any], html_dir: str | None) -> None:
     """Write the HTML report when asked (not when every input is in error: nothing to show)."""
-    if not html_dir or not results or all(r.status == "error" for r in results):
+    if not html_dir or not results or all(r.status == Status.ERROR for r in results):
         return
     from hexa_check.cli.progress import progress_steps
     from hexa_check.report.html import write_html_report
@@ -58,7 +60,7 @@ def finish_report(results: Sequence[Any], fmt: str, output: str | None) -> int:
     from hexa_check.gate import exit_code
     from hexa_check.report.core import render_report, summary_line
 
-    if results and all(r.status == "error" for r in results):
+    if results and all(r.status == Status.ERROR for r in results):
         from hexa_check.safe_text import printable
 
         for result in results:

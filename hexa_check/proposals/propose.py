@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 from hexa_check.proposals.reshape import MARGIN_M, find_reshape
 from hexa_check.proposals.slowdown import find_slowdown
-from hexa_check.results import Finding
+from hexa_check.results import Finding, Status
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
 
@@ -90,7 +90,7 @@ def propose_for(
     adjusted = _with(trajectory, changes)
     for _ in range(MAX_ROUNDS):  # a reshaped step may still brake badly: slow it down too
         check = validate(robot, adjusted, options)
-        if check.status == "safe":
+        if check.status == Status.SAFE:
             break
         slower = ("braking", "limits", "uncertified")  # what a slower step can fix
         fixable = [f for f in check.findings if f.cause in slower and f.step_index in changes]

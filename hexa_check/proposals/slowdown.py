@@ -15,6 +15,7 @@ import numpy as np
 
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
+from hexa_check.vocabulary import Status
 
 if TYPE_CHECKING:
     from hexa_check.options import ValidationOptions, Validator
@@ -91,7 +92,7 @@ def find_slowdown(
     start = step_start_pose(trajectory, index)
 
     def safe(factor: float) -> bool:
-        return validate(robot, alone(trajectory, scaled_step(step, factor), start), options).status == "safe"
+        return validate(robot, alone(trajectory, scaled_step(step, factor), start), options).status == Status.SAFE
 
     if not safe(MIN_FACTOR):
         return None

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from hexa_check.results import TrajectoryResult
+from hexa_check.results import Status, TrajectoryResult
 
 
 def _escape_data(text: str) -> str:
@@ -20,7 +20,7 @@ def render_github(results: Sequence[TrajectoryResult]) -> str:
     out = []
     for result in results:
         file = _escape_property(result.file)
-        if result.status == "error":
+        if result.status == Status.ERROR:
             line = f",line={result.error_line}" if result.error_line else ""
             out.append(f"::error file={file}{line},title=hexa-check input error::{_escape_data(result.error or '')}")
         if result.policy is not None:

@@ -8,7 +8,7 @@ from typing import Any
 
 from hexa_check import __version__
 from hexa_check.report.json_text import json_text
-from hexa_check.results import Finding, TrajectoryResult
+from hexa_check.results import Finding, Status, TrajectoryResult
 
 FORMAT_VERSION = 1
 
@@ -49,7 +49,7 @@ def finding_json(finding: Finding) -> dict[str, Any]:
 def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
     """One trajectory's verdict as JSON."""
     out: dict[str, Any] = {"file": result.file, "status": result.status}
-    if result.status == "error":
+    if result.status == Status.ERROR:
         out["error"] = result.error
         out["line"] = result.error_line
         return out

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from xml.sax.saxutils import escape, quoteattr
 
-from hexa_check.results import TrajectoryResult
+from hexa_check.results import Status, TrajectoryResult
 
 
 def _properties(result: TrajectoryResult) -> list[str]:
@@ -32,8 +32,8 @@ def _properties(result: TrajectoryResult) -> list[str]:
 
 def render_junit(results: Sequence[TrajectoryResult]) -> str:
     """The JUnit XML text (time attributes are 0: reports stay reproducible)."""
-    failures = sum(r.status == "unsafe" for r in results)
-    errors = sum(r.status == "error" for r in results)
+    failures = sum(r.status == Status.UNSAFE for r in results)
+    errors = sum(r.status == Status.ERROR for r in results)
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<testsuites name="hexa-check" tests="{len(results)}" failures="{failures}" errors="{errors}">',
@@ -44,7 +44,7 @@ def render_junit(results: Sequence[TrajectoryResult]) -> str:
         name = quoteattr(result.file)
         lines.append(f'    <testcase classname="hexa-check" name={name} file={name} time="0">')
         lines += _properties(result)
-        if result.status == "unsafe":
+        if result.status == Status.UNSAFE:
             first = result.findings[0]
             summary = f"{len(result.findings)} unsafe segment(s); first at line {first.line}: {first.cause}"
             body = "\n".join(
@@ -52,7 +52,7 @@ def render_junit(results: Sequence[TrajectoryResult]) -> str:
                 for f in result.findings
             )
             lines.append(f'      <failure message={quoteattr(summary)} type="unsafe">{escape(body)}</failure>')
-        elif result.status == "error":
+        elif result.status == Status.ERROR:
             lines.append(f'      <error message={quoteattr(result.error or "error")} type="input"/>')
         lines.append("    </testcase>")
     lines += ["  </testsuite>", "</testsuites>", ""]

@@ -10,12 +10,16 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from hexa_check.report.summary import summary_line
-from hexa_check.results import CAUSE_TEXT, TrajectoryResult
+from hexa_check.results import CAUSE_TEXT, Status, TrajectoryResult
 
 if TYPE_CHECKING:
     from rich.console import JustifyMethod
 
-STATUS_STYLE = {"safe": ("SAFE", "bold green"), "unsafe": ("UNSAFE", "bold red"), "error": ("ERROR", "bold magenta")}
+STATUS_STYLE = {
+    Status.SAFE: ("SAFE", "bold green"),
+    Status.UNSAFE: ("UNSAFE", "bold red"),
+    Status.ERROR: ("ERROR", "bold magenta"),
+}
 
 
 def certified_text(result: TrajectoryResult) -> str:
@@ -112,7 +116,7 @@ def _print_report(console: Any, results: Sequence[TrajectoryResult]) -> None:
 
     for result in results:
         label, style = STATUS_STYLE[result.status]
-        if result.status == "error":
+        if result.status == Status.ERROR:
             console.print(f"[{style}]{label:6}[/] {escape(result.error or '')}")
             continue
         console.print(
