@@ -180,3 +180,18 @@ def test_layers_do_not_reach_up(layer: str, forbidden: tuple[str, ...]) -> None:
         if _under(target, forbidden) and not _under(target, (layer,))
     )
     assert not wrong, "\n".join(wrong)
+
+
+def test_only_the_commands_import_the_commands_and_the_pipeline() -> None:
+    """cli/ is the top: no other module reaches it; the pipeline is reached only from cli/ (and the
+    validation module kept for old imports)."""
+    top = ("hexa_check.cli", "hexa_check.__main__")
+    wrong = sorted(
+        f"{m} -> {target}"
+        for m in MODULES
+        if not _under(m, top)
+        for target in GRAPH[m]
+        if _under(target, ("hexa_check.cli",))
+        or (_under(target, ("hexa_check.pipeline",)) and m != "hexa_check.validation")
+    )
+    assert not wrong, "\n".join(wrong)
