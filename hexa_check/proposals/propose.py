@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 from hexa_check.proposals.reshape import MARGIN_M, find_reshape
 from hexa_check.proposals.slowdown import find_slowdown
-from hexa_check.results import Finding, Status
+from hexa_check.results import Cause, Finding, Status
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
 
@@ -52,7 +52,7 @@ def propose_for(
     proposals: list[Proposal] = []
     for finding in findings:
         index = finding.step_index  # the move that led to the dip, or where the segment starts
-        if finding.cause in ("unreachable", "joint_limit"):
+        if finding.cause in (Cause.UNREACHABLE, Cause.JOINT_LIMIT):
             proposals.append(
                 Proposal(
                     "none", f"line {finding.line}: move the programmed pose back inside the workspace and joint limits"
@@ -67,7 +67,7 @@ def propose_for(
                 )
             )
             continue
-        if finding.cause == "index":
+        if finding.cause == Cause.INDEX:
             reshape = find_reshape(robot, samples, index, MARGIN_M + (trajectory.margin_m or 0.0))
             if reshape.step is None:
                 proposals.append(Proposal("none", reshape.summary))
@@ -92,7 +92,7 @@ def propose_for(
         check = validate(robot, adjusted, options)
         if check.status == Status.SAFE:
             break
-        slower = ("braking", "limits", "uncertified")  # what a slower step can fix
+        slower = (Cause.BRAKING, Cause.LIMITS, Cause.UNCERTIFIED)  # what a slower step can fix
         fixable = [f for f in check.findings if f.cause in slower and f.step_index in changes]
         if not fixable:
             break
