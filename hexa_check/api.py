@@ -53,7 +53,9 @@ def validate(
     checked gives ``status == "error"`` (never raises for bad input); ``result.findings`` are the
     unsafe segments, ``result.escapes`` / ``result.proposals`` one per finding.
     """
-    from hexa_check.validation import ValidationOptions, validate_file, validate_trajectory
+    from hexa_check.check import validate_trajectory
+    from hexa_check.options import ValidationOptions
+    from hexa_check.pipeline import validate_file
 
     robot_name = robot if isinstance(robot, str) else None
     options = ValidationOptions(
@@ -77,7 +79,7 @@ def validate(
     if result.findings and (escapes or propose_dir):
         from hexa_check.proposals.attach import attach
 
-        result = attach(result, model, trajectory, options)
+        result = attach(result, model, trajectory, options, validate_trajectory)
     return result
 
 

@@ -17,9 +17,9 @@ from typing import TYPE_CHECKING, Any
 from hexa_check.errors import InputError
 
 if TYPE_CHECKING:
+    from hexa_check.options import ValidationOptions
     from hexa_check.robot.model import Robot
     from hexa_check.trajectory.model import Trajectory
-    from hexa_check.validation import ValidationOptions
 
 ROBOT = "robot"  #: source: the robot file
 COMMAND_LINE = "command line"
@@ -128,7 +128,7 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
     Raises :class:`InputError` at the line of any file setting that would weaken the check
     (a rate below the robot's controller rate, a threshold below the robot's).
     """
-    config: Any = options.config
+    config = options.config
     sources: dict[str, str] = {}
     warnings: list[str] = []
     used_config = False

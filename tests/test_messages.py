@@ -22,7 +22,11 @@ HEAD = "version: 1\nrobot: hexa\nunits: {length: mm, angle: deg}\nstart: [0, 0, 
             "blend",  # each key once (was "to, to, speed, ...")
         ),
         (HEAD + "\t- dwell: 1\n", 6, "tabs are not allowed in YAML indentation, expected spaces"),
-        (HEAD + "  - linear:\n\t  to: [0, 0, 440, 0, 0, 0]\n", 7, "tabs are not allowed in YAML indentation, expected spaces"),  # noqa: E501
+        (
+            HEAD + "  - linear:\n\t  to: [0, 0, 440, 0, 0, 0]\n",
+            7,
+            "tabs are not allowed in YAML indentation, expected spaces",
+        ),
         (
             HEAD.replace("units: {length: mm, angle: deg}", "units: mm"),
             3,

@@ -52,11 +52,13 @@ def model(model_and_constraints):
 def poses(robot: Robot) -> np.ndarray:
     """At least 200 random reachable poses (status 0), fixed seed."""
     rng = np.random.default_rng(SEED)
-    raw = np.column_stack([
-        rng.uniform(-0.1, 0.1, (N_SAMPLES, 2)),
-        rng.uniform(0.3, 0.55, N_SAMPLES),
-        rng.uniform(-0.35, 0.35, (N_SAMPLES, 3)),
-    ])
+    raw = np.column_stack(
+        [
+            rng.uniform(-0.1, 0.1, (N_SAMPLES, 2)),
+            rng.uniform(0.3, 0.55, N_SAMPLES),
+            rng.uniform(-0.35, 0.35, (N_SAMPLES, 3)),
+        ]
+    )
     keep = solve_legs(robot, raw).status == kernels.STATUS_OK
     assert keep.sum() >= MIN_REACHABLE
     return raw[keep]

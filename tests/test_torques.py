@@ -28,12 +28,14 @@ from hexa_check.trajectory.loader import load_trajectory
 
 ROOT = Path(__file__).resolve().parents[1]
 GRAVITY = np.array(GRAVITY_BASE)
-STATIC_POSES = np.array([
-    [0.0, 0.0, 0.40, 0.0, 0.0, 0.0],
-    [0.03, -0.02, 0.45, 0.10, -0.05, 0.08],
-    [-0.05, 0.04, 0.36, -0.15, 0.12, -0.10],
-    [0.0, 0.0, 0.41, 0.30, 0.30, 0.0],  # I = 0.027 m: inside the singular region
-])
+STATIC_POSES = np.array(
+    [
+        [0.0, 0.0, 0.40, 0.0, 0.0, 0.0],
+        [0.03, -0.02, 0.45, 0.10, -0.05, 0.08],
+        [-0.05, 0.04, 0.36, -0.15, 0.12, -0.10],
+        [0.0, 0.0, 0.41, 0.30, 0.30, 0.0],  # I = 0.027 m: inside the singular region
+    ]
+)
 STATIC_REL_TOL = 1e-6
 DQ_RAD = 1e-5  # joint step of the potential-energy differences (error ~ h^2: 3e-8 at the worst pose)
 POWER_REL_TOL = 2e-5  # of the peak |power| (measured 4.1e-6 at DT_S, 1.6e-5 at 1 ms: O(dt^2))

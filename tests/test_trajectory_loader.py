@@ -351,6 +351,7 @@ def test_to_yaml_dict_keeps_the_file_units(tmp_path: Path) -> None:
 
 # --- JSON Schema ---------------------------------------------------------------------------------
 
+
 def validator() -> Any:
     """A draft 2020-12 validator of the shipped schema (skips when jsonschema is not installed)."""
     jsonschema = pytest.importorskip("jsonschema")

@@ -28,10 +28,17 @@ STOP_M = 0.029
 HEAD = "version: 1\nrobot: hexa\nunits: {length: mm, angle: deg}\n"
 FIRST_SEGMENT_LINE = 6  #: HEAD (3 lines), start, "segments:", then the first item
 
-CLEAR = ("[0, 0, 400, 0, 0, 0]", ["linear: {to: [0, 0, 500, 0, 0, 0], speed: 150}", "dwell: 0.1",
-                                  "linear: {to: [0, 0, 400, 0, 0, 0], speed: 250}"])
-TILT = ("[0, 0, 440, 0, 0, 0]", ["linear: {to: [0, 0, 430, 20, 20, 0], speed: 50, angular_speed: 30}",
-                                 "linear: {to: [0, 0, 440, 0, 0, 0], speed: 50, angular_speed: 30}"])
+CLEAR = (
+    "[0, 0, 400, 0, 0, 0]",
+    ["linear: {to: [0, 0, 500, 0, 0, 0], speed: 150}", "dwell: 0.1", "linear: {to: [0, 0, 400, 0, 0, 0], speed: 250}"],
+)
+TILT = (
+    "[0, 0, 440, 0, 0, 0]",
+    [
+        "linear: {to: [0, 0, 430, 20, 20, 0], speed: 50, angular_speed: 30}",
+        "linear: {to: [0, 0, 440, 0, 0, 0], speed: 50, angular_speed: 30}",
+    ],
+)
 
 
 def write(folder: Path, name: str, start: str, segments: list[str], extra: str = "") -> Path:

@@ -10,9 +10,9 @@ from typing import Any
 
 import click
 
-from hexa_check import __version__
 from hexa_check.errors import HexaCheckError
 from hexa_check.exit_codes import ExitCode
+from hexa_check.version import __version__
 
 # command name -> (module, attribute, one-line help shown by --help without importing it)
 COMMANDS: dict[str, tuple[str, str, str]] = {

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-
 import click
 import numpy as np
 
@@ -27,9 +25,11 @@ def show(robot_ref: str, as_json: bool) -> int:
     model = load_robot(robot_ref)
     box = workspace_box(model)
     if as_json:
+        from hexa_check.report.json_text import json_text
+
         out = model.as_json()
         out["workspace_box"] = {"lower_m": box.lower.tolist(), "upper_m": box.upper.tolist(), "attitude": "home"}
-        click.echo(json.dumps(out, indent=2))
+        click.echo(json_text(out), nl=False)
         return ExitCode.SAFE
     from rich.table import Table
 
@@ -40,7 +40,7 @@ def show(robot_ref: str, as_json: bool) -> int:
     console.print(f"[bold]{model.name}[/]  {model.description}")
     console.print(f"file: {model.file}\nsource: {model.source}")
     if model.prismatic:
-        return _show_ups(model, console)
+        return _show_ups(model, console, box)
     g = model.hexa
     table = Table(header_style="bold")
     for column in (
@@ -75,7 +75,8 @@ def show(robot_ref: str, as_json: bool) -> int:
         f"{np.degrees(m.jerk).max():.0f} deg/s^3\n"
         f"braking limits: {np.degrees(b.acceleration).max():.0f} deg/s^2, {np.degrees(b.jerk).max():.0f} deg/s^3\n"
         f"passive cones: universal {np.degrees(model.universal_cone_half_angle):.0f} deg, "
-        f"spherical {np.degrees(model.spherical_cone_half_angle):.0f} deg"
+        f"spherical {np.degrees(model.spherical_cone_half_angle):.0f} deg\n"
+        f"reach through home at the home attitude (joints inside their limits; I not checked): {box.text()}"
     )
     return ExitCode.SAFE
 
@@ -125,7 +126,7 @@ def _vec(v: np.ndarray, digits: int = 4) -> str:
     return "[" + " ".join(f"{x:.{digits}g}" for x in v) + "]"
 
 
-def _show_ups(model, console) -> ExitCode:  # type: ignore[no-untyped-def]
+def _show_ups(model, console, box) -> ExitCode:  # type: ignore[no-untyped-def]
     """``robot show`` of a robot with prismatic actuators (6-UPS, 6-PUS): legs, limits in length units."""
     from rich.table import Table
 
@@ -166,6 +167,7 @@ def _show_ups(model, console) -> ExitCode:  # type: ignore[no-untyped-def]
         f"braking limits: {b.acceleration.max():g} m/s^2, {b.jerk.max():g} m/s^3\n"
         f"passive cones (about the {cones}): universal "
         f"{np.degrees(model.universal_cone_half_angle):.0f} deg, "
-        f"spherical {np.degrees(model.spherical_cone_half_angle):.0f} deg"
+        f"spherical {np.degrees(model.spherical_cone_half_angle):.0f} deg\n"
+        f"reach through home at the home attitude (joints inside their limits; I not checked): {box.text()}"
     )
     return ExitCode.SAFE

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-
 import click
 
 from hexa_check.exit_codes import ExitCode
@@ -17,12 +15,14 @@ from hexa_check.exit_codes import ExitCode
 @click.option("--report", is_flag=True, help="The schema of the JSON report (--format json) instead.")
 def schema(output: str | None, report: bool) -> int:
     """Print the JSON Schema (draft 2020-12) of trajectory files, or of the JSON report."""
+    from hexa_check.report.json_text import json_text
+
     if report:
         from hexa_check.report.report_schema import report_schema as json_schema
     else:
         from hexa_check.trajectory.schema import json_schema
 
-    text = json.dumps(json_schema(), indent=2) + "\n"
+    text = json_text(json_schema())
     if output:
         from hexa_check.atomic import write_text_atomic
 

@@ -5,11 +5,17 @@ from __future__ import annotations
 import glob
 import sys
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import click
 
 from hexa_check.cli.report_options import html_option, report_options
 from hexa_check.exit_codes import ExitCode
+from hexa_check.vocabulary import STOP_MODELS
+
+if TYPE_CHECKING:
+    from hexa_check.options import ValidationOptions
+    from hexa_check.results import TrajectoryResult
 
 
 @click.command(
@@ -35,7 +41,7 @@ Exit codes: 0 all safe, 1 any unsafe, 2 input, usage or internal error (never hi
 )
 @click.option(
     "--stop-model",
-    type=click.Choice(["independent", "phase", "path"]),
+    type=click.Choice(STOP_MODELS),
     default=None,
     help="Check only this stop model (each actuator as fast as it can: independent; synchronised: phase; "
     "along the programmed path: path). "
@@ -112,7 +118,7 @@ def validate(
     from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.input_files import note_input, refuse_input
     from hexa_check.locks import parse_lock_option
-    from hexa_check.validation import ValidationOptions
+    from hexa_check.options import ValidationOptions
 
     paths = expand_paths(files)
     for path in paths:  # -o onto a trajectory is refused now, not after the whole run
@@ -140,20 +146,19 @@ def validate(
         inputs=tuple(paths),
         config=context.obj,
     )
-    pages: list[str | None] | None = [None] * len(paths) if html_dir else None
     following = dict(zip(paths, [*paths[1:], ""], strict=True))  # the bar names the file in work
     with progress_steps("validating", len(paths), first=paths[0] if paths else "") as step:
         results = run_validation(
-            paths, options, jobs, on_done=lambda path: step(following[path]), pages=pages, page_dir=html_dir
+            paths, options, jobs, on_done=lambda path: step(following[path]), page_data=bool(html_dir)
         )
-    write_html(results, html_dir, pages)
+    write_html(results, html_dir)
     code = finish_report(results, fmt, output)
     if show_diff:
         print_diffs(results, to_stderr=fmt != "terminal" or bool(output))
     return code
 
 
-def print_diffs(results: list, to_stderr: bool) -> None:  # type: ignore[type-arg]
+def print_diffs(results: list[TrajectoryResult], to_stderr: bool) -> None:
     """Each written proposal as ``diff -u`` against its input."""
     from pathlib import Path
 
@@ -196,65 +201,61 @@ def expand_paths(patterns: tuple[str, ...]) -> list[str]:
 
 def run_validation(
     paths: list[str],
-    options: object,
+    options: ValidationOptions,
     jobs: int,
     on_done: Callable[[str], None] | None = None,
-    pages: list[str | None] | None = None,
-    page_dir: str | None = None,
-) -> list:  # type: ignore[type-arg]
+    page_data: bool = False,
+) -> list[TrajectoryResult]:
     """Validate ``paths``, in parallel processes when ``jobs`` > 1; results in input order.
 
-    ``on_done(path)`` is called as each file finishes. With ``pages`` (one slot per path),
-    parallel workers render each HTML page for the folder ``page_dir`` before dropping the
-    per-sample arrays.
+    ``on_done(path)`` is called as each file finishes. With ``page_data``, parallel workers
+    compute what each HTML page draws (its ``html_data``) before dropping the per-sample arrays.
     """
     import os
 
-    from hexa_check.validation import validate_file
+    from hexa_check.pipeline import validate_file
 
     done = on_done or (lambda path: None)
     if jobs == 1 or len(paths) == 1:
         results = []
         for path in paths:
-            results.append(validate_file(path, options))  # type: ignore[arg-type]
+            results.append(validate_file(path, options))
             done(path)
         return results
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     from hexa_check.input_files import merge_inputs
 
-    out: list = [None] * len(paths)  # type: ignore[type-arg]
+    out: list[TrajectoryResult | None] = [None] * len(paths)
     from hexa_check.memory_budget import set_jobs
 
     workers = min(jobs, len(paths), os.cpu_count() or 1)  # more processes than cores only cost memory
     with ProcessPoolExecutor(max_workers=workers, initializer=set_jobs, initargs=(workers,)) as pool:
-        render_dir = page_dir if pages is not None else None
-        futures = {pool.submit(_validate_light, path, options, render_dir): k for k, path in enumerate(paths)}
+        futures = {pool.submit(_validate_light, path, options, page_data): k for k, path in enumerate(paths)}
         for future in as_completed(futures):
             k = futures[future]
-            out[k], page, noted = future.result()
+            out[k], noted = future.result()
             merge_inputs(noted)  # so that no report or page overwrites a file a worker read
-            if pages is not None:
-                pages[k] = page
             done(paths[k])
-    return out
+    return [r for r in out if r is not None]
 
 
-def _validate_light(path: str, options: object, page_dir: str | None = None):  # type: ignore[no-untyped-def]
-    """Validate in a worker, render its HTML page (for the folder ``page_dir``) if asked, and drop the
-    per-sample arrays before sending the result back: (result, page HTML or None, the inputs the worker read)."""
+def _validate_light(
+    path: str, options: ValidationOptions, page_data: bool = False
+) -> tuple[TrajectoryResult, dict[tuple[int, int], str]]:
+    """Validate in a worker, compute its HTML page's data if asked, and drop the per-sample arrays
+    before sending the result back: (result, the inputs the worker read)."""
     from dataclasses import replace
 
     from hexa_check.input_files import inputs_read
-    from hexa_check.validation import validate_file
+    from hexa_check.pipeline import validate_file
 
-    result = validate_file(path, options)  # type: ignore[arg-type]
-    page = None
-    if page_dir is not None:
-        from hexa_check.report.html.page import render_page as render
+    result = validate_file(path, options)
+    if page_data:
+        from hexa_check.report.html.page_data import with_page_data
 
-        page = render(result, page_dir)
-    return replace(result, sampled=None, braking=None), page, inputs_read()
+        result = with_page_data(result)
+    return replace(result, sampled=None, braking=None), inputs_read()
 
 
 if __name__ == "__main__":  # pragma: no cover

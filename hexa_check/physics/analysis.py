@@ -147,9 +147,7 @@ def kinematic_figures(robot: Robot, times: FloatArray, joints: FloatArray, start
     poses = np.where((solution.status == DK_OK)[:, None], solution.poses, np.nan)
     index = singularity_index(robot, np.nan_to_num(poses, nan=0.0))
     index = np.where(np.isfinite(poses[:, 0]), index, np.nan)
-    return StopFigures(
-        float(times[-1] - times[0]), float(np.linalg.norm(poses[-1, :3] - poses[0, :3])), _lowest(index)
-    )
+    return StopFigures(float(times[-1] - times[0]), float(np.linalg.norm(poses[-1, :3] - poses[0, :3])), _lowest(index))
 
 
 def physics_findings(
@@ -167,7 +165,14 @@ def physics_findings(
         worst = start + int(np.argmax(result.tracking_error_m[start:stop]))
         out.append(
             plain_finding(
-                "tracking", times, poses, start, stop - 1, int(lines[start]), 0, threshold_m,
+                "tracking",
+                times,
+                poses,
+                start,
+                stop - 1,
+                int(lines[start]),
+                0,
+                threshold_m,
                 f"the simulated platform is {result.tracking_error_m[worst] * 1e3:.2f} mm from the commanded pose "
                 f"at t = {times[worst]:.3f} s (tolerance {tolerance * 1e3:.2f} mm, actuators.servo.tracking_tolerance)",
             )
@@ -176,7 +181,14 @@ def physics_findings(
         for start, stop in true_runs(result.saturated[:, j]):
             out.append(
                 plain_finding(
-                    "torque", times, poses, start, stop - 1, int(lines[start]), 0, threshold_m,
+                    "torque",
+                    times,
+                    poses,
+                    start,
+                    stop - 1,
+                    int(lines[start]),
+                    0,
+                    threshold_m,
                     f"actuator {j + 1} saturates at its {result.torque_limits[j]:.1f} N m limit in the physics "
                     f"simulation from t = {times[start]:.3f} s to {times[stop - 1]:.3f} s",
                 )
@@ -189,7 +201,14 @@ def physics_findings(
             cause = "torque" if result.saturated[trip:].any() else "tracking"
             out.append(
                 plain_finding(
-                    cause, times, poses, trip, trip, int(lines[trip]), 0, threshold_m,
+                    cause,
+                    times,
+                    poses,
+                    trip,
+                    trip,
+                    int(lines[trip]),
+                    0,
+                    threshold_m,
                     f"the realised stop takes {real.duration_s * 1e3:.0f} ms and {real.distance_m * 1e3:.1f} mm and "
                     f"reaches I = {real.index_min:.4f} m, below the stop threshold {robot.stop_threshold_m:.3f} m; "
                     f"the kinematic stop takes {kin.duration_s * 1e3:.0f} ms and {kin.distance_m * 1e3:.1f} mm and "

@@ -7,14 +7,15 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from hexa_check.findings import Finding
 from hexa_check.proposals.reshape import MARGIN_M, find_reshape
 from hexa_check.proposals.slowdown import find_slowdown
+from hexa_check.results import Cause, Finding, Status
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
 
 if TYPE_CHECKING:
-    from hexa_check.validation import ValidationOptions
+    from hexa_check.options import ValidationOptions, Validator
+    from hexa_check.sampling import SampledTrajectory
 
 MAX_ROUNDS = 3
 
@@ -33,22 +34,26 @@ class Proposal:
 
 
 def propose_for(
-    robot: Robot, trajectory: Trajectory, samples: object, findings: tuple[Finding, ...], options: ValidationOptions
+    robot: Robot,
+    trajectory: Trajectory,
+    samples: SampledTrajectory,
+    findings: tuple[Finding, ...],
+    options: ValidationOptions,
+    validate: Validator,
 ) -> tuple[list[Proposal], Trajectory | None, list[str], dict[int, Step | tuple[Step, ...]]]:
     """Per-finding proposals, the adjusted trajectory (None when nothing could be changed), the notes
     on what changed, and the changes: the input's step index -> its new step (or moves).
 
     ``options`` are the run's (rate, stop model, ``--exhaustive``); every validation a
-    proposal makes uses them, with the trajectory's own margin.
+    proposal makes uses them (through ``validate``), with the trajectory's own margin.
     """
-    from hexa_check.validation import validate_trajectory
 
     changes: dict[int, Step | tuple[Step, ...]] = {}
     notes: list[str] = []
     proposals: list[Proposal] = []
     for finding in findings:
         index = finding.step_index  # the move that led to the dip, or where the segment starts
-        if finding.cause in ("unreachable", "joint_limit"):
+        if finding.cause in (Cause.UNREACHABLE, Cause.JOINT_LIMIT):
             proposals.append(
                 Proposal(
                     "none", f"line {finding.line}: move the programmed pose back inside the workspace and joint limits"
@@ -63,15 +68,17 @@ def propose_for(
                 )
             )
             continue
-        if finding.cause == "index":
-            reshape = find_reshape(robot, samples, index, MARGIN_M + (trajectory.margin_m or 0.0))  # type: ignore[arg-type]
+        if finding.cause == Cause.INDEX:
+            reshape = find_reshape(robot, samples, index, MARGIN_M + (trajectory.margin_m or 0.0))
             if reshape.step is None:
                 proposals.append(Proposal("none", reshape.summary))
                 continue
             from hexa_check.proposals.via_points import find_via_moves
 
-            piece = samples.pieces[index]  # type: ignore[attr-defined]
-            moves = find_via_moves(robot, trajectory, index, piece.path, reshape.offset, reshape.peak, options)
+            piece = samples.pieces[index]
+            moves = find_via_moves(
+                robot, trajectory, index, piece.path, reshape.offset, reshape.peak, options, validate
+            )
             summary = reshape.summary
             if moves is not None:  # a few blended linear moves instead of hundreds of samples
                 blends = [m.blend_m / trajectory.units.length_to_m for m in moves if m.blend_m]
@@ -81,7 +88,7 @@ def propose_for(
             proposals.append(Proposal("reshape", summary))
             notes.append(summary)
         else:
-            slowdown = find_slowdown(robot, trajectory, index, options)
+            slowdown = find_slowdown(robot, trajectory, index, options, validate)
             if slowdown is None:
                 proposals.append(
                     Proposal("none", f"line {finding.line}: no speed reduction down to 2% makes this step safe")
@@ -94,10 +101,10 @@ def propose_for(
         return proposals, None, notes, changes
     adjusted = _with(trajectory, changes)
     for _ in range(MAX_ROUNDS):  # a reshaped step may still brake badly: slow it down too
-        check = validate_trajectory(robot, adjusted, options)
-        if check.status == "safe":
+        check = validate(robot, adjusted, options)
+        if check.status == Status.SAFE:
             break
-        slower = ("braking", "limits", "uncertified")  # what a slower step can fix
+        slower = (Cause.BRAKING, Cause.LIMITS, Cause.UNCERTIFIED)  # what a slower step can fix
         origin = _origins(trajectory, changes)  # adjusted step -> the input's step it replaces
         fixable = [
             f for f in check.findings if f.cause in slower and isinstance(changes.get(origin[f.step_index]), Step)
@@ -105,7 +112,7 @@ def propose_for(
         if not fixable:
             break
         for finding in fixable:
-            slowdown = find_slowdown(robot, adjusted, finding.step_index, options)
+            slowdown = find_slowdown(robot, adjusted, finding.step_index, options, validate)
             if slowdown is not None:
                 changes[origin[finding.step_index]] = slowdown.step
                 notes.append(slowdown.summary)

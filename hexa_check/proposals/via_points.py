@@ -20,10 +20,11 @@ from numpy.typing import NDArray
 from hexa_check.errors import HexaCheckError
 from hexa_check.proposals.reshape import bump
 from hexa_check.trajectory.model import Step, Trajectory, frozen_array, frozen_mapping
+from hexa_check.vocabulary import Status
 
 if TYPE_CHECKING:
+    from hexa_check.options import ValidationOptions, Validator
     from hexa_check.robot.model import Robot
-    from hexa_check.validation import ValidationOptions
 
 FloatArray = NDArray[np.float64]
 
@@ -70,10 +71,11 @@ def find_via_moves(
     delta: FloatArray,
     peak: float,
     options: ValidationOptions,
+    validate: Validator,
 ) -> tuple[Step, ...] | None:
-    """The fewest blended linear moves along the reshape of step ``index`` that validate safe, or None."""
+    """The fewest blended linear moves along the reshape of step ``index`` that validate safe (with the
+    run's ``validate`` and ``options``), or None."""
     from hexa_check.proposals.slowdown import step_start_pose
-    from hexa_check.validation import validate_trajectory
 
     step = trajectory.steps[index]
     start = step_start_pose(trajectory, index)
@@ -87,9 +89,9 @@ def find_via_moves(
                 steps=tuple(replace(move, index=k) for k, move in enumerate(moves)),
             )
             try:
-                status = validate_trajectory(robot, alone, options).status
+                status = validate(robot, alone, options).status
             except HexaCheckError:  # a candidate the timing refuses (e.g. a blend too large): try the next
                 continue
-            if status == "safe":
+            if status == Status.SAFE:
                 return moves
     return None

@@ -1,26 +1,50 @@
-"""One place that renders a report to stdout or to a file (written whole or not at all)."""
+"""One place that renders a report to stdout or to a file (written whole or not at all).
+
+Every format is a :class:`Reporter`: ``render(results) -> str``, reading the results only; the
+text is then written here, to a file or to stdout (the terminal's in colour when stdout is one).
+"""
 
 from __future__ import annotations
 
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Protocol
 
-from hexa_check.validation import TrajectoryResult
+from hexa_check.report.summary import summary_line
+from hexa_check.results import TrajectoryResult
+
+__all__ = ["FORMATS", "Reporter", "render_report", "renderer", "reporter", "summary_line"]  # summary_line: re-exported
 
 FORMATS = ("terminal", "json", "junit", "github", "sarif", "gitlab", "markdown")
 
 
-def summary_line(results: Sequence[TrajectoryResult]) -> str:
-    """'3 trajectories: 1 safe, 1 unsafe (2 findings), 1 error'."""
-    safe = sum(r.status == "safe" for r in results)
-    unsafe = sum(r.status == "unsafe" for r in results)
-    errors = sum(r.status == "error" for r in results)
-    findings = sum(len(r.findings) for r in results)
-    noun = "trajectory" if len(results) == 1 else "trajectories"
-    return (
-        f"{len(results)} {noun}: {safe} safe, {unsafe} unsafe ({findings} finding{'s' if findings != 1 else ''}), "
-        f"{errors} error{'s' if errors != 1 else ''}"
-    )
+class Reporter(Protocol):
+    """One output format."""
+
+    def render(self, results: Sequence[TrajectoryResult]) -> str:
+        """The report's text (reads ``results``, computes nothing they do not hold)."""
+        ...
+
+
+@dataclass(frozen=True)
+class TextReporter:
+    """A format whose text is one function of the results (json, junit, github)."""
+
+    function: Callable[[Sequence[TrajectoryResult]], str]
+
+    def render(self, results: Sequence[TrajectoryResult]) -> str:
+        """The report's text."""
+        return self.function(results)
+
+
+def reporter(fmt: str, plain: bool = True) -> Reporter:
+    """The reporter of format ``fmt``; the terminal's as stdout's console prints it unless ``plain``."""
+    if fmt == "terminal":
+        from hexa_check.report.terminal import TerminalReporter
+
+        return TerminalReporter(plain=plain)
+    return TextReporter(renderer(fmt))
 
 
 def renderer(fmt: str) -> Callable[[Sequence[TrajectoryResult]], str]:
@@ -53,17 +77,7 @@ def render_report(results: Sequence[TrajectoryResult], fmt: str, output: str | N
     from hexa_check.safe_text import clean_texts
 
     results = clean_texts(tuple(results))
-    if fmt == "terminal":
-        from hexa_check.report.terminal import render_terminal
-
-        if output:
-            from hexa_check.atomic import write_text_atomic
-
-            write_text_atomic(output, render_terminal(results, plain=True))
-        else:
-            render_terminal(results, plain=False)
-        return
-    text = renderer(fmt)(results)
+    text = reporter(fmt, plain=bool(output)).render(results)  # colour only on a terminal, never in a file
     if output:
         from hexa_check.atomic import write_text_atomic
 

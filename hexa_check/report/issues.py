@@ -12,15 +12,14 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from hexa_check.findings import CAUSE_TEXT, CAUSES
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import CAUSE_TEXT, CAUSES, Cause, TrajectoryResult
 
 INPUT_ERROR = "input-error"  #: rule of a file that could not be checked
 POLICY_WEAKENED = "policy-weakened"  #: rule of a command-line option that made the check weaker
 
 #: every rule id, and what it means (findings first, in CAUSES order)
 RULES: dict[str, str] = {
-    **{cause: CAUSE_TEXT[cause] for cause in CAUSES},
+    **{str(cause): CAUSE_TEXT[Cause(cause)] for cause in CAUSES},
     INPUT_ERROR: "the file could not be checked (bad input): fail closed",
     POLICY_WEAKENED: "an option made this run check less than the robot's own policy",
 }

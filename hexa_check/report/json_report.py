@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Sequence
 from typing import Any
 
-from hexa_check import __version__
-from hexa_check.findings import Finding
-from hexa_check.validation import TrajectoryResult
+from hexa_check.report.json_text import json_text
+from hexa_check.results import Finding, Status, TrajectoryResult
+from hexa_check.version import __version__
 
 FORMAT_VERSION = 1
 
@@ -60,7 +59,7 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
     out: dict[str, Any] = {"file": result.file, "status": result.status}
     out["error"] = result.error  # (null unless status is "error": every entry has the same keys)
     out["line"] = result.error_line
-    if result.status == "error":
+    if result.status == Status.ERROR:
         out.update(dict.fromkeys(TRAJECTORY_KEYS))
         out.update({"name": result.name, "samples": 0, "stop_models": [], "segments": [], "kind": result.kind})
         return out
@@ -90,7 +89,7 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
     if result.torques is not None:
         out["torques"] = result.torques
     if result.events:
-        out["events"] = [event.as_json() for event in result.events]  # type: ignore[attr-defined]
+        out["events"] = [event.as_json() for event in result.events]
     if result.proposal_file is not None:
         out["proposal_file"] = result.proposal_file
         out["proposal_status"] = result.proposal_status
@@ -114,8 +113,8 @@ def _segment(result: TrajectoryResult, n: int) -> dict[str, Any]:
     out = finding_json(result.findings[n])
     escape = result.escapes[n] if n < len(result.escapes) else None
     proposal = result.proposals[n] if n < len(result.proposals) else None
-    out["escape"] = escape.as_json() if escape is not None else None  # type: ignore[attr-defined]
-    out["proposal"] = proposal.as_json() if proposal is not None else None  # type: ignore[attr-defined]
+    out["escape"] = escape.as_json() if escape is not None else None
+    out["proposal"] = proposal.as_json() if proposal is not None else None
     return out
 
 
@@ -146,4 +145,4 @@ def report_json(results: Sequence[TrajectoryResult]) -> dict[str, Any]:
 
 def render_json(results: Sequence[TrajectoryResult]) -> str:
     """The JSON report text."""
-    return json.dumps(report_json(results), indent=2) + "\n"
+    return json_text(report_json(results))

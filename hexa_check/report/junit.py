@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from xml.sax.saxutils import escape, quoteattr
 
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import Status, TrajectoryResult
 
 
 def _properties(result: TrajectoryResult) -> list[str]:
@@ -37,8 +37,8 @@ def wall_time_s(result: TrajectoryResult) -> float:
 
 def render_junit(results: Sequence[TrajectoryResult]) -> str:
     """The JUnit XML text; ``time`` attributes are each trajectory's wall time [s] (the suite's: their sum)."""
-    failures = sum(r.status == "unsafe" for r in results)
-    errors = sum(r.status == "error" for r in results)
+    failures = sum(r.status == Status.UNSAFE for r in results)
+    errors = sum(r.status == Status.ERROR for r in results)
     total = sum(wall_time_s(r) for r in results)
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
@@ -49,11 +49,9 @@ def render_junit(results: Sequence[TrajectoryResult]) -> str:
     ]
     for result in results:
         name = quoteattr(result.file)
-        lines.append(
-            f'    <testcase classname="hexa-check" name={name} file={name} time="{wall_time_s(result):.3f}">'
-        )
+        lines.append(f'    <testcase classname="hexa-check" name={name} file={name} time="{wall_time_s(result):.3f}">')
         lines += _properties(result)
-        if result.status == "unsafe":
+        if result.status == Status.UNSAFE:
             first = result.findings[0]
             summary = f"{len(result.findings)} unsafe segment(s); first at line {first.line}: {first.cause}"
             body = "\n".join(
@@ -61,7 +59,7 @@ def render_junit(results: Sequence[TrajectoryResult]) -> str:
                 for f in result.findings
             )
             lines.append(f'      <failure message={quoteattr(summary)} type="unsafe">{escape(body)}</failure>')
-        elif result.status == "error":
+        elif result.status == Status.ERROR:
             lines.append(f'      <error message={quoteattr(result.error or "error")} type="input"/>')
         lines.append("    </testcase>")
     lines += ["  </testsuite>", "</testsuites>", ""]

@@ -7,9 +7,9 @@ from collections.abc import Sequence
 from typing import Any
 from urllib.parse import quote
 
-from hexa_check import __version__
 from hexa_check.report.issues import RULES, report_issues
 from hexa_check.validation import TrajectoryResult
+from hexa_check.version import __version__
 
 SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
 FINGERPRINT_KEY = "hexaCheckIssue/v1"  #: partialFingerprints key (path, rule, line, occurrence)

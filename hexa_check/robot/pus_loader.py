@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from hexa_check.errors import InputError
-from hexa_check.robot.loader import (
+from hexa_check.robot.fields import (
     _axis_limits,
     _frozen,
     _half_angle,

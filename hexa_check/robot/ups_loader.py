@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from hexa_check.errors import InputError
-from hexa_check.robot.loader import (
+from hexa_check.robot.fields import (
     _axis_limits,
     _frozen,
     _half_angle,

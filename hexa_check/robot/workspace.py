@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.robot.model import Robot
+from hexa_check.robot.model import PusGeometry, Robot, UpsGeometry
 
 FloatArray = NDArray[np.float64]
 
@@ -55,14 +55,14 @@ def workspace_box(
 ) -> WorkspaceBox:
     """Reach of ``robot`` along x, y and z through its home pose, at the home attitude.
 
-    Each half-line from home is scanned at ``step_m`` [m] out to ``span_m`` [m] (default: twice
-    the longest arm plus rod), the first pose outside the limits is bisected to ``tolerance_m``.
+    Each half-line from home is scanned at ``step_m`` [m] out to ``span_m`` [m] (default: twice a
+    bound on how far any reachable pose lies from the base origin, per architecture); the first
+    pose outside the limits is bisected to ``tolerance_m``.
     A home pose outside the limits gives an empty interval (lower = upper = home's coordinate).
     """
     home = np.asarray(robot.home_pose, dtype=np.float64)
-    geometry = robot.geometry
     if span_m is None:
-        span_m = 2.0 * float(np.max(geometry.arm_lengths + geometry.rod_lengths))
+        span_m = _span_m(robot)
     lower, upper = home[:3].copy(), home[:3].copy()
     if not _inside(robot, home[None, :])[0]:
         return WorkspaceBox(home, lower, upper, tolerance_m)
@@ -88,3 +88,17 @@ def workspace_box(
                     bad = middle
             out[axis] = home[axis] + side * good
     return WorkspaceBox(home, lower, upper, tolerance_m)
+
+
+def _span_m(robot: Robot) -> float:
+    """Twice a bound [m] on |p| over the reachable positions p: a leg's ends cannot be further apart
+    than its longest reach (RUS: arm + rod; UPS: the longest stroke; PUS: the slider travel + rod)."""
+    g = robot.geometry
+    if isinstance(g, UpsGeometry):
+        reach = float(np.max(robot.joint_limits[:, 1])) + float(np.max(np.linalg.norm(g.base_joints, axis=1)))
+        return 2.0 * (reach + float(np.max(np.linalg.norm(g.platform_joints, axis=1))))
+    if isinstance(g, PusGeometry):
+        travel = float(np.max(np.abs(robot.joint_limits)))
+        reach = float(np.max(np.linalg.norm(g.rail_points, axis=1))) + travel + float(np.max(g.rod_lengths))
+        return 2.0 * (reach + float(np.max(np.linalg.norm(g.platform_joints, axis=1))))
+    return 2.0 * float(np.max(g.arm_lengths + g.rod_lengths))

@@ -5,9 +5,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 from html import escape
 
-from hexa_check.report.core import summary_line
 from hexa_check.report.html.markup import badge, display_path, mm, shell
-from hexa_check.validation import TrajectoryResult
+from hexa_check.report.summary import summary_line
+from hexa_check.results import TrajectoryResult
 
 COLUMNS = (
     "status",

@@ -6,8 +6,8 @@ import re
 from html import escape
 from pathlib import Path
 
-from hexa_check import __version__
 from hexa_check.report.html.assets import CSS_NAME, JS_NAME
+from hexa_check.version import __version__
 
 #: no network, ever: scripts and styles from the page's folder only, images inline
 CSP = "; ".join(

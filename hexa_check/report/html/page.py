@@ -7,13 +7,12 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
-from hexa_check.findings import CAUSE_TEXT
 from hexa_check.report.html.jsonable import script_json
 from hexa_check.report.html.markup import badge, display_path, lengths_in_mm, mm, relative_href, seconds, shell
 from hexa_check.report.html.page_data import MAX_ESCAPE_PLOTS, page_data
 from hexa_check.report.terminal import certified_text
+from hexa_check.results import CAUSE_TEXT, TrajectoryResult
 from hexa_check.robot.model import POSE_AXES
-from hexa_check.validation import TrajectoryResult
 
 FINDING_COLUMNS = (
     "#", "where", "cause", "from<br>[s]", "to<br>[s]", "min I<br>[mm]", "stop min I<br>[mm]",
@@ -56,7 +55,7 @@ def render_page(result: TrajectoryResult, page_dir: str | Path | None = None) ->
     if result.status == "error":
         where = f'<p class="file">{file_link(result.file, result.error_line, page_dir)}</p>'
         return shell(f"hexa-check: {title}", f'{head}\n{where}\n<p class="error">{escape(result.error or "")}</p>')
-    data = page_data(result)
+    data = result.html_data if result.html_data is not None else page_data(result)  # else: computed here
     parts = [head, _summary(result, page_dir), _findings(result, page_dir), _escapes(result, page_dir)]
     parts.append(_plots(result, data))
     return shell(f"hexa-check: {title}", "\n".join(parts), script_json(data))
