@@ -17,7 +17,7 @@ if TYPE_CHECKING:
     from hexa_check.robot.model import Robot
     from hexa_check.sampling import SampledTrajectory
     from hexa_check.trajectory.model import Trajectory
-    from hexa_check.validation import TrajectoryResult
+    from hexa_check.results import TrajectoryResult
 
 
 def load_trajectory(path: str | Path) -> Trajectory:
@@ -118,7 +118,7 @@ def simulate(
     ``"kinematic"`` or ``"mujoco"``); ``result.events`` are the supervisor's, ``result.log`` the
     per-cycle arrays."""
     from hexa_check.simulation import simulate_file
-    from hexa_check.validation import ValidationOptions
+    from hexa_check.options import ValidationOptions
 
     return simulate_file(str(programme), ValidationOptions(robot=robot, backend=backend, stop_model=stop_model))
 

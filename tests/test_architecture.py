@@ -183,9 +183,9 @@ def test_layers_do_not_reach_up(layer: str, forbidden: tuple[str, ...]) -> None:
 
 
 def test_only_the_commands_import_the_commands_and_the_pipeline() -> None:
-    """cli/ is the top: no other module reaches it; the pipeline is reached only from cli/ (and the
-    validation module kept for old imports)."""
-    top = ("hexa_check.cli", "hexa_check.__main__")
+    """cli/ and the Python API (hexa_check.api) are the top: no other module reaches cli/; the pipeline
+    is reached only from them (and the validation module kept for old imports)."""
+    top = ("hexa_check.cli", "hexa_check.__main__", "hexa_check.api")
     wrong = sorted(
         f"{m} -> {target}"
         for m in MODULES

@@ -7,7 +7,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from hexa_check.report.issues import INPUT_ERROR, report_issues
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import TrajectoryResult
 
 
 def _severity(rule: str, level: str) -> str:

@@ -9,7 +9,7 @@ from collections.abc import Sequence
 
 from hexa_check.report.core import summary_line
 from hexa_check.report.issues import relative_path, without_location
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import TrajectoryResult
 
 STATUS_MARK = {"safe": "✅ safe", "unsafe": "❌ unsafe", "error": "⚠️ error"}
 

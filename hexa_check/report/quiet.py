@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from hexa_check.report.core import summary_line
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import TrajectoryResult
 
 
 def render_quiet(results: Sequence[TrajectoryResult]) -> str:

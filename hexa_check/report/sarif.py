@@ -8,7 +8,7 @@ from typing import Any
 from urllib.parse import quote
 
 from hexa_check.report.issues import RULES, report_issues
-from hexa_check.validation import TrajectoryResult
+from hexa_check.results import TrajectoryResult
 from hexa_check.version import __version__
 
 SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
