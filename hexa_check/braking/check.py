@@ -24,14 +24,14 @@ from numpy.typing import NDArray
 from hexa_check.braking.closed_form import independent_stops
 from hexa_check.braking.ruckig_stop import RuckigStopper, StopPath
 from hexa_check.braking.screen import hermite_minimum, needs_full_stop
-from hexa_check.braking.windows import stop_windows
+from hexa_check.braking.windows import boundary_times, stop_acceleration_bound, stop_window_states
 from hexa_check.errors import SolverError
 from hexa_check.index.bounds import (
     PROPORTIONAL,
     SINGLE_ENDED,
-    boundary_constants,
+    boundary_states,
     joint_period_bounds,
-    joint_windows_bounds,
+    joint_windows_twist_bounds,
     pose_constants,
 )
 from hexa_check.index.measure import index_with_status
@@ -46,8 +46,10 @@ FloatArray = NDArray[np.float64]
 END_TOLERANCE_M = 1e-10  #: leg-length residual of the standstill poses [m]
 CHUNK_SAMPLES = 65_536  #: samples checked at once (bounds the working memory)
 FOLLOW_ROWS = 2_048  #: stops followed cycle by cycle at once
-WINDOW_BOX_RAD = 1e-3  #: joint travel per window the screen's proof starts from [rad]
-WINDOW_REFINE = 4  #: a failed proof is retried with this many times more windows
+WINDOW_BOX_RAD = 4e-3  #: joint travel per window the screen's proof starts from [rad]
+WINDOW_REFINE = 2  #: a failed proof is retried with this many times more windows
+SEED_EVERY = 8  #: stops whose window count is found from the joint box up; the rest start from theirs
+MARGIN_GUARD = 0.5  #: a stop's proof is refined until its margin is this share of its ends' (or WINDOW_MAX)
 WINDOW_MAX = 64  #: windows per stop at most; a stop not proven then is followed
 WINDOW_ROWS = 65_536  #: window boundaries proven at once (bounds the working memory)
 
@@ -189,7 +191,9 @@ def _check_chunk(
         bound[mv], cones_proven[mv] = np.inf, True
     elif mv.size:
         if stopper.model == "independent":
-            bound[mv], cones_proven[mv] = _window_proof(samples, rows, mv, box[mv], duration[mv], threshold)
+            bound[mv], cones_proven[mv] = _window_proof(
+                samples, rows, mv, box[mv], duration[mv], end_index[mv], threshold
+            )
         else:
             bound[mv], cones_proven[mv] = _stop_proof(samples, rows, mv, box[mv])
     with np.errstate(invalid="ignore"):
@@ -238,6 +242,7 @@ def _window_proof(
     mv: NDArray[np.intp],
     box: FloatArray,
     duration: FloatArray,
+    end_index: FloatArray,
     threshold: float,
 ) -> tuple[FloatArray, NDArray[np.bool_]]:
     """Proven lower bound of I [m] over each whole independent-model stop, and whether every
@@ -252,7 +257,40 @@ def _window_proof(
     with np.errstate(invalid="ignore"):
         wanted = np.ceil(np.nan_to_num(box.max(axis=1), nan=np.inf, posinf=1e9) / WINDOW_BOX_RAD)
     windows = np.clip(2 ** np.ceil(np.log2(np.maximum(wanted, 1.0))), 1, WINDOW_MAX).astype(np.int64)
-    todo = np.isfinite(duration)
+    ends = np.minimum(samples.index[picked], end_index)
+    with np.errstate(invalid="ignore"):
+        provable = np.isfinite(duration) & (ends >= threshold)  # else it cannot be proven: it is followed
+    # proven, and not needlessly far below the stop's own ends (the reported margin is the lowest
+    # proven bound: a coarse proof just above the threshold would understate it)
+    wanted_bound = threshold + MARGIN_GUARD * (ends - threshold)
+    # neighbouring stops need about as many windows: every SEED_EVERY-th stop finds its count from
+    # the joint box up; the others start from the smaller count of the seeds either side
+    seeds = np.zeros(mv.size, dtype=np.bool_)
+    seeds[::SEED_EVERY] = True
+    seeds[-1] = True
+    _refine(samples, picked, duration, wanted_bound, windows, provable & seeds, bound, cones)
+    at = np.flatnonzero(seeds)
+    after = np.clip(np.searchsorted(at, np.arange(mv.size)), 0, at.size - 1)
+    before = np.clip(after - 1, 0, at.size - 1)
+    start = np.minimum(windows[at][before], windows[at][after])  # the seeds' counts (the box's if unprovable)
+    _refine(samples, picked, duration, wanted_bound, start, provable & ~seeds, bound, cones)
+    return bound, cones
+
+
+def _refine(
+    samples: SampledTrajectory,
+    picked: NDArray[np.intp],
+    duration: FloatArray,
+    wanted_bound: FloatArray,
+    windows: NDArray[np.int64],
+    todo: NDArray[np.bool_],
+    bound: FloatArray,
+    cones: NDArray[np.bool_],
+) -> None:
+    """Prove the stops ``todo`` with ``windows`` each, doubling where the proof falls short of
+    ``wanted_bound`` up to WINDOW_MAX (in place: ``bound``, ``cones``, and ``windows`` ends as the
+    count each stop used)."""
+    todo = todo.copy()
     while todo.any():
         for k in np.unique(windows[todo]):
             members = np.flatnonzero(todo & (windows == k))
@@ -262,10 +300,9 @@ def _window_proof(
                 b, c = _windows_bound(samples, picked[group], duration[group], int(k))
                 bound[group] = np.maximum(b, bound[group])
                 cones[group] |= c
-        done = (bound >= threshold) & cones
-        todo = todo & ~done & (windows < WINDOW_MAX)
-        windows = np.minimum(windows * WINDOW_REFINE, WINDOW_MAX)
-    return bound, cones
+        done = (bound >= wanted_bound) & cones
+        todo &= ~done & (windows < WINDOW_MAX)
+        windows[todo] = np.minimum(windows[todo] * WINDOW_REFINE, WINDOW_MAX)
 
 
 def _windows_bound(
@@ -276,7 +313,7 @@ def _windows_bound(
     lim = robot.braking_limits
     n = picked.size
     q0 = samples.joints[picked]
-    position, low, high = stop_windows(
+    position, rates, accels, low, high = stop_window_states(
         samples.joint_velocity[picked],
         samples.joint_acceleration[picked],
         lim.acceleration,
@@ -289,10 +326,13 @@ def _windows_bound(
     restart[:: windows + 1] = True
     guesses = np.repeat(samples.poses[picked], windows + 1, axis=0)
     solution = direct_sequences(robot, joints, guesses, restart, jump_m=0.05)
-    base, status = boundary_constants(robot, solution.poses)  # I, cone margins, sigma_b, |W_a|, g
+    # I, cone margins, sigma_b, |W_a|, g and the platform twist at every boundary
+    base, status, twist = boundary_states(robot, solution.poses, rates.reshape(-1, 6), accels.reshape(-1, 6))
     resolved = ((solution.status == DK_OK) & (status == kernels.STATUS_OK)).reshape(n, windows + 1).all(axis=1)
-    # each window from both its ends, with its joint box from each (joint boxes, not path lengths)
-    lowest, cone = joint_windows_bounds(robot, base, position, low, high)
+    # each window from both its ends: the joint box, or the actual twist plus a proven remainder
+    lengths = np.diff(boundary_times(duration, windows), axis=1)
+    accel = stop_acceleration_bound(samples.joint_acceleration[picked], lim.acceleration)
+    lowest, cone = joint_windows_twist_bounds(robot, base, twist, rates, position, low, high, lengths, accel, lim.jerk)
     lowest = np.where(resolved & np.isfinite(lowest), lowest, -np.inf)
     return lowest, np.asarray((cone >= 0) & resolved, dtype=np.bool_)
 

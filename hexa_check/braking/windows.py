@@ -49,10 +49,11 @@ def _phases(v0, a0, a_max, j_max):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
-def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_low, out_high):  # type: ignore[no-untyped-def]
+def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_velocity, out_accel, out_low, out_high):  # type: ignore[no-untyped-def]
     """Per sample n and axis i: displacement at the ``windows`` + 1 boundaries of [0, duration[n]]
-    (out_position (N, K+1, 6)) and the lowest / highest displacement within each window
-    (out_low, out_high (N, K, 6)) [rad].
+    (out_position (N, K+1, 6)) [rad], the velocity and acceleration there (out_velocity,
+    out_accel (N, K+1, 6)) [rad/s, rad/s^2] and the lowest / highest displacement within each
+    window (out_low, out_high (N, K, 6)) [rad].
 
     Boundaries at T (1 - sqrt(1 - w / K)): equal travel for a linear fall of speed, so the
     early (fast) windows are short and the late ones long.
@@ -65,6 +66,8 @@ def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_lo
             x, v, a = 0.0, v0[n, i], a0[n, i]
             phase, used = 0, 0.0  # current phase and time spent in it
             out_position[n, 0, i] = 0.0
+            out_velocity[n, 0, i] = v
+            out_accel[n, 0, i] = a
             for w in range(windows):
                 low, high = x, x
                 begin = duration[n] * (1.0 - math.sqrt(1.0 - w / windows))
@@ -82,6 +85,8 @@ def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_lo
                         phase += 1
                         used = 0.0
                 out_position[n, w + 1, i] = x
+                out_velocity[n, w + 1, i] = v
+                out_accel[n, w + 1, i] = a
                 out_low[n, w, i] = low
                 out_high[n, w, i] = high
 
@@ -102,8 +107,23 @@ def stop_windows(
     windows: int,
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """(boundary displacements (N, K+1, 6), window lows (N, K, 6), window highs (N, K, 6)) [rad]."""
+    position, _, _, low, high = stop_window_states(velocity, acceleration, a_max, j_max, duration, windows)
+    return position, low, high
+
+
+def stop_window_states(
+    velocity: FloatArray,
+    acceleration: FloatArray,
+    a_max: FloatArray,
+    j_max: FloatArray,
+    duration: FloatArray,
+    windows: int,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]:
+    """(boundary displacements (N, K+1, 6) [rad], boundary velocities and accelerations
+    (N, K+1, 6) [rad/s, rad/s^2], window lows (N, K, 6), window highs (N, K, 6) [rad])."""
     n = velocity.shape[0]
-    position = np.empty((n, windows + 1, 6))
+    position, rates = np.empty((n, windows + 1, 6)), np.empty((n, windows + 1, 6))
+    accels = np.empty((n, windows + 1, 6))
     low, high = np.empty((n, windows, 6)), np.empty((n, windows, 6))
     windows_kernel(
         np.ascontiguousarray(velocity),
@@ -113,7 +133,16 @@ def stop_windows(
         np.ascontiguousarray(duration, dtype=np.float64),
         windows,
         position,
+        rates,
+        accels,
         low,
         high,
     )
-    return position, low, high
+    return position, rates, accels, low, high
+
+
+def stop_acceleration_bound(acceleration: FloatArray, a_max: FloatArray) -> FloatArray:
+    """Largest |joint acceleration| along each closed-form stop, (N, 6) [rad/s^2]: the initial
+    one when it exceeds the limit (the brake pre-phase brings it down monotonically), else the
+    limit (docs/certified_bounds.md, section 7)."""
+    return np.maximum(np.abs(acceleration), np.asarray(a_max, dtype=np.float64)[None, :])

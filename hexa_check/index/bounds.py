@@ -44,6 +44,7 @@ from hexa_check.kinematics.bounds_kernel import (
     boundary_constants_kernel,
     joint_period_kernel,
     joint_windows_kernel,
+    joint_windows_twist_kernel,
     neighbourhood_kernel,
     pose_period_kernel,
 )
@@ -58,8 +59,10 @@ __all__ = [
     "PROPORTIONAL",
     "SINGLE_ENDED",
     "boundary_constants",
+    "boundary_states",
     "joint_period_bounds",
     "joint_windows_bounds",
+    "joint_windows_twist_bounds",
     "pose_constants",
     "pose_period_bounds",
 ]
@@ -105,10 +108,25 @@ def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, 
     """Base-pose constants at ``poses`` (N, 6) with I and the cone margins computed there too, the
     legs solved once per pose (what index_with_status, leg_limits and pose_constants give
     separately), and each pose's kernels.STATUS_*."""
+    base, status, _ = boundary_states(robot, poses, None, None)
+    return base, status
+
+
+def boundary_states(
+    robot: Robot, poses: FloatArray, velocity: FloatArray | None, acceleration: FloatArray | None
+) -> tuple[PoseConstants, NDArray[np.int8], FloatArray]:
+    """boundary_constants, and with joint velocities and accelerations (N, 6) [rad/s, rad/s^2]
+    the platform twist there, (N, 4): |omega| [rad/s] and the speed of the platform centre [m/s]
+    of t with W t = J qdot, then the same of t' with W t' = J qddot (NaN: not solved, or no
+    joint rates given)."""
     poses = np.ascontiguousarray(as_pose_array(poses))
     n = poses.shape[0]
+    none = velocity is None or acceleration is None
+    rates = np.empty((0, 6)) if none else np.ascontiguousarray(velocity, dtype=np.float64)
+    accels = np.empty((0, 6)) if none else np.ascontiguousarray(acceleration, dtype=np.float64)
     index, status, sigma_b, wa = np.empty(n), np.empty(n, dtype=np.int8), np.empty(n), np.empty(n)
     g, universal, spherical, joint = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6))
+    twist = np.empty((n, 4))
     args = (
         *robot.geometry,
         np.ascontiguousarray(robot.joint_limits[:, 0]),
@@ -118,9 +136,9 @@ def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, 
         np.ascontiguousarray(robot.spherical_cone_axes),
         float(robot.spherical_cone_half_angle),
     )
-    outs = (index, status, sigma_b, wa, g, universal, spherical, joint)
-    run_rows(boundary_constants_kernel, (poses,), args, outs)
-    return PoseConstants(index, sigma_b, wa, g, universal, spherical, joint), status
+    outs = (index, status, sigma_b, wa, g, universal, spherical, joint, twist)
+    run_rows(boundary_constants_kernel, (poses, rates, accels), args, outs)  # empty rates slice to empty
+    return PoseConstants(index, sigma_b, wa, g, universal, spherical, joint), status, twist
 
 
 def _geometry(robot: Robot) -> tuple[FloatArray, FloatArray, FloatArray]:
@@ -197,6 +215,49 @@ def joint_windows_bounds(
         np.ascontiguousarray(high, dtype=np.float64),
     )
     run_rows(joint_windows_kernel, rows, _geometry(robot), (index, cone))
+    return _fail_closed(index), _fail_closed(cone)
+
+
+def joint_windows_twist_bounds(
+    robot: Robot,
+    boundaries: PoseConstants,
+    twist: FloatArray,
+    velocity: FloatArray,
+    position: FloatArray,
+    low: FloatArray,
+    high: FloatArray,
+    durations: FloatArray,
+    acceleration: FloatArray,
+    jerk: FloatArray,
+) -> tuple[FloatArray, FloatArray]:
+    """joint_windows_bounds with the direction-aware drop as well (the smaller drop per window end):
+    ``twist`` (N (K + 1), 4) the twist norms at the boundaries (boundary_states), ``velocity``
+    (N, K+1, 6) the joint rates there [rad/s], ``durations`` (N, K) the windows' lengths [s],
+    ``acceleration`` (N, 6) a bound of each stop's |joint accelerations| [rad/s^2], ``jerk`` (6)
+    a bound of its |jerks| [rad/s^3]."""
+    n, k1 = position.shape[0], position.shape[1]
+    index, cone = np.empty(n), np.empty(n)
+
+    def per_stop(x: NDArray[np.generic], shape: tuple[int, ...]) -> NDArray[np.generic]:
+        return np.ascontiguousarray(np.asarray(x, dtype=np.float64).reshape(shape))
+
+    rows: tuple[NDArray[np.generic], ...] = (
+        per_stop(boundaries.index, (n, k1)),
+        per_stop(boundaries.sigma_b, (n, k1)),
+        per_stop(boundaries.wa_norm, (n, k1)),
+        per_stop(boundaries.conditioning, (n, k1, 6)),
+        per_stop(boundaries.universal_margin, (n, k1, 6)),
+        per_stop(boundaries.spherical_margin, (n, k1, 6)),
+        per_stop(twist, (n, k1, 4)),
+        per_stop(velocity, (n, k1, 6)),
+        per_stop(position, (n, k1, 6)),
+        per_stop(low, (n, k1 - 1, 6)),
+        per_stop(high, (n, k1 - 1, 6)),
+        per_stop(durations, (n, k1 - 1)),
+        per_stop(acceleration, (n, 6)),
+    )
+    jerks = np.ascontiguousarray(jerk, dtype=np.float64)
+    run_rows(joint_windows_twist_kernel, rows, (jerks, *_geometry(robot)), (index, cone))
     return _fail_closed(index), _fail_closed(cone)
 
 

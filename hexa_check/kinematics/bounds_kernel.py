@@ -87,17 +87,24 @@ def _cone_angle(cosine):  # type: ignore[no-untyped-def]
 
 @_kernel
 def boundary_constants_kernel(  # type: ignore[no-untyped-def]
-    poses, A, U, E1, E2, a, l, c, branch, lower, upper, u_axes, u_half, s_axes, s_half,
-    out_index, out_status, out_sb, out_wa, out_g, out_um, out_sm, out_jm,
+    poses, velocity, acceleration, A, U, E1, E2, a, l, c, branch, lower, upper, u_axes, u_half, s_axes,
+    s_half, out_index, out_status, out_sb, out_wa, out_g, out_um, out_sm, out_jm, out_twist,
 ):  # fmt: skip
     """Everything the window bounds need at each pose (N, 6), with the legs solved once: I [m]
     and its status (kernels.index_kernel), sigma_b, |W_a|_F and g (neighbourhood_kernel), the
     universal / spherical cone margins (half angle minus the rod's angle) and the active-joint
     margins [rad] (kernels.limits_kernel). NaN where those kernels give NaN.
+
+    With joint velocities ``velocity`` and accelerations ``acceleration`` (N, 6) [rad/s, rad/s^2]
+    (empty arrays: none), also ``out_twist`` (N, 4): |omega| [rad/s], |v| of the platform centre
+    [m/s] of the twist t with W t = J qdot, and the same norms of t' with W t' = J qddot; NaN
+    where W is numerically singular.
     """
     G = np.empty(21)
     legs = np.empty((6, 8))
+    Wt = np.empty((6, 8))
     for n in range(poses.shape[0]):
+        out_twist[n, :] = np.nan
         pose = poses[n]
         if not _pose_finite(pose):
             out_index[n] = np.nan
@@ -152,10 +159,45 @@ def boundary_constants_kernel(  # type: ignore[no-untyped-def]
             uc, sc = _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes)
             out_um[n, i] = u_half - _cone_angle(uc)
             out_sm[n, i] = s_half - _cone_angle(sc)
+            if velocity.shape[0] > 0:  # a row of W t = J qdot: [m_i, s_i] . t = a_i (s_i . t_i) qdot_i
+                Wt[i, 0], Wt[i, 1], Wt[i, 2], Wt[i, 3], Wt[i, 4], Wt[i, 5] = m0, m1, m2, s0, s1, s2
+                Wt[i, 6] = a[i] * (s0 * t0 + s1 * t1 + s2 * t2) * velocity[n, i]
+                Wt[i, 7] = a[i] * (s0 * t0 + s1 * t1 + s2 * t2) * acceleration[n, i]
         lam0, _, _ = _eigenvalues((c00, c01, c02, c11, c12, c22))
         lam0 -= EIGEN_SLACK * (c00 + c11 + c22)
         out_sb[n] = math.sqrt(lam0) if lam0 > 0.0 else 0.0
         out_wa[n] = math.sqrt(wa)
+        if velocity.shape[0] > 0:
+            _twist_norms(Wt, out_twist[n])
+
+
+@_inline
+def _twist_norms(Wt, out):  # type: ignore[no-untyped-def]
+    """out (4): |omega|, |v| of the solutions t of the 6x6 systems Wt[:, :6] t = Wt[:, 6] and
+    Wt[:, 7] (Gaussian elimination with partial pivoting, in place); unchanged (NaN) where a
+    pivot vanishes."""
+    for col in range(6):
+        best, row = abs(Wt[col, col]), col
+        for r in range(col + 1, 6):
+            if abs(Wt[r, col]) > best:
+                best, row = abs(Wt[r, col]), r
+        if not best > 1e-12:
+            return
+        if row != col:
+            for k in range(8):
+                Wt[col, k], Wt[row, k] = Wt[row, k], Wt[col, k]
+        for r in range(col + 1, 6):
+            f = Wt[r, col] / Wt[col, col]
+            for k in range(col, 8):
+                Wt[r, k] -= f * Wt[col, k]
+    for rhs in (6, 7):
+        for col in range(5, -1, -1):
+            x = Wt[col, rhs]
+            for k in range(col + 1, 6):
+                x -= Wt[col, k] * Wt[k, rhs]
+            Wt[col, rhs] = x / Wt[col, col]
+        out[2 * (rhs - 6)] = math.sqrt(Wt[0, rhs] ** 2 + Wt[1, rhs] ** 2 + Wt[2, rhs] ** 2)
+        out[2 * (rhs - 6) + 1] = math.sqrt(Wt[3, rhs] ** 2 + Wt[4, rhs] ** 2 + Wt[5, rhs] ** 2)
 
 
 # ---- certified drops (hexa_check.index.bounds states the maths) ----
@@ -325,6 +367,112 @@ def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, a, l, ou
                 lq1[i] = _window_box(position[n, w + 1, i], low[n, w, i], high[n, w, i])
             k0 = _joint_drop(I[n, w], sb[n, w], wa[n, w], g[n, w], lq0, cn, a, l, du0, ds0)
             k1 = _joint_drop(I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], lq1, cn, a, l, du1, ds1)
+            bound = _single(I[n, w], I[n, w + 1], k0, k1)
+            index = min(index, bound if not math.isnan(bound) else -math.inf)
+            for i in range(6):
+                u = _single(um[n, w, i], um[n, w + 1, i], du0[i], du1[i])
+                s = _single(sm[n, w, i], sm[n, w + 1, i], ds0[i], ds1[i])
+                cone = min(cone, u if not math.isnan(u) else -math.inf)
+                cone = min(cone, s if not math.isnan(s) else -math.inf)
+        out_index[n] = index
+        out_cone[n] = cone
+
+
+@_inline
+def _twist_ball(I, sb, wa, tw, qd, accel, jerk, lq, dt, rot, pos, cn, a, l):  # type: ignore[no-untyped-def]
+    """One fixed-point step on the (rotation [rad], position [m]) lengths of a joint path of
+    duration dt [s] from a pose with twist norms tw (4: |omega|, |v| of W^-1 J qdot and of
+    W^-1 J qddot there), |joint rates| qd (6), joint accelerations within accel (6), jerks within
+    jerk (6) and joints within the box lq (6) (docs/certified_bounds.md, section 4)."""
+    ea2 = 0.0
+    eb2 = 0.0
+    rho2 = 0.0
+    jerk2 = 0.0
+    for i in range(6):
+        dC = pos + cn[i] * rot
+        ds = (dC + a[i] * lq[i]) / l[i]
+        dm = cn[i] * (rot + ds)
+        ea2 += dm * dm
+        eb2 += ds * ds
+        # |J - J_0| |qdot|, J_ii = a_i (s_i . t_i): s_i turns by ds_i, t_i by lq_i
+        rho2 += (a[i] * (ds + lq[i]) * (qd[i] + accel[i] * dt)) ** 2
+        jerk2 += (a[i] * jerk[i]) ** 2  # |J_0| |qdot - qdot_0 - qddot_0 s| <= a_i jerk_i s^2 / 2
+    ea, eb = math.sqrt(ea2), math.sqrt(eb2)
+    room = sb - eb
+    if not room > 0.0:
+        return math.inf, math.inf
+    wa_hi = wa + ea
+    index_lo = I - (ea + eb * wa_hi / room)
+    if not index_lo > 0.0:
+        return math.inf, math.inf
+    # rho = J qdot - W t_lin = W (t - t_lin), t_lin = t_0 + t'_0 s: its integral over the path
+    rho = dt * (math.sqrt(rho2) + ea * (tw[0] + tw[2] * dt) + eb * (tw[1] + tw[3] * dt))
+    rho += dt * dt * dt / 6.0 * math.sqrt(jerk2)
+    rot_new = dt * tw[0] + 0.5 * dt * dt * tw[2] + rho / index_lo
+    return rot_new, dt * tw[1] + 0.5 * dt * dt * tw[3] + (1.0 + wa_hi / index_lo) * rho / room
+
+
+@_inline
+def twist_lengths(I, sb, wa, tw, qd, accel, jerk, lq, dt, cn, a, l):  # type: ignore[no-untyped-def]
+    """Proven (rotation [rad], position [m]) path lengths of the platform over a joint path of
+    duration dt [s] (_twist_ball's arguments), from a fixed point checked with BALL_SLACK; inf
+    where not proven."""
+    finite = math.isfinite(dt)
+    for k in range(4):
+        finite = finite and math.isfinite(tw[k])
+    if not finite:
+        return math.inf, math.inf
+    rot, pos = dt * tw[0] + 0.5 * dt * dt * tw[2], dt * tw[1] + 0.5 * dt * dt * tw[3]
+    for _ in range(BALL_ITERATIONS):
+        rot, pos = _twist_ball(I, sb, wa, tw, qd, accel, jerk, lq, dt, rot, pos, cn, a, l)
+    rot, pos = rot * BALL_SLACK, pos * BALL_SLACK
+    rot_new, pos_new = _twist_ball(I, sb, wa, tw, qd, accel, jerk, lq, dt, rot, pos, cn, a, l)
+    if not (rot_new <= rot and pos_new <= pos):
+        return math.inf, math.inf
+    return rot, pos
+
+
+@_inline
+def _twist_drop(I, sb, wa, g, tw, qd, accel, jerk, lq, dt, cn, a, l, du, dsp):  # type: ignore[no-untyped-def]
+    """Drops along a joint path of duration dt [s] (_twist_ball's arguments): _joint_drop with the
+    platform's lengths from its actual twist and twist rate plus a proven remainder
+    (twist_lengths). Returns the drop of I (inf: not proven)."""
+    rot, pos = twist_lengths(I, sb, wa, tw, qd, accel, jerk, lq, dt, cn, a, l)
+    if not (math.isfinite(rot) and math.isfinite(pos)):
+        for i in range(6):
+            du[i] = math.inf
+            dsp[i] = math.inf
+        return math.inf
+    return _drop(I, sb, wa, g, pos, rot, lq, cn, a, l, du, dsp)[0]
+
+
+@_kernel
+def joint_windows_twist_kernel(  # type: ignore[no-untyped-def]
+    I, sb, wa, g, um, sm, twist, velocity, position, low, high, dt, accel, jerk, cn, a, l, out_index, out_cone
+):
+    """joint_windows_kernel with each end's drop the direction-aware one (_twist_drop), or the
+    joint-box drop (_joint_drop) where that is not proven: twist norms ``twist`` (N, K+1, 4) and joint rates
+    ``velocity`` (N, K+1, 6) at the boundaries, window durations dt (N, K) [s], per stop the
+    largest |joint acceleration| ``accel`` (N, 6) [rad/s^2], the jerk limits ``jerk`` (6)
+    [rad/s^3]."""
+    lq0, lq1, qd0, qd1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+    du0, ds0, du1, ds1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+    for n in range(I.shape[0]):
+        index = math.inf
+        cone = math.inf
+        for w in range(low.shape[1]):
+            for i in range(6):
+                lq0[i] = _window_box(position[n, w, i], low[n, w, i], high[n, w, i])
+                lq1[i] = _window_box(position[n, w + 1, i], low[n, w, i], high[n, w, i])
+                qd0[i], qd1[i] = abs(velocity[n, w, i]), abs(velocity[n, w + 1, i])
+            k0 = _twist_drop(I[n, w], sb[n, w], wa[n, w], g[n, w], twist[n, w], qd0, accel[n], jerk, lq0,
+                             dt[n, w], cn, a, l, du0, ds0)  # fmt: skip
+            k1 = _twist_drop(I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], twist[n, w + 1], qd1,
+                             accel[n], jerk, lq1, dt[n, w], cn, a, l, du1, ds1)  # fmt: skip
+            if not math.isfinite(k0):  # the joint box alone (it holds for any path in the box)
+                k0 = _joint_drop(I[n, w], sb[n, w], wa[n, w], g[n, w], lq0, cn, a, l, du0, ds0)
+            if not math.isfinite(k1):
+                k1 = _joint_drop(I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], lq1, cn, a, l, du1, ds1)
             bound = _single(I[n, w], I[n, w + 1], k0, k1)
             index = min(index, bound if not math.isnan(bound) else -math.inf)
             for i in range(6):
