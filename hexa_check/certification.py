@@ -112,15 +112,14 @@ def _joint_move_periods(
     The joints move on a line, so over a period each joint travels at most |dq_i| times the
     s-length (timing/envelope.py) and its margin lies between the two ends' margins; the index
     and cone bounds come from ``joint_period_bounds`` (PROPORTIONAL). A period that shares its
-    time with another moving step keeps its pose bound (none: fail closed).
+    time with another step is cut at the step boundaries (``_shared_periods``).
     """
     from hexa_check.index.bounds import joint_period_bounds
-    from hexa_check.timing.envelope import _s_length
     from hexa_check.timing.joint import JointPath
-    from hexa_check.timing.path import HoldPath
 
     times, pieces = samples.times, samples.pieces
     n = times.size - 1
+    shared: set[int] = set()
     for piece in pieces:
         if not isinstance(piece.path, JointPath) or piece.profile is None:
             continue
@@ -130,19 +129,15 @@ def _joint_move_periods(
         k = np.arange(lo, hi)
         if k.size == 0:
             continue
-        # a period shared with another step is proven here only if that step holds (no travel)
-        overlaps_moving = np.zeros(k.size, dtype=np.bool_)
-        for other in pieces:
-            if other is piece or isinstance(other.path, HoldPath):
-                continue
-            o0, o1 = other.start_s, other.start_s + other.duration_s
-            overlaps_moving |= (times[k + 1] > o0 + 1e-12) & (times[k] < o1 - 1e-12)
-        k = k[~overlaps_moving]
+        # a period that reaches past the move's ends is cut at the step boundaries below
+        inside = (times[k] >= start - 1e-12) & (times[k + 1] <= end + 1e-12)
+        shared.update(int(x) for x in k[~inside])
+        k = k[inside]
         if k.size == 0:
             continue
         t0 = np.maximum(times[k], start) - start
         t1 = np.minimum(times[k + 1], end) - start
-        travel = _s_length(piece.profile, t0, t1)[:, None] * np.abs(piece.path.q_end - piece.path.q_start)
+        travel = _joint_travel(piece, t0, t1)
         robot = samples.robot
         b0 = pose_constants(robot, samples.poses[k], samples.index[k], _limits_rows(samples.limits, k))
         b1 = pose_constants(robot, samples.poses[k + 1], samples.index[k + 1], _limits_rows(samples.limits, k + 1))
@@ -151,3 +146,56 @@ def _joint_move_periods(
         index_bound[k] = lowest
         cone[k] = cones
         joint[k] = np.minimum(margins[k].min(axis=1), margins[k + 1].min(axis=1))
+    if shared:
+        _shared_periods(samples, np.array(sorted(shared), dtype=np.intp), index_bound, cone, joint)
+
+
+def _joint_travel(piece: object, t0: FloatArray, t1: FloatArray) -> FloatArray:
+    """Per-joint travel bound (M, 6) [rad] of a joint move over its local times [t0, t1] [s]."""
+    from hexa_check.timing.envelope import _s_length
+
+    profile, path = piece.profile, piece.path  # type: ignore[attr-defined]
+    return np.asarray(_s_length(profile, t0, t1)[:, None] * np.abs(path.q_end - path.q_start))
+
+
+def _shared_periods(
+    samples: SampledTrajectory, periods: NDArray[np.intp], index_bound: FloatArray, cone: FloatArray, joint: FloatArray
+) -> None:
+    """Periods that a joint move shares with other steps, in place: each is cut at the step
+    boundaries inside it, every part proven on its own step (joint travel on a joint move, the
+    pose path lengths of timing/envelope.py elsewhere) from the programmed poses at its ends; the
+    period's bound is the lowest part's. Fail closed (-inf) where a part cannot be proven."""
+    from hexa_check.braking.path_stop import programme_poses
+    from hexa_check.index.bounds import boundary_constants, joint_period_bounds
+    from hexa_check.timing.joint import JointPath
+
+    robot, times, pieces = samples.robot, samples.times, samples.pieces
+    edges = np.array([p.start_s for p in pieces] + [pieces[-1].start_s + pieces[-1].duration_s])
+    for k in periods:
+        t_a, t_b = float(times[k]), float(times[k + 1])
+        cuts = np.unique(np.concatenate([[t_a, t_b], edges[(edges > t_a + 1e-12) & (edges < t_b - 1e-12)]]))
+        poses = programme_poses(samples, cuts)
+        poses[0], poses[-1] = samples.poses[k], samples.poses[k + 1]
+        base, status = boundary_constants(robot, poses)
+        lowest, lowest_cone, lowest_joint = np.inf, np.inf, np.inf
+        for j in range(cuts.size - 1):
+            u0, u1 = cuts[j], cuts[j + 1]
+            middle = (u0 + u1) / 2
+            owner = next(p for p in pieces if p.start_s <= middle <= p.start_s + p.duration_s)
+            ends = np.array([j, j + 1])
+            if status[ends].max() != 0 or not np.isfinite(base.index[ends]).all():
+                lowest = lowest_cone = lowest_joint = -np.inf
+                break
+            b0, b1 = base.subset(ends[:1]), base.subset(ends[1:])
+            if isinstance(owner.path, JointPath) and owner.profile is not None:
+                travel = _joint_travel(owner, np.array([u0 - owner.start_s]), np.array([u1 - owner.start_s]))
+                part, part_cone = joint_period_bounds(robot, b0, b1, travel, travel, PROPORTIONAL)
+                part_joint = np.array([min(base.joint_margin[j].min(), base.joint_margin[j + 1].min())])
+            else:
+                length_x, length_rot, straight = period_lengths(tuple(pieces), np.array([u0, u1]))
+                mode = np.where(straight, PROPORTIONAL, GENERAL).astype(np.int8)
+                part, part_cone, part_joint = pose_period_bounds(robot, b0, b1, length_x, length_rot, mode)
+            lowest = min(lowest, float(part[0]))
+            lowest_cone = min(lowest_cone, float(part_cone[0]))
+            lowest_joint = min(lowest_joint, float(part_joint[0]))
+        index_bound[k], cone[k], joint[k] = lowest, lowest_cone, lowest_joint
