@@ -424,7 +424,11 @@ def twist_lengths(I, sb, wa, tw, qd, accel, jerk, lq, dt, cn, a, l):  # type: ig
         return math.inf, math.inf
     rot, pos = dt * tw[0] + 0.5 * dt * dt * tw[2], dt * tw[1] + 0.5 * dt * dt * tw[3]
     for _ in range(BALL_ITERATIONS):
-        rot, pos = _twist_ball(I, sb, wa, tw, qd, accel, jerk, lq, dt, rot, pos, cn, a, l)
+        rot_new, pos_new = _twist_ball(I, sb, wa, tw, qd, accel, jerk, lq, dt, rot, pos, cn, a, l)
+        settled = rot_new <= rot * 1.001 and pos_new <= pos * 1.001  # the slack check below proves it
+        rot, pos = rot_new, pos_new
+        if settled or not (math.isfinite(rot) and math.isfinite(pos)):
+            break
     rot, pos = rot * BALL_SLACK, pos * BALL_SLACK
     rot_new, pos_new = _twist_ball(I, sb, wa, tw, qd, accel, jerk, lq, dt, rot, pos, cn, a, l)
     if not (rot_new <= rot and pos_new <= pos):
@@ -457,6 +461,7 @@ def joint_windows_twist_kernel(  # type: ignore[no-untyped-def]
     [rad/s^3]."""
     lq0, lq1, qd0, qd1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
     du0, ds0, du1, ds1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+    hq0, hq1, hu0, hs0, hu1, hs1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6)
     for n in range(I.shape[0]):
         index = math.inf
         cone = math.inf
@@ -474,14 +479,36 @@ def joint_windows_twist_kernel(  # type: ignore[no-untyped-def]
             if not math.isfinite(k1):
                 k1 = _joint_drop(I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], lq1, cn, a, l, du1, ds1)
             bound = _single(I[n, w], I[n, w + 1], k0, k1)
+            # or the window split at its time midpoint, each half from its own end: the halves'
+            # joint boxes from |qdot| tau + accel tau^2 / 2 (tau = dt / 2), capped by the window's
+            half = 0.5 * dt[n, w]
+            for i in range(6):
+                hq0[i] = min(lq0[i], qd0[i] * half + 0.5 * accel[n, i] * half * half)
+                hq1[i] = min(lq1[i], qd1[i] * half + 0.5 * accel[n, i] * half * half)
+            h0 = _twist_drop(I[n, w], sb[n, w], wa[n, w], g[n, w], twist[n, w], qd0, accel[n], jerk, hq0,
+                             half, cn, a, l, hu0, hs0)  # fmt: skip
+            h1 = _twist_drop(I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], twist[n, w + 1], qd1,
+                             accel[n], jerk, hq1, half, cn, a, l, hu1, hs1)  # fmt: skip
+            bound = max(bound, _split(I[n, w], I[n, w + 1], h0, h1))
             index = min(index, bound if not math.isnan(bound) else -math.inf)
             for i in range(6):
-                u = _single(um[n, w, i], um[n, w + 1, i], du0[i], du1[i])
-                s = _single(sm[n, w, i], sm[n, w + 1, i], ds0[i], ds1[i])
+                u = max(_single(um[n, w, i], um[n, w + 1, i], du0[i], du1[i]),
+                        _split(um[n, w, i], um[n, w + 1, i], hu0[i], hu1[i]))  # fmt: skip
+                s = max(_single(sm[n, w, i], sm[n, w + 1, i], ds0[i], ds1[i]),
+                        _split(sm[n, w, i], sm[n, w + 1, i], hs0[i], hs1[i]))  # fmt: skip
                 cone = min(cone, u if not math.isnan(u) else -math.inf)
                 cone = min(cone, s if not math.isnan(s) else -math.inf)
         out_index[n] = index
         out_cone[n] = cone
+
+
+@_inline
+def _split(v0, v1, k0, k1):  # type: ignore[no-untyped-def]
+    """min(v0 - k0, v1 - k1): the first half from its start, the second from its end; -inf
+    unless both are proven."""
+    if not (math.isfinite(v0) and math.isfinite(v1) and math.isfinite(k0) and math.isfinite(k1)):
+        return -math.inf
+    return min(v0 - k0, v1 - k1)
 
 
 @_inline
