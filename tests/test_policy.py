@@ -143,12 +143,14 @@ def vertical(tmp_path_factory: pytest.TempPathFactory) -> dict[float, object]:
 
 
 def test_reaction_zero_is_the_braking_check_alone(vertical) -> None:  # type: ignore[no-untyped-def]
-    """Reaction 0: the latest safe trip is the last sample before the first whose own stop fails."""
+    """Reaction 0: the latest safe trip is the last sample before the first whose own stop fails
+    (under any declared model: path and independent for hexa)."""
     from hexa_check.braking.check import check_braking
+    from hexa_check.braking.combine import combine_stops
 
     result = vertical[0.0]
     assert result.policy.reaction_samples == 0
-    own = check_braking(result.sampled)
+    own, _ = combine_stops([check_braking(result.sampled, m) for m in result.policy.stop_models])
     first_unsafe = int(np.flatnonzero(~own.safe | (result.sampled.index < 0.029))[0])
     finding = result.findings[0]
     assert finding.start_sample == first_unsafe

@@ -106,14 +106,12 @@ def test_fast_approach_is_a_braking_finding_and_slow_is_safe(tmp_path: Path) -> 
     slow = tmp_path / "braking_slow_approach.yaml"
     slow.write_text(fast.read_text(encoding="utf-8").replace("speed: 300", "speed: 100"), encoding="utf-8")
     assert "speed: 300" not in slow.read_text(encoding="utf-8")
-    # at 100 mm/s no stop reaches the threshold, but the stops pass 0.2-0.9 mm above it: clear at
-    # every 1 kHz cycle, not proven clear between cycles
-    assert run(["validate", str(slow)]) == ExitCode.FINDINGS
-    slow_findings = validate_file(str(slow)).findings
-    assert {f.cause for f in slow_findings} == {"uncertified"}
-    assert "clears the stop threshold 0.029 m at every cycle, but between cycles it is proven only above I = 0.02" in (
-        slow_findings[0].message
-    )
+    # at 100 mm/s no stop reaches the threshold, but the stops pass 0.2-0.9 mm above it: proven
+    # clear by the direction-aware window bound (it was `uncertified` with the joint-box bound alone)
+    assert run(["validate", str(slow)]) == ExitCode.SAFE
+    slow_result = validate_file(str(slow))
+    assert slow_result.status == "safe" and slow_result.certified is True and not slow_result.findings
+    assert 0 < slow_result.certified_margin_m < 0.9e-3  # measured: 0.08 mm
 
 
 # --- fast vs slow through the same region: the closed-form stop on the z axis --------------------
