@@ -248,8 +248,10 @@ def _window_proof(
     """Proven lower bound of I [m] over each whole independent-model stop, and whether every
     passive cone is proven clear, window by window (hexa_check.braking.windows).
 
-    A stop is cut into K windows, K from its joint box (``WINDOW_BOX_RAD`` per window); where
-    the proof fails, K is multiplied by ``WINDOW_REFINE`` up to ``WINDOW_MAX``.
+    A stop is cut into K windows: every ``SEED_EVERY``-th stop starts from its joint box
+    (``WINDOW_BOX_RAD`` per window), the others from the smaller count of the seeds either side;
+    until the bound reaches the threshold plus ``MARGIN_GUARD`` of the ends' margin, K is
+    multiplied by ``WINDOW_REFINE`` up to ``WINDOW_MAX`` (any K gives a proven bound).
     """
     picked = np.arange(rows.start, rows.stop)[mv]
     bound = np.full(mv.size, -np.inf)
@@ -258,11 +260,12 @@ def _window_proof(
         wanted = np.ceil(np.nan_to_num(box.max(axis=1), nan=np.inf, posinf=1e9) / WINDOW_BOX_RAD)
     windows = np.clip(2 ** np.ceil(np.log2(np.maximum(wanted, 1.0))), 1, WINDOW_MAX).astype(np.int64)
     ends = np.minimum(samples.index[picked], end_index)
-    with np.errstate(invalid="ignore"):
-        provable = np.isfinite(duration) & (ends >= threshold)  # else it cannot be proven: it is followed
+    provable = np.isfinite(duration)
     # proven, and not needlessly far below the stop's own ends (the reported margin is the lowest
-    # proven bound: a coarse proof just above the threshold would understate it)
-    wanted_bound = threshold + MARGIN_GUARD * (ends - threshold)
+    # proven bound: a coarse proof just above the threshold would understate it); a stop whose
+    # ends fail is followed, its proof refined to WINDOW_MAX for the reported bound (as before)
+    with np.errstate(invalid="ignore"):
+        wanted_bound = np.where(ends >= threshold, threshold + MARGIN_GUARD * (ends - threshold), np.inf)
     # neighbouring stops need about as many windows: every SEED_EVERY-th stop finds its count from
     # the joint box up; the others start from the smaller count of the seeds either side
     seeds = np.zeros(mv.size, dtype=np.bool_)
