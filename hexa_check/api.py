@@ -14,10 +14,10 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
     from hexa_check.escape import EscapeResult
+    from hexa_check.results import TrajectoryResult
     from hexa_check.robot.model import Robot
     from hexa_check.sampling import SampledTrajectory
     from hexa_check.trajectory.model import Trajectory
-    from hexa_check.results import TrajectoryResult
 
 
 def load_trajectory(path: str | Path) -> Trajectory:
@@ -117,8 +117,8 @@ def simulate(
     """What ``hexa-check simulate`` does: the programme under the online supervisor (``backend``
     ``"kinematic"`` or ``"mujoco"``); ``result.events`` are the supervisor's, ``result.log`` the
     per-cycle arrays."""
-    from hexa_check.simulation import simulate_file
     from hexa_check.options import ValidationOptions
+    from hexa_check.simulation import simulate_file
 
     return simulate_file(str(programme), ValidationOptions(robot=robot, backend=backend, stop_model=stop_model))
 

@@ -51,6 +51,7 @@ from hexa_check.kinematics.bounds_kernel import (
     boundary_constants_kernel,
     joint_period_kernel,
     joint_windows_kernel,
+    joint_windows_twist_kernel,
     neighbourhood_kernel,
     pose_period_kernel,
 )
@@ -116,8 +117,10 @@ __all__ = [
     "PROPORTIONAL",
     "SINGLE_ENDED",
     "boundary_constants",
+    "boundary_states",
     "joint_period_bounds",
     "joint_windows_bounds",
+    "joint_windows_twist_bounds",
     "pose_constants",
     "pose_period_bounds",
 ]
@@ -166,6 +169,17 @@ def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, 
     """Base-pose constants at ``poses`` (N, 6) with I and the cone margins computed there too, the
     legs solved once per pose (what index_with_status, leg_limits and pose_constants give
     separately), and each pose's kernels.STATUS_*."""
+    base, status, _ = boundary_states(robot, poses, None, None)
+    return base, status
+
+
+def boundary_states(
+    robot: Robot, poses: FloatArray, velocity: FloatArray | None, acceleration: FloatArray | None
+) -> tuple[PoseConstants, NDArray[np.int8], FloatArray]:
+    """boundary_constants, and with joint velocities and accelerations (N, 6) [rad/s, rad/s^2]
+    the platform twist there, (N, 4): |omega| [rad/s] and the speed of the platform centre [m/s]
+    of t with W t = J qdot, then the same of t' with W t' = J qddot (NaN: not solved, or no
+    joint rates given)."""
     poses = np.ascontiguousarray(as_pose_array(poses))
     n = poses.shape[0]
     if not certifiable(robot):
@@ -174,9 +188,13 @@ def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, 
 
         index_u, status_u = index_with_status(robot, poses)
         limits = leg_limits(robot, poses)
-        return pose_constants(robot, poses, index_u, limits), status_u
+        return pose_constants(robot, poses, index_u, limits), status_u, np.full((n, 4), np.nan)
+    none = velocity is None or acceleration is None
+    rates = np.empty((0, 6)) if none else np.ascontiguousarray(velocity, dtype=np.float64)
+    accels = np.empty((0, 6)) if none else np.ascontiguousarray(acceleration, dtype=np.float64)
     index, status, sigma_b, wa = np.empty(n), np.empty(n, dtype=np.int8), np.empty(n), np.empty(n)
     g, universal, spherical, joint = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6))
+    twist = np.empty((n, 4))
     args = (
         *robot.geometry,
         np.ascontiguousarray(robot.joint_limits[:, 0]),
@@ -186,9 +204,17 @@ def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, 
         np.ascontiguousarray(robot.spherical_cone_axes),
         float(robot.spherical_cone_half_angle),
     )
-    outs = (index, status, sigma_b, wa, g, universal, spherical, joint)
-    run_rows(_kernels(robot).boundary_constants, (poses,), args, outs)
-    return PoseConstants(index, sigma_b, wa, g, universal, spherical, joint), status
+    if robot.architecture != "6-RUS":  # no twist: the joint-box rule alone (joint_windows_twist_bounds)
+        run_rows(
+            _kernels(robot).boundary_constants,
+            (poses,),
+            args,
+            (index, status, sigma_b, wa, g, universal, spherical, joint),
+        )
+        return PoseConstants(index, sigma_b, wa, g, universal, spherical, joint), status, np.full((n, 4), np.nan)
+    outs = (index, status, sigma_b, wa, g, universal, spherical, joint, twist)
+    run_rows(boundary_constants_kernel, (poses, rates, accels), args, outs)  # empty rates slice to empty
+    return PoseConstants(index, sigma_b, wa, g, universal, spherical, joint), status, twist
 
 
 def _geometry(robot: Robot) -> tuple[FloatArray, ...]:
@@ -278,6 +304,52 @@ def joint_windows_bounds(
         np.ascontiguousarray(high, dtype=np.float64),
     )
     run_rows(_kernels(robot).joint_windows, rows, _geometry(robot), (index, cone))
+    return _fail_closed(index), _fail_closed(cone)
+
+
+def joint_windows_twist_bounds(
+    robot: Robot,
+    boundaries: PoseConstants,
+    twist: FloatArray,
+    velocity: FloatArray,
+    position: FloatArray,
+    low: FloatArray,
+    high: FloatArray,
+    durations: FloatArray,
+    acceleration: FloatArray,
+    jerk: FloatArray,
+) -> tuple[FloatArray, FloatArray]:
+    """joint_windows_bounds with the direction-aware drop as well (the smaller drop per window end):
+    ``twist`` (N (K + 1), 4) the twist norms at the boundaries (boundary_states), ``velocity``
+    (N, K+1, 6) the joint rates there [rad/s], ``durations`` (N, K) the windows' lengths [s],
+    ``acceleration`` (N, 6) a bound of each stop's |joint accelerations| [rad/s^2], ``jerk`` (6)
+    a bound of its |jerks| [rad/s^3]. The direction-aware drop is proven for the Hexa (6-RUS); on
+    other architectures this is joint_windows_bounds (the joint-box rule alone)."""
+    if robot.architecture != "6-RUS":
+        return joint_windows_bounds(robot, boundaries, position, low, high)
+    n, k1 = position.shape[0], position.shape[1]
+    index, cone = np.empty(n), np.empty(n)
+
+    def per_stop(x: NDArray[np.generic], shape: tuple[int, ...]) -> NDArray[np.generic]:
+        return np.ascontiguousarray(np.asarray(x, dtype=np.float64).reshape(shape))
+
+    rows: tuple[NDArray[np.generic], ...] = (
+        per_stop(boundaries.index, (n, k1)),
+        per_stop(boundaries.sigma_b, (n, k1)),
+        per_stop(boundaries.wa_norm, (n, k1)),
+        per_stop(boundaries.conditioning, (n, k1, 6)),
+        per_stop(boundaries.universal_margin, (n, k1, 6)),
+        per_stop(boundaries.spherical_margin, (n, k1, 6)),
+        per_stop(twist, (n, k1, 4)),
+        per_stop(velocity, (n, k1, 6)),
+        per_stop(position, (n, k1, 6)),
+        per_stop(low, (n, k1 - 1, 6)),
+        per_stop(high, (n, k1 - 1, 6)),
+        per_stop(durations, (n, k1 - 1)),
+        per_stop(acceleration, (n, 6)),
+    )
+    jerks = np.ascontiguousarray(jerk, dtype=np.float64)
+    run_rows(joint_windows_twist_kernel, rows, (jerks, *_geometry(robot)), (index, cone))
     return _fail_closed(index), _fail_closed(cone)
 
 
