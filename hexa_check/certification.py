@@ -21,6 +21,8 @@ from hexa_check.kinematics import kernels
 from hexa_check.kinematics.inverse import LegLimits
 from hexa_check.sampling import SampledTrajectory
 from hexa_check.timing.envelope import period_lengths
+from hexa_check.timing.joint import JointPath
+from hexa_check.timing.piece import Piece
 
 FloatArray = NDArray[np.float64]
 
@@ -150,11 +152,12 @@ def _joint_move_periods(
         _shared_periods(samples, np.array(sorted(shared), dtype=np.intp), index_bound, cone, joint)
 
 
-def _joint_travel(piece: object, t0: FloatArray, t1: FloatArray) -> FloatArray:
+def _joint_travel(piece: Piece, t0: FloatArray, t1: FloatArray) -> FloatArray:
     """Per-joint travel bound (M, 6) [rad] of a joint move over its local times [t0, t1] [s]."""
     from hexa_check.timing.envelope import _s_length
 
-    profile, path = piece.profile, piece.path  # type: ignore[attr-defined]
+    profile, path = piece.profile, piece.path
+    assert isinstance(path, JointPath) and profile is not None  # (only joint moves come here)
     return np.asarray(_s_length(profile, t0, t1)[:, None] * np.abs(path.q_end - path.q_start))
 
 

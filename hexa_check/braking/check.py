@@ -45,7 +45,7 @@ from hexa_check.index.bounds import (
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.direct import DK_OK, direct_sequences
-from hexa_check.kinematics.inverse import leg_limits, passive_joints_inside
+from hexa_check.kinematics.inverse import LegLimits, leg_limits, passive_joints_inside
 from hexa_check.robot.model import Robot
 from hexa_check.sampling import SampledTrajectory
 
@@ -288,11 +288,9 @@ def _windows_bound(
     return lowest, np.asarray((cone >= 0) & resolved, dtype=np.bool_)
 
 
-def _rows_of(limits: object, take: NDArray[np.intp]) -> object:
+def _rows_of(limits: LegLimits | None, take: NDArray[np.intp]) -> LegLimits:
     """The LegLimits rows ``take``."""
-    from hexa_check.kinematics.inverse import LegLimits
-
-    assert isinstance(limits, LegLimits)
+    assert limits is not None  # (sampling computes them)
     return LegLimits(*(getattr(limits, f)[take] for f in limits.__dataclass_fields__))
 
 
@@ -397,7 +395,7 @@ def _cycle_bounds(
     paths: list[StopPath],
     poses: FloatArray,
     index: FloatArray,
-    limits: object,
+    limits: LegLimits,
     starts: NDArray[np.intp],
 ) -> tuple[FloatArray, NDArray[np.bool_]]:
     """Per followed stop: the proven lower bound of I [m] over all its cycles and between them,

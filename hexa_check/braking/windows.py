@@ -22,7 +22,7 @@ FloatArray = NDArray[np.float64]
 
 
 @_inline
-def _phases(v0, a0, a_max, j_max):  # type: ignore[no-untyped-def]
+def _phases(v0, a0, a_max, j_max):
     """The four constant-jerk phases (jerk, duration) of closed_form._stop_1d, in order."""
     x, v, a = 0.0, v0, a0
     jb, tb = 0.0, 0.0
@@ -49,7 +49,7 @@ def _phases(v0, a0, a_max, j_max):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
-def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_velocity, out_accel, out_low, out_high):  # type: ignore[no-untyped-def]
+def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_velocity, out_accel, out_low, out_high):
     """Per sample n and axis i: displacement at the ``windows`` + 1 boundaries of [0, duration[n]]
     (out_position (N, K+1, 6)) [rad], the velocity and acceleration there (out_velocity,
     out_accel (N, K+1, 6)) [rad/s, rad/s^2] and the lowest / highest displacement within each

@@ -126,7 +126,7 @@ def _vec(v: np.ndarray, digits: int = 4) -> str:
     return "[" + " ".join(f"{x:.{digits}g}" for x in v) + "]"
 
 
-def _show_ups(model, console, box) -> ExitCode:  # type: ignore[no-untyped-def]
+def _show_ups(model, console, box) -> ExitCode:
     """``robot show`` of a robot with prismatic actuators (6-UPS, 6-PUS): legs, limits in length units."""
     from rich.table import Table
 

@@ -55,6 +55,7 @@ from hexa_check.kinematics.bounds_kernel import (
     neighbourhood_kernel,
     pose_period_kernel,
 )
+from hexa_check.kinematics.inverse import LegLimits
 from hexa_check.kinematics.poses import as_pose_array
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.robot.model import PusGeometry, Robot
@@ -151,7 +152,7 @@ class PoseConstants:
         )
 
 
-def pose_constants(robot: Robot, poses: FloatArray, index: FloatArray, limits: object) -> PoseConstants:
+def pose_constants(robot: Robot, poses: FloatArray, index: FloatArray, limits: LegLimits) -> PoseConstants:
     """Base-pose constants at ``poses`` (N, 6), with I [m] and the LegLimits already computed there."""
     poses = as_pose_array(poses)
     n = poses.shape[0]
@@ -160,9 +161,9 @@ def pose_constants(robot: Robot, poses: FloatArray, index: FloatArray, limits: o
         run_rows(_kernels(robot).neighbourhood, (poses,), robot.geometry, (sigma_b, wa, g))
     else:  # no proven bound for this architecture: constants that prove nothing
         sigma_b[:], wa[:], g[:] = np.nan, np.nan, np.nan
-    universal = robot.universal_cone_half_angle - limits.universal_angle  # type: ignore[attr-defined]
-    spherical = robot.spherical_cone_half_angle - limits.spherical_angle  # type: ignore[attr-defined]
-    return PoseConstants(index, sigma_b, wa, g, universal, spherical, limits.joint_margin)  # type: ignore[attr-defined]
+    universal = robot.universal_cone_half_angle - limits.universal_angle
+    spherical = robot.spherical_cone_half_angle - limits.spherical_angle
+    return PoseConstants(index, sigma_b, wa, g, universal, spherical, limits.joint_margin)
 
 
 def boundary_constants(robot: Robot, poses: FloatArray) -> tuple[PoseConstants, NDArray[np.int8]]:
@@ -261,7 +262,8 @@ def joint_period_bounds(
     """
     n = start.index.shape[0]
     if not certifiable(robot):
-        return _unproven(n, 2)  # type: ignore[return-value]
+        index, cone = _unproven(n, 2)
+        return index, cone
     index, cone = np.empty(n), np.empty(n)
     rows: tuple[NDArray[np.generic], ...] = (
         *_ends(start),
@@ -286,7 +288,8 @@ def joint_windows_bounds(
     """
     n, k1 = position.shape[0], position.shape[1]
     if not certifiable(robot):
-        return _unproven(n, 2)  # type: ignore[return-value]
+        index, cone = _unproven(n, 2)
+        return index, cone
     index, cone = np.empty(n), np.empty(n)
 
     def per_stop(x: NDArray[np.generic], shape: tuple[int, ...]) -> NDArray[np.generic]:
@@ -366,7 +369,8 @@ def pose_period_bounds(
     smallest joint margin [rad], (N,) each; -inf where not proven."""
     n = start.index.shape[0]
     if not certifiable(robot):
-        return _unproven(n, 3)  # type: ignore[return-value]
+        index, cone, joint = _unproven(n, 3)
+        return index, cone, joint
     index, cone, joint = np.empty(n), np.empty(n), np.empty(n)
     rows: tuple[NDArray[np.generic], ...] = (
         *_ends(start),

@@ -31,7 +31,7 @@ EIGEN_SLACK = 1e-12
 
 
 @_kernel
-def neighbourhood_kernel(poses, A, U, E1, E2, a, l, c, branch, out_sigma_b, out_wa, out_g):  # type: ignore[no-untyped-def]
+def neighbourhood_kernel(poses, A, U, E1, E2, a, l, c, branch, out_sigma_b, out_wa, out_g):
     """sigma_b (N,), |W_a|_F (N,) [m] and leg conditioning g (N, 6) at ``poses`` (N, 6).
 
     NaN where the pose is not finite or a leg does not close (the caller fails closed).
@@ -78,7 +78,7 @@ def neighbourhood_kernel(poses, A, U, E1, E2, a, l, c, branch, out_sigma_b, out_
 
 
 @_inline
-def _cone_angle(cosine):  # type: ignore[no-untyped-def]
+def _cone_angle(cosine):
     """arccos of a cosine clipped to [-1, 1] [rad]; NaN stays NaN."""
     if math.isnan(cosine):
         return math.nan
@@ -86,7 +86,7 @@ def _cone_angle(cosine):  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def boundary_constants_kernel(  # type: ignore[no-untyped-def]
+def boundary_constants_kernel(
     poses, velocity, acceleration, A, U, E1, E2, a, l, c, branch, lower, upper, u_axes, u_half, s_axes,
     s_half, out_index, out_status, out_sb, out_wa, out_g, out_um, out_sm, out_jm, out_twist,
 ):  # fmt: skip
@@ -172,7 +172,7 @@ def boundary_constants_kernel(  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _twist_norms(Wt, out):  # type: ignore[no-untyped-def]
+def _twist_norms(Wt, out):
     """out (4): |omega|, |v| of the solutions t of the 6x6 systems Wt[:, :6] t = Wt[:, 6] and
     Wt[:, 7] (Gaussian elimination with partial pivoting, in place); unchanged (NaN) where a
     pivot vanishes."""
@@ -211,13 +211,13 @@ GENERAL = 2  #: lengths grow independently: sqrt(2) on the norms of the index dr
 
 
 @_inline
-def _turn(chord):  # type: ignore[no-untyped-def]
+def _turn(chord):
     """Angle between two unit vectors at distance ``chord`` [rad]."""
     return 2.0 * math.asin(chord / 2.0) if 0.0 <= chord < 2.0 else math.inf
 
 
 @_inline
-def _drop(I, sb, wa, g, lx, lr, lq, cn, a, l, du, dsp):  # type: ignore[no-untyped-def]
+def _drop(I, sb, wa, g, lx, lr, lq, cn, a, l, du, dsp):
     """Largest fall of I over paths of position length lx [m], rotation lr [rad], joints lq (6) [rad];
     the cone-margin falls go into du, dsp (6). Returns (drop of I, ea, eb, v_max); inf: not proven."""
     ea2 = 0.0
@@ -246,7 +246,7 @@ def _drop(I, sb, wa, g, lx, lr, lq, cn, a, l, du, dsp):  # type: ignore[no-untyp
 
 
 @_inline
-def _ball(I, sb, wa, drive, rot, pos, lq, cn, a, l):  # type: ignore[no-untyped-def]
+def _ball(I, sb, wa, drive, rot, pos, lq, cn, a, l):
     """One fixed-point step on the platform's (rotation [rad], position [m]) lengths (stops)."""
     ea2 = 0.0
     eb2 = 0.0
@@ -268,7 +268,7 @@ def _ball(I, sb, wa, drive, rot, pos, lq, cn, a, l):  # type: ignore[no-untyped-
 
 
 @_inline
-def _joint_drop(I, sb, wa, g, lq, cn, a, l, du, dsp):  # type: ignore[no-untyped-def]
+def _joint_drop(I, sb, wa, g, lq, cn, a, l, du, dsp):
     """Drops along a joint path of lengths lq (6) [rad] (or within a joint box lq): the platform
     follows the joints; the ball's lengths come from a fixed point. Returns the drop of I."""
     drive2 = 0.0
@@ -289,7 +289,7 @@ def _joint_drop(I, sb, wa, g, lq, cn, a, l, du, dsp):  # type: ignore[no-untyped
 
 
 @_inline
-def _period_min(v0, v1, k0, k1):  # type: ignore[no-untyped-def]
+def _period_min(v0, v1, k0, k1):
     """min over lambda of max(v0 - lambda k0, v1 - (1 - lambda) k1); -inf when not proven."""
     if not (math.isfinite(v0) and math.isfinite(v1) and math.isfinite(k0) and math.isfinite(k1)):
         return -math.inf
@@ -300,7 +300,7 @@ def _period_min(v0, v1, k0, k1):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _single(v0, v1, k0, k1):  # type: ignore[no-untyped-def]
+def _single(v0, v1, k0, k1):
     """max(v0 - k0, v1 - k1): each end's bound alone; -inf when neither is proven."""
     b0 = v0 - k0 if (math.isfinite(v0) and math.isfinite(k0)) else -math.inf
     b1 = v1 - k1 if (math.isfinite(v1) and math.isfinite(k1)) else -math.inf
@@ -308,7 +308,7 @@ def _single(v0, v1, k0, k1):  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def joint_period_kernel(  # type: ignore[no-untyped-def]
+def joint_period_kernel(
     I0, sb0, wa0, g0, um0, sm0, lq0, I1, sb1, wa1, g1, um1, sm1, lq1, mode, cn, a, l, out_index, out_cone
 ):
     """Proven lower bounds of I [m] and of the smallest passive-cone margin [rad] over a period
@@ -336,7 +336,7 @@ def joint_period_kernel(  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _window_box(x, low, high):  # type: ignore[no-untyped-def]
+def _window_box(x, low, high):
     """Largest per-axis distance [rad] from x to a window's joint excursion [low, high]; inf
     where any of them is not finite (not proven)."""
     below, above = x - low, high - x
@@ -346,7 +346,7 @@ def _window_box(x, low, high):  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, a, l, out_index, out_cone):  # type: ignore[no-untyped-def]
+def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, a, l, out_index, out_cone):
     """Per stop n cut into K windows: the lowest proven I [m] and the lowest proven passive-cone
     margin [rad] over all its windows (joint_period_kernel's SINGLE_ENDED rule, window by window).
 
@@ -379,7 +379,7 @@ def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, a, l, ou
 
 
 @_inline
-def _twist_ball(I, sb, wa, tw, qd, accel, jerk, lq, dt, rot, pos, cn, a, l):  # type: ignore[no-untyped-def]
+def _twist_ball(I, sb, wa, tw, qd, accel, jerk, lq, dt, rot, pos, cn, a, l):
     """One fixed-point step on the (rotation [rad], position [m]) lengths of a joint path of
     duration dt [s] from a pose with twist norms tw (4: |omega|, |v| of W^-1 J qdot and of
     W^-1 J qddot there), |joint rates| qd (6), joint accelerations within accel (6), jerks within
@@ -413,7 +413,7 @@ def _twist_ball(I, sb, wa, tw, qd, accel, jerk, lq, dt, rot, pos, cn, a, l):  # 
 
 
 @_inline
-def twist_lengths(I, sb, wa, tw, qd, accel, jerk, lq, dt, cn, a, l):  # type: ignore[no-untyped-def]
+def twist_lengths(I, sb, wa, tw, qd, accel, jerk, lq, dt, cn, a, l):
     """Proven (rotation [rad], position [m]) path lengths of the platform over a joint path of
     duration dt [s] (_twist_ball's arguments), from a fixed point checked with BALL_SLACK; inf
     where not proven."""
@@ -437,7 +437,7 @@ def twist_lengths(I, sb, wa, tw, qd, accel, jerk, lq, dt, cn, a, l):  # type: ig
 
 
 @_inline
-def _twist_drop(I, sb, wa, g, tw, qd, accel, jerk, lq, dt, cn, a, l, du, dsp):  # type: ignore[no-untyped-def]
+def _twist_drop(I, sb, wa, g, tw, qd, accel, jerk, lq, dt, cn, a, l, du, dsp):
     """Drops along a joint path of duration dt [s] (_twist_ball's arguments): _joint_drop with the
     platform's lengths from its actual twist and twist rate plus a proven remainder
     (twist_lengths). Returns the drop of I (inf: not proven)."""
@@ -451,7 +451,7 @@ def _twist_drop(I, sb, wa, g, tw, qd, accel, jerk, lq, dt, cn, a, l, du, dsp):  
 
 
 @_kernel
-def joint_windows_twist_kernel(  # type: ignore[no-untyped-def]
+def joint_windows_twist_kernel(
     I, sb, wa, g, um, sm, twist, velocity, position, low, high, dt, accel, jerk, cn, a, l, out_index, out_cone
 ):
     """joint_windows_kernel with each end's drop the direction-aware one (_twist_drop), or the
@@ -503,7 +503,7 @@ def joint_windows_twist_kernel(  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _split(v0, v1, k0, k1):  # type: ignore[no-untyped-def]
+def _split(v0, v1, k0, k1):
     """min(v0 - k0, v1 - k1): the first half from its start, the second from its end; -inf
     unless both are proven."""
     if not (math.isfinite(v0) and math.isfinite(v1) and math.isfinite(k0) and math.isfinite(k1)):
@@ -512,7 +512,7 @@ def _split(v0, v1, k0, k1):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _path_joints(g, lx, lr, cn, a, l, lq):  # type: ignore[no-untyped-def]
+def _path_joints(g, lx, lr, cn, a, l, lq):
     """Joint lengths lq (6) [rad] along a pose path: |dq_i| <= |dC_i| / (a_i g_floor), the floor
     (half, else a quarter of g_i) proven by a fixed point; inf where neither holds."""
     for i in range(6):
@@ -529,7 +529,7 @@ def _path_joints(g, lx, lr, cn, a, l, lq):  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def pose_period_kernel(  # type: ignore[no-untyped-def]
+def pose_period_kernel(
     I0, sb0, wa0, g0, um0, sm0, jm0, I1, sb1, wa1, g1, um1, sm1, jm1, lx, lr, mode, cn, a, l,
     out_index, out_cone, out_joint,
 ):  # fmt: skip
@@ -578,7 +578,7 @@ def pose_period_kernel(  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _general(v0, v1, k0, k1, kc):  # type: ignore[no-untyped-def]
+def _general(v0, v1, k0, k1, kc):
     """A margin whose drop is additive along the path (common drop kc over the whole period)."""
     best = _single(v0, v1, k0, k1)
     if math.isfinite(v0) and math.isfinite(v1) and math.isfinite(kc):

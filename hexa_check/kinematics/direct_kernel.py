@@ -23,7 +23,7 @@ BRANCH_TOLERANCE = 1e-6  #: on cos q and sin q when checking the elbow branch of
 
 
 @_inline
-def _solve6(J, f, dx):  # type: ignore[no-untyped-def]
+def _solve6(J, f, dx):
     """Solve J dx = -f (6x6) by Gaussian elimination with partial pivoting; J and f are destroyed.
 
     Returns the determinant of J (0 when singular).
@@ -56,7 +56,7 @@ def _solve6(J, f, dx):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _elbows(qrow, A, E1, E2, a, B, cs):  # type: ignore[no-untyped-def]
+def _elbows(qrow, A, E1, E2, a, B, cs):
     """Elbow positions B (6, 3) and (cos q, sin q) per leg into cs (6, 2) for joint angles qrow (6)."""
     for i in range(6):
         cq, sq = math.cos(qrow[i]), math.sin(qrow[i])
@@ -66,7 +66,7 @@ def _elbows(qrow, A, E1, E2, a, B, cs):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _residual(p, B, l, c, f):  # type: ignore[no-untyped-def]
+def _residual(p, B, l, c, f):
     """Leg-length residuals f (6) [m] at pose p; returns max |f| (NaN-propagating)."""
     R = _rotation(p[3], p[4], p[5])
     residual = 0.0
@@ -81,7 +81,7 @@ def _residual(p, B, l, c, f):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _jacobian(p, B, l, c, J):  # type: ignore[no-untyped-def]
+def _jacobian(p, B, l, c, J):
     """d f_i / d p (6, 6) at pose p: (C_i - B_i) . dC_i/dp_k / l_i."""
     R = _rotation(p[3], p[4], p[5])
     cth, sth = math.cos(p[4]), math.sin(p[4])
@@ -102,7 +102,7 @@ def _jacobian(p, B, l, c, J):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _on_branch(p, cs, A, E1, E2, a, l, c, branch):  # type: ignore[no-untyped-def]
+def _on_branch(p, cs, A, E1, E2, a, l, c, branch):
     """Whether the closed-form IK of pose p on the robot's elbow branch gives back the joints.
 
     A direct-kinematics solution may close a leg with its elbow on the other branch (the other
@@ -119,7 +119,7 @@ def _on_branch(p, cs, A, E1, E2, a, l, c, branch):  # type: ignore[no-untyped-de
 
 
 @_inline
-def _newton(qrow, p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, cs):  # type: ignore[no-untyped-def]
+def _newton(qrow, p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, cs):
     """Newton from pose p (6, updated in place) for joint angles qrow (6).
 
     Converged when the largest leg-length residual is below ``tol_m`` and the IK of the
@@ -151,7 +151,7 @@ def _newton(qrow, p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, c
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
-def direct_kernel(  # type: ignore[no-untyped-def]
+def direct_kernel(
     joints,
     guesses,
     restart,

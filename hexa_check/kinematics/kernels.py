@@ -39,17 +39,17 @@ DOUBLE_ROOT_BAND = 1e-3  #: closed-form parameter r within this of 1: two smalle
 _FAST = {"contract", "arcp", "reassoc"}
 
 
-def _kernel(func):  # type: ignore[no-untyped-def]
+def _kernel(func):
     """A compiled kernel; it releases the GIL, so row chunks can run on several threads."""
     return njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)(func)
 
 
-def _inline(func):  # type: ignore[no-untyped-def]
+def _inline(func):
     return njit(cache=True, error_model="numpy", fastmath=_FAST, inline="always")(func)
 
 
 @_inline
-def _rotation(roll, pitch, yaw):  # type: ignore[no-untyped-def]
+def _rotation(roll, pitch, yaw):
     """The nine entries of R = Rz(yaw) Ry(pitch) Rx(roll), row-major."""
     cr, sr = math.cos(roll), math.sin(roll)
     cp, sp = math.cos(pitch), math.sin(pitch)
@@ -62,7 +62,7 @@ def _rotation(roll, pitch, yaw):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _leg(i, pose, R, A, E1, E2, a, l, c, branch):  # type: ignore[no-untyped-def]
+def _leg(i, pose, R, A, E1, E2, a, l, c, branch):
     """Leg i at one pose: (status, C_i (3), s_i (3), cos q_i, sin q_i); C_i in the base frame."""
     c0 = pose[0] + R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
     c1 = pose[1] + R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2]
@@ -92,7 +92,7 @@ def _leg(i, pose, R, A, E1, E2, a, l, c, branch):  # type: ignore[no-untyped-def
 
 
 @_inline
-def _pose_finite(pose):  # type: ignore[no-untyped-def]
+def _pose_finite(pose):
     ok = True
     for k in range(6):
         ok = ok and math.isfinite(pose[k])
@@ -100,7 +100,7 @@ def _pose_finite(pose):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _schur(G):  # type: ignore[no-untyped-def]
+def _schur(G):
     """S = A - B C^-1 B^T from the Gramian blocks packed in G (21).
 
     G holds A (a00 a01 a02 a11 a12 a22), B (b00..b22, row-major) and C (c00 c01 c02 c11 c12 c22).
@@ -140,7 +140,7 @@ def _schur(G):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _accumulate(G, c0, c1, c2, s0, s1, s2):  # type: ignore[no-untyped-def]
+def _accumulate(G, c0, c1, c2, s0, s1, s2):
     """Add one rod's wrench w = [C x s; s] to the Gramian blocks G (21)."""
     m0 = c1 * s2 - c2 * s1
     m1 = c2 * s0 - c0 * s2
@@ -169,7 +169,7 @@ def _accumulate(G, c0, c1, c2, s0, s1, s2):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _eigenvector(S, lam):  # type: ignore[no-untyped-def]
+def _eigenvector(S, lam):
     """Unit eigenvector of S for eigenvalue lam: the largest cross product of two rows of S - lam I.
 
     Sign fixed so that its largest component is positive; (1, 0, 0) for a triple root.
@@ -201,7 +201,7 @@ def _eigenvector(S, lam):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _eigenvalues(S):  # type: ignore[no-untyped-def]
+def _eigenvalues(S):
     """Ascending eigenvalues of the symmetric 3x3 S (packed as in _schur), trigonometric closed form."""
     s00, s01, s02, s11, s12, s22 = S
     p1 = s01 * s01 + s02 * s02 + s12 * s12
@@ -247,7 +247,7 @@ def _eigenvalues(S):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _gramian(pose, A, E1, E2, a, l, c, branch, G, legs):  # type: ignore[no-untyped-def]
+def _gramian(pose, A, E1, E2, a, l, c, branch, G, legs):
     """Solve the legs at one finite pose and accumulate the Gramian blocks G (21).
 
     legs (6, 8) receives C_i (3), s_i (3), cos q_i, sin q_i per leg. Returns the pose status
@@ -271,7 +271,7 @@ def _gramian(pose, A, E1, E2, a, l, c, branch, G, legs):  # type: ignore[no-unty
 
 
 @_kernel
-def index_kernel(poses, A, U, E1, E2, a, l, c, branch, out_index, out_status):  # type: ignore[no-untyped-def]
+def index_kernel(poses, A, U, E1, E2, a, l, c, branch, out_index, out_status):
     """I = sqrt(lambda_min) [m] for each pose of ``poses`` (N, 6); status per pose.
 
     I is NaN where the pose is not finite or unreachable, 0 at a translational singularity.
@@ -294,7 +294,7 @@ def index_kernel(poses, A, U, E1, E2, a, l, c, branch, out_index, out_status):  
 
 
 @_kernel
-def index_detail_kernel(  # type: ignore[no-untyped-def]
+def index_detail_kernel(
     poses, A, U, E1, E2, a, l, c, branch, want_gradient, out_index, out_lambdas, out_twist, out_gradient, out_status
 ):
     """I, the three lambda (ascending) [m^2], the least-constrained twist [omega; v] and dI/dp (6).
@@ -387,7 +387,7 @@ def index_detail_kernel(  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def leg_kernel(poses, A, U, E1, E2, a, l, c, branch, out_q, out_elbows, out_joints, out_rods, out_status):  # type: ignore[no-untyped-def]
+def leg_kernel(poses, A, U, E1, E2, a, l, c, branch, out_q, out_elbows, out_joints, out_rods, out_status):
     """Joint angles q (N, 6) [rad, in (-pi, pi]], elbows B, platform joints C and rod directions s (N, 6, 3)."""
     for n in range(poses.shape[0]):
         pose = poses[n]
@@ -416,7 +416,7 @@ def leg_kernel(poses, A, U, E1, E2, a, l, c, branch, out_q, out_elbows, out_join
 
 
 @_inline
-def _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes):  # type: ignore[no-untyped-def]
+def _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes):
     """Cosines of rod i's angles from its universal-joint and spherical-joint cone axes.
 
     Universal joint: the rod in the arm frame (x along the arm, y = u x x, z = u); spherical
@@ -440,7 +440,7 @@ def _cone_cosines(i, R, U, E1, E2, cq, sq, s0, s1, s2, u_axes, s_axes):  # type:
 
 
 @_kernel
-def limits_kernel(  # type: ignore[no-untyped-def]
+def limits_kernel(
     poses, A, U, E1, E2, a, l, c, branch, lower, upper, u_axes, u_cos, s_axes, s_cos,
     out_q, out_status, out_margin, out_u_cos, out_s_cos, out_within,
 ):  # fmt: skip
@@ -488,7 +488,7 @@ def limits_kernel(  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, U, E1, E2, a, l, c, branch, out_first, out_second):  # type: ignore[no-untyped-def]
+def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, U, E1, E2, a, l, c, branch, out_first, out_second):
     """dq/du and d2q/du2 (N, 6) by central differences of the IK at u - du, u, u + du (du (N,)).
 
     Differences are taken on (cos q, sin q), which needs no atan2 and no angle wrapping:

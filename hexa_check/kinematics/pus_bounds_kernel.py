@@ -28,7 +28,7 @@ from hexa_check.kinematics.ups_bounds_kernel import _force_and_moment_blocks
 
 
 @_kernel
-def neighbourhood_kernel(poses, A, U, l, c, branch, out_sigma_b, out_wa, out_g):  # type: ignore[no-untyped-def]
+def neighbourhood_kernel(poses, A, U, l, c, branch, out_sigma_b, out_wa, out_g):
     """sigma_b (N,), |W_a|_F (N,) [m] and the legs' conditioning g_i = |s_i . u_i| (N, 6)."""
     legs = np.empty((6, 7))
     for n in range(poses.shape[0]):
@@ -52,7 +52,7 @@ def neighbourhood_kernel(poses, A, U, l, c, branch, out_sigma_b, out_wa, out_g):
 
 
 @_kernel
-def boundary_constants_kernel(  # type: ignore[no-untyped-def]
+def boundary_constants_kernel(
     poses, A, U, l, c, branch, lower, upper, u_axes, u_half, s_axes, s_half,
     out_index, out_status, out_sb, out_wa, out_g, out_um, out_sm, out_jm,
 ):  # fmt: skip

@@ -26,7 +26,7 @@ from hexa_check.kinematics.pus_kernels import _leg
 
 
 @_inline
-def _on_branch(p, qrow, A, U, l, c, branch):  # type: ignore[no-untyped-def]
+def _on_branch(p, qrow, A, U, l, c, branch):
     R = _rotation(p[3], p[4], p[5])
     for i in range(6):
         st, _, _, _, _, _, _, q = _leg(i, p, R, A, U, l, c, branch)
@@ -36,7 +36,7 @@ def _on_branch(p, qrow, A, U, l, c, branch):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _newton(qrow, p, A, U, l, c, branch, tol_m, max_iter, J, f, dx, B):  # type: ignore[no-untyped-def]
+def _newton(qrow, p, A, U, l, c, branch, tol_m, max_iter, J, f, dx, B):
     """Newton from pose p (6, updated in place) for slider positions qrow (6) [m]: (status, det J, max |f_i|)."""
     for i in range(6):
         for r in range(3):
@@ -64,7 +64,7 @@ def _newton(qrow, p, A, U, l, c, branch, tol_m, max_iter, J, f, dx, B):  # type:
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
-def direct_kernel(  # type: ignore[no-untyped-def]
+def direct_kernel(
     joints, guesses, restart, A, U, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_residual
 ):
     """Direct kinematics of every row of slider positions ``joints`` (N, 6) [m], warm-started sample

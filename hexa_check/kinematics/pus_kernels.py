@@ -39,7 +39,7 @@ from hexa_check.kinematics.kernels import (
 
 
 @_inline
-def _leg(i, pose, R, A, U, l, c, branch):  # type: ignore[no-untyped-def]
+def _leg(i, pose, R, A, U, l, c, branch):
     """Leg i at one pose: (status, C_i (3), s_i (3), q_i [m]); C_i in the base frame."""
     c0 = pose[0] + R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
     c1 = pose[1] + R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2]
@@ -62,7 +62,7 @@ def _leg(i, pose, R, A, U, l, c, branch):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _gramian(pose, A, U, l, c, branch, G, legs):  # type: ignore[no-untyped-def]
+def _gramian(pose, A, U, l, c, branch, G, legs):
     """The legs at one finite pose and the Gramian blocks G (21); legs (6, 7): C_i, s_i, q_i.
 
     Returns (status, S, C^-1) as kernels._gramian does.
@@ -84,7 +84,7 @@ def _gramian(pose, A, U, l, c, branch, G, legs):  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def index_kernel(poses, A, U, l, c, branch, out_index, out_status):  # type: ignore[no-untyped-def]
+def index_kernel(poses, A, U, l, c, branch, out_index, out_status):
     """I = sqrt(lambda_min) [m] for each pose of ``poses`` (N, 6); status per pose (as kernels.index_kernel)."""
     G = np.empty(21)
     legs = np.empty((6, 7))
@@ -104,7 +104,7 @@ def index_kernel(poses, A, U, l, c, branch, out_index, out_status):  # type: ign
 
 
 @_kernel
-def index_detail_kernel(  # type: ignore[no-untyped-def]
+def index_detail_kernel(
     poses, A, U, l, c, branch, want_gradient, out_index, out_lambdas, out_twist, out_gradient, out_status
 ):
     """I, the three lambda (ascending) [m^2], the least-constrained twist [omega; v] and dI/dp (6).
@@ -184,7 +184,7 @@ def index_detail_kernel(  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def leg_kernel(poses, A, U, l, c, branch, out_q, out_elbows, out_joints, out_rods, out_status):  # type: ignore[no-untyped-def]
+def leg_kernel(poses, A, U, l, c, branch, out_q, out_elbows, out_joints, out_rods, out_status):
     """Slider positions q (N, 6) [m]; the sliders B_i (in the Hexa's elbow slot), platform joints C
     and rod directions s (N, 6, 3)."""
     for n in range(poses.shape[0]):
@@ -214,7 +214,7 @@ def leg_kernel(poses, A, U, l, c, branch, out_q, out_elbows, out_joints, out_rod
 
 
 @_kernel
-def limits_kernel(  # type: ignore[no-untyped-def]
+def limits_kernel(
     poses, A, U, l, c, branch, lower, upper, u_axes, u_cos, s_axes, s_cos,
     out_q, out_status, out_margin, out_u_cos, out_s_cos, out_within,
 ):  # fmt: skip
@@ -263,7 +263,7 @@ def limits_kernel(  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, U, l, c, branch, out_first, out_second):  # type: ignore[no-untyped-def]
+def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, U, l, c, branch, out_first, out_second):
     """dq/du and d2q/du2 (N, 6) [m per unit of u] by central differences of the slider positions."""
     for n in range(poses.shape[0]):
         if not (_pose_finite(poses[n]) and _pose_finite(poses_minus[n]) and _pose_finite(poses_plus[n])):

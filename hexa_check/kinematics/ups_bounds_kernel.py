@@ -50,14 +50,14 @@ from hexa_check.kinematics.ups_kernels import _gramian, _leg
 
 
 @_inline
-def _cone_angle(cosine):  # type: ignore[no-untyped-def]
+def _cone_angle(cosine):
     if math.isnan(cosine):
         return math.nan
     return math.acos(min(1.0, max(-1.0, cosine)))
 
 
 @_inline
-def _force_and_moment_blocks(pose, legs):  # type: ignore[no-untyped-def]
+def _force_and_moment_blocks(pose, legs):
     """(sigma_b, |W_a|_F) from legs (6, 7): C_i, s_i, L_i; moments about the platform centre."""
     c00 = c01 = c02 = c11 = c12 = c22 = 0.0
     wa = 0.0
@@ -80,7 +80,7 @@ def _force_and_moment_blocks(pose, legs):  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def neighbourhood_kernel(poses, A, c, out_sigma_b, out_wa, out_g):  # type: ignore[no-untyped-def]
+def neighbourhood_kernel(poses, A, c, out_sigma_b, out_wa, out_g):
     """sigma_b (N,), |W_a|_F (N,) [m] and the leg lengths L (N, 6) [m] (the conditioning slot)."""
     legs = np.empty((6, 7))
     for n in range(poses.shape[0]):
@@ -104,7 +104,7 @@ def neighbourhood_kernel(poses, A, c, out_sigma_b, out_wa, out_g):  # type: igno
 
 
 @_kernel
-def boundary_constants_kernel(  # type: ignore[no-untyped-def]
+def boundary_constants_kernel(
     poses, A, c, lower, upper, u_axes, u_half, s_axes, s_half,
     out_index, out_status, out_sb, out_wa, out_g, out_um, out_sm, out_jm,
 ):  # fmt: skip
@@ -149,7 +149,7 @@ def boundary_constants_kernel(  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _drop(I, sb, wa, L, lx, lr, lq, cn, du, dsp):  # type: ignore[no-untyped-def]
+def _drop(I, sb, wa, L, lx, lr, lq, cn, du, dsp):
     """Largest fall of I over paths of position length lx [m], rotation lr [rad] and actuator
     lengths lq (6) [m]; the cone-margin falls go into du, dsp (6). Returns (drop, ea, eb, v_max);
     inf: not proven."""
@@ -181,7 +181,7 @@ def _drop(I, sb, wa, L, lx, lr, lq, cn, du, dsp):  # type: ignore[no-untyped-def
 
 
 @_inline
-def _ball(I, sb, wa, L, drive, rot, pos, lq, cn):  # type: ignore[no-untyped-def]
+def _ball(I, sb, wa, L, drive, rot, pos, lq, cn):
     """One fixed-point step on the platform's (rotation [rad], position [m]) lengths (stops)."""
     ea2 = 0.0
     eb2 = 0.0
@@ -206,7 +206,7 @@ def _ball(I, sb, wa, L, drive, rot, pos, lq, cn):  # type: ignore[no-untyped-def
 
 
 @_inline
-def _joint_drop(I, sb, wa, L, lq, cn, du, dsp):  # type: ignore[no-untyped-def]
+def _joint_drop(I, sb, wa, L, lq, cn, du, dsp):
     """Drops along an actuator path of lengths lq (6) [m] (or within an actuator box lq): W t = qdot,
     the ball's lengths from a fixed point (as bounds_kernel._joint_drop with a_i = 1)."""
     drive2 = 0.0
@@ -227,7 +227,7 @@ def _joint_drop(I, sb, wa, L, lq, cn, du, dsp):  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def joint_period_kernel(  # type: ignore[no-untyped-def]
+def joint_period_kernel(
     I0, sb0, wa0, g0, um0, sm0, lq0, I1, sb1, wa1, g1, um1, sm1, lq1, mode, cn, out_index, out_cone
 ):
     """As bounds_kernel.joint_period_kernel; g0, g1: leg lengths [m], lq0, lq1: actuator travel [m]."""
@@ -250,7 +250,7 @@ def joint_period_kernel(  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, out_index, out_cone):  # type: ignore[no-untyped-def]
+def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, out_index, out_cone):
     """As bounds_kernel.joint_windows_kernel (g: leg lengths [m]; displacements in [m])."""
     lq0, lq1 = np.empty(6), np.empty(6)
     du0, ds0, du1, ds1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
@@ -275,7 +275,7 @@ def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, out_inde
 
 
 @_kernel
-def pose_period_kernel(  # type: ignore[no-untyped-def]
+def pose_period_kernel(
     I0, sb0, wa0, g0, um0, sm0, jm0, I1, sb1, wa1, g1, um1, sm1, jm1, lx, lr, mode, cn,
     out_index, out_cone, out_joint,
 ):  # fmt: skip

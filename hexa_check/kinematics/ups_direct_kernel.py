@@ -25,7 +25,7 @@ from hexa_check.kinematics.ups_kernels import MIN_LEG_LENGTH_M
 
 
 @_inline
-def _newton(lengths, p, A, c, tol_m, max_iter, J, f, dx):  # type: ignore[no-untyped-def]
+def _newton(lengths, p, A, c, tol_m, max_iter, J, f, dx):
     """Newton from pose p (6, updated in place) for leg lengths (6) [m]: (status, det J, max |f_i| [m])."""
     det = 0.0
     residual = np.inf
@@ -48,9 +48,7 @@ def _newton(lengths, p, A, c, tol_m, max_iter, J, f, dx):  # type: ignore[no-unt
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
-def direct_kernel(  # type: ignore[no-untyped-def]
-    joints, guesses, restart, A, c, tol_m, max_iter, jump_m, out_poses, out_status, out_residual
-):
+def direct_kernel(joints, guesses, restart, A, c, tol_m, max_iter, jump_m, out_poses, out_status, out_residual):
     """Direct kinematics of every row of leg lengths ``joints`` (N, 6) [m], warm-started sample to
     sample; the same contract as direct_kernel.direct_kernel (restarts, extrapolation, branch jumps)."""
     J = np.empty((6, 6))

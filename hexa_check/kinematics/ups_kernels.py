@@ -42,7 +42,7 @@ MIN_LEG_LENGTH_M = 1e-9  #: a shorter leg has no direction: the pose is unreacha
 
 
 @_inline
-def _leg(i, pose, R, A, c):  # type: ignore[no-untyped-def]
+def _leg(i, pose, R, A, c):
     """Leg i at one pose: (status, C_i (3), s_i (3), L_i [m]); C_i in the base frame."""
     c0 = pose[0] + R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
     c1 = pose[1] + R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2]
@@ -58,7 +58,7 @@ def _leg(i, pose, R, A, c):  # type: ignore[no-untyped-def]
 
 
 @_inline
-def _gramian(pose, A, c, G, legs):  # type: ignore[no-untyped-def]
+def _gramian(pose, A, c, G, legs):
     """The legs at one finite pose and the Gramian blocks G (21); legs (6, 7): C_i, s_i, L_i.
 
     Returns (status, S, C^-1) as kernels._gramian does.
@@ -80,7 +80,7 @@ def _gramian(pose, A, c, G, legs):  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def index_kernel(poses, A, c, out_index, out_status):  # type: ignore[no-untyped-def]
+def index_kernel(poses, A, c, out_index, out_status):
     """I = sqrt(lambda_min) [m] for each pose of ``poses`` (N, 6); status per pose (as kernels.index_kernel)."""
     G = np.empty(21)
     legs = np.empty((6, 7))
@@ -100,9 +100,7 @@ def index_kernel(poses, A, c, out_index, out_status):  # type: ignore[no-untyped
 
 
 @_kernel
-def index_detail_kernel(  # type: ignore[no-untyped-def]
-    poses, A, c, want_gradient, out_index, out_lambdas, out_twist, out_gradient, out_status
-):
+def index_detail_kernel(poses, A, c, want_gradient, out_index, out_lambdas, out_twist, out_gradient, out_status):
     """I, the three lambda (ascending) [m^2], the least-constrained twist [omega; v] and dI/dp (6).
 
     As kernels.index_detail_kernel; dI/dp per [x y z roll pitch yaw] [m/m, m/rad], NaN where I = 0.
@@ -178,7 +176,7 @@ def index_detail_kernel(  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def leg_kernel(poses, A, c, out_q, out_elbows, out_joints, out_rods, out_status):  # type: ignore[no-untyped-def]
+def leg_kernel(poses, A, c, out_q, out_elbows, out_joints, out_rods, out_status):
     """Leg lengths q (N, 6) [m]; the leg's lower end (the base joints A_i, in the Hexa's elbow slot),
     platform joints C and unit leg directions s (N, 6, 3)."""
     for n in range(poses.shape[0]):
@@ -208,7 +206,7 @@ def leg_kernel(poses, A, c, out_q, out_elbows, out_joints, out_rods, out_status)
 
 
 @_kernel
-def limits_kernel(  # type: ignore[no-untyped-def]
+def limits_kernel(
     poses, A, c, lower, upper, u_axes, u_cos, s_axes, s_cos,
     out_q, out_status, out_margin, out_u_cos, out_s_cos, out_within,
 ):  # fmt: skip
@@ -258,7 +256,7 @@ def limits_kernel(  # type: ignore[no-untyped-def]
 
 
 @_kernel
-def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, c, out_first, out_second):  # type: ignore[no-untyped-def]
+def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, c, out_first, out_second):
     """dL/du and d2L/du2 (N, 6) [m per unit of u] by central differences of the leg lengths at
     u - du, u, u + du (du (N,)), as kernels.joint_derivatives_kernel."""
     for n in range(poses.shape[0]):

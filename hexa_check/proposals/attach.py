@@ -76,7 +76,7 @@ def _propose(
     return replace(result, proposals=tuple(proposals), proposal_file=str(target), proposal_status=status)
 
 
-def _edited(trajectory: Trajectory, changes: dict, target: str) -> tuple[str, Trajectory] | None:  # type: ignore[type-arg]
+def _edited(trajectory: Trajectory, changes: dict, target: str) -> tuple[str, Trajectory] | None:
     """The input's own text with only the changed segments' lines rewritten, and that text loaded
     again (what is validated is what is written); None when an in-place edit is not possible."""
     from hexa_check.errors import HexaCheckError

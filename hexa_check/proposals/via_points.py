@@ -12,7 +12,7 @@ reshape stays a ``samples`` step.
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -28,14 +28,23 @@ if TYPE_CHECKING:
 
 FloatArray = NDArray[np.float64]
 
+
+class PathLike(Protocol):
+    """A step's geometric path: poses at path parameters s in [0, 1]."""
+
+    def poses(self, s: FloatArray) -> FloatArray:
+        """Poses (M, 6) [m, rad] at ``s`` (M,)."""
+        ...
+
+
 VIA_COUNTS = (1, 2, 3, 4)  #: via points tried, fewest first
 BLEND_SHARES = (0.9, 0.5, 0.0)  #: share of the largest blend radius tried per count (0: stop at each via)
 
 
-def via_poses(path: object, delta: FloatArray, peak: float, count: int) -> FloatArray:
+def via_poses(path: PathLike, delta: FloatArray, peak: float, count: int) -> FloatArray:
     """``count`` poses on the reshaped path at s = k / (count + 1), then its end, shape (count + 1, 6) [m, rad]."""
     s = np.append(np.arange(1, count + 1) / (count + 1), 1.0)
-    return np.asarray(path.poses(s), dtype=np.float64) + bump(s, peak)[:, None] * delta  # type: ignore[attr-defined]
+    return np.asarray(path.poses(s), dtype=np.float64) + bump(s, peak)[:, None] * delta
 
 
 def via_moves(step: Step, start: FloatArray, poses: FloatArray, blend_share: float) -> tuple[Step, ...]:
@@ -67,7 +76,7 @@ def find_via_moves(
     robot: Robot,
     trajectory: Trajectory,
     index: int,
-    path: object,
+    path: PathLike,
     delta: FloatArray,
     peak: float,
     options: ValidationOptions,

@@ -64,7 +64,7 @@ def renderer(fmt: str) -> Callable[[Sequence[TrajectoryResult]], str]:
     if fmt in ("sarif", "gitlab", "markdown"):  # one module each: render_<format>(results) -> str
         from importlib import import_module
 
-        return getattr(import_module(f"hexa_check.report.{fmt}"), f"render_{fmt}")  # type: ignore[no-any-return]
+        return getattr(import_module(f"hexa_check.report.{fmt}"), f"render_{fmt}")
     raise ValueError(f"unknown format {fmt!r}")
 
 
