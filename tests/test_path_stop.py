@@ -15,7 +15,7 @@ import pytest
 
 from hexa_check.braking.check import check_braking
 from hexa_check.braking.closed_form import independent_stops
-from hexa_check.braking.path_stop import path_stops, programme_poses, stop_advance, stop_times
+from hexa_check.braking.path_stop import path_stops, programme_poses, rest_times, stop_advance, stop_times
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.robot.loader import load_robot
@@ -117,7 +117,41 @@ def test_every_joint_keeps_its_braking_limits_at_every_cycle(robot, file: Path) 
         worst_a = max(worst_a, float((np.abs(acc) / lim.acceleration).max()))
         worst_j = max(worst_j, float((np.abs(jerk) / lim.jerk).max()))
     assert worst_a <= 1.0 + 1e-3
-    assert worst_j <= 1.0 + 2e-2
+    assert worst_j <= 1.0 + JERK_SLACK
+
+
+#: finite differences of IK at 10 kHz (joint moves: of direct kinematics' poses) measure at most
+#: 0.33 % over the jerk limit on these stops (was 2 % before the refinement's commit)
+JERK_SLACK = 5e-3
+
+
+@pytest.mark.parametrize("which", [f.stem for f in SHIPPED] + [1, 2, 3, 4, 5], ids=str)
+def test_refined_stops_keep_every_joints_braking_limits(robot, tmp_path: Path, which) -> None:  # type: ignore[no-untyped-def]
+    """The stops the phase-wise proof shortened (hexa_check.braking.path_refine): shorter than the
+    whole-window construction's, never shorter than the slowest axis alone, and every joint's
+    acceleration and jerk within the braking limits at 10 kHz (finite differences of IK)."""
+    if isinstance(which, int):
+        samples = _sampled(robot, tmp_path, _random_programme(which))
+    else:
+        samples = sample_trajectory(robot, load_trajectory(ROOT / "trajectories" / f"{which}.yaml"))
+    lim = robot.braking_limits
+    _, _, whole, _, _ = path_stops(samples, refine=False)
+    _, _, duration, _, _ = path_stops(samples)
+    axis, _, _, _ = independent_stops(samples.joint_velocity, samples.joint_acceleration, lim.acceleration, lim.jerk)
+    assert (duration <= whole).all()
+    assert (duration >= axis.max(axis=1) - 1e-9).all()
+    changed = np.flatnonzero(duration < whole)
+    assert changed.size >= 10  # the refinement shortens stops on every one of these programmes
+    h = 1e-4
+    worst_a = worst_j = 0.0
+    for k in changed[:: max(1, changed.size // 30)]:
+        _, _, q, _ = _dense_stop(samples, int(k), h)
+        if q.shape[0] < 5:
+            continue
+        worst_a = max(worst_a, float((np.abs(np.diff(q[:-1], 2, axis=0) / h**2) / lim.acceleration).max()))
+        worst_j = max(worst_j, float((np.abs(np.diff(q[:-1], 3, axis=0) / h**3) / lim.jerk).max()))
+    assert 0.1 < worst_a <= 1.0 + 1e-3
+    assert 0.5 < worst_j <= 1.0 + JERK_SLACK
 
 
 def test_a_stop_past_a_steps_end_goes_on_along_the_next_step(robot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
@@ -132,7 +166,7 @@ def test_a_stop_past_a_steps_end_goes_on_along_the_next_step(robot, tmp_path: Pa
     _, _, _duration, advance, _ = path_stops(samples)
     assert samples.times[k] + advance[k] > handover + 0.01  # runs well into the next step
     _, poses, _, _ = _dense_stop(samples, k, samples.period_s)
-    assert poses[-1, 1] > 1e-3  # moved along +y: the second move
+    assert poses[-1, 1] > 0.5e-3  # moved along +y: the second move
     # and it is on the programmed (blended) path: the sampled poses around its end
     end = samples.times[k] + advance[k]
     near = np.abs(samples.times - end) <= samples.period_s
@@ -210,3 +244,101 @@ def test_simulate_brakes_along_the_path_when_the_supervisor_trips(robot) -> None
     dense = programme_poses(samples, np.arange(trip - 2e-3, trip + 0.2, 1e-6))
     for pose in log["pose"][stop]:
         assert np.linalg.norm(dense[:, :3] - pose[:3], axis=1).min() <= 1e-6
+
+
+# --- against the brute-force time-optimal reference (tests/path_reference.py) -----------------
+
+#: Tolerances reached against the reference on the stops compared below (11 per programme):
+#: the product's stop is never shorter than the reference by more than its grid (REF_GRID_S),
+#: never ends earlier along the path, and is longer by at most these bounds [s]; its lowest I is
+#: never above the reference's and below it by at most these [m] (measured, see the README).
+REF_GRID_S = 2e-4  #: two steps of the 10 kHz reference (its end falls within one step)
+LONGER_BY_S = {"shipped": 0.04, "random": 0.3}
+LOWER_I_BY_M = {"shipped": 0.05e-3, "random": 1.2e-3}
+REF_STOPS = 10
+
+
+def _one_joint_move(robot, tmp_path: Path):  # type: ignore[no-untyped-def]
+    """Joint 0 alone turns by 4 deg at 40 deg/s from the home-like start; the others stand still."""
+    joints = np.degrees(leg_limits(robot, np.array([[0.0, 0.0, 0.42, 0.0, 0.0, 0.0]])).joints[0])
+    joints[0] += 4.0
+    target = ", ".join(f"{v:.8f}" for v in joints)
+    return _sampled(robot, tmp_path, f"  - joint: {{to: [{target}], angular_speed: 40}}\n")
+
+
+def _cruise_rows(samples, window: int):  # type: ignore[no-untyped-def]
+    """Samples whose stop window (``window`` samples on, 2 before) lies in the move's cruise."""
+    still = np.abs(samples.joint_acceleration).max(axis=1) == 0.0
+    moving = np.abs(samples.joint_velocity).max(axis=1) > 0.0
+    n = still.size
+    return np.array([k for k in range(2, n - window) if moving[k] and still[k - 2 : k + window].all()])
+
+
+def test_a_one_joint_move_stops_exactly_like_the_closed_form(robot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """docs/domain.md: T = v0/a_max + a_max/j_max for v0 >= a_max^2/j_max, else 2 sqrt(v0/j_max);
+    the path advances T/2 of programme time (sigma falls from 1 symmetrically)."""
+    samples = _one_joint_move(robot, tmp_path)
+    qd = samples.joint_velocity
+    assert np.abs(qd[:, 1:]).max() <= 1e-9 * np.abs(qd[:, 0]).max()  # one joint moves
+    _, _, duration, advance, _ = path_stops(samples)
+    a_max, j_max = float(robot.braking_limits.acceleration[0]), float(robot.braking_limits.jerk[0])
+    v0 = np.abs(qd[:, 0])
+    closed = np.where(v0 >= a_max**2 / j_max, v0 / a_max + a_max / j_max, 2 * np.sqrt(v0 / j_max))
+    rows = _cruise_rows(samples, 25)  # the stop takes 36.5 ms: 18 samples of path and the slack
+    assert rows.size > 20
+    assert np.allclose(duration[rows], closed[rows], rtol=1e-12, atol=0)
+    assert np.allclose(advance[rows], closed[rows] / 2, rtol=1e-12, atol=0)
+
+
+def test_the_reference_stops_like_the_closed_form_on_a_one_joint_move(robot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """The brute-force reference itself, checked where the optimum is known: within one 1e-4 s
+    step of the closed form, never shorter, and it advances T/2 along the path (to 5e-6 s)."""
+    from path_reference import OK, reference_stop
+
+    samples = _one_joint_move(robot, tmp_path)
+    a_max, j_max = float(robot.braking_limits.acceleration[0]), float(robot.braking_limits.jerk[0])
+    v0 = np.abs(samples.joint_velocity[:, 0])
+    closed = np.where(v0 >= a_max**2 / j_max, v0 / a_max + a_max / j_max, 2 * np.sqrt(v0 / j_max))
+    rows = _cruise_rows(samples, 25)
+    for k in rows[:: max(1, rows.size // 3)]:
+        ref = reference_stop(samples, int(k), samples.duration_s)
+        assert ref.status == OK
+        assert closed[k] - 1e-9 <= ref.duration_s <= closed[k] + 1e-4
+        assert abs(ref.advance_s - closed[k] / 2) <= 5e-6
+
+
+def _reference_cases():  # type: ignore[no-untyped-def]
+    return [("shipped", f.stem) for f in SHIPPED] + [("random", seed) for seed in (1, 2, 3, 4, 5)]
+
+
+@pytest.mark.parametrize(("group", "which"), _reference_cases(), ids=lambda v: str(v))
+def test_path_stops_against_the_time_optimal_reference(robot, tmp_path: Path, group: str, which) -> None:  # type: ignore[no-untyped-def]
+    """Durations, advances along the path, distances and lowest I of the product's stops
+    against the brute-force time-optimal stop (10 kHz, tests/path_reference.py) from the same
+    samples. Stops from samples within a reference step of rest (joint speed < 1e-4 rad/s) are
+    left out: the reference cannot resolve them (the product handles them, as any other)."""
+    from path_reference import OK, reference_stop
+
+    if group == "shipped":
+        samples = sample_trajectory(robot, load_trajectory(ROOT / "trajectories" / f"{which}.yaml"))
+    else:
+        samples = _sampled(robot, tmp_path, _random_programme(int(which)))
+    _, _, duration, advance, _ = path_stops(samples)
+    rests = rest_times(samples)
+    moving = np.flatnonzero((duration > 0) & (np.abs(samples.joint_velocity).max(axis=1) >= 1e-4))
+    compared = 0
+    for k in moving[:: max(1, moving.size // REF_STOPS)]:
+        rest = float(rests[np.searchsorted(rests, samples.times[k] - 1e-12)])
+        ref = reference_stop(samples, int(k), rest)
+        assert ref.status == OK, (k, ref.status)
+        _, poses, _, _ = _dense_stop(samples, int(k))
+        dense, _ = index_with_status(robot, poses)
+        assert duration[k] >= ref.duration_s - REF_GRID_S, k  # conservative: never faster
+        assert duration[k] - ref.duration_s <= LONGER_BY_S[group], k
+        assert advance[k] >= ref.advance_s - 1e-5, k  # ends no earlier along the path
+        distance = float(np.linalg.norm(poses[-1, :3] - poses[0, :3]))
+        assert distance >= ref.distance_m - 1e-5 * 0.5, k  # 0.5 m/s at most over 1e-5 s of path
+        assert dense.min() <= ref.index_min_m + 5e-7, k  # it covers the reference's stretch (to 1e-5 s)
+        assert ref.index_min_m - dense.min() <= LOWER_I_BY_M[group], k
+        compared += 1
+    assert compared >= REF_STOPS - 1

@@ -268,10 +268,12 @@ def _jerk_bound(times: FloatArray, qdd: FloatArray) -> FloatArray:
 
 
 def path_stops(
-    samples: SampledTrajectory, rows: NDArray[np.intp] | None = None
+    samples: SampledTrajectory, rows: NDArray[np.intp] | None = None, refine: bool = True
 ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, NDArray[np.int64]]:
     """Path stops from every sample (or the samples ``rows``; the other rows are left undefined):
-    (a [1/s], b [1/s^2], duration [s], advance [s of tau], last window sample), each (N,)."""
+    (a [1/s], b [1/s^2], duration [s], advance [s of tau], last sample of the whole-window
+    construction's window), each (N,). ``refine``: shorten each by the phase-wise proof
+    (hexa_check.braking.path_refine); off, the whole-window construction alone."""
     times = samples.times
     n = times.size
     qd, qdd = samples.joint_velocity, samples.joint_acceleration
@@ -298,6 +300,27 @@ def path_stops(
         ),
         (),  # each thread writes its own rows k of the outputs
     )
+    if refine:
+        from hexa_check.braking.path_refine import jerk_intervals, refine_kernel
+
+        jlo, jhi = jerk_intervals(times, qdd)
+        run_rows(
+            refine_kernel,
+            (np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64),),
+            (
+                times,
+                np.ascontiguousarray(qd),
+                np.ascontiguousarray(qdd),
+                jlo,
+                jhi,
+                np.ascontiguousarray(after),
+                np.ascontiguousarray(lim.acceleration, dtype=np.float64),
+                np.ascontiguousarray(lim.jerk, dtype=np.float64),
+                np.ascontiguousarray(lim.velocity, dtype=np.float64),
+                *out,
+            ),
+            (),
+        )
     return out[0], out[1], out[2], out[3], last
 
 

@@ -1,0 +1,218 @@
+"""A tighter path stop: the same jerk-limited profile of tau, proven phase by phase (issue 13).
+
+``hexa_check.braking.path_stop`` bounds q', q'', q''' over the whole braking window and lets
+sigma, alpha, beta take any value of their whole-stop ranges (sigma in [0, 1], alpha in [-a, 0],
+|beta| <= b) together. That is loose where the programme itself accelerates hard or jerks
+(the start of a move, a blend, a deceleration): its q'' and q''' enter at sigma = 1 for the
+whole stop, though sigma falls as the stop goes on. Here a candidate profile (a, b) (the same
+closed-form stop of tau: jerk -b, plateau -a, jerk +b) is **verified** instead: each phase is
+split into ``PARTS`` equal pieces of time; over each piece
+
+- tau runs over [tau0 + x(t_a), tau0 + x(t_b)]: the signed bounds [lo, hi] of q', q'', q'''
+  are taken over the samples covering it, widened by one sample on each side and by the
+  mean-value slack (h |q''|, h |q'''|), as path_stop.py does;
+- sigma lies in [sigma(t_b), sigma(t_a)] and alpha between its values at the ends (alpha is
+  monotone within a phase), beta is the phase's constant (-b, 0 or +b);
+- interval arithmetic on qddot = q'' sigma^2 + q' alpha and qdddot = q''' sigma^3 +
+  3 q'' sigma alpha + q' beta (docs/domain.md, "Path stop") must stay within the braking
+  acceleration and jerk, and |q' sigma| within the braking velocity.
+
+A verified profile keeps every joint's limits over the whole stop, on the same footing as the
+whole-window rule. The search starts from the whole-window construction's (a, b), which the
+verification accepts in the common case, and takes coordinate steps in (log a, log b)
+(``SEARCH_STEPS`` verifications at most) towards shorter stops; a sample keeps the
+construction's stop when no shorter verified profile is found. It only ever shortens a stop
+and never makes it shorter than a verified one, so the stop stays a proven path stop.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+from hexa_check.braking.path_stop import _advance, _stop_profile
+from hexa_check.kinematics.kernels import _FAST
+
+FloatArray = NDArray[np.float64]
+
+PARTS = 2  #: pieces of time each phase of a candidate is verified in
+SEARCH_STEPS = 12  #: verifications per sample at most
+FIRST_STEP = 4.0  #: first factor of the coordinate search; it halves (in log) down to MIN_STEP
+MIN_STEP = 1.15
+SCALE_ABOVE = 3.0  #: still this much longer than the speed-only stop: try it slowed down in time
+SCALE_STEPS = 8  #: rungs of that ladder (f = 0.98, 0.96, 0.92, ... 0.07)
+REFINE_ABOVE = 1.5  #: stops longer than this times the sample's speed-only stop are refined
+
+
+@njit(cache=True, fastmath=_FAST)
+def _mul(a_lo, a_hi, b_lo, b_hi):  # type: ignore[no-untyped-def]
+    """Interval product [a_lo, a_hi] * [b_lo, b_hi]."""
+    p1, p2, p3, p4 = a_lo * b_lo, a_lo * b_hi, a_hi * b_lo, a_hi * b_hi
+    return min(min(p1, p2), min(p3, p4)), max(max(p1, p2), max(p3, p4))
+
+
+@njit(cache=True, fastmath=_FAST)
+def _sample_at(times, t, start):  # type: ignore[no-untyped-def]
+    """The last sample index at or before time t, searching forward from ``start``."""
+    n = times.shape[0]
+    i = start
+    while i + 1 < n and times[i + 1] <= t:
+        i += 1
+    return i
+
+
+@njit(cache=True, fastmath=_FAST)
+def verify_profile(k, a, b, clip, times, qd, qdd, jlo, jhi, a_lim, j_lim, v_lim):  # type: ignore[no-untyped-def]
+    """Whether the stop of tau from sample k with path limits (a, b), ended at path advance
+    ``clip`` [s of tau] at the latest, keeps every joint's braking limits (piecewise proof)."""
+    n = times.shape[0]
+    h = times[1] - times[0] if n > 1 else 1.0
+    t1, t2, t3, _peak = _stop_profile(a, b)
+    tau0 = times[k]
+    cursor = max(k - 1, 0)
+    start = 0.0
+    for phase in range(3):
+        length = t1 if phase == 0 else (t2 if phase == 1 else t3)
+        beta = -b if phase == 0 else (0.0 if phase == 1 else b)
+        if length <= 0.0:
+            continue
+        for part in range(PARTS):
+            ta = start + length * part / PARTS
+            tb = start + length * (part + 1) / PARTS
+            xa, sa, aa = _advance(ta, a, b)
+            if xa >= clip:
+                return True  # the programme rests from here on: the stop has ended
+            xb, sb, ab = _advance(tb, a, b)
+            xb = min(xb, clip)
+            lo = _sample_at(times, tau0 + xa, cursor)
+            cursor = lo
+            hi = _sample_at(times, tau0 + xb, lo)
+            lo = max(lo - 1, 0)
+            hi = min(hi + 2, n - 1)  # the sample at or after the piece's end, and one more
+            s_lo, s_hi = sb, sa
+            al_lo, al_hi = min(aa, ab), max(aa, ab)
+            sa_lo, sa_hi = _mul(s_lo, s_hi, al_lo, al_hi)
+            for i in range(6):
+                p_lo, p_hi = np.inf, -np.inf
+                q_lo, q_hi = np.inf, -np.inf
+                r_lo, r_hi = np.inf, -np.inf
+                for m in range(lo, hi + 1):
+                    p_lo, p_hi = min(p_lo, qd[m, i]), max(p_hi, qd[m, i])
+                    q_lo, q_hi = min(q_lo, qdd[m, i]), max(q_hi, qdd[m, i])
+                    r_lo, r_hi = min(r_lo, jlo[m, i]), max(r_hi, jhi[m, i])
+                r_abs = max(abs(r_lo), abs(r_hi))
+                q_abs = max(abs(q_lo), abs(q_hi)) + h * r_abs
+                p_lo -= h * q_abs
+                p_hi += h * q_abs
+                q_lo -= h * r_abs
+                q_hi += h * r_abs
+                if max(abs(p_lo), abs(p_hi)) * s_hi > v_lim[i]:
+                    return False
+                c_lo, c_hi = _mul(q_lo, q_hi, s_lo * s_lo, s_hi * s_hi)
+                d_lo, d_hi = _mul(p_lo, p_hi, al_lo, al_hi)
+                if c_lo + d_lo < -a_lim[i] or c_hi + d_hi > a_lim[i]:
+                    return False
+                e_lo, e_hi = _mul(r_lo, r_hi, s_lo**3, s_hi**3)
+                f_lo, f_hi = _mul(3.0 * q_lo, 3.0 * q_hi, sa_lo, sa_hi)
+                g_lo, g_hi = _mul(p_lo, p_hi, beta, beta)
+                if e_lo + f_lo + g_lo < -j_lim[i] or e_hi + f_hi + g_hi > j_lim[i]:
+                    return False
+        start += length
+    return True
+
+
+@njit(cache=True, fastmath=_FAST)
+def _clipped(a, b, clip):  # type: ignore[no-untyped-def]
+    """(duration [s], advance [s of tau]) of the profile (a, b), ended where tau has advanced ``clip``."""
+    t1, t2, t3, _ = _stop_profile(a, b)
+    total = t1 + t2 + t3
+    full = _advance(total, a, b)[0]
+    if full <= clip:
+        return total, full
+    lo, hi = 0.0, total
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        if _advance(mid, a, b)[0] < clip:
+            lo = mid
+        else:
+            hi = mid
+    return hi, clip
+
+
+@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
+def refine_kernel(rows, times, qd, qdd, jlo, jhi, rest_after, a_lim, j_lim, v_lim, io_a, io_b, io_duration, io_advance):  # type: ignore[no-untyped-def]
+    """Per sample k of ``rows`` with a finite stop: a shorter verified profile, in place."""
+    for k in rows:
+        if not (np.isfinite(io_duration[k]) and io_duration[k] > 0.0):
+            continue
+        # the stop the sample's own joint speeds alone would allow (no q'', q'''): a stop within
+        # REFINE_ABOVE of it is left as it is (little to gain, and most samples are so)
+        a0, b0, t_speed = np.inf, np.inf, 0.0
+        for i in range(6):
+            if qd[k, i] != 0.0:
+                a0 = min(a0, a_lim[i] / abs(qd[k, i]))
+                b0 = min(b0, j_lim[i] / abs(qd[k, i]))
+        if np.isfinite(a0) and np.isfinite(b0):
+            t1, t2, t3, _ = _stop_profile(a0, b0)
+            t_speed = t1 + t2 + t3
+            if io_duration[k] <= REFINE_ABOVE * t_speed:
+                continue
+        clip = rest_after[k] - times[k]
+        best_a, best_b, best_t = io_a[k], io_b[k], io_duration[k]
+        best_x = io_advance[k]
+        tries = 0
+        # coordinate steps in (log a, log b) from the construction's (a, b)
+        step = FIRST_STEP
+        while step >= MIN_STEP and tries < SEARCH_STEPS:
+            moved = False
+            for move in range(3):
+                if move == 0:  # the same shape, faster (time scaling)
+                    ca, cb = best_a * step, best_b * step * step
+                elif move == 1:
+                    ca, cb = best_a * step, best_b
+                else:
+                    ca, cb = best_a, best_b * step
+                duration, advance = _clipped(ca, cb, clip)
+                if not duration < best_t * (1.0 - 1e-9):
+                    continue
+                tries += 1
+                if verify_profile(k, ca, cb, clip, times, qd, qdd, jlo, jhi, a_lim, j_lim, v_lim):
+                    best_a, best_b, best_t, best_x = ca, cb, duration, advance
+                    moved = True
+                    break
+                if tries >= SEARCH_STEPS:
+                    break
+            if not moved:
+                step = math.sqrt(step)
+        if best_t > SCALE_ABOVE * t_speed:
+            # still far from the speed-only stop (the construction's window ran on into a hard
+            # stretch, e.g. a blend): the speed-only profile slowed down in time (a0 f, b0 f^2,
+            # duration / f), from f = 0.98 down a geometric ladder; the first verified one
+            f = 0.98
+            for _ in range(SCALE_STEPS):
+                ca, cb = a0 * f, b0 * f * f
+                duration, advance = _clipped(ca, cb, clip)
+                if not duration < best_t:
+                    break
+                if verify_profile(k, ca, cb, clip, times, qd, qdd, jlo, jhi, a_lim, j_lim, v_lim):
+                    best_a, best_b, best_t, best_x = ca, cb, duration, advance
+                    break
+                f *= f
+        io_a[k], io_b[k], io_duration[k], io_advance[k] = best_a, best_b, best_t, best_x
+
+
+def jerk_intervals(times: FloatArray, qdd: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Signed nominal jerk per sample (N, 6) [rad/s^3]: the lower and upper of the mean jerks
+    of the two periods next to it (differences of the sampled joint acceleration)."""
+    lo, hi = np.zeros_like(qdd), np.zeros_like(qdd)
+    if times.size < 2:
+        return lo, hi
+    mean = np.diff(qdd, axis=0) / np.diff(times)[:, None]
+    lo[:-1], hi[:-1] = mean, mean
+    lo[-1], hi[-1] = mean[-1], mean[-1]
+    np.minimum(lo[1:], mean, out=lo[1:])
+    np.maximum(hi[1:], mean, out=hi[1:])
+    return lo, hi
