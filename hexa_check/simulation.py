@@ -31,20 +31,25 @@ def simulate_trajectory(
     ``model_options`` (a :class:`hexa_check.physics.mjcf.ModelOptions`) overrides the MuJoCo model's
     time step, servo gains or torque clamp; unused by the kinematic backend.
     """
+    from hexa_check.policy import resolve_policy
     from hexa_check.sampling import sample_trajectory
 
     options = options or ValidationOptions()
-    samples = sample_trajectory(robot, trajectory, options.rate_hz)
+    # the gate's policy: never below the robot's controller rate (an InputError, exit 2, as in
+    # validate), and the robot's reaction time between the trip and the start of the stop
+    policy = resolve_policy(robot, trajectory, options)
+    samples = sample_trajectory(robot, trajectory, policy.rate_hz)
     locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
     backend_name = options.backend or "kinematic"
     backend = make_backend(robot, backend_name, samples.period_s, model_options)
     threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
     stop_model = trip_stop_model(robot, options)
-    run = Supervisor(robot, backend, tuple(locks), threshold, stop_model, samples).run(
+    supervisor = Supervisor(robot, backend, tuple(locks), threshold, stop_model, samples, policy.reaction_samples)
+    run = supervisor.run(
         samples.times, samples.joints, samples.joint_velocity, samples.joint_acceleration, samples.poses[0]
     )
     log = run.log
-    lines = _lines_of_cycles(samples, log["t"], run.trip_sample)
+    lines = _lines_of_cycles(samples, log["t"], run.stop_sample)
     physics, physics_list = _physics(robot, backend, samples, run, lines, threshold)
     findings: tuple[Finding, ...] = ()
     if run.tripped and run.trip_sample is not None:
@@ -144,8 +149,8 @@ def _physics(
     from hexa_check.physics.analysis import analyse, physics_findings
 
     kinematic_stop = None
-    if run.trip_sample is not None:
-        k = run.trip_sample
+    if run.stop_sample is not None:
+        k = run.stop_sample
         stop = RuckigStopper(robot.braking_limits, "independent").stop(
             samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k], samples.period_s
         )

@@ -11,7 +11,7 @@ held: the rest of the programme is not executed, the operator must adjust the ta
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -91,8 +91,9 @@ class SupervisedRun:
     events: tuple[Event, ...]
     log: dict[str, np.ndarray]
     tripped: bool
-    trip_sample: int | None  #: programme sample at which the supervisor stopped the robot
+    trip_sample: int | None  #: programme sample at which the supervisor saw I below the threshold
     escape: EscapeResult | None
+    stop_sample: int | None = None  #: programme sample the stop started from (trip + reaction)
 
 
 class Supervisor:
@@ -106,9 +107,12 @@ class Supervisor:
         stop_threshold_m: float | None = None,
         stop_model: str = "independent",
         samples: SampledTrajectory | None = None,
+        reaction_samples: int = 0,
     ):
         """``stop_model``: the stop the supervisor commands when it trips ("path" needs ``samples``,
-        the programme it follows: the stop brakes along it)."""
+        the programme it follows: the stop brakes along it). ``reaction_samples``: controller
+        cycles from the cycle that sees I below the threshold to the start of the stop (the gate's
+        policy: the robot's reaction time in whole periods); the programme runs on meanwhile."""
         if stop_model == "path" and samples is None:
             raise ValueError("a path stop needs the sampled programme")
         self.robot = robot
@@ -117,6 +121,7 @@ class Supervisor:
         self.backend = backend
         self.locks = locks
         self.threshold = robot.stop_threshold_m if stop_threshold_m is None else stop_threshold_m
+        self.reaction_samples = int(reaction_samples)
 
     def _observe(self, joints: FloatArray, guess: FloatArray) -> tuple[FloatArray, float, bool]:
         """Pose, I and whether they can be trusted, from measured joints."""
@@ -156,11 +161,30 @@ class Supervisor:
             if trusted and index >= self.threshold:
                 continue
             note = "I below the stop threshold" if trusted else "pose not resolved or outside limits: fail closed"
-            events.append(Event(float(times[k]), "stop", index, pose.copy(), note))
+            seen = Event(float(times[k]), "stop", index, pose.copy(), note)
+            start = k
+            for _ in range(self.reaction_samples):  # the programme runs on until the stop begins
+                if start + 1 >= times.size:
+                    break  # past the programme's end the robot is at rest
+                start += 1
+                measured = self.backend.cycle(joints[start])
+                pose, index, _ = self._observe(measured, pose)
+                log.add(float(times[start]), "run", index, pose.copy(), measured.copy())
+            if start > k:
+                note += f"; the stop begins at t = {times[start]:.3f} s, after the {start - k}-cycle reaction"
+            events.append(replace(seen, note=note))
             escape_result = self._stop_and_escape(
-                float(times[k]), joints[k], velocities[k], accelerations[k], pose, period, log, events, k
+                float(times[start]),
+                joints[start],
+                velocities[start],
+                accelerations[start],
+                pose,
+                period,
+                log,
+                events,
+                start,
             )
-            return SupervisedRun(tuple(events), log.arrays(), True, k, escape_result)
+            return SupervisedRun(tuple(events), log.arrays(), True, k, escape_result, start)
         return SupervisedRun(tuple(events), log.arrays(), False, None, None)
 
     def _stop_and_escape(

@@ -152,3 +152,38 @@ def test_a_torque_finding_makes_a_simulated_run_unsafe(tmp_path: Path, capsys) -
     assert {s["cause"] for s in report["segments"]} == {"torque"}
     assert not any(e["state"] == "stop" for e in report["events"])  # the supervisor never tripped
     assert run(["simulate", str(programme), "--format", "json"]) == 0  # 30 N m motors: safe
+
+
+def test_simulate_refuses_a_rate_below_the_robots_controller_rate(capsys) -> None:  # type: ignore[no-untyped-def]
+    """The gate's policy (hexa_check.policy): as validate, simulate never runs below the robot's
+    controller rate; the error is one line and exit code 2."""
+    code = run(["simulate", FIG3, "--rate", "500"])
+    captured = capsys.readouterr()
+    assert code == 2
+    text = captured.out + captured.err
+    assert "--rate 500 is below the controller rate of robot builtin:hexa (1000 Hz)" in text
+    assert "Traceback" not in text
+    assert run(["simulate", FIG3, "--rate", "1000", "--format", "json"]) == 1  # the robot's own rate: runs
+
+
+@pytest.mark.parametrize("reaction_s", [0.0, 0.001, 0.005])
+def test_the_stop_begins_one_reaction_time_after_the_trip(reaction_s: float) -> None:
+    """ISO 13855 (docs/domain.md): the supervisor sees I below the threshold at cycle k and the
+    stop begins ceil(reaction / period) cycles later; the programme runs on meanwhile (logged as
+    "run"), then the stop's first setpoint follows one period after it begins."""
+    from dataclasses import replace
+
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.simulation import simulate_trajectory
+    from hexa_check.trajectory import load_trajectory
+
+    robot = replace(load_robot("hexa"), reaction_time_s=reaction_s)
+    sim = simulate_trajectory(robot, load_trajectory(FIG3))
+    log = sim.log
+    seen = next(e for e in sim.events if e.state == "stop")  # the cycle that saw I < 0.029 m
+    cycles = round(reaction_s / 1e-3)
+    running = log["t"][log["state"] == STATES.index("run")]
+    assert running[-1] == pytest.approx(seen.t_s + cycles * 1e-3, abs=1e-12)
+    first_stop = log["t"][log["state"] == STATES.index("stop")][0]
+    assert first_stop == pytest.approx(seen.t_s + (cycles + 1) * 1e-3, abs=1e-12)
+    assert ("after the" in seen.note) == (cycles > 0)

@@ -28,7 +28,9 @@ the new advance and the bounds are taken again (up to ``MAX_ITERATIONS``; a stop
 becomes consistent is refused: fail closed). The stop is clipped at the next point where the
 programme is at rest anyway (the end of a rest-to-rest linear move, a dwell, the programme's end):
 there q' = q'' = 0 and the robot is at standstill; it runs on into the following steps
-otherwise (blends, samples steps).
+otherwise (blends, samples steps). Where this whole-window stop is much longer than the
+sample's speed-only stop, ``path_stops`` shortens it with the phase-by-phase proof of
+hexa_check.braking.path_refine (same profile family, each candidate verified piece by piece).
 
 **Why a conservative stop is sound for the index.** Every pose of a path stop lies on the path
 between tau0 and where it ends, whatever the speed profile; I and the joint and cone margins
