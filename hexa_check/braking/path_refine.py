@@ -18,11 +18,14 @@ split into ``PARTS`` equal pieces of time; over each piece
   acceleration and jerk, and |q' sigma| within the braking velocity.
 
 A verified profile keeps every joint's limits over the whole stop, on the same footing as the
-whole-window rule. The search starts from the whole-window construction's (a, b), which the
-verification accepts in the common case, and takes coordinate steps in (log a, log b)
-(``SEARCH_STEPS`` verifications at most) towards shorter stops; a sample keeps the
-construction's stop when no shorter verified profile is found. It only ever shortens a stop
-and never makes it shorter than a verified one, so the stop stays a proven path stop.
+whole-window rule (the same sampled bounds and widening, over shorter stretches, with the
+sign and the size of sigma, alpha, beta on each piece). Which samples: those whose
+whole-window stop is more than ``REFINE_ABOVE`` times the stop their own joint speeds alone
+would allow (little to gain elsewhere). The search: coordinate steps in (log a, log b) from
+the whole-window (a, b) (``SEARCH_STEPS`` verifications at most); then, if the best is still
+``SCALE_ABOVE`` times the speed-only stop, that stop slowed down in time (a0 f, b0 f^2) down
+a ladder of ``SCALE_STEPS`` rungs. A candidate replaces the stop only if it is shorter and
+verified, so the search's choices never weaken the proof; the stop can only get shorter.
 """
 
 from __future__ import annotations
@@ -65,9 +68,10 @@ def _sample_at(times, t, start):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, fastmath=_FAST)
-def verify_profile(k, a, b, clip, times, qd, qdd, jlo, jhi, a_lim, j_lim, v_lim):  # type: ignore[no-untyped-def]
+def verify_profile(k, a, b, clip, times, qd, qdd, jerk, a_lim, j_lim, v_lim):  # type: ignore[no-untyped-def]
     """Whether the stop of tau from sample k with path limits (a, b), ended at path advance
-    ``clip`` [s of tau] at the latest, keeps every joint's braking limits (piecewise proof)."""
+    ``clip`` [s of tau] at the latest, keeps every joint's braking limits (piecewise proof).
+    ``jerk`` (N-1, 6) [rad/s^3]: the nominal mean jerk of each sampling period."""
     n = times.shape[0]
     h = times[1] - times[0] if n > 1 else 1.0
     t1, t2, t3, _peak = _stop_profile(a, b)
@@ -102,7 +106,11 @@ def verify_profile(k, a, b, clip, times, qd, qdd, jlo, jhi, a_lim, j_lim, v_lim)
                 for m in range(lo, hi + 1):
                     p_lo, p_hi = min(p_lo, qd[m, i]), max(p_hi, qd[m, i])
                     q_lo, q_hi = min(q_lo, qdd[m, i]), max(q_hi, qdd[m, i])
-                    r_lo, r_hi = min(r_lo, jlo[m, i]), max(r_hi, jhi[m, i])
+                # the nominal jerk: the mean jerks of the periods next to these samples
+                for m in range(max(lo - 1, 0), min(hi, n - 2) + 1):
+                    r_lo, r_hi = min(r_lo, jerk[m, i]), max(r_hi, jerk[m, i])
+                if n < 2:
+                    r_lo, r_hi = 0.0, 0.0
                 r_abs = max(abs(r_lo), abs(r_hi))
                 q_abs = max(abs(q_lo), abs(q_hi)) + h * r_abs
                 p_lo -= h * q_abs
@@ -143,7 +151,7 @@ def _clipped(a, b, clip):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
-def refine_kernel(rows, times, qd, qdd, jlo, jhi, rest_after, a_lim, j_lim, v_lim, io_a, io_b, io_duration, io_advance):  # type: ignore[no-untyped-def]
+def refine_kernel(rows, times, qd, qdd, jerk, rest_after, a_lim, j_lim, v_lim, io_a, io_b, io_duration, io_advance):  # type: ignore[no-untyped-def]
     """Per sample k of ``rows`` with a finite stop: a shorter verified profile, in place."""
     for k in rows:
         if not (np.isfinite(io_duration[k]) and io_duration[k] > 0.0):
@@ -179,7 +187,7 @@ def refine_kernel(rows, times, qd, qdd, jlo, jhi, rest_after, a_lim, j_lim, v_li
                 if not duration < best_t * (1.0 - 1e-9):
                     continue
                 tries += 1
-                if verify_profile(k, ca, cb, clip, times, qd, qdd, jlo, jhi, a_lim, j_lim, v_lim):
+                if verify_profile(k, ca, cb, clip, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
                     best_a, best_b, best_t, best_x = ca, cb, duration, advance
                     moved = True
                     break
@@ -197,22 +205,16 @@ def refine_kernel(rows, times, qd, qdd, jlo, jhi, rest_after, a_lim, j_lim, v_li
                 duration, advance = _clipped(ca, cb, clip)
                 if not duration < best_t:
                     break
-                if verify_profile(k, ca, cb, clip, times, qd, qdd, jlo, jhi, a_lim, j_lim, v_lim):
+                if verify_profile(k, ca, cb, clip, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
                     best_a, best_b, best_t, best_x = ca, cb, duration, advance
                     break
                 f *= f
         io_a[k], io_b[k], io_duration[k], io_advance[k] = best_a, best_b, best_t, best_x
 
 
-def jerk_intervals(times: FloatArray, qdd: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Signed nominal jerk per sample (N, 6) [rad/s^3]: the lower and upper of the mean jerks
-    of the two periods next to it (differences of the sampled joint acceleration)."""
-    lo, hi = np.zeros_like(qdd), np.zeros_like(qdd)
+def period_jerks(times: FloatArray, qdd: FloatArray) -> FloatArray:
+    """The nominal mean jerk of each sampling period (N-1, 6) [rad/s^3] (differences of the sampled
+    joint acceleration); (1, 6) zeros for a single sample."""
     if times.size < 2:
-        return lo, hi
-    mean = np.diff(qdd, axis=0) / np.diff(times)[:, None]
-    lo[:-1], hi[:-1] = mean, mean
-    lo[-1], hi[-1] = mean[-1], mean[-1]
-    np.minimum(lo[1:], mean, out=lo[1:])
-    np.maximum(hi[1:], mean, out=hi[1:])
-    return lo, hi
+        return np.zeros((1, qdd.shape[1]))
+    return np.ascontiguousarray(np.diff(qdd, axis=0) / np.diff(times)[:, None])

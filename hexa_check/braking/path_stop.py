@@ -303,9 +303,8 @@ def path_stops(
         (),  # each thread writes its own rows k of the outputs
     )
     if refine:
-        from hexa_check.braking.path_refine import jerk_intervals, refine_kernel
+        from hexa_check.braking.path_refine import period_jerks, refine_kernel
 
-        jlo, jhi = jerk_intervals(times, qdd)
         run_rows(
             refine_kernel,
             (np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64),),
@@ -313,8 +312,7 @@ def path_stops(
                 times,
                 np.ascontiguousarray(qd),
                 np.ascontiguousarray(qdd),
-                jlo,
-                jhi,
+                period_jerks(times, qdd),
                 np.ascontiguousarray(after),
                 np.ascontiguousarray(lim.acceleration, dtype=np.float64),
                 np.ascontiguousarray(lim.jerk, dtype=np.float64),
