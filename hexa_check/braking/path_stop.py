@@ -28,7 +28,9 @@ the new advance and the bounds are taken again (up to ``MAX_ITERATIONS``; a stop
 becomes consistent is refused: fail closed). The stop is clipped at the next point where the
 programme is at rest anyway (the end of a rest-to-rest linear move, a dwell, the programme's end):
 there q' = q'' = 0 and the robot is at standstill; it runs on into the following steps
-otherwise (blends, samples steps).
+otherwise (blends, samples steps). Where this whole-window stop is much longer than the
+sample's speed-only stop, ``path_stops`` shortens it with the phase-by-phase proof of
+hexa_check.braking.path_refine (same profile family, each candidate verified piece by piece).
 
 **Why a conservative stop is sound for the index.** Every pose of a path stop lies on the path
 between tau0 and where it ends, whatever the speed profile; I and the joint and cone margins
@@ -268,10 +270,12 @@ def _jerk_bound(times: FloatArray, qdd: FloatArray) -> FloatArray:
 
 
 def path_stops(
-    samples: SampledTrajectory, rows: NDArray[np.intp] | None = None
+    samples: SampledTrajectory, rows: NDArray[np.intp] | None = None, refine: bool = True
 ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, NDArray[np.int64]]:
     """Path stops from every sample (or the samples ``rows``; the other rows are left undefined):
-    (a [1/s], b [1/s^2], duration [s], advance [s of tau], last window sample), each (N,)."""
+    (a [1/s], b [1/s^2], duration [s], advance [s of tau], last sample of the whole-window
+    construction's window), each (N,). ``refine``: shorten each by the phase-wise proof
+    (hexa_check.braking.path_refine); off, the whole-window construction alone."""
     times = samples.times
     n = times.size
     qd, qdd = samples.joint_velocity, samples.joint_acceleration
@@ -298,6 +302,25 @@ def path_stops(
         ),
         (),  # each thread writes its own rows k of the outputs
     )
+    if refine:
+        from hexa_check.braking.path_refine import period_jerks, refine_kernel
+
+        run_rows(
+            refine_kernel,
+            (np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64),),
+            (
+                times,
+                np.ascontiguousarray(qd),
+                np.ascontiguousarray(qdd),
+                period_jerks(times, qdd),
+                np.ascontiguousarray(after),
+                np.ascontiguousarray(lim.acceleration, dtype=np.float64),
+                np.ascontiguousarray(lim.jerk, dtype=np.float64),
+                np.ascontiguousarray(lim.velocity, dtype=np.float64),
+                *out,
+            ),
+            (),
+        )
     return out[0], out[1], out[2], out[3], last
 
 
