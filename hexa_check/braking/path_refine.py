@@ -51,14 +51,14 @@ REFINE_ABOVE = 1.5  #: stops longer than this times the sample's speed-only stop
 
 
 @njit(cache=True, fastmath=_FAST)
-def _mul(a_lo, a_hi, b_lo, b_hi):  # type: ignore[no-untyped-def]
+def _mul(a_lo, a_hi, b_lo, b_hi):
     """Interval product [a_lo, a_hi] * [b_lo, b_hi]."""
     p1, p2, p3, p4 = a_lo * b_lo, a_lo * b_hi, a_hi * b_lo, a_hi * b_hi
     return min(min(p1, p2), min(p3, p4)), max(max(p1, p2), max(p3, p4))
 
 
 @njit(cache=True, fastmath=_FAST)
-def _sample_at(times, t, start):  # type: ignore[no-untyped-def]
+def _sample_at(times, t, start):
     """The last sample index at or before time t, searching forward from ``start``."""
     n = times.shape[0]
     i = start
@@ -68,7 +68,7 @@ def _sample_at(times, t, start):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, fastmath=_FAST)
-def verify_profile(k, a, b, clip, times, qd, qdd, jerk, a_lim, j_lim, v_lim):  # type: ignore[no-untyped-def]
+def verify_profile(k, a, b, clip, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
     """Whether the stop of tau from sample k with path limits (a, b), ended at path advance
     ``clip`` [s of tau] at the latest, keeps every joint's braking limits (piecewise proof).
     ``jerk`` (N-1, 6) [rad/s^3]: the nominal mean jerk of each sampling period."""
@@ -133,7 +133,7 @@ def verify_profile(k, a, b, clip, times, qd, qdd, jerk, a_lim, j_lim, v_lim):  #
 
 
 @njit(cache=True, fastmath=_FAST)
-def _clipped(a, b, clip):  # type: ignore[no-untyped-def]
+def _clipped(a, b, clip):
     """(duration [s], advance [s of tau]) of the profile (a, b), ended where tau has advanced ``clip``."""
     t1, t2, t3, _ = _stop_profile(a, b)
     total = t1 + t2 + t3
@@ -151,7 +151,7 @@ def _clipped(a, b, clip):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
-def refine_kernel(rows, times, qd, qdd, jerk, rest_after, a_lim, j_lim, v_lim, io_a, io_b, io_duration, io_advance):  # type: ignore[no-untyped-def]
+def refine_kernel(rows, times, qd, qdd, jerk, rest_after, a_lim, j_lim, v_lim, io_a, io_b, io_duration, io_advance):
     """Per sample k of ``rows`` with a finite stop: a shorter verified profile, in place."""
     for k in rows:
         if not (np.isfinite(io_duration[k]) and io_duration[k] > 0.0):

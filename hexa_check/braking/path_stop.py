@@ -69,7 +69,7 @@ GOLDEN_STEPS = 14  #: golden-section steps of the path acceleration (0.618^14: 1
 
 
 @njit(cache=True, fastmath=_FAST)
-def _stop_profile(a, b):  # type: ignore[no-untyped-def]
+def _stop_profile(a, b):
     """(t1, t2, t3, peak) of the jerk-limited stop of tau from sigma = 1, alpha = 0 under |alpha| <= a,
     |beta| <= b: jerk -b for t1, plateau -peak for t2, jerk +b for t3 (closed_form._stop_1d)."""
     if 1.0 * b <= a * a:  # the peak stays below a
@@ -79,7 +79,7 @@ def _stop_profile(a, b):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, fastmath=_FAST)
-def _advance(t, a, b):  # type: ignore[no-untyped-def]
+def _advance(t, a, b):
     """Path advance x(t), sigma(t), alpha(t) of the stop at time t (clamped to its end)."""
     t1, t2, t3, _peak = _stop_profile(a, b)
     x, v, acc = 0.0, 1.0, 0.0
@@ -95,7 +95,7 @@ def _advance(t, a, b):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, fastmath=_FAST)
-def _path_jerk(a, P, Q, R, h, j_lim):  # type: ignore[no-untyped-def]
+def _path_jerk(a, P, Q, R, h, j_lim):
     """The largest path jerk b [1/s^2] the joints' jerk limits allow with path acceleration a."""
     b = np.inf
     for i in range(6):
@@ -106,7 +106,7 @@ def _path_jerk(a, P, Q, R, h, j_lim):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, fastmath=_FAST)
-def _path_time(a, P, Q, R, h, j_lim):  # type: ignore[no-untyped-def]
+def _path_time(a, P, Q, R, h, j_lim):
     """(stop duration [s], path jerk b) with path acceleration a; duration inf where b <= 0."""
     b = _path_jerk(a, P, Q, R, h, j_lim)
     if not b > 0.0:
@@ -118,7 +118,7 @@ def _path_time(a, P, Q, R, h, j_lim):  # type: ignore[no-untyped-def]
 @njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
 def path_stop_kernel(
     rows, times, qd, qdd, qddd, rest_after, a_lim, j_lim, v_lim, out_a, out_b, out_duration, out_advance, out_last
-):  # type: ignore[no-untyped-def]
+):
     """Per sample k of ``rows``: the path stop's path limits (a, b), duration [s], path advance
     [s of tau] and the last sample index its window covers (outputs indexed by k); duration NaN
     where no consistent stop exists."""
@@ -224,7 +224,7 @@ def path_stop_kernel(
 
 
 @njit(cache=True, fastmath=_FAST)
-def _stretch_bounds_kernel(times, advance, index, index_bound, cone_bound, joint_bound, out_index, out_cone, out_joint):  # type: ignore[no-untyped-def]
+def _stretch_bounds_kernel(times, advance, index, index_bound, cone_bound, joint_bound, out_index, out_cone, out_joint):
     """Per sample: the lowest path-certificate bounds over the periods its stop's stretch spans."""
     n = times.shape[0]
     for k in range(n):
@@ -417,7 +417,7 @@ def stop_times(duration: float, period_s: float) -> FloatArray:
 
 
 @njit(cache=True, fastmath=_FAST)
-def _advance_kernel(t, a, b, advance, out_x, out_sigma, out_alpha):  # type: ignore[no-untyped-def]
+def _advance_kernel(t, a, b, advance, out_x, out_sigma, out_alpha):
     """``_advance`` at every row, clipped at ``advance`` (the programme rests there)."""
     for m in range(t.shape[0]):
         x, s, al = _advance(t[m], a[m], b[m])
