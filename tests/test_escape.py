@@ -110,6 +110,9 @@ def test_every_proposed_file_revalidates_safe(proposals) -> None:  # type: ignor
     assert [p.name for p in written] == [
         "braking_fast_approach.proposed.yaml",
         "fig3_escape.proposed.yaml",
+        "hexapod_fichter.proposed.yaml",
+        "joint_move_singular.proposed.yaml",
+        "linear_hexa_tilt.proposed.yaml",
         "singular_crossing.proposed.yaml",
     ]
     for path in written:
@@ -125,11 +128,11 @@ def test_proposal_kinds_in_json(proposals) -> None:  # type: ignore[no-untyped-d
         "braking_fast_approach.yaml": ["slowdown"],
         "circle_safe.yaml": [],
         "fig3_escape.yaml": ["reshape"],
-        "hexapod_fichter.yaml": ["none"],  # no free tolerances: nothing to reshape, a yaw towards 90 deg
+        "hexapod_fichter.yaml": ["reshape"],  # no free tolerances: every axis free, flagged for review
         "hexapod_safe.yaml": [],
         "linear_hexa_safe.yaml": [],
-        "linear_hexa_tilt.yaml": ["none"],  # no free tolerances
-        "joint_move_singular.yaml": ["none", "none"],  # joint moves are not reshaped (the path is the joints')
+        "linear_hexa_tilt.yaml": ["reshape"],  # no free tolerances: every axis free, flagged for review
+        "joint_move_singular.yaml": ["reshape", "reshape"],  # joint moves split at via configurations
         "pick_place_safe.yaml": [],
         "singular_crossing.yaml": ["reshape"],
     }
@@ -141,6 +144,36 @@ def test_proposal_kinds_in_json(proposals) -> None:  # type: ignore[no-untyped-d
             assert segment["proposal"]["file"].endswith(".proposed.yaml")
         if proposed:
             assert trajectory["proposal_status"] == "safe"
+
+
+def test_joint_move_vias_are_joint_moves_whose_joint_lines_clear_the_target(proposals) -> None:  # type: ignore[no-untyped-def]
+    """joint_move_singular's proposal keeps each move's kind, timing keys and end pose, and every
+    joint line between the vias keeps I above the release threshold (dense DK sampling, independent
+    of the proposal's own grid)."""
+    folder, *_ = proposals
+    from hexa_check.index.measure import index_with_status
+    from hexa_check.kinematics.inverse import leg_limits
+    from hexa_check.timing.joint import poses_along
+    from hexa_check.trajectory import load_trajectory
+
+    robot = load_robot("hexa")
+    original = load_trajectory(ROOT / "trajectories" / "joint_move_singular.yaml")
+    proposed = load_trajectory(folder / "out" / "joint_move_singular.proposed.yaml")
+    kinds = [s.kind for s in proposed.steps]
+    assert kinds[0] == "ptp" and kinds[-1] == "joint" and "dwell" in kinds and len(kinds) <= 3 + 2 * 3
+    assert np.allclose(proposed.steps[kinds.index("dwell") - 1].target, original.steps[0].target, atol=1e-9)
+    assert np.allclose(proposed.steps[-1].joints, original.steps[2].joints, atol=1e-9)
+    pose = np.asarray(proposed.start)
+    q = leg_limits(robot, pose[None, :]).joints[0]
+    for step in proposed.steps:
+        if step.kind == "dwell":
+            continue
+        q_next = step.joints if step.kind == "joint" else leg_limits(robot, step.target[None, :]).joints[0]
+        s = np.linspace(0.0, 1.0, 2001)[:, None]
+        poses = poses_along(robot, q + s * (q_next - q), pose)
+        index, status = index_with_status(robot, poses)
+        assert np.all(status == 0) and index.min() >= robot.release_threshold_m, (step.name, index.min())
+        q, pose = q_next, poses[-1]
 
 
 def test_slowdown_is_the_smallest_that_works(proposals) -> None:  # type: ignore[no-untyped-def]

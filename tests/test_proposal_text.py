@@ -16,7 +16,14 @@ from hexa_check.trajectory import load_trajectory
 from hexa_check.validation import ValidationOptions, validate_file
 
 ROOT = Path(__file__).resolve().parents[1]
-UNSAFE_WITH_PROPOSALS = ("braking_fast_approach", "fig3_escape", "singular_crossing")
+UNSAFE_WITH_PROPOSALS = (
+    "braking_fast_approach",
+    "fig3_escape",
+    "hexapod_fichter",  # 6-UPS, no free axes: every axis free, flagged for review
+    "joint_move_singular",  # ptp and joint moves: split at via configurations
+    "linear_hexa_tilt",  # 6-PUS, no free axes
+    "singular_crossing",
+)
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +55,9 @@ def test_each_proposal_is_a_small_diff_that_revalidates_safe(written: tuple[Path
     kept = [line for line in before.splitlines() if line not in {d[1:] for d in diff.splitlines() if d[:1] == "-"}]
     assert [line for line in after.splitlines() if line in set(kept)][-len(kept) :] == kept
     removed = [d for d in diff.splitlines() if d.startswith("-") and not d.startswith("---")]
-    assert len(removed) == 1 and removed[0].lstrip("- ").startswith("linear:")  # one segment line changed
+    kinds = [s.kind for s in load_trajectory(inputs / f"{name}.yaml").steps if s.kind != "dwell"]
+    # the unsafe segments' lines changed, nothing else
+    assert 1 <= len(removed) <= len(kinds) and all(r.lstrip("- ").split(":")[0] in kinds for r in removed)
     assert all(not line.startswith("#") for line in before.splitlines() if f"-{line}" in removed)
 
 
@@ -65,7 +74,32 @@ def test_diff_option_prints_each_diff(written: tuple[Path, Path, str]) -> None:
     _, _, printed = written
     for name in UNSAFE_WITH_PROPOSALS:
         assert f"--- in/{name}.yaml\n+++ out/{name}.proposed.yaml\n" in printed
-    assert "+  - linear: {to: [-35.6, -43.6, 461.1, -23.1, -15.9, 15.2], speed: 84.816, name: fast approach}" in printed
+    slower = re.search(
+        r"^\+  - linear: \{to: \[-35.6, -43.6, 461.1, -23.1, -15.9, 15.2\], speed: ([0-9.]+), name: fast approach\}$",
+        printed,
+        re.M,
+    )
+    assert slower is not None and 20 < float(slower.group(1)) < 300  # the same line, only its speed lower
+
+
+def test_every_shipped_unsafe_programme_gets_a_short_diff_that_revalidates_safe(
+    written: tuple[Path, Path, str],
+) -> None:
+    """The issue's must-show, over every trajectories/*.yaml whose verdict is unsafe (each has a finding
+    in the run's output): ``--diff`` prints its proposal as a diff under 30 lines, and the proposal,
+    validated on its own, is safe; joint moves and reshapes are moves, never inline samples."""
+    _, out, printed = written
+    unsafe = sorted({m.group(1) for m in re.finditer(r"^in/(\w+)\.yaml:\d+", printed, re.M)})
+    assert set(UNSAFE_WITH_PROPOSALS) <= set(unsafe) and len(unsafe) == len(UNSAFE_WITH_PROPOSALS), unsafe
+    blocks = re.split(r"^(?=--- in/)", printed, flags=re.M)[1:]
+    diffs = {re.match(r"--- in/(\w+)\.yaml", b).group(1): b.splitlines() for b in blocks}  # type: ignore[union-attr]
+    assert sorted(diffs) == unsafe
+    for name in unsafe:
+        lines = diffs[name]
+        assert lines[1] == f"+++ out/{name}.proposed.yaml", name
+        assert len(lines) < 30, (name, len(lines))
+        assert not any(re.match(r"^\+\s*-? ?samples:", line) for line in lines), name
+        assert validate_file(str(out / f"{name}.proposed.yaml"), ValidationOptions(escapes=False)).status == "safe"
 
 
 def test_a_segment_over_several_lines_is_not_edited_in_place(tmp_path: Path) -> None:

@@ -58,7 +58,7 @@ def _propose(
         return replace(result, proposals=tuple(proposals))
     inputs = {Path(p).resolve() for p in (*options.inputs, result.file)}
     target = proposal_path(out_dir, Path(result.file), inputs, tuple(options.inputs))
-    edited = _edited(trajectory, changes, str(target))  # the input's text, changed lines only
+    edited = _edited(trajectory, changes, str(target), robot.prismatic)  # the input's text, changed lines only
     if edited is not None:
         body, adjusted = edited
         status = validate(robot, adjusted, run_options).status  # of the text as written
@@ -76,7 +76,9 @@ def _propose(
     return replace(result, proposals=tuple(proposals), proposal_file=str(target), proposal_status=status)
 
 
-def _edited(trajectory: Trajectory, changes: dict, target: str) -> tuple[str, Trajectory] | None:
+def _edited(
+    trajectory: Trajectory, changes: dict, target: str, prismatic: bool = False
+) -> tuple[str, Trajectory] | None:
     """The input's own text with only the changed segments' lines rewritten, and that text loaded
     again (what is validated is what is written); None when an in-place edit is not possible."""
     from hexa_check.errors import HexaCheckError
@@ -88,7 +90,7 @@ def _edited(trajectory: Trajectory, changes: dict, target: str) -> tuple[str, Tr
         source = Path(trajectory.file).read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError):
         return None
-    body = edited_text(source, trajectory, changes, "")
+    body = edited_text(source, trajectory, changes, "", prismatic)
     if body is None:
         return None
     try:

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from hexa_check.proposals.reshape import MARGIN_M, find_reshape
-from hexa_check.proposals.slowdown import find_slowdown
+from hexa_check.proposals.slowdown import describe_slowdown, find_slowdown
 from hexa_check.results import Cause, Finding, Status
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
@@ -50,6 +50,7 @@ def propose_for(
 
     changes: dict[int, Step | tuple[Step, ...]] = {}
     notes: list[str] = []
+    slowed: dict[int, tuple[float, str]] = {}  #: the input's step -> its speed factor and note
     proposals: list[Proposal] = []
     for finding in findings:
         index = finding.step_index  # the move that led to the dip, or where the segment starts
@@ -68,6 +69,15 @@ def propose_for(
                 )
             )
             continue
+        if finding.cause == Cause.INDEX and trajectory.steps[index].kind in ("joint", "ptp"):
+            proposal = _joint_vias(robot, trajectory, samples, index, options, validate)
+            if isinstance(proposal, tuple):
+                changes[index], summary = proposal
+                proposals.append(Proposal("reshape", summary))
+                notes.append(summary)
+            else:
+                proposals.append(Proposal("none", proposal))
+            continue
         if finding.cause == Cause.INDEX:
             reshape = find_reshape(robot, samples, index, MARGIN_M + (trajectory.margin_m or 0.0))
             if reshape.step is None:
@@ -76,14 +86,17 @@ def propose_for(
             from hexa_check.proposals.via_points import find_via_moves
 
             piece = samples.pieces[index]
-            moves = find_via_moves(
+            found = find_via_moves(
                 robot, trajectory, index, piece.path, reshape.offset, reshape.peak, options, validate
             )
             summary = reshape.summary
-            if moves is not None:  # a few blended linear moves instead of hundreds of samples
-                blends = [m.blend_m / trajectory.units.length_to_m for m in moves if m.blend_m]
+            moves = None if found is None else found[0]
+            if found is not None:  # a few blended linear moves instead of hundreds of samples
+                blends = [m.blend_m / trajectory.units.length_to_m for m in found[0] if m.blend_m]
                 corner = f", corners blended {min(blends):.3g} {trajectory.units.length} or more" if blends else ""
-                summary += f"; written as {len(moves)} linear moves through via points on the reshaped path{corner}"
+                summary += f"; written as {len(found[0])} linear moves through via points on the reshaped path{corner}"
+                if found[1] < 1.0:
+                    summary += f", at {found[1] * 100:.1f}% of the programmed speed so that every stop ends clear"
             changes[index] = moves if moves is not None else reshape.step
             proposals.append(Proposal("reshape", summary))
             notes.append(summary)
@@ -97,6 +110,7 @@ def propose_for(
             changes[index] = slowdown.step
             proposals.append(Proposal("slowdown", slowdown.summary))
             notes.append(slowdown.summary)
+            slowed[index] = (slowdown.factor, slowdown.summary)
     if not changes:
         return proposals, None, notes, changes
     adjusted = _with(trajectory, changes)
@@ -114,10 +128,52 @@ def propose_for(
         for finding in fixable:
             slowdown = find_slowdown(robot, adjusted, finding.step_index, options, validate)
             if slowdown is not None:
-                changes[origin[finding.step_index]] = slowdown.step
-                notes.append(slowdown.summary)
+                first = origin[finding.step_index]
+                changes[first] = slowdown.step
+                if first in slowed:  # slowed again: one note from the programmed speed, not a second one
+                    factor, note = slowed[first]
+                    total = factor * slowdown.factor
+                    again = describe_slowdown(trajectory.steps[first], slowdown.step, trajectory, total)
+                    notes[notes.index(note)] = again
+                    slowed[first] = (total, again)
+                else:
+                    notes.append(slowdown.summary)
         adjusted = _with(trajectory, changes)
     return proposals, adjusted, notes, changes
+
+
+def _joint_vias(
+    robot: Robot,
+    trajectory: Trajectory,
+    samples: SampledTrajectory,
+    index: int,
+    options: ValidationOptions,
+    validate: Validator,
+) -> tuple[tuple[Step, ...], str] | str:
+    """Joint step ``index`` split at via configurations, with its summary; or why not."""
+    from hexa_check.proposals.joint_via import find_joint_vias
+    from hexa_check.timing.joint import JointPath
+
+    step = trajectory.steps[index]
+    path = samples.pieces[index].path
+    target = robot.release_threshold_m + MARGIN_M + (trajectory.margin_m or 0.0)
+    found = None
+    if isinstance(path, JointPath):
+        found = find_joint_vias(robot, trajectory, index, path, target, options, validate)
+    if found is None:
+        return (
+            f"line {step.line}: no via configuration found that keeps this {step.kind} move clear; "
+            "a linear move to the same pose takes another path"
+        )
+    moves, factor = found
+    vias = len(moves) - 1
+    summary = (
+        f"line {step.line}: {step.kind} move split at {vias} via {'configuration' if vias == 1 else 'configurations'} "
+        f"off the singular region (each joint line keeps I >= {target:.3f} m; the end pose is unchanged)"
+    )
+    if factor < 1.0:
+        summary += f", at {factor * 100:.1f}% of the programmed speed so that every stop ends clear"
+    return moves, summary
 
 
 def _kind(new: Step | tuple[Step, ...], old: Step) -> str:

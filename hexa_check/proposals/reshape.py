@@ -1,6 +1,8 @@
 """A reshaped linear step that keeps I above the release threshold plus a margin.
 
-Only the degrees of freedom the step declares ``free`` (with their tolerances) change. The
+Only the degrees of freedom the step declares ``free`` (with their tolerances) change; when
+none are declared or they do not suffice, the least deviation with every axis free (up to
+50 mm / 15 deg) is proposed instead, and its summary says so (a reviewer decides). The
 offset from the programmed path is w(s) * delta: w is a smooth bump (zero value, slope and
 curvature at both ends, so the reshaped step blends in and out with continuous velocity and
 acceleration) peaking where the path dips, or a smoothstep when the dip is at the step's end.
@@ -33,6 +35,9 @@ GRID = 241  #: path points checked
 SAMPLE_RATE_HZ = 200.0  #: rate of the written samples
 OUTER_ITERATIONS = 6
 BISECTIONS = 30
+#: the box searched when the declared tolerances do not suffice [m, m, m, rad, rad, rad]
+GENEROUS = (0.05, 0.05, 0.05, float(np.radians(15)), float(np.radians(15)), float(np.radians(15)))
+NEGLIGIBLE = 1e-3  #: offsets below this share of GENEROUS (0.05 mm, 0.015 deg) are dropped
 
 
 @dataclass(frozen=True)
@@ -81,22 +86,39 @@ def find_reshape(robot: Robot, samples: SampledTrajectory, index: int, margin_m:
     s = np.linspace(0.0, 1.0, GRID)
     base = path.poses(s)
     tolerance = np.array([step.free.get(axis, 0.0) for axis in POSE_AXES])
-    if not tolerance.any():
-        return Reshape(None, np.zeros(6), np.nan, _needed_text(robot, step, base, s, target, declared=False))
     base_index, _ = index_with_status(robot, base)
     worst = int(np.nanargmin(np.where(np.isfinite(base_index), base_index, -np.inf)))
     weight = bump(s, float(s[worst]))
-    delta, low = _grow(robot, base, weight, tolerance, target)
-    if low < target:
-        return Reshape(None, delta, low, _needed_text(robot, step, base, s, target, declared=True, reached=low))
+    delta, low = np.zeros(6), -np.inf
+    if tolerance.any():
+        delta, low = _grow(robot, base, weight, tolerance, target)
+    head = "reshaped within free tolerances"
+    if low < target:  # beyond the declared tolerances: the least deviation with every axis free, flagged
+        reason = (
+            f"no reshape within the free tolerances (lowest I {low:.4f} m < {target:.3f} m)"
+            if tolerance.any()
+            else "the step declares no free axes"
+        )
+        delta, wide_low = _grow(robot, base, weight, np.asarray(GENEROUS), target)
+        if wide_low < target:
+            return Reshape(
+                None,
+                delta,
+                wide_low,
+                f"line {step.line}: {reason}; even 50 mm / 15 deg on every axis would not lift I to {target:.3f} m: "
+                "choose another path",
+            )
+        used = np.abs(delta) > NEGLIGIBLE * np.asarray(GENEROUS)  # again on the axes that matter
+        fewer, fewer_low = _grow(robot, base, weight, np.where(used, GENEROUS, 0.0), target)
+        delta, low = (fewer, fewer_low) if fewer_low >= target else (delta, wide_low)
+        head = f"{reason}: reshaped with every axis free (review: the path leaves the programmed one)"
     new_step = _as_samples(step, piece, path, delta, float(s[worst]))
     units = samples.trajectory.units
     scale = [units.length_to_m] * 3 + [units.angle_to_rad] * 3
     names = [units.length] * 3 + [units.angle] * 3
     parts = [f"{axis} {delta[i] / scale[i]:+.3g} {names[i]}" for i, axis in enumerate(POSE_AXES) if abs(delta[i]) > 0]
     summary = (
-        f"line {step.line}: reshaped within free tolerances (peak offset {', '.join(parts)}); "
-        f"lowest I on the step {low:.4f} m >= {target:.3f} m"
+        f"line {step.line}: {head} (peak offset {', '.join(parts)}); lowest I on the step {low:.4f} m >= {target:.3f} m"
     )
     return Reshape(new_step, delta, low, summary, float(s[worst]))
 
@@ -157,35 +179,6 @@ def _room(delta: FloatArray, direction: FloatArray, tolerance: FloatArray) -> fl
         elif direction[i] < 0:
             room = min(room, (-tolerance[i] - delta[i]) / direction[i])
     return max(0.0, float(room))
-
-
-def _needed_text(
-    robot: Robot,
-    step: Step,
-    base: FloatArray,
-    s: FloatArray,
-    target: float,
-    declared: bool,
-    reached: float | None = None,
-) -> str:
-    """What a reshape would need: the offsets with every axis free and generous tolerances."""
-    generous = np.array([0.05, 0.05, 0.05, np.radians(15), np.radians(15), np.radians(15)])
-    index, _ = index_with_status(robot, base)
-    worst = int(np.nanargmin(np.where(np.isfinite(index), index, -np.inf)))
-    delta, low = _grow(robot, base, bump(s, float(s[worst])), generous, target)
-    head = (
-        f"line {step.line}: no reshape within the free tolerances (lowest I {reached:.4f} m < {target:.3f} m)"
-        if declared
-        else f"line {step.line}: the step declares no free axes (add e.g. free: {{roll: 5, pitch: 5}})"
-    )
-    if low >= target:
-        need = ", ".join(
-            f"{axis} {np.degrees(delta[i]) if i >= 3 else delta[i] * 1e3:+.1f} {'deg' if i >= 3 else 'mm'}"
-            for i, axis in enumerate(POSE_AXES)
-            if abs(delta[i]) > 1e-6
-        )
-        return f"{head}; with every axis free it would need {need}"
-    return f"{head}; even 50 mm / 15 deg on every axis would not lift I to {target:.3f} m: choose another path"
 
 
 def _as_samples(step: Step, piece: Piece, path: LinearPath, delta: FloatArray, peak: float) -> Step:

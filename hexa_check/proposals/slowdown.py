@@ -102,12 +102,13 @@ def find_slowdown(
         low, high = (middle, high) if safe(middle) else (low, middle)
     factor = float(np.floor(low * 1000) / 1000)  # a round figure, on the safe side
     new = scaled_step(step, factor)
-    what = _speed_text(step, new, trajectory)
-    return Slowdown(
-        new,
-        factor,
-        f"line {step.line}: {what} ({factor * 100:.1f}% of the programmed speed) so that every stop ends clear",
-    )
+    return Slowdown(new, factor, describe_slowdown(step, new, trajectory, factor))
+
+
+def describe_slowdown(old: Step, new: Step, trajectory: Trajectory, factor: float) -> str:
+    """``line N: speed A -> B unit/s (F% of the programmed speed) so that every stop ends clear``."""
+    what = _speed_text(old, new, trajectory)
+    return f"line {old.line}: {what} ({factor * 100:.1f}% of the programmed speed) so that every stop ends clear"
 
 
 def _speed_text(old: Step, new: Step, trajectory: Trajectory) -> str:

@@ -57,6 +57,30 @@ def linear_item(step: Step, units: Units) -> str:
     return "{" + ", ".join(parts) + "}"
 
 
+def move_item(step: Step, units: Units, prismatic: bool = False) -> str:
+    """The flow mapping of a linear, ``ptp`` or ``joint`` move in the file's units (what follows
+    ``- KIND: ``); a joint target in the angle unit, or the length unit on a robot with prismatic
+    actuators."""
+    if step.kind == "linear":
+        return linear_item(step, units)
+    if step.kind == "joint":
+        assert step.joints is not None
+        scale = units.length_to_m if prismatic else units.angle_to_rad
+        parts = ["to: [" + ", ".join(_number(float(q) / scale) for q in step.joints) + "]"]
+    else:
+        assert step.target is not None
+        parts = [f"to: {_pose(step.target, units)}"]
+    if step.speed_fraction is not None:
+        parts.append(f"speed: {_number(step.speed_fraction)}")
+    if step.angular_speed_rps is not None:
+        parts.append(f"angular_speed: {_number(step.angular_speed_rps / units.angle_to_rad)}")
+    if step.duration_s is not None:
+        parts.append(f"duration: {_number(step.duration_s)}")
+    if step.name:
+        parts.append(f"name: {_name(step.name)}")
+    return "{" + ", ".join(parts) + "}"
+
+
 def _retimed(body: str, old: Step, new: Step, units: Units) -> str | None:
     """``body`` with the timing figures of ``new`` (a slowdown of ``old``), or None when a key moves."""
     angle = units.angle_to_rad
@@ -85,9 +109,11 @@ def edited_text(
     original: Trajectory,
     replacements: dict[int, Step | tuple[Step, ...]],
     header: str,
+    prismatic: bool = False,
 ) -> str | None:
     """The input ``source`` with the segments ``replacements`` changes rewritten in place, and
-    ``header`` as leading ``#`` lines; None when the edit cannot keep the file's meaning."""
+    ``header`` as leading ``#`` lines; None when the edit cannot keep the file's meaning.
+    ``prismatic``: the robot's actuators are prismatic (joint targets are lengths)."""
     if original.robot_path.endswith((".yaml", ".yml")) or _FILE_KEY.search(source):
         return None  # relative paths would not resolve from the proposal's folder
     lines = source.splitlines(keepends=True)
@@ -108,9 +134,9 @@ def edited_text(
             rows = [f"{match['indent']}- {old.kind}: {body}{match['tail']}"]
         else:
             moves: Sequence[Step] = (new,) if isinstance(new, Step) else new
-            if any(m.kind != "linear" or m.target is None for m in moves):
+            if any(m.kind not in ("linear", "ptp", "joint") or m.target is None for m in moves):
                 return None
-            rows = [f"{match['indent']}- linear: {linear_item(m, original.units)}" for m in moves]
+            rows = [f"{match['indent']}- {m.kind}: {move_item(m, original.units, prismatic)}" for m in moves]
             rows[0] += match["tail"]
         newline = "\n" if lines[row].endswith("\n") else ""
         lines[row : row + 1] = [r + "\n" for r in rows[:-1]] + [rows[-1] + newline]

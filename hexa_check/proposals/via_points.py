@@ -5,12 +5,14 @@ points are taken on it at s = k / (K + 1), k = 1..K; the moves between them keep
 move's speeds (or share its duration by path parameter), and each corner is blended with the
 largest radius allowed (half the shorter neighbouring move) or a fraction of it. Candidates go
 from the fewest moves and the roundest corners up; the first whose moves validate safe on their
-own (from the step's start pose, at the run's options) is taken. None: no candidate does, and the
-reshape stays a ``samples`` step.
+own (from the step's start pose, at the run's options) is taken. When none does but one fails
+only by its stops (braking, limits, uncertified), that one is proposed at the largest common
+speed factor that makes it safe. None: nothing works, and the reshape stays a ``samples`` step.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 from typing import TYPE_CHECKING, Protocol
 
@@ -81,26 +83,50 @@ def find_via_moves(
     peak: float,
     options: ValidationOptions,
     validate: Validator,
-) -> tuple[Step, ...] | None:
+) -> tuple[tuple[Step, ...], float] | None:
     """The fewest blended linear moves along the reshape of step ``index`` that validate safe (with the
-    run's ``validate`` and ``options``), or None."""
+    run's ``validate`` and ``options``) and their speed factor (1: the step's own speeds), or None."""
     from hexa_check.proposals.slowdown import step_start_pose
 
     step = trajectory.steps[index]
     start = step_start_pose(trajectory, index)
+    slower: tuple[Step, ...] | None = None  # the first candidate that only brakes badly
+
+    def alone(moves: tuple[Step, ...]) -> Trajectory:
+        return replace(trajectory, start=start, steps=tuple(replace(m, index=k) for k, m in enumerate(moves)))
+
     for count in VIA_COUNTS:
         poses = via_poses(path, delta, peak, count)
         for share in BLEND_SHARES:
             moves = via_moves(step, start, poses, share)
-            alone = replace(
-                trajectory,
-                start=start,
-                steps=tuple(replace(move, index=k) for k, move in enumerate(moves)),
-            )
             try:
-                status = validate(robot, alone, options).status
+                check = validate(robot, alone(moves), options)
             except HexaCheckError:  # a candidate the timing refuses (e.g. a blend too large): try the next
                 continue
-            if status == Status.SAFE:
-                return moves
+            if check.status == Status.SAFE:
+                return moves, 1.0
+            if slower is None and check.findings and all(f.cause in SLOWER_FIXES for f in check.findings):
+                slower = moves
+    if slower is not None:  # the path clears, only its stops do not: the same moves, slower
+        return _slowed(slower, lambda moves: validate(robot, alone(moves), options).status == Status.SAFE)
     return None
+
+
+SLOWER_FIXES = ("braking", "limits", "uncertified")  #: the causes a slower move can fix
+
+
+def _slowed(moves: tuple[Step, ...], safe: Callable[[tuple[Step, ...]], bool]) -> tuple[tuple[Step, ...], float] | None:
+    """``moves`` at the largest common speed factor (bisection, as a slowdown) whose moves are ``safe``, or None."""
+    from hexa_check.proposals.slowdown import BISECTION_STEPS, MIN_FACTOR, scaled_step
+
+    def scaled(factor: float) -> tuple[Step, ...]:
+        return tuple(scaled_step(m, factor) for m in moves)
+
+    if not safe(scaled(MIN_FACTOR)):
+        return None
+    low, high = MIN_FACTOR, 1.0
+    for _ in range(BISECTION_STEPS):
+        middle = float(np.sqrt(low * high))
+        low, high = (middle, high) if safe(scaled(middle)) else (low, middle)
+    factor = float(np.floor(low * 1000) / 1000)  # a round figure, on the safe side
+    return scaled(factor), factor
