@@ -66,3 +66,34 @@ def test_schema_rejects_what_the_loader_rejects(validator: Any, segment: str, tm
     with pytest.raises(InputError):
         load_trajectory(path)
     assert list(validator.iter_errors(yaml.safe_load(path.read_text())))
+
+
+@pytest.mark.parametrize(
+    ("segment", "where", "schema_says", "loader_says"),
+    [
+        ("  - linaer: {to: [0, 0, 400, 0, 0, 0], speed: 5}\n", [0], "'linaer' was unexpected", "did you mean"),
+        ("  - linear: {to: [0, 0, 400, 0, 0, 0], sped: 5}\n", [0, "linear"], "'sped' was unexpected", "did you mean"),
+        ("  - ptp: {to: [0, 10, 440, 0, 0, 5], duration: 1, speed: 0.5}\n", [0, "ptp"], "does not allow 0.5", "speed"),
+    ],
+)
+def test_the_schema_names_the_wrong_key_where_the_loader_does(
+    validator: Any, segment: str, where: list[Any], schema_says: str, loader_says: str, tmp_path: Path
+) -> None:
+    """An editor reports the schema's best error: it names the misspelt or extra key at its own segment,
+    not "not valid under any of the given schemas" (a oneOf over the segment kinds, or over the timing
+    keys, made it that vague); the loader's message names it too, with "did you mean"."""
+    import jsonschema
+
+    path = tmp_path / "p.yaml"
+    path.write_text(HEAD + segment)
+    error = jsonschema.exceptions.best_match(validator.iter_errors(yaml.safe_load(path.read_text())))
+    assert error is not None and list(error.absolute_path) == ["segments", *where]
+    assert schema_says in error.message and "any of the given schemas" not in error.message
+    with pytest.raises(InputError) as raised:
+        load_trajectory(path)
+    assert loader_says in str(raised.value)
+
+
+def test_the_schema_says_joint_targets_are_lengths_on_prismatic_robots() -> None:
+    to = json_schema()["$defs"]["joint"]["properties"]["to"]["description"]
+    assert "6-UPS" in to and "6-PUS" in to and "length unit" in to

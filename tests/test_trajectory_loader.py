@@ -386,7 +386,8 @@ def test_schema_keys_match_the_loader() -> None:
     assert set(defs["linear"]["properties"]) == set(spec.LINEAR_KEYS)
     assert set(defs["samples"]["properties"]) == set(spec.SAMPLES_KEYS)
     assert set(defs["dwell"]["oneOf"][1]["properties"]) == set(spec.DWELL_KEYS)
-    assert [s["required"][0] for s in defs["segment"]["oneOf"]] == list(spec.SEGMENT_KINDS)
+    assert list(defs["segment"]["properties"]) == list(spec.SEGMENT_KINDS)
+    assert defs["segment"]["minProperties"] == defs["segment"]["maxProperties"] == 1
     assert schema["properties"]["units"]["properties"]["length"]["enum"] == ["m", "mm", "cm"]
     assert schema["properties"]["units"]["properties"]["angle"]["enum"] == ["rad", "deg"]
     assert schema["properties"]["rate"]["minimum"] == 1 and schema["properties"]["rate"]["maximum"] == 100_000

@@ -35,14 +35,23 @@ def _requires(*keys: str) -> dict[str, Any]:
     return {"required": list(keys)}
 
 
-def _one_key(kind: str, description: str) -> dict[str, Any]:
-    return {
-        "type": "object",
-        "description": description,
-        "properties": {kind: {"$ref": f"#/$defs/{kind}"}},
-        "required": [kind],
-        "additionalProperties": False,
-    }
+#: a duration, or a speed and/or an angular_speed (never both kinds). Written as anyOf plus a rule on
+#: ``duration`` rather than a oneOf: editors then name the key that is missing or not allowed
+#: ("speed: not allowed with duration") instead of "matches more than one / none of the schemas".
+_TIMING: dict[str, Any] = {
+    "anyOf": [_requires("duration"), _requires("speed"), _requires("angular_speed")],
+    "dependentSchemas": {"duration": {"properties": {"speed": False, "angular_speed": False}}},
+}
+
+_KIND_TEXT = {
+    "linear": "Straight move to a pose.",
+    "dwell": "Hold the current pose.",
+    "samples": "Explicit timed poses.",
+    "joint": "Joint move to joint positions (angles; leg lengths or slider positions on 6-UPS/6-PUS robots).",
+    "ptp": "Joint move to a pose.",
+    "circular": "Arc through a via point to a pose.",
+    "ros": "A ROS 2 trajectory file.",
+}
 
 
 def _joint_def(to: dict[str, Any], description: str) -> dict[str, Any]:
@@ -63,7 +72,7 @@ def _joint_def(to: dict[str, Any], description: str) -> dict[str, Any]:
         },
         "required": ["to"],
         "additionalProperties": False,
-        "oneOf": [_requires("duration"), {"anyOf": [_requires("speed"), _requires("angular_speed")]}],
+        **_TIMING,
     }
 
 
@@ -88,16 +97,19 @@ def _defs() -> dict[str, Any]:
         },
         "duration": duration,
         "segment": {
-            "description": "One segment: a mapping with exactly one key naming its kind.",
-            "oneOf": [
-                _one_key("linear", "Straight move to a pose."),
-                _one_key("dwell", "Hold the current pose."),
-                _one_key("samples", "Explicit timed poses."),
-                _one_key("joint", "Joint move to joint angles."),
-                _one_key("ptp", "Joint move to a pose."),
-                _one_key("circular", "Arc through a via point to a pose."),
-                _one_key("ros", "A ROS 2 trajectory file."),
-            ],
+            # one object with the kinds as its only allowed keys, not a oneOf of one-key objects: an
+            # editor then says which key is not allowed (and completes the kinds) and checks the
+            # body against that kind alone, instead of "matches none of the schemas"
+            "type": "object",
+            "description": (
+                f"One segment: a mapping with exactly one key naming its kind ({', '.join(spec.SEGMENT_KINDS)})."
+            ),
+            "properties": {
+                kind: {"$ref": f"#/$defs/{kind}", "description": _KIND_TEXT[kind]} for kind in spec.SEGMENT_KINDS
+            },
+            "additionalProperties": False,
+            "minProperties": 1,
+            "maxProperties": 1,
         },
         "ros": {
             "type": "object",
@@ -136,12 +148,17 @@ def _defs() -> dict[str, Any]:
             },
             "required": ["via", "to"],
             "additionalProperties": False,
-            "oneOf": [_requires("duration"), {"anyOf": [_requires("speed"), _requires("angular_speed")]}],
+            **_TIMING,
         },
         "joint": _joint_def(
             {
                 "type": "array",
-                "description": "Target joint angles [q1 .. q6] in the file's angle unit, inside the joint limits.",
+                "description": (
+                    "Target joint positions [q1 .. q6], inside the joint limits: angles in the file's angle unit "
+                    "on a 6-RUS Hexa; on a robot with prismatic actuators (6-UPS hexapods: leg lengths, 6-PUS "
+                    "linear Hexas: slider positions) lengths in the file's length unit, and angular_speed is "
+                    "not allowed there."
+                ),
                 "items": {"type": "number"},
                 "minItems": 6,
                 "maxItems": 6,
@@ -180,7 +197,7 @@ def _defs() -> dict[str, Any]:
             },
             "required": ["to"],
             "additionalProperties": False,
-            "oneOf": [_requires("duration"), {"anyOf": [_requires("speed"), _requires("angular_speed")]}],
+            **_TIMING,
         },
         "dwell": {
             "description": "Hold the current pose for a duration [s], or {duration, name}.",
