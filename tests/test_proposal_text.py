@@ -145,3 +145,53 @@ def test_a_name_that_needs_quotes_round_trips(tmp_path: Path) -> None:
     loaded = load_trajectory(path).steps[0]
     assert loaded.name == step.name and loaded.blend_m == pytest.approx(0.004)
     np.testing.assert_allclose(loaded.target, step.target, atol=2e-6)  # 6 significant digits [m, rad]
+
+
+def test_a_step_slowed_in_two_rounds_has_one_note_from_the_programmed_speed() -> None:
+    """When the whole adjusted programme still brakes badly after a step's slowdown, the next round
+    slows that step again: the header then has one line from the programmed speed to the final one
+    (before: a second, near-identical line such as "85.5 -> 84.82")."""
+    import re
+    from types import SimpleNamespace
+
+    from hexa_check.options import ValidationOptions
+    from hexa_check.proposals.propose import propose_for
+    from hexa_check.proposals.slowdown import find_slowdown
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.vocabulary import Cause, Status
+
+    trajectory = load_trajectory(ROOT / "trajectories" / "braking_fast_approach.yaml")
+
+    limits = {"alone": 0.1, "whole": 0.1}
+
+    def fake_validate(robot, candidate, options):  # type: ignore[no-untyped-def]
+        """Safe when the fast approach runs at most ``limits`` [m/s], alone or within the programme
+        (where, e.g., a blend that the check alone leaves out can make it a little lower)."""
+        limit = limits["alone" if len(candidate.steps) == 1 else "whole"]
+        bad = [
+            k
+            for k, step in enumerate(candidate.steps)
+            if step.name == "fast approach" and (step.speed_mps or 0.0) > limit
+        ]
+        findings = tuple(SimpleNamespace(cause=Cause.BRAKING, step_index=k) for k in bad)
+        return SimpleNamespace(status=Status.UNSAFE if bad else Status.SAFE, findings=findings)
+
+    first = find_slowdown(load_robot("hexa"), trajectory, 0, ValidationOptions(), fake_validate)  # type: ignore[arg-type]
+    assert first is not None and first.step.speed_mps is not None
+    limits["whole"] = first.step.speed_mps * 0.998  # the first round's speed fails within the programme
+    finding = SimpleNamespace(cause=Cause.BRAKING, step_index=0, line=12)
+    _, adjusted, notes, _ = propose_for(
+        load_robot("hexa"),
+        trajectory,
+        None,
+        (finding,),
+        ValidationOptions(),
+        fake_validate,  # type: ignore[arg-type]
+    )
+    assert adjusted is not None and fake_validate(None, adjusted, None).status == Status.SAFE
+    assert len(notes) == 1, notes
+    match = re.fullmatch(r"line 12: speed 300 -> ([0-9.]+) mm/s \(([0-9.]+)% of the programmed speed\) .*", notes[0])
+    assert match is not None, notes[0]
+    final = adjusted.steps[0].speed_mps * 1000
+    assert float(match.group(1)) == pytest.approx(final, abs=0.01) and final <= limits["whole"] * 1000
+    assert float(match.group(2)) == pytest.approx(final / 3, abs=0.1)
