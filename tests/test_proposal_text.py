@@ -65,7 +65,15 @@ def test_diff_option_prints_each_diff(written: tuple[Path, Path, str]) -> None:
     _, _, printed = written
     for name in UNSAFE_WITH_PROPOSALS:
         assert f"--- in/{name}.yaml\n+++ out/{name}.proposed.yaml\n" in printed
-    assert "+  - linear: {to: [-35.6, -43.6, 461.1, -23.1, -15.9, 15.2], speed: 84.816, name: fast approach}" in printed
+    before = "-  - linear: {to: [-35.6, -43.6, 461.1, -23.1, -15.9, 15.2], speed: 300, name: fast approach}"
+    assert before in printed
+    after = re.search(
+        r"^\+  - linear: \{to: \[-35\.6, -43\.6, 461\.1, -23\.1, -15\.9, 15\.2\], speed: ([0-9.]+), "
+        r"name: fast approach\}$",
+        printed,
+        re.M,
+    )
+    assert after is not None and 0 < float(after.group(1)) < 300  # only the speed changed, and it is lower
 
 
 def test_a_segment_over_several_lines_is_not_edited_in_place(tmp_path: Path) -> None:

@@ -113,7 +113,9 @@ def test_replaying_a_joint_log_reproduces_validate(tmp_path, name: str) -> None:
     assert replayed.status == validated.status
     assert [f.cause for f in replayed.findings] == [f.cause for f in validated.findings]
     for a, b in zip(replayed.findings, validated.findings, strict=False):
-        assert abs(a.start_s - b.start_s) <= 2e-3 and abs(a.end_s - b.end_s) <= 2e-3
+        # validate also certifies the programmed path between samples (a log has no path between its
+        # rows): its segments may run on over periods it cannot prove, never end sooner
+        assert abs(a.start_s - b.start_s) <= 2e-3 and b.end_s - 10e-3 <= a.end_s <= b.end_s + 2e-3
         assert a.line >= 3  # a line of the log file
     assert np.nanmax(np.abs(replayed.sampled.poses - samples.poses)) < 1e-9
     assert replayed.index_min == pytest.approx(validated.index_min, abs=1e-9)

@@ -36,7 +36,8 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-from hexa_check.braking.path_stop import _advance, _stop_profile
+from hexa_check.braking.path_profile import advance as _advance
+from hexa_check.braking.path_profile import stop_profile as _stop_profile
 from hexa_check.kinematics.kernels import _FAST
 
 FloatArray = NDArray[np.float64]

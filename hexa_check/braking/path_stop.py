@@ -44,13 +44,12 @@ path's own poses (tau(t_k) every controller period, pose from the path, joints f
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-from hexa_check.braking.closed_form import _phase
+from hexa_check.braking.path_profile import advance as _advance
+from hexa_check.braking.path_profile import stop_profile as _stop_profile
 from hexa_check.braking.ruckig_stop import StopPath
 from hexa_check.errors import SolverError
 from hexa_check.kinematics.inverse import leg_limits
@@ -66,32 +65,6 @@ FloatArray = NDArray[np.float64]
 MAX_ITERATIONS = 48  #: window growths before a stop is refused (fail closed)
 GROWTH = 1.25  #: a window that is too short grows at least by this factor
 GOLDEN_STEPS = 14  #: golden-section steps of the path acceleration (0.618^14: 1e-3 of its cap)
-
-
-@njit(cache=True, fastmath=_FAST)
-def _stop_profile(a, b):
-    """(t1, t2, t3, peak) of the jerk-limited stop of tau from sigma = 1, alpha = 0 under |alpha| <= a,
-    |beta| <= b: jerk -b for t1, plateau -peak for t2, jerk +b for t3 (closed_form._stop_1d)."""
-    if 1.0 * b <= a * a:  # the peak stays below a
-        peak = math.sqrt(b)
-        return peak / b, 0.0, peak / b, peak
-    return a / b, 1.0 / a - a / b, a / b, a
-
-
-@njit(cache=True, fastmath=_FAST)
-def _advance(t, a, b):
-    """Path advance x(t), sigma(t), alpha(t) of the stop at time t (clamped to its end)."""
-    t1, t2, t3, _peak = _stop_profile(a, b)
-    x, v, acc = 0.0, 1.0, 0.0
-    left = t
-    for j, d in ((-b, t1), (0.0, t2), (b, t3)):
-        step = min(d, left)
-        if step > 0.0:
-            x, v, acc, _, _ = _phase(x, v, acc, j, step, 0.0, 0.0)
-        left -= step
-        if left <= 0.0:
-            break
-    return x, max(v, 0.0), acc
 
 
 @njit(cache=True, fastmath=_FAST)
