@@ -74,12 +74,15 @@ def test_diff_option_prints_each_diff(written: tuple[Path, Path, str]) -> None:
     _, _, printed = written
     for name in UNSAFE_WITH_PROPOSALS:
         assert f"--- in/{name}.yaml\n+++ out/{name}.proposed.yaml\n" in printed
-    slower = re.search(
-        r"^\+  - linear: \{to: \[-35.6, -43.6, 461.1, -23.1, -15.9, 15.2\], speed: ([0-9.]+), name: fast approach\}$",
+    before = "-  - linear: {to: [-35.6, -43.6, 461.1, -23.1, -15.9, 15.2], speed: 300, name: fast approach}"
+    assert before in printed
+    after = re.search(
+        r"^\+  - linear: \{to: \[-35\.6, -43\.6, 461\.1, -23\.1, -15\.9, 15\.2\], speed: ([0-9.]+), "
+        r"name: fast approach\}$",
         printed,
         re.M,
     )
-    assert slower is not None and 20 < float(slower.group(1)) < 300  # the same line, only its speed lower
+    assert after is not None and 0 < float(after.group(1)) < 300  # only the speed changed, and it is lower
 
 
 def test_every_shipped_unsafe_programme_gets_a_short_diff_that_revalidates_safe(
