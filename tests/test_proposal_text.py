@@ -198,3 +198,29 @@ def test_a_step_slowed_in_two_rounds_has_one_note_from_the_programmed_speed() ->
     final = adjusted.steps[0].speed_mps * 1000
     assert float(match.group(1)) == pytest.approx(final, abs=0.01) and final <= limits["whole"] * 1000
     assert float(match.group(2)) == pytest.approx(final / 3, abs=0.1)
+
+
+def test_joint_vias_are_written_in_the_file_units_of_their_robot() -> None:
+    """A via of a joint move is written as ``- joint: {to: [...]}`` in the file's angle unit, or in its
+    length unit on a robot with prismatic actuators (6-UPS leg lengths, 6-PUS slider positions)."""
+    import numpy as np
+
+    from hexa_check.proposals.text_edit import move_item
+    from hexa_check.trajectory.model import Step
+    from hexa_check.units import Units
+
+    units = Units("mm", "deg")
+    step = Step(
+        kind="joint",
+        index=0,
+        line=7,
+        name="back (1/2)",
+        target=np.zeros(6),
+        joints=np.array([0.5, 0.6, 0.7, 0.8, 0.9, 1.0]),
+        speed_fraction=0.5,
+    )
+    assert (
+        move_item(step, units, prismatic=True) == "{to: [500, 600, 700, 800, 900, 1000], speed: 0.5, name: back (1/2)}"
+    )
+    revolute = move_item(step, units)
+    assert revolute.startswith("{to: [28.6479, 34.3775, 40.107, 45.8366, 51.5662, 57.2958], speed: 0.5")
