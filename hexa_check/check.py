@@ -32,7 +32,7 @@ def validate_trajectory(
     time (:func:`hexa_check.braking.reaction.with_reaction`).
     """
     from hexa_check.braking.check import check_braking
-    from hexa_check.braking.combine import combine_stops, failing_models
+    from hexa_check.braking.combine import combine_stops, failing_models, verdicts
     from hexa_check.braking.reaction import with_reaction
     from hexa_check.certification import certified_margin, certify_path, is_certified
     from hexa_check.findings import find_segments
@@ -48,18 +48,24 @@ def validate_trajectory(
     threshold = policy.threshold_m
     per_model = [
         with_reaction(
-            check_braking(samples, model, exhaustive=policy.exhaustive), samples, threshold, policy.reaction_samples
+            check_braking(samples, model, exhaustive=policy.exhaustive),
+            samples,
+            threshold,
+            policy.reaction_samples,
+            consume=True,  # the stops from each sample are not kept: only those the trips begin
         )
         for model in policy.stop_models
     ]
-    braking, _ = combine_stops(per_model)
+    models = verdicts(per_model)  # the findings need each model's verdict only: its arrays go
+    braking, _ = combine_stops(per_model, consume=True)
+    del per_model
     clock.append(time.perf_counter())
     certificate = certify_path(samples, threshold)
     margin = certified_margin(certificate, braking.index_bound, threshold)
     clock.append(time.perf_counter())
     stop_causes = (Cause.BRAKING, Cause.UNCERTIFIED)  # findings of stops: name the models that fail
     findings = tuple(
-        replace(f, stop_models=failing_models(per_model, f.start_sample, f.end_sample)) if f.cause in stop_causes else f
+        replace(f, stop_models=failing_models(models, f.start_sample, f.end_sample)) if f.cause in stop_causes else f
         for f in find_segments(samples, braking, threshold, certificate)
     )
     return checked_result(

@@ -29,6 +29,8 @@ from hexa_check.sampling import SampledTrajectory
 
 FloatArray = NDArray[np.float64]
 
+END_ROWS = 65_536  #: stop ends whose legs are solved at once (bounds the working memory)
+
 
 def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> BrakingResult:
     """Path stops from every sample of ``samples``, checked against the stop threshold (+ margin)."""
@@ -52,15 +54,16 @@ def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> 
     with np.errstate(invalid="ignore"):
         proven = (bound >= threshold) & (cone >= 0) & (joint >= 0)
     ends = samples.times + np.where(refused, 0.0, advance)
-    end_poses = programme_poses(samples, ends)
-    end_limits = leg_limits(robot, end_poses)
-    end_index, _ = index_with_status(robot, end_poses)
+    out.end_poses[:] = programme_poses(samples, ends)
+    for first in range(0, n, END_ROWS):  # the legs of the end poses in chunks: only their joints are kept
+        chunk = slice(first, min(first + END_ROWS, n))
+        out.end_joints[chunk] = leg_limits(robot, out.end_poses[chunk]).joints
+        out.end_index[chunk] = index_with_status(robot, out.end_poses[chunk])[0]
     out.duration_s[:] = np.where(refused, np.nan, duration)
-    out.end_poses[:], out.end_joints[:], out.end_index[:] = end_poses, end_limits.joints, end_index
-    out.index_min[:] = np.minimum(samples.index, end_index)  # the estimate where not followed
+    out.index_min[:] = np.minimum(samples.index, out.end_index)  # the estimate where not followed
     out.index_bound[:] = bound
-    out.joint_travel_rad[:] = np.abs(end_limits.joints - samples.joints).max(axis=1)
-    out.distance_m[:] = np.linalg.norm(end_poses[:, :3] - samples.poses[:, :3], axis=1)
+    out.joint_travel_rad[:] = np.abs(out.end_joints - samples.joints).max(axis=1)
+    out.distance_m[:] = np.linalg.norm(out.end_poses[:, :3] - samples.poses[:, :3], axis=1)
     reason = out.reason
     with np.errstate(invalid="ignore"):
         reason[~moving & ~np.isfinite(samples.index)] = STOP_UNREACHABLE

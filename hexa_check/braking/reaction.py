@@ -25,9 +25,16 @@ from hexa_check.sampling import SampledTrajectory
 
 FloatArray = NDArray[np.float64]
 
+SHIFT_ROWS = 65_536  #: rows shifted at once in place (bounds the working memory)
+
 
 def with_reaction(
-    braking: BrakingResult, samples: SampledTrajectory, threshold_m: float, reaction_samples: int
+    braking: BrakingResult,
+    samples: SampledTrajectory,
+    threshold_m: float,
+    reaction_samples: int,
+    *,
+    consume: bool = False,
 ) -> BrakingResult:
     """The stops tripped at each sample when each begins ``reaction_samples`` samples later.
 
@@ -35,7 +42,8 @@ def with_reaction(
     taken over the path samples k .. k + r, its duration counted from the trip (reaction plus
     braking) and its travel measured from the trip pose. A path sample in the reaction window
     that is unreachable, outside the joint limits or below ``threshold_m`` [m] makes the trip
-    unsafe with that reason.
+    unsafe with that reason. ``consume``: ``braking`` is not used afterwards, so its per-sample
+    arrays are shifted in place rather than copied (a long programme's memory peak).
     """
     n = samples.times.size
     r = int(reaction_samples)
@@ -67,7 +75,7 @@ def with_reaction(
     for f in fields(braking):
         value = getattr(braking, f.name)
         if f.name not in known and isinstance(value, np.ndarray) and value.shape[:1] == (n,):
-            shifted[f.name] = _ahead(value, r)
+            shifted[f.name] = _shift_ahead(value, r) if consume else _ahead(value, r)
     end_poses = shifted["end_poses"]
     return replace(
         braking,
@@ -106,6 +114,17 @@ def _ahead(values: np.ndarray, r: int) -> np.ndarray:
     out[: n - r] = values[r:]
     out[n - r :] = values[n - 1]
     return out
+
+
+def _shift_ahead(values: np.ndarray, r: int) -> np.ndarray:
+    """``_ahead`` in place: ``values`` itself, row k replaced by row min(k + r, N - 1)."""
+    n = values.shape[0]
+    r = min(r, n - 1)
+    for first in range(0, n - r, SHIFT_ROWS):  # in rising order: a chunk's source is not yet overwritten
+        last = min(first + SHIFT_ROWS, n - r)
+        values[first:last] = values[first + r : last + r]  # (numpy buffers an overlap within the chunk)
+    values[n - r :] = values[n - 1]
+    return values
 
 
 def _forward_min(values: FloatArray, r: int) -> tuple[FloatArray, NDArray[np.intp]]:
