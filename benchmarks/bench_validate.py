@@ -96,7 +96,7 @@ def main() -> None:
         f"  cold-start wall    {walls[len(walls) // 2]:6.2f} s median of {COLD_RUNS} "
         f"(min {walls[0]:.2f}, max {walls[-1]:.2f})   target <= 3 s"
     )
-    print(f"  peak RSS           {peak:6.0f} MiB      target <= 1024 MiB")
+    print(f"  peak RSS           {peak:6.0f} MiB      target <= 700 MiB both models (issue 13), 600 MiB (issue 10)")
     print(f"  sampling I alone   {sample_s:6.2f} s (warm, best of 3)")
     followed = int((braking.evaluated & (braking.duration_s > 0)).sum())
     print(

@@ -98,3 +98,8 @@ def test_reaction_in_place_equals_the_copy_on_a_programme() -> None:
                 np.testing.assert_array_equal(a, b, err_msg=f.name)
             else:
                 assert a == b, f.name
+        # travel from the trip pose, against the literal (N, k) forms
+        literal = np.linalg.norm(consumed.end_poses[:, :3] - samples.poses[:, :3], axis=1)
+        np.testing.assert_allclose(consumed.distance_m, literal, rtol=1e-12, atol=0)
+        travel = np.abs(consumed.end_joints - samples.joints).max(axis=1)
+        np.testing.assert_array_equal(consumed.joint_travel_rad, travel)

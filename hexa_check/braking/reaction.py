@@ -84,25 +84,27 @@ def with_reaction(
         index_min=index_min,
         index_min_time_s=index_min_time,
         duration_s=elapsed + _ahead(braking.duration_s, r),
-        distance_m=_row_norm(end_poses[:, :3] - samples.poses[:, :3]),
-        joint_travel_rad=_row_max_abs(shifted["end_joints"] - samples.joints),
+        distance_m=_row_norm(end_poses[:, :3], samples.poses[:, :3]),
+        joint_travel_rad=_row_max_abs(shifted["end_joints"], samples.joints),
         stop_start=_ahead(np.arange(n, dtype=np.intp) if braking.stop_start is None else braking.stop_start, r),
     )
 
 
-def _row_norm(rows: FloatArray) -> FloatArray:
-    """Euclidean norm of each row, (N, k) -> (N,) (column by column: faster than a narrow axis-1 reduce)."""
-    total = np.zeros(rows.shape[0])
-    for j in range(rows.shape[1]):
-        total += rows[:, j] * rows[:, j]
+def _row_norm(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Euclidean norm of each row of a - b, (N, k) -> (N,) (column by column: faster than a narrow
+    axis-1 reduce, and no (N, k) difference is held)."""
+    total = np.zeros(a.shape[0])
+    for j in range(a.shape[1]):
+        d = a[:, j] - b[:, j]
+        total += d * d
     return np.sqrt(total)
 
 
-def _row_max_abs(rows: FloatArray) -> FloatArray:
-    """max |rows[k]| per row, (N, k) -> (N,); NaN propagates (fail closed)."""
-    out = np.abs(rows[:, 0])
-    for j in range(1, rows.shape[1]):
-        np.maximum(out, np.abs(rows[:, j]), out=out)
+def _row_max_abs(a: FloatArray, b: FloatArray) -> FloatArray:
+    """max |a[k] - b[k]| per row, (N, k) -> (N,); NaN propagates (fail closed)."""
+    out = np.abs(a[:, 0] - b[:, 0])
+    for j in range(1, a.shape[1]):
+        np.maximum(out, np.abs(a[:, j] - b[:, j]), out=out)
     return out
 
 
