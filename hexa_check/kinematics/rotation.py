@@ -1,4 +1,8 @@
-"""Roll-pitch-yaw rotations, vectorised: R = Rz(yaw) Ry(pitch) Rx(roll) (pinocchio.rpy convention)."""
+"""Rotations, vectorised: roll-pitch-yaw R = Rz(yaw) Ry(pitch) Rx(roll) (pinocchio.rpy convention), rotation vectors.
+
+Also the rotation vector of a matrix, its inverse (Rodrigues) and the unwrapping of angles towards a
+reference, shared by the move geometry (timing/path.py) and the blends (timing/blend.py).
+"""
 
 from __future__ import annotations
 
@@ -48,3 +52,36 @@ def angular_velocity_basis(rpy: ArrayLike) -> NDArray[np.float64]:
     E[..., 0, 1], E[..., 1, 1] = -sy, cy
     E[..., 2, 2] = 1.0
     return E
+
+
+def rotvec_of(R: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Rotation vector (axis * angle) [rad] of one rotation matrix."""
+    cos_angle = np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0)
+    angle = float(np.arccos(cos_angle))
+    if angle < 1e-12:
+        return np.zeros(3)
+    if np.pi - angle < 1e-6:  # near 180 deg: axis from the symmetric part
+        B = (R + np.eye(3)) / 2.0
+        axis = np.sqrt(np.clip(np.diag(B), 0.0, None))
+        k = int(np.argmax(axis))
+        axis = B[k] / np.sqrt(B[k, k])
+        return axis / np.linalg.norm(axis) * angle
+    axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2.0 * np.sin(angle))
+    return axis * angle
+
+
+def exp_so3(rotvecs: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Rotation matrices (M, 3, 3) of rotation vectors (M, 3) (Rodrigues)."""
+    angle = np.linalg.norm(rotvecs, axis=-1)
+    safe = np.where(angle > 0, angle, 1.0)
+    k = rotvecs / safe[:, None]
+    K = np.zeros((*rotvecs.shape[:-1], 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = k[:, 2], -k[:, 1], k[:, 0]
+    s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
+    return np.eye(3) + s * K + (1 - c) * (K @ K)
+
+
+def unwrap_towards(rpy: NDArray[np.float64], reference: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Shift each angle by multiples of 2 pi to lie within pi of ``reference``."""
+    return reference + (rpy - reference + np.pi) % (2 * np.pi) - np.pi
