@@ -65,7 +65,7 @@ def _check_start_units(robot: Robot, trajectory: Trajectory) -> None:
     from hexa_check.kinematics import kernels
     from hexa_check.kinematics.inverse import solve_legs
     from hexa_check.kinematics.tool import tcp_to_platform
-    from hexa_check.sampling import effective_tool
+    from hexa_check.timing.plan import effective_tool
     from hexa_check.unit_hint import reachable_units
 
     tool = effective_tool(robot, trajectory)

@@ -240,7 +240,7 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
     exhaustive = bool(options.exhaustive)
     if exhaustive and config is not None and config.exhaustive and config.file:
         sources["exhaustive"] = at(config.file, config.lines.get("exhaustive"))
-    from hexa_check.sampling import effective_tool
+    from hexa_check.timing.plan import effective_tool
 
     tool = effective_tool(robot, trajectory)
     if tool is not None and trajectory.tool is not None:

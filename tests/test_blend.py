@@ -205,8 +205,7 @@ def test_a_proposal_keeps_the_blend(tmp_path: Path) -> None:
 
 def _superposed(chain: BlendedPath, t: np.ndarray) -> np.ndarray:
     """Every move of the chain summed at chain times t: the definition, without shortcuts."""
-    from hexa_check.kinematics.rotation import matrix_to_rpy, rpy_to_matrix
-    from hexa_check.timing.path import _exp_so3
+    from hexa_check.kinematics.rotation import exp_so3, matrix_to_rpy, rpy_to_matrix
 
     first = chain.moves[0].path.start
     position = np.broadcast_to(first[:3], (t.size, 3)).copy()
@@ -215,7 +214,7 @@ def _superposed(chain: BlendedPath, t: np.ndarray) -> np.ndarray:
         local = np.clip(t - move.start_s, 0.0, move.profile.duration_s)
         s = np.where(local >= move.profile.duration_s, 1.0, move.profile.evaluate(local)[0])
         position += s[:, None] * (move.path.end[:3] - move.path.start[:3])
-        R = R @ _exp_so3(s[:, None] * move.path.rotvec)
+        R = R @ exp_so3(s[:, None] * move.path.rotvec)
     return np.concatenate([position, matrix_to_rpy(R)], axis=1)
 
 

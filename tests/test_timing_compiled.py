@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hexa_check.kinematics.rotation import matrix_to_rpy, rpy_to_matrix
+from hexa_check.kinematics.rotation import exp_so3, matrix_to_rpy, rpy_to_matrix
 from hexa_check.timing.constant_jerk import evaluate
-from hexa_check.timing.path import LinearPath, _exp_so3
+from hexa_check.timing.path import LinearPath
 
 
 def _numpy_constant_jerk(times, p, v, a, durations, jerks):  # type: ignore[no-untyped-def]
@@ -50,7 +50,7 @@ def test_linear_poses_kernel_equals_numpy(seed: int) -> None:
     s = np.concatenate([rng.uniform(-0.01, 1.01, 300), [0.0, 1.0]])
     got = path.poses(s)
     position = start[:3] + s[:, None] * (end[:3] - start[:3])
-    R = rpy_to_matrix(start[3:]) @ _exp_so3(s[:, None] * path.rotvec)
+    R = rpy_to_matrix(start[3:]) @ exp_so3(s[:, None] * path.rotvec)
     rpy = start[3:] + (matrix_to_rpy(R) - start[3:] + np.pi) % (2 * np.pi) - np.pi
     np.testing.assert_allclose(got[:, :3], position, rtol=0, atol=1e-15)
     np.testing.assert_allclose(got[:, 3:], rpy, rtol=0, atol=1e-12)

@@ -24,8 +24,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.errors import InputError
-from hexa_check.kinematics.rotation import matrix_to_rpy, rpy_to_matrix
-from hexa_check.timing.path import LinearPath, _exp_so3, _unwrap_towards
+from hexa_check.kinematics.rotation import exp_so3, matrix_to_rpy, rpy_to_matrix, unwrap_towards
+from hexa_check.timing.path import LinearPath
 from hexa_check.timing.profile import PathProfile
 
 if TYPE_CHECKING:
@@ -87,9 +87,9 @@ class BlendedPath:
             s = np.where(local >= move.profile.duration_s, 1.0, s)
             position += s[:, None] * (move.path.end[:3] - move.path.start[:3])
             if move.path.rotvec.any():
-                R = R @ _exp_so3(s[:, None] * move.path.rotvec)
+                R = R @ exp_so3(s[:, None] * move.path.rotvec)
             reference += s[:, None] * self.turns[i]
-        rpy = _unwrap_towards(matrix_to_rpy(R), reference)
+        rpy = unwrap_towards(matrix_to_rpy(R), reference)
         return np.concatenate([position, rpy], axis=1)
 
 

@@ -15,37 +15,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.kinematics.rotation import rpy_to_matrix
+from hexa_check.kinematics.rotation import rotvec_of, rpy_to_matrix
 
 FloatArray = NDArray[np.float64]
-
-
-def _rotvec_of(R: FloatArray) -> FloatArray:
-    """Rotation vector (axis * angle) [rad] of one rotation matrix."""
-    cos_angle = np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0)
-    angle = float(np.arccos(cos_angle))
-    if angle < 1e-12:
-        return np.zeros(3)
-    if np.pi - angle < 1e-6:  # near 180 deg: axis from the symmetric part
-        B = (R + np.eye(3)) / 2.0
-        axis = np.sqrt(np.clip(np.diag(B), 0.0, None))
-        k = int(np.argmax(axis))
-        axis = B[k] / np.sqrt(B[k, k])
-        return axis / np.linalg.norm(axis) * angle
-    axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2.0 * np.sin(angle))
-    return axis * angle
-
-
-def _exp_so3(rotvecs: FloatArray) -> FloatArray:
-    """Rotation matrices (M, 3, 3) of rotation vectors (M, 3) (Rodrigues)."""
-    angle = np.linalg.norm(rotvecs, axis=-1)
-    safe = np.where(angle > 0, angle, 1.0)
-    k = rotvecs / safe[:, None]
-    K = np.zeros((*rotvecs.shape[:-1], 3, 3))
-    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
-    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = k[:, 2], -k[:, 1], k[:, 0]
-    s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
-    return np.eye(3) + s * K + (1 - c) * (K @ K)
 
 
 @dataclass(frozen=True)
@@ -63,7 +35,7 @@ class LinearPath:
     @cached_property
     def rotvec(self) -> FloatArray:
         """Rotation vector of R_start^T R_end (body frame) [rad]."""
-        return _rotvec_of(rpy_to_matrix(self.start[3:]).T @ rpy_to_matrix(self.end[3:]))
+        return rotvec_of(rpy_to_matrix(self.start[3:]).T @ rpy_to_matrix(self.end[3:]))
 
     @property
     def angle_rad(self) -> float:
@@ -83,11 +55,6 @@ class LinearPath:
     def _start_matrix(self) -> FloatArray:
         """R at the start (3, 3)."""
         return rpy_to_matrix(self.start[3:])
-
-
-def _unwrap_towards(rpy: FloatArray, reference: FloatArray) -> FloatArray:
-    """Shift each angle by multiples of 2 pi to lie within pi of ``reference``."""
-    return reference + (rpy - reference + np.pi) % (2 * np.pi) - np.pi
 
 
 @dataclass(frozen=True)
