@@ -31,6 +31,7 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from hexa_check.errors import InputError
+from hexa_check.vocabulary import FORMATS as FORMATS  # the one list
 from hexa_check.vocabulary import STOP_MODELS as STOP_MODELS  # the one list
 
 if TYPE_CHECKING:
@@ -41,7 +42,6 @@ PYPROJECT = "pyproject.toml"
 TABLE = ("tool", "hexa-check")  #: the table in pyproject.toml
 
 KEYS = ("robot", "rate", "stop_model", "locks", "format", "exhaustive", "stop_threshold", "release_threshold")
-FORMATS = ("terminal", "json", "junit", "github", "sarif", "gitlab", "markdown")
 AXES = ("x", "y", "z", "roll", "pitch", "yaw")
 BUILTIN_ROBOTS = ("hexa",)
 RATE_MIN_HZ, RATE_MAX_HZ = 1.0, 100_000.0

@@ -26,6 +26,15 @@ COMMAND_LINE = "command line"
 RATE_TOLERANCE = 1e-9  #: relative: a rate this close to the robot's counts as equal
 
 
+def stop_threshold(robot: Robot, trajectory: Trajectory) -> float:
+    """The index threshold [m] a stop must stay above: the robot's stop threshold plus the file's margin.
+
+    ``robot`` carries the thresholds the policy resolved (:func:`hexa_check.config.apply_thresholds`);
+    the braking screens, the path stops and the simulation's supervisor all use this one rule.
+    """
+    return robot.stop_threshold_m + (trajectory.margin_m or 0.0)
+
+
 @dataclass(frozen=True)
 class Policy:
     """What a validation checks (SI) and where each setting came from.

@@ -31,7 +31,7 @@ def simulate_trajectory(
     ``model_options`` (a :class:`hexa_check.physics.mjcf.ModelOptions`) overrides the MuJoCo model's
     time step, servo gains or torque clamp; unused by the kinematic backend.
     """
-    from hexa_check.policy import resolve_policy
+    from hexa_check.policy import resolve_policy, stop_threshold
     from hexa_check.sampling import sample_trajectory
 
     options = options or ValidationOptions()
@@ -42,7 +42,7 @@ def simulate_trajectory(
     locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
     backend_name = options.backend or "kinematic"
     backend = make_backend(robot, backend_name, samples.period_s, model_options)
-    threshold = robot.stop_threshold_m + (trajectory.margin_m or 0.0)
+    threshold = stop_threshold(robot, trajectory)
     stop_model = trip_stop_model(robot, options)
     supervisor = Supervisor(robot, backend, tuple(locks), threshold, stop_model, samples, policy.reaction_samples)
     run = supervisor.run(

@@ -56,3 +56,5 @@ class StopModel(StrEnum):
 STATUSES: tuple[str, ...] = tuple(m.value for m in Status)
 CAUSES: tuple[str, ...] = tuple(m.value for m in Cause)
 STOP_MODELS: tuple[str, ...] = tuple(m.value for m in StopModel)
+#: the report formats of ``--format`` and the configuration's ``format`` (report/core.py renders each)
+FORMATS: tuple[str, ...] = ("terminal", "json", "junit", "github", "sarif", "gitlab", "markdown")

@@ -559,3 +559,46 @@ def test_parallel_jobs_carry_the_policy(capsys: pytest.CaptureFixture[str]) -> N
     assert code == ExitCode.FINDINGS
     reports = json.loads(out)["trajectories"]
     assert [r["policy"]["robot"] for r in reports] == ["builtin:hexa", "builtin:hexa"]
+
+
+# --- one rule, one place ------------------------------------------------------------------------------
+
+
+def test_the_stop_threshold_is_the_robots_plus_the_files_margin() -> None:
+    from dataclasses import replace
+
+    from hexa_check.policy import stop_threshold
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.trajectory import load_trajectory
+
+    robot = replace(load_robot("hexa"), stop_threshold_m=0.0125)
+    plain = load_trajectory(Path(__file__).parent / "data" / "golden_safe.yaml")
+    assert plain.margin_m is None
+    assert stop_threshold(robot, plain) == 0.0125  # no margin: the robot's own
+    assert stop_threshold(robot, replace(plain, margin_m=0.004)) == 0.0125 + 0.004
+
+
+def test_the_stop_threshold_formula_is_written_once() -> None:
+    """braking/check.py, braking/path_check.py and simulation.py each wrote it out (issue 12)."""
+    package = Path(__file__).resolve().parents[1] / "hexa_check"
+    writers = sorted(
+        p.relative_to(package).as_posix()
+        for p in package.rglob("*.py")
+        if "stop_threshold_m + (" in p.read_text(encoding="utf-8")
+    )
+    assert writers == ["policy.py"]
+
+
+def test_one_list_of_report_formats() -> None:
+    import click
+
+    from hexa_check import config, vocabulary
+    from hexa_check.cli.main import cli
+    from hexa_check.report import core
+
+    assert config.FORMATS is vocabulary.FORMATS and core.FORMATS is vocabulary.FORMATS
+    validate = cli.get_command(click.Context(cli), "validate")
+    assert validate is not None
+    option = next(p for p in validate.params if p.name == "fmt")
+    assert isinstance(option.type, click.Choice)
+    assert tuple(option.type.choices) == vocabulary.FORMATS

@@ -46,6 +46,7 @@ from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.direct import DK_OK, direct_sequences
 from hexa_check.kinematics.inverse import LegLimits, leg_limits, passive_joints_inside
+from hexa_check.policy import stop_threshold
 from hexa_check.robot.model import Robot
 from hexa_check.sampling import SampledTrajectory
 
@@ -134,7 +135,7 @@ def _check_chunk(
         end_poses[mv], end_index[mv] = ends.poses, moving_index
         screened_ok[mv] = (ends.status == DK_OK) & (moving_status == kernels.STATUS_OK) & passive_ok & excursion_ok[mv]
         estimate[mv] = hermite_minimum(index[mv], slope[rows][mv], moving_index, duration[mv])
-    threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
+    threshold = stop_threshold(robot, samples.trajectory)
     if not certify:  # the benchmark's reference only (0.1.0): standstill checks, no proof
         bound[mv], cones_proven[mv] = np.inf, True
     elif mv.size:

@@ -25,6 +25,7 @@ from hexa_check.braking.result import (
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.inverse import leg_limits
+from hexa_check.policy import stop_threshold
 from hexa_check.sampling import SampledTrajectory
 
 FloatArray = NDArray[np.float64]
@@ -37,7 +38,7 @@ def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> 
     robot = samples.robot
     n = samples.times.size
     out = empty_result("path", n)
-    threshold = robot.stop_threshold_m + (samples.trajectory.margin_m or 0.0)
+    threshold = stop_threshold(robot, samples.trajectory)
     a, b, duration, advance, _ = path_stops(samples)
     refused = ~np.isfinite(duration)
     moving = refused | (duration > 0)

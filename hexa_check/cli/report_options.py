@@ -7,7 +7,7 @@ from typing import Any
 
 import click
 
-from hexa_check.vocabulary import Status
+from hexa_check.vocabulary import FORMATS, Status
 
 QUIET = "hexa_check.quiet"  #: click context meta key set by ``--quiet``
 
@@ -33,7 +33,7 @@ def report_options(func: Callable[..., Any]) -> Callable[..., Any]:
     return click.option(
         "--format",
         "fmt",
-        type=click.Choice(["terminal", "json", "junit", "github", "sarif", "gitlab", "markdown"]),
+        type=click.Choice(FORMATS),
         default="terminal",
         show_default=True,
         help="Report format (machine formats are never coloured).",

@@ -13,10 +13,9 @@ from typing import Protocol
 
 from hexa_check.report.summary import summary_line
 from hexa_check.results import TrajectoryResult
+from hexa_check.vocabulary import FORMATS
 
 __all__ = ["FORMATS", "Reporter", "render_report", "renderer", "reporter", "summary_line"]  # summary_line: re-exported
-
-FORMATS = ("terminal", "json", "junit", "github", "sarif", "gitlab", "markdown")
 
 
 class Reporter(Protocol):
