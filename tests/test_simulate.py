@@ -86,12 +86,43 @@ def test_simulate_cli_json_events_and_logs(tmp_path, capsys) -> None:  # type: i
     assert npz["pose"].shape == (len(csv) - 1, 6)
 
 
-def test_sim_backend_is_a_backend() -> None:
-    backend: Backend = SimBackend(1e-3)
-    start = backend.start(np.zeros(6))
-    assert np.array_equal(start, np.zeros(6))
-    assert np.array_equal(backend.cycle(np.ones(6)), np.ones(6))
+def _textbook_joints(robot, pose: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """Joint angles [rad] (6,) at ``pose`` by the textbook atan2/acos formula (index/literal.py's IK)."""
+    from hexa_check.kinematics.rotation import rpy_to_matrix
+
+    g = robot.hexa
+    R = rpy_to_matrix(pose[3:])
+    q = np.empty(6)
+    for i in range(6):
+        d = pose[:3] + R @ g.platform_joints[i] - g.base_joints[i]
+        e1, e2 = g.arm_zero[i], np.cross(g.drive_axes[i], g.arm_zero[i])
+        a, rod = g.arm_lengths[i], g.rod_lengths[i]
+        P, Q, K = 2 * a * d @ e1, 2 * a * d @ e2, d @ d + a * a - rod * rod
+        q[i] = np.arctan2(Q, P) + g.elbow_branch * np.arccos(K / np.hypot(P, Q))
+    return np.angle(np.exp(1j * q))  # wrapped to (-pi, pi]
+
+
+def test_sim_backend_follows_the_programme_by_independent_figures() -> None:
+    """A run on the sim backend against figures computed without it: at every 50th controller cycle
+    the logged joints are the textbook IK of the programmed pose and the logged index the literal
+    6x6 form (index/literal.py) at it (0.1.0 only checked that the identity backend returned its input)."""
+    from hexa_check.index.literal import literal_index
+    from hexa_check.robot.loader import load_robot
+
+    backend: Backend = SimBackend(1e-3)  # the protocol: mypy checks the assignment
     backend.close()
+    sim = simulate_file(SAFE)
+    samples = validate_file(SAFE, ValidationOptions(escapes=False)).sampled
+    robot = load_robot("hexa")
+    log = sim.log
+    assert log["t"].shape == samples.times.shape
+    np.testing.assert_allclose(log["t"], samples.times, atol=1e-12)
+    rows = np.arange(0, log["t"].size, 50)
+    for k in rows:
+        wrapped = np.angle(np.exp(1j * (log["joints"][k] - _textbook_joints(robot, samples.poses[k]))))
+        assert np.abs(wrapped).max() < 1e-9, k
+        np.testing.assert_allclose(log["pose"][k], samples.poses[k], atol=1e-9)
+        assert log["index"][k] == pytest.approx(literal_index(robot, samples.poses[k]), rel=1e-9, abs=1e-12)
 
 
 def _write_log(path: Path, times: np.ndarray, joints: np.ndarray, unit: str = "deg") -> None:
