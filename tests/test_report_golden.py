@@ -1,8 +1,9 @@
 """Golden files for every report format (coverage.py ``tests/goldtest.py`` style).
 
 Three small inputs in tests/data (one safe, one index finding, one invalid file) are validated
-once; each format's text is scrubbed of volatile fields (absolute paths, the tool version, JSON
-floats beyond 6 significant digits) and compared with tests/golden/. Regenerate with
+once; each format's text (and the HTML page of the index finding) is scrubbed of volatile fields
+(absolute paths, the tool version, JSON floats beyond 6 significant digits) and compared with
+tests/golden/. Regenerate with
 
     HEXA_CHECK_UPDATE_GOLDEN=1 .venv/bin/pytest tests/test_report_golden.py
 """
@@ -122,11 +123,34 @@ def test_report_matches_golden(results: list[TrajectoryResult], name: str) -> No
     check_golden(name, actual)
 
 
+def scrub_html(text: str) -> str:
+    """Text scrub, then the footer's version; wall times (``12.3 ms``/``1.2 s`` after "in ") -> ``<s>``."""
+    text = scrub_text(text).replace(f"hexa-check {__version__}", f"hexa-check {VERSION}")
+    return re.sub(r"(checked|rendered|written) in [0-9.]+ m?s", r"\1 in <s>", text)
+
+
+def test_html_page_matches_golden(results: list[TrajectoryResult]) -> None:
+    """The page of the programme with an index finding (summary, findings, escapes, traces, slices),
+    rendered as ``validate --html reports`` would write it (links relative to the reports folder)."""
+    from hexa_check.report.html.page import render_page
+    from hexa_check.report.html.page_data import with_page_data
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(ROOT)
+        actual = scrub_html(render_page(with_page_data(results[1]), ROOT / "reports"))
+    assert str(ROOT) not in actual and f"hexa-check {VERSION}" in actual
+    assert 'href="../tests/data/golden_index.yaml"' in actual
+    check_golden("validate.index.html", actual)
+
+
 def test_scrubbers_remove_volatile_fields() -> None:
     raw = {"tool": {"name": "hexa-check", "version": __version__}, "file": f"{ROOT}{os.sep}a.yaml", "x": 0.123456789}
     expected = {"tool": {"name": "hexa-check", "version": VERSION}, "file": "a.yaml", "x": 0.123457}
     assert json.loads(scrub_json(json.dumps(raw))) == expected
     assert scrub_text(f"{ROOT}{os.sep}tests/data/x.yaml:3: bad") == "tests/data/x.yaml:3: bad"
+    assert scrub_html(f"<footer>hexa-check {__version__}: checked in 1.25 s</footer>") == (
+        f"<footer>hexa-check {VERSION}: checked in <s></footer>"
+    )
 
 
 def test_junit_parses_with_one_testcase_per_trajectory(results: list[TrajectoryResult]) -> None:
