@@ -15,16 +15,16 @@ PYTEST = f"timeout --foreground -k 5 {PER_MUTANT_S} python -m pytest -x -q -p no
 
 SELECTIONS: dict[str, tuple[bool, str]] = {
     # module: (run without the JIT, pytest arguments)
-    "hexa_check/gate.py": (False, "tests/test_mutation_targets.py -k test_gate_"),
-    "hexa_check/findings.py": (False, "tests/test_mutation_targets.py -k test_findings_"),
-    "hexa_check/runs.py": (False, "tests/test_runs.py tests/test_mutation_targets.py -k test_findings_"),
+    "hexa_check/gate.py": (False, "tests/test_gate.py -k test_gate_"),
+    "hexa_check/findings.py": (False, "tests/test_findings.py -k test_findings_"),
+    "hexa_check/runs.py": (False, "tests/test_runs.py tests/test_findings.py -k test_findings_"),
     "hexa_check/braking/screen.py": (
         False,
-        "tests/test_mutation_targets.py -k test_screen_ "
+        "tests/test_screen.py -k test_screen_ "
         "tests/test_braking.py::test_screen_equals_exhaustive_on_shipped",
     ),
-    "hexa_check/index/measure.py": (False, "tests/test_mutation_targets.py -k test_measure_ tests/test_index.py"),
-    "hexa_check/braking/closed_form.py": (True, "tests/test_braking.py tests/test_mutation_targets.py -k closed_form"),
+    "hexa_check/index/measure.py": (False, "tests/test_measure.py -k test_measure_ tests/test_index.py"),
+    "hexa_check/braking/closed_form.py": (True, "tests/test_braking.py tests/test_closed_form.py -k closed_form"),
 }
 
 
