@@ -17,11 +17,11 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-from hexa_check.kinematics.kernels import _FAST, _inline
+from hexa_check.kinematics.jit import FAST, inline
 from hexa_check.kinematics.threads import run_rows
 
 
-@_inline
+@inline
 def _phase(x, v, a, j, t, low, high):
     """Advance (x, v, a) by a constant-jerk phase of length t; track the lowest and highest x."""
     # interior turning points: v(tau) = v + a tau + j tau^2 / 2 = 0
@@ -43,7 +43,7 @@ def _phase(x, v, a, j, t, low, high):
     return x_end, v + a * t + 0.5 * j * t * t, a + j * t, low, high
 
 
-@njit(cache=True, error_model="numpy", fastmath=_FAST)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def _stop_1d(v0, a0, a_max, j_max):
     """(duration [s], displacement [rad], lowest and highest displacement on the way [rad]).
 
@@ -76,7 +76,7 @@ def _stop_1d(v0, a0, a_max, j_max):
     return total_t + t1 + t2 + t3, x, low, high
 
 
-@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST, nogil=True)
 def stop_kernel(v0, a0, a_max, j_max, out_duration, out_displacement, out_low, out_high):
     """Per-axis stops for N samples: v0, a0 (N, 6); limits (6,); outputs (N, 6)."""
     for n in range(v0.shape[0]):

@@ -12,7 +12,9 @@ import math
 import numpy as np
 from numba import njit
 
-from hexa_check.kinematics.kernels import _FAST, STATUS_UNREACHABLE, _inline, _leg, _pose_finite, _rotation
+from hexa_check.kinematics.jit import FAST, inline
+from hexa_check.kinematics.leg_ik import leg, pose_finite, rotation_entries
+from hexa_check.kinematics.status import STATUS_UNREACHABLE
 
 DK_OK = 0
 DK_NOT_CONVERGED = 5  #: Newton did not reach the tolerance in the allowed iterations
@@ -22,7 +24,7 @@ DK_NOT_FINITE = 4  #: joint angles hold NaN or infinity
 BRANCH_TOLERANCE = 1e-6  #: on cos q and sin q when checking the elbow branch of a solution
 
 
-@_inline
+@inline
 def _solve6(J, f, dx):
     """Solve J dx = -f (6x6) by Gaussian elimination with partial pivoting; J and f are destroyed.
 
@@ -55,7 +57,7 @@ def _solve6(J, f, dx):
     return det
 
 
-@_inline
+@inline
 def _elbows(qrow, A, E1, E2, a, B, cs):
     """Elbow positions B (6, 3) and (cos q, sin q) per leg into cs (6, 2) for joint angles qrow (6)."""
     for i in range(6):
@@ -65,10 +67,10 @@ def _elbows(qrow, A, E1, E2, a, B, cs):
             B[i, r] = A[i, r] + a[i] * (cq * E1[i, r] + sq * E2[i, r])
 
 
-@_inline
+@inline
 def _residual(p, B, l, c, f):
     """Leg-length residuals f (6) [m] at pose p; returns max |f| (NaN-propagating)."""
-    R = _rotation(p[3], p[4], p[5])
+    R = rotation_entries(p[3], p[4], p[5])
     residual = 0.0
     for i in range(6):
         g0 = p[0] + R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2] - B[i, 0]
@@ -80,10 +82,10 @@ def _residual(p, B, l, c, f):
     return residual
 
 
-@_inline
+@inline
 def _jacobian(p, B, l, c, J):
     """d f_i / d p (6, 6) at pose p: (C_i - B_i) . dC_i/dp_k / l_i."""
-    R = _rotation(p[3], p[4], p[5])
+    R = rotation_entries(p[3], p[4], p[5])
     cth, sth = math.cos(p[4]), math.sin(p[4])
     cph, sph = math.cos(p[5]), math.sin(p[5])
     o = ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
@@ -101,16 +103,16 @@ def _jacobian(p, B, l, c, J):
             J[i, 3 + k] = (g0 * d0 + g1 * d1 + g2 * d2) / l[i]
 
 
-@_inline
+@inline
 def _on_branch(p, cs, A, E1, E2, a, l, c, branch):
     """Whether the closed-form IK of pose p on the robot's elbow branch gives back the joints.
 
     A direct-kinematics solution may close a leg with its elbow on the other branch (the other
     root of the leg equation): a pose this robot cannot be in without passing a leg singularity.
     """
-    R = _rotation(p[3], p[4], p[5])
+    R = rotation_entries(p[3], p[4], p[5])
     for i in range(6):
-        st, _, _, _, _, _, _, cq, sq = _leg(i, p, R, A, E1, E2, a, l, c, branch)
+        st, _, _, _, _, _, _, cq, sq = leg(i, p, R, A, E1, E2, a, l, c, branch)
         if st == STATUS_UNREACHABLE:
             return False
         if abs(cq - cs[i, 0]) > BRANCH_TOLERANCE or abs(sq - cs[i, 1]) > BRANCH_TOLERANCE:
@@ -118,7 +120,7 @@ def _on_branch(p, cs, A, E1, E2, a, l, c, branch):
     return True
 
 
-@_inline
+@inline
 def _newton(qrow, p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, cs):
     """Newton from pose p (6, updated in place) for joint angles qrow (6).
 
@@ -150,7 +152,7 @@ def _newton(qrow, p, A, E1, E2, a, l, c, branch, tol_m, max_iter, J, f, dx, B, c
     return DK_NOT_CONVERGED, det, residual
 
 
-@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST, nogil=True)
 def direct_kernel(
     joints,
     guesses,
@@ -188,7 +190,7 @@ def direct_kernel(
         if restart[n]:
             n_ok = 0
             prev_sign = 0.0
-        if not _pose_finite(joints[n]):  # six finite joint angles
+        if not pose_finite(joints[n]):  # six finite joint angles
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_FINITE
             out_residual[n] = np.nan

@@ -14,28 +14,23 @@ import math
 import numpy as np
 
 from hexa_check.kinematics.bounds_kernel import _cone_angle
-from hexa_check.kinematics.kernels import (
-    STATUS_NOT_FINITE,
-    STATUS_TRANSLATIONAL,
-    STATUS_UNREACHABLE,
-    _eigenvalues,
-    _kernel,
-    _pose_finite,
-    _rotation,
-)
+from hexa_check.kinematics.eigen3 import eigenvalues
+from hexa_check.kinematics.jit import kernel
+from hexa_check.kinematics.leg_ik import pose_finite, rotation_entries
 from hexa_check.kinematics.pus_kernels import _gramian, _leg
+from hexa_check.kinematics.status import STATUS_NOT_FINITE, STATUS_TRANSLATIONAL, STATUS_UNREACHABLE
 from hexa_check.kinematics.ups_bounds_kernel import _force_and_moment_blocks
 
 
-@_kernel
+@kernel
 def neighbourhood_kernel(poses, A, U, l, c, branch, out_sigma_b, out_wa, out_g):
     """sigma_b (N,), |W_a|_F (N,) [m] and the legs' conditioning g_i = |s_i . u_i| (N, 6)."""
     legs = np.empty((6, 7))
     for n in range(poses.shape[0]):
         pose = poses[n]
-        closed = _pose_finite(pose)
+        closed = pose_finite(pose)
         if closed:
-            R = _rotation(pose[3], pose[4], pose[5])
+            R = rotation_entries(pose[3], pose[4], pose[5])
             for i in range(6):
                 st, c0, c1, c2, s0, s1, s2, q = _leg(i, pose, R, A, U, l, c, branch)
                 closed = closed and st != STATUS_UNREACHABLE
@@ -51,7 +46,7 @@ def neighbourhood_kernel(poses, A, U, l, c, branch, out_sigma_b, out_wa, out_g):
             out_g[n, i] = abs(legs[i, 3] * U[i, 0] + legs[i, 4] * U[i, 1] + legs[i, 5] * U[i, 2])
 
 
-@_kernel
+@kernel
 def boundary_constants_kernel(
     poses, A, U, l, c, branch, lower, upper, u_axes, u_half, s_axes, s_half,
     out_index, out_status, out_sb, out_wa, out_g, out_um, out_sm, out_jm,
@@ -63,7 +58,7 @@ def boundary_constants_kernel(
     for n in range(poses.shape[0]):
         pose = poses[n]
         status = STATUS_NOT_FINITE
-        if _pose_finite(pose):
+        if pose_finite(pose):
             status, S, _ = _gramian(pose, A, U, l, c, branch, G, legs)
         out_status[n] = status
         if status >= STATUS_UNREACHABLE:
@@ -78,10 +73,10 @@ def boundary_constants_kernel(
         if status == STATUS_TRANSLATIONAL:
             out_index[n] = 0.0
         else:
-            lam, _, _ = _eigenvalues(S)
+            lam, _, _ = eigenvalues(S)
             out_index[n] = math.sqrt(max(lam, 0.0))
         out_sb[n], out_wa[n] = _force_and_moment_blocks(pose, legs)
-        R = _rotation(pose[3], pose[4], pose[5])
+        R = rotation_entries(pose[3], pose[4], pose[5])
         for i in range(6):
             s0, s1, s2, q = legs[i, 3], legs[i, 4], legs[i, 5], legs[i, 6]
             out_g[n, i] = abs(s0 * U[i, 0] + s1 * U[i, 1] + s2 * U[i, 2])

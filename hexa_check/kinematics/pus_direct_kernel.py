@@ -21,13 +21,15 @@ from hexa_check.kinematics.direct_kernel import (
     _residual,
     _solve6,
 )
-from hexa_check.kinematics.kernels import _FAST, STATUS_UNREACHABLE, _inline, _pose_finite, _rotation
+from hexa_check.kinematics.jit import FAST, inline
+from hexa_check.kinematics.leg_ik import pose_finite, rotation_entries
 from hexa_check.kinematics.pus_kernels import _leg
+from hexa_check.kinematics.status import STATUS_UNREACHABLE
 
 
-@_inline
+@inline
 def _on_branch(p, qrow, A, U, l, c, branch):
-    R = _rotation(p[3], p[4], p[5])
+    R = rotation_entries(p[3], p[4], p[5])
     for i in range(6):
         st, _, _, _, _, _, _, q = _leg(i, p, R, A, U, l, c, branch)
         if st == STATUS_UNREACHABLE or abs(q - qrow[i]) > BRANCH_TOLERANCE * l[i]:
@@ -35,7 +37,7 @@ def _on_branch(p, qrow, A, U, l, c, branch):
     return True
 
 
-@_inline
+@inline
 def _newton(qrow, p, A, U, l, c, branch, tol_m, max_iter, J, f, dx, B):
     """Newton from pose p (6, updated in place) for slider positions qrow (6) [m]: (status, det J, max |f_i|)."""
     for i in range(6):
@@ -63,7 +65,7 @@ def _newton(qrow, p, A, U, l, c, branch, tol_m, max_iter, J, f, dx, B):
     return DK_NOT_CONVERGED, det, residual
 
 
-@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST, nogil=True)
 def direct_kernel(
     joints, guesses, restart, A, U, l, c, branch, tol_m, max_iter, jump_m, out_poses, out_status, out_residual
 ):
@@ -80,7 +82,7 @@ def direct_kernel(
         if restart[n]:
             n_ok = 0
             prev_sign = 0.0
-        if not _pose_finite(joints[n]):
+        if not pose_finite(joints[n]):
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_FINITE
             out_residual[n] = np.nan

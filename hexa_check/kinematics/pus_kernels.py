@@ -20,25 +20,21 @@ import math
 
 import numpy as np
 
-from hexa_check.kinematics.kernels import (
+from hexa_check.kinematics.eigen3 import eigenvalues, eigenvector
+from hexa_check.kinematics.gramian import accumulate, schur
+from hexa_check.kinematics.jit import inline, kernel
+from hexa_check.kinematics.leg_ik import pose_finite, rotation_entries
+from hexa_check.kinematics.status import (
     LEG_SINGULAR_MARGIN,
     STATUS_LEG_SINGULAR,
     STATUS_NOT_FINITE,
     STATUS_OK,
     STATUS_TRANSLATIONAL,
     STATUS_UNREACHABLE,
-    _accumulate,
-    _eigenvalues,
-    _eigenvector,
-    _inline,
-    _kernel,
-    _pose_finite,
-    _rotation,
-    _schur,
 )
 
 
-@_inline
+@inline
 def _leg(i, pose, R, A, U, l, c, branch):
     """Leg i at one pose: (status, C_i (3), s_i (3), q_i [m]); C_i in the base frame."""
     c0 = pose[0] + R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
@@ -61,13 +57,13 @@ def _leg(i, pose, R, A, U, l, c, branch):
     return status, c0, c1, c2, s0, s1, s2, q
 
 
-@_inline
+@inline
 def _gramian(pose, A, U, l, c, branch, G, legs):
     """The legs at one finite pose and the Gramian blocks G (21); legs (6, 7): C_i, s_i, q_i.
 
     Returns (status, S, C^-1) as kernels._gramian does.
     """
-    R = _rotation(pose[3], pose[4], pose[5])
+    R = rotation_entries(pose[3], pose[4], pose[5])
     G[:] = 0.0
     status = STATUS_OK
     for i in range(6):
@@ -76,14 +72,14 @@ def _gramian(pose, A, U, l, c, branch, G, legs):
         legs[i, 0], legs[i, 1], legs[i, 2] = c0, c1, c2
         legs[i, 3], legs[i, 4], legs[i, 5] = s0, s1, s2
         legs[i, 6] = q
-        _accumulate(G, c0, c1, c2, s0, s1, s2)
-    ok, S, Ci = _schur(G)
+        accumulate(G, c0, c1, c2, s0, s1, s2)
+    ok, S, Ci = schur(G)
     if status != STATUS_UNREACHABLE and not ok:
         status = STATUS_TRANSLATIONAL
     return status, S, Ci
 
 
-@_kernel
+@kernel
 def index_kernel(poses, A, U, l, c, branch, out_index, out_status):
     """I = sqrt(lambda_min) [m] for each pose of ``poses`` (N, 6); status per pose (as kernels.index_kernel)."""
     G = np.empty(21)
@@ -91,7 +87,7 @@ def index_kernel(poses, A, U, l, c, branch, out_index, out_status):
     for n in range(poses.shape[0]):
         pose = poses[n]
         status = STATUS_NOT_FINITE
-        if _pose_finite(pose):
+        if pose_finite(pose):
             status, S, _ = _gramian(pose, A, U, l, c, branch, G, legs)
         out_status[n] = status
         if status >= STATUS_UNREACHABLE:
@@ -99,11 +95,11 @@ def index_kernel(poses, A, U, l, c, branch, out_index, out_status):
         elif status == STATUS_TRANSLATIONAL:
             out_index[n] = 0.0
         else:
-            lam0, _, _ = _eigenvalues(S)
+            lam0, _, _ = eigenvalues(S)
             out_index[n] = math.sqrt(max(lam0, 0.0))
 
 
-@_kernel
+@kernel
 def index_detail_kernel(
     poses, A, U, l, c, branch, want_gradient, out_index, out_lambdas, out_twist, out_gradient, out_status
 ):
@@ -117,7 +113,7 @@ def index_detail_kernel(
         pose = poses[n]
         out_gradient[n, :] = np.nan
         status = STATUS_NOT_FINITE
-        if _pose_finite(pose):
+        if pose_finite(pose):
             status, S, Ci = _gramian(pose, A, U, l, c, branch, G, legs)
         out_status[n] = status
         if status >= STATUS_UNREACHABLE:
@@ -130,11 +126,11 @@ def index_detail_kernel(
             out_lambdas[n, :] = 0.0
             out_twist[n, :] = np.nan
             continue
-        lam0, lam1, lam2 = _eigenvalues(S)
+        lam0, lam1, lam2 = eigenvalues(S)
         index = math.sqrt(max(lam0, 0.0))
         out_index[n] = index
         out_lambdas[n, 0], out_lambdas[n, 1], out_lambdas[n, 2] = lam0, lam1, lam2
-        w0, w1, w2 = _eigenvector(S, lam0)
+        w0, w1, w2 = eigenvector(S, lam0)
         bt0 = G[6] * w0 + G[9] * w1 + G[12] * w2  # v* = -C^-1 B^T omega*
         bt1 = G[7] * w0 + G[10] * w1 + G[13] * w2
         bt2 = G[8] * w0 + G[11] * w1 + G[14] * w2
@@ -183,20 +179,20 @@ def index_detail_kernel(
             out_gradient[n, k] = g[k] / (2.0 * index)
 
 
-@_kernel
+@kernel
 def leg_kernel(poses, A, U, l, c, branch, out_q, out_elbows, out_joints, out_rods, out_status):
     """Slider positions q (N, 6) [m]; the sliders B_i (in the Hexa's elbow slot), platform joints C
     and rod directions s (N, 6, 3)."""
     for n in range(poses.shape[0]):
         pose = poses[n]
-        if not _pose_finite(pose):
+        if not pose_finite(pose):
             out_status[n] = STATUS_NOT_FINITE
             out_q[n, :] = np.nan
             out_elbows[n, :, :] = np.nan
             out_joints[n, :, :] = np.nan
             out_rods[n, :, :] = np.nan
             continue
-        R = _rotation(pose[3], pose[4], pose[5])
+        R = rotation_entries(pose[3], pose[4], pose[5])
         status = STATUS_OK
         for i in range(6):
             st, c0, c1, c2, s0, s1, s2, q = _leg(i, pose, R, A, U, l, c, branch)
@@ -213,7 +209,7 @@ def leg_kernel(poses, A, U, l, c, branch, out_q, out_elbows, out_joints, out_rod
             out_rods[n, :, :] = np.nan
 
 
-@_kernel
+@kernel
 def limits_kernel(
     poses, A, U, l, c, branch, lower, upper, u_axes, u_cos, s_axes, s_cos,
     out_q, out_status, out_margin, out_u_cos, out_s_cos, out_within,
@@ -225,7 +221,7 @@ def limits_kernel(
     """
     for n in range(poses.shape[0]):
         pose = poses[n]
-        if not _pose_finite(pose):
+        if not pose_finite(pose):
             out_status[n] = STATUS_NOT_FINITE
             out_q[n, :] = np.nan
             out_margin[n, :] = np.nan
@@ -233,7 +229,7 @@ def limits_kernel(
             out_s_cos[n, :] = np.nan
             out_within[n] = False
             continue
-        R = _rotation(pose[3], pose[4], pose[5])
+        R = rotation_entries(pose[3], pose[4], pose[5])
         status = STATUS_OK
         inside = True
         for i in range(6):
@@ -262,17 +258,17 @@ def limits_kernel(
         out_within[n] = inside and status == STATUS_OK
 
 
-@_kernel
+@kernel
 def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, U, l, c, branch, out_first, out_second):
     """dq/du and d2q/du2 (N, 6) [m per unit of u] by central differences of the slider positions."""
     for n in range(poses.shape[0]):
-        if not (_pose_finite(poses[n]) and _pose_finite(poses_minus[n]) and _pose_finite(poses_plus[n])):
+        if not (pose_finite(poses[n]) and pose_finite(poses_minus[n]) and pose_finite(poses_plus[n])):
             out_first[n, :] = np.nan
             out_second[n, :] = np.nan
             continue
-        Rm = _rotation(poses_minus[n, 3], poses_minus[n, 4], poses_minus[n, 5])
-        R0 = _rotation(poses[n, 3], poses[n, 4], poses[n, 5])
-        Rp = _rotation(poses_plus[n, 3], poses_plus[n, 4], poses_plus[n, 5])
+        Rm = rotation_entries(poses_minus[n, 3], poses_minus[n, 4], poses_minus[n, 5])
+        R0 = rotation_entries(poses[n, 3], poses[n, 4], poses[n, 5])
+        Rp = rotation_entries(poses_plus[n, 3], poses_plus[n, 4], poses_plus[n, 5])
         for i in range(6):
             stm, _, _, _, _, _, _, qm = _leg(i, poses_minus[n], Rm, A, U, l, c, branch)
             st0, _, _, _, _, _, _, q0 = _leg(i, poses[n], R0, A, U, l, c, branch)

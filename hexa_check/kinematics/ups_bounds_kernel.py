@@ -36,27 +36,21 @@ from hexa_check.kinematics.bounds_kernel import (
     _turn,
     _window_box,
 )
-from hexa_check.kinematics.kernels import (
-    STATUS_NOT_FINITE,
-    STATUS_TRANSLATIONAL,
-    STATUS_UNREACHABLE,
-    _eigenvalues,
-    _inline,
-    _kernel,
-    _pose_finite,
-    _rotation,
-)
+from hexa_check.kinematics.eigen3 import eigenvalues
+from hexa_check.kinematics.jit import inline, kernel
+from hexa_check.kinematics.leg_ik import pose_finite, rotation_entries
+from hexa_check.kinematics.status import STATUS_NOT_FINITE, STATUS_TRANSLATIONAL, STATUS_UNREACHABLE
 from hexa_check.kinematics.ups_kernels import _gramian, _leg
 
 
-@_inline
+@inline
 def _cone_angle(cosine):
     if math.isnan(cosine):
         return math.nan
     return math.acos(min(1.0, max(-1.0, cosine)))
 
 
-@_inline
+@inline
 def _force_and_moment_blocks(pose, legs):
     """(sigma_b, |W_a|_F) from legs (6, 7): C_i, s_i, L_i; moments about the platform centre."""
     c00 = c01 = c02 = c11 = c12 = c22 = 0.0
@@ -74,20 +68,20 @@ def _force_and_moment_blocks(pose, legs):
         c11 += s1 * s1
         c12 += s1 * s2
         c22 += s2 * s2
-    lam0, _, _ = _eigenvalues((c00, c01, c02, c11, c12, c22))
+    lam0, _, _ = eigenvalues((c00, c01, c02, c11, c12, c22))
     lam0 -= EIGEN_SLACK * (c00 + c11 + c22)
     return (math.sqrt(lam0) if lam0 > 0.0 else 0.0), math.sqrt(wa)
 
 
-@_kernel
+@kernel
 def neighbourhood_kernel(poses, A, c, out_sigma_b, out_wa, out_g):
     """sigma_b (N,), |W_a|_F (N,) [m] and the leg lengths L (N, 6) [m] (the conditioning slot)."""
     legs = np.empty((6, 7))
     for n in range(poses.shape[0]):
         pose = poses[n]
-        closed = _pose_finite(pose)
+        closed = pose_finite(pose)
         if closed:
-            R = _rotation(pose[3], pose[4], pose[5])
+            R = rotation_entries(pose[3], pose[4], pose[5])
             for i in range(6):
                 st, c0, c1, c2, s0, s1, s2, length = _leg(i, pose, R, A, c)
                 closed = closed and st != STATUS_UNREACHABLE
@@ -103,7 +97,7 @@ def neighbourhood_kernel(poses, A, c, out_sigma_b, out_wa, out_g):
             out_g[n, i] = legs[i, 6]
 
 
-@_kernel
+@kernel
 def boundary_constants_kernel(
     poses, A, c, lower, upper, u_axes, u_half, s_axes, s_half,
     out_index, out_status, out_sb, out_wa, out_g, out_um, out_sm, out_jm,
@@ -115,7 +109,7 @@ def boundary_constants_kernel(
     for n in range(poses.shape[0]):
         pose = poses[n]
         status = STATUS_NOT_FINITE
-        if _pose_finite(pose):
+        if pose_finite(pose):
             status, S, _ = _gramian(pose, A, c, G, legs)
         out_status[n] = status
         if status >= STATUS_UNREACHABLE:
@@ -130,10 +124,10 @@ def boundary_constants_kernel(
         if status == STATUS_TRANSLATIONAL:
             out_index[n] = 0.0
         else:
-            lam, _, _ = _eigenvalues(S)
+            lam, _, _ = eigenvalues(S)
             out_index[n] = math.sqrt(max(lam, 0.0))
         out_sb[n], out_wa[n] = _force_and_moment_blocks(pose, legs)
-        R = _rotation(pose[3], pose[4], pose[5])
+        R = rotation_entries(pose[3], pose[4], pose[5])
         for i in range(6):
             s0, s1, s2, length = legs[i, 3], legs[i, 4], legs[i, 5], legs[i, 6]
             out_g[n, i] = length
@@ -148,7 +142,7 @@ def boundary_constants_kernel(
             out_sm[n, i] = s_half - _cone_angle(sc)
 
 
-@_inline
+@inline
 def _drop(I, sb, wa, L, lx, lr, lq, cn, du, dsp):
     """Largest fall of I over paths of position length lx [m], rotation lr [rad] and actuator
     lengths lq (6) [m]; the cone-margin falls go into du, dsp (6). Returns (drop, ea, eb, v_max);
@@ -180,7 +174,7 @@ def _drop(I, sb, wa, L, lx, lr, lq, cn, du, dsp):
     return ea + eb * v_max, ea, eb, v_max
 
 
-@_inline
+@inline
 def _ball(I, sb, wa, L, drive, rot, pos, lq, cn):
     """One fixed-point step on the platform's (rotation [rad], position [m]) lengths (stops)."""
     ea2 = 0.0
@@ -205,7 +199,7 @@ def _ball(I, sb, wa, L, drive, rot, pos, lq, cn):
     return rot_new, (drive + (wa + ea) * rot_new) / room
 
 
-@_inline
+@inline
 def _joint_drop(I, sb, wa, L, lq, cn, du, dsp):
     """Drops along an actuator path of lengths lq (6) [m] (or within an actuator box lq): W t = qdot,
     the ball's lengths from a fixed point (as bounds_kernel._joint_drop with a_i = 1)."""
@@ -226,7 +220,7 @@ def _joint_drop(I, sb, wa, L, lq, cn, du, dsp):
     return _drop(I, sb, wa, L, pos, rot, lq, cn, du, dsp)[0]
 
 
-@_kernel
+@kernel
 def joint_period_kernel(
     I0, sb0, wa0, g0, um0, sm0, lq0, I1, sb1, wa1, g1, um1, sm1, lq1, mode, cn, out_index, out_cone
 ):
@@ -249,7 +243,7 @@ def joint_period_kernel(
         out_cone[n] = cone
 
 
-@_kernel
+@kernel
 def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, out_index, out_cone):
     """As bounds_kernel.joint_windows_kernel (g: leg lengths [m]; displacements in [m])."""
     lq0, lq1 = np.empty(6), np.empty(6)
@@ -274,7 +268,7 @@ def joint_windows_kernel(I, sb, wa, g, um, sm, position, low, high, cn, out_inde
         out_cone[n] = cone
 
 
-@_kernel
+@kernel
 def pose_period_kernel(
     I0, sb0, wa0, g0, um0, sm0, jm0, I1, sb1, wa1, g1, um1, sm1, jm1, lx, lr, mode, cn,
     out_index, out_cone, out_joint,

@@ -20,11 +20,12 @@ from hexa_check.kinematics.direct_kernel import (
     _residual,
     _solve6,
 )
-from hexa_check.kinematics.kernels import _FAST, _inline, _pose_finite
+from hexa_check.kinematics.jit import FAST, inline
+from hexa_check.kinematics.leg_ik import pose_finite
 from hexa_check.kinematics.ups_kernels import MIN_LEG_LENGTH_M
 
 
-@_inline
+@inline
 def _newton(lengths, p, A, c, tol_m, max_iter, J, f, dx):
     """Newton from pose p (6, updated in place) for leg lengths (6) [m]: (status, det J, max |f_i| [m])."""
     det = 0.0
@@ -47,7 +48,7 @@ def _newton(lengths, p, A, c, tol_m, max_iter, J, f, dx):
     return DK_NOT_CONVERGED, det, residual
 
 
-@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST, nogil=True)
 def direct_kernel(joints, guesses, restart, A, c, tol_m, max_iter, jump_m, out_poses, out_status, out_residual):
     """Direct kinematics of every row of leg lengths ``joints`` (N, 6) [m], warm-started sample to
     sample; the same contract as direct_kernel.direct_kernel (restarts, extrapolation, branch jumps)."""
@@ -64,7 +65,7 @@ def direct_kernel(joints, guesses, restart, A, c, tol_m, max_iter, jump_m, out_p
         positive = True
         for i in range(6):
             positive = positive and joints[n, i] > MIN_LEG_LENGTH_M
-        if not (_pose_finite(joints[n]) and positive):
+        if not (pose_finite(joints[n]) and positive):
             out_poses[n, :] = np.nan
             out_status[n] = DK_NOT_FINITE
             out_residual[n] = np.nan

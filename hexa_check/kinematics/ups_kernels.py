@@ -23,25 +23,16 @@ import math
 
 import numpy as np
 
-from hexa_check.kinematics.kernels import (
-    STATUS_NOT_FINITE,
-    STATUS_OK,
-    STATUS_TRANSLATIONAL,
-    STATUS_UNREACHABLE,
-    _accumulate,
-    _eigenvalues,
-    _eigenvector,
-    _inline,
-    _kernel,
-    _pose_finite,
-    _rotation,
-    _schur,
-)
+from hexa_check.kinematics.eigen3 import eigenvalues, eigenvector
+from hexa_check.kinematics.gramian import accumulate, schur
+from hexa_check.kinematics.jit import inline, kernel
+from hexa_check.kinematics.leg_ik import pose_finite, rotation_entries
+from hexa_check.kinematics.status import STATUS_NOT_FINITE, STATUS_OK, STATUS_TRANSLATIONAL, STATUS_UNREACHABLE
 
 MIN_LEG_LENGTH_M = 1e-9  #: a shorter leg has no direction: the pose is unreachable
 
 
-@_inline
+@inline
 def _leg(i, pose, R, A, c):
     """Leg i at one pose: (status, C_i (3), s_i (3), L_i [m]); C_i in the base frame."""
     c0 = pose[0] + R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
@@ -57,13 +48,13 @@ def _leg(i, pose, R, A, c):
     return status, c0, c1, c2, d0 * inv, d1 * inv, d2 * inv, length
 
 
-@_inline
+@inline
 def _gramian(pose, A, c, G, legs):
     """The legs at one finite pose and the Gramian blocks G (21); legs (6, 7): C_i, s_i, L_i.
 
     Returns (status, S, C^-1) as kernels._gramian does.
     """
-    R = _rotation(pose[3], pose[4], pose[5])
+    R = rotation_entries(pose[3], pose[4], pose[5])
     G[:] = 0.0
     status = STATUS_OK
     for i in range(6):
@@ -72,14 +63,14 @@ def _gramian(pose, A, c, G, legs):
         legs[i, 0], legs[i, 1], legs[i, 2] = c0, c1, c2
         legs[i, 3], legs[i, 4], legs[i, 5] = s0, s1, s2
         legs[i, 6] = length
-        _accumulate(G, c0, c1, c2, s0, s1, s2)
-    ok, S, Ci = _schur(G)
+        accumulate(G, c0, c1, c2, s0, s1, s2)
+    ok, S, Ci = schur(G)
     if status != STATUS_UNREACHABLE and not ok:
         status = STATUS_TRANSLATIONAL
     return status, S, Ci
 
 
-@_kernel
+@kernel
 def index_kernel(poses, A, c, out_index, out_status):
     """I = sqrt(lambda_min) [m] for each pose of ``poses`` (N, 6); status per pose (as kernels.index_kernel)."""
     G = np.empty(21)
@@ -87,7 +78,7 @@ def index_kernel(poses, A, c, out_index, out_status):
     for n in range(poses.shape[0]):
         pose = poses[n]
         status = STATUS_NOT_FINITE
-        if _pose_finite(pose):
+        if pose_finite(pose):
             status, S, _ = _gramian(pose, A, c, G, legs)
         out_status[n] = status
         if status >= STATUS_UNREACHABLE:
@@ -95,11 +86,11 @@ def index_kernel(poses, A, c, out_index, out_status):
         elif status == STATUS_TRANSLATIONAL:
             out_index[n] = 0.0
         else:
-            lam0, _, _ = _eigenvalues(S)
+            lam0, _, _ = eigenvalues(S)
             out_index[n] = math.sqrt(max(lam0, 0.0))
 
 
-@_kernel
+@kernel
 def index_detail_kernel(poses, A, c, want_gradient, out_index, out_lambdas, out_twist, out_gradient, out_status):
     """I, the three lambda (ascending) [m^2], the least-constrained twist [omega; v] and dI/dp (6).
 
@@ -111,7 +102,7 @@ def index_detail_kernel(poses, A, c, want_gradient, out_index, out_lambdas, out_
         pose = poses[n]
         out_gradient[n, :] = np.nan
         status = STATUS_NOT_FINITE
-        if _pose_finite(pose):
+        if pose_finite(pose):
             status, S, Ci = _gramian(pose, A, c, G, legs)
         out_status[n] = status
         if status >= STATUS_UNREACHABLE:
@@ -124,11 +115,11 @@ def index_detail_kernel(poses, A, c, want_gradient, out_index, out_lambdas, out_
             out_lambdas[n, :] = 0.0
             out_twist[n, :] = np.nan
             continue
-        lam0, lam1, lam2 = _eigenvalues(S)
+        lam0, lam1, lam2 = eigenvalues(S)
         index = math.sqrt(max(lam0, 0.0))
         out_index[n] = index
         out_lambdas[n, 0], out_lambdas[n, 1], out_lambdas[n, 2] = lam0, lam1, lam2
-        w0, w1, w2 = _eigenvector(S, lam0)
+        w0, w1, w2 = eigenvector(S, lam0)
         bt0 = G[6] * w0 + G[9] * w1 + G[12] * w2  # v* = -C^-1 B^T omega*
         bt1 = G[7] * w0 + G[10] * w1 + G[13] * w2
         bt2 = G[8] * w0 + G[11] * w1 + G[14] * w2
@@ -175,20 +166,20 @@ def index_detail_kernel(poses, A, c, want_gradient, out_index, out_lambdas, out_
             out_gradient[n, k] = g[k] / (2.0 * index)
 
 
-@_kernel
+@kernel
 def leg_kernel(poses, A, c, out_q, out_elbows, out_joints, out_rods, out_status):
     """Leg lengths q (N, 6) [m]; the leg's lower end (the base joints A_i, in the Hexa's elbow slot),
     platform joints C and unit leg directions s (N, 6, 3)."""
     for n in range(poses.shape[0]):
         pose = poses[n]
-        if not _pose_finite(pose):
+        if not pose_finite(pose):
             out_status[n] = STATUS_NOT_FINITE
             out_q[n, :] = np.nan
             out_elbows[n, :, :] = np.nan
             out_joints[n, :, :] = np.nan
             out_rods[n, :, :] = np.nan
             continue
-        R = _rotation(pose[3], pose[4], pose[5])
+        R = rotation_entries(pose[3], pose[4], pose[5])
         status = STATUS_OK
         for i in range(6):
             st, c0, c1, c2, s0, s1, s2, length = _leg(i, pose, R, A, c)
@@ -205,7 +196,7 @@ def leg_kernel(poses, A, c, out_q, out_elbows, out_joints, out_rods, out_status)
             out_rods[n, :, :] = np.nan
 
 
-@_kernel
+@kernel
 def limits_kernel(
     poses, A, c, lower, upper, u_axes, u_cos, s_axes, s_cos,
     out_q, out_status, out_margin, out_u_cos, out_s_cos, out_within,
@@ -218,7 +209,7 @@ def limits_kernel(
     """
     for n in range(poses.shape[0]):
         pose = poses[n]
-        if not _pose_finite(pose):
+        if not pose_finite(pose):
             out_status[n] = STATUS_NOT_FINITE
             out_q[n, :] = np.nan
             out_margin[n, :] = np.nan
@@ -226,7 +217,7 @@ def limits_kernel(
             out_s_cos[n, :] = np.nan
             out_within[n] = False
             continue
-        R = _rotation(pose[3], pose[4], pose[5])
+        R = rotation_entries(pose[3], pose[4], pose[5])
         status = STATUS_OK
         inside = True
         for i in range(6):
@@ -255,18 +246,18 @@ def limits_kernel(
         out_within[n] = inside and status == STATUS_OK
 
 
-@_kernel
+@kernel
 def joint_derivatives_kernel(poses_minus, poses_plus, poses, du, A, c, out_first, out_second):
     """dL/du and d2L/du2 (N, 6) [m per unit of u] by central differences of the leg lengths at
     u - du, u, u + du (du (N,)), as kernels.joint_derivatives_kernel."""
     for n in range(poses.shape[0]):
-        if not (_pose_finite(poses[n]) and _pose_finite(poses_minus[n]) and _pose_finite(poses_plus[n])):
+        if not (pose_finite(poses[n]) and pose_finite(poses_minus[n]) and pose_finite(poses_plus[n])):
             out_first[n, :] = np.nan
             out_second[n, :] = np.nan
             continue
-        Rm = _rotation(poses_minus[n, 3], poses_minus[n, 4], poses_minus[n, 5])
-        R0 = _rotation(poses[n, 3], poses[n, 4], poses[n, 5])
-        Rp = _rotation(poses_plus[n, 3], poses_plus[n, 4], poses_plus[n, 5])
+        Rm = rotation_entries(poses_minus[n, 3], poses_minus[n, 4], poses_minus[n, 5])
+        R0 = rotation_entries(poses[n, 3], poses[n, 4], poses[n, 5])
+        Rp = rotation_entries(poses_plus[n, 3], poses_plus[n, 4], poses_plus[n, 5])
         for i in range(6):
             stm, _, _, _, _, _, _, lm = _leg(i, poses_minus[n], Rm, A, c)
             st0, _, _, _, _, _, _, l0 = _leg(i, poses[n], R0, A, c)
