@@ -339,7 +339,7 @@ def test_replay_reads_leg_lengths_in_length_units(hexapod, tmp_path: Path) -> No
 @pytest.mark.parametrize(
     "args",
     [
-        ["robot", "urdf", "--robot", "hexapod"],
+        ["robot", "mjcf", "--robot", "hexapod"],
         ["robot", "mjcf", "--robot", "linear_hexa"],
         ["simulate", "trajectories/hexapod_safe.yaml", "--backend", "mujoco"],
     ],

@@ -1,4 +1,4 @@
-"""An independent Pinocchio model of the Hexa: the check of the closed-form kinematics.
+"""An independent Pinocchio model of the robot (6-RUS, 6-UPS, 6-PUS): the check of the closed-form kinematics.
 
 The model is the open tree of :func:`hexa_check.robot.urdf.urdf_text`, parsed by Pinocchio; the
 five loop closures (:func:`hexa_check.robot.urdf.loop_closures`) become 3D
@@ -69,10 +69,12 @@ def configuration(robot: Robot, model: pin.Model, legs: LegSolution, pose_index:
     """Pinocchio configuration q_pin, shape (model.nq,) [rad], of the closed-form solution at one pose.
 
     ``legs`` is :func:`hexa_check.kinematics.inverse.solve_legs`'s result, ``pose_index`` its row.
-    Active angles are copied; the universal angles (a1 about the arm's z = u, a2 about the
-    cross's y) come from the rod direction in Pinocchio's arm frame, d = (cos a1 cos a2,
-    sin a1 cos a2, -sin a2); the spherical angles of leg 1 from R_mount^T R_platform (ZYX, i.e.
-    R = Rz Ry Rx, ``pin.rpy.matrixToRpy``). Joints are addressed by name (``idx_q``).
+    Active values are copied (angles [rad]; 6-UPS leg lengths, 6-PUS slider positions [m]); the
+    universal angles (a1 about the mount's z, for the Hexa the arm's z = u, a2 about the cross's y)
+    come from the rod direction in Pinocchio's universal-joint mount frame (parent joint's frame
+    times the joint placement), d = (cos a1 cos a2, sin a1 cos a2, -sin a2); the spherical angles
+    of leg 1 from R_mount^T R_platform (ZYX, i.e. R = Rz Ry Rx, ``pin.rpy.matrixToRpy``).
+    Joints are addressed by name (``idx_q``).
     """
     import pinocchio as pin
 
@@ -90,14 +92,14 @@ def configuration(robot: Robot, model: pin.Model, legs: LegSolution, pose_index:
         q[joint(f"leg{i + 1}_active")[1]] = legs.joints[pose_index, i]
     pin.forwardKinematics(model, data, q)
     for i in range(6):
-        arm_id, _ = joint(f"leg{i + 1}_active")
-        d = data.oMi[arm_id].rotation.T @ legs.rods[pose_index, i]
+        u1_id, _ = joint(f"leg{i + 1}_u1")
+        R_u = data.oMi[model.parents[u1_id]].rotation @ model.jointPlacements[u1_id].rotation
+        d = R_u.T @ legs.rods[pose_index, i]
         q[joint(f"leg{i + 1}_u1")[1]] = math.atan2(d[1], d[0])
         q[joint(f"leg{i + 1}_u2")[1]] = -math.asin(max(-1.0, min(1.0, d[2])))
     pin.forwardKinematics(model, data, q)
-    rod_id, _ = joint("leg1_u2")
     sph_id, _ = joint(SPHERICAL_JOINTS[0])
-    R_mount = data.oMi[rod_id].rotation @ model.jointPlacements[sph_id].rotation
+    R_mount = data.oMi[model.parents[sph_id]].rotation @ model.jointPlacements[sph_id].rotation
     platform = model.frames[model.getFrameId("platform")]
     R_platform = pin.rpy.rpyToMatrix(*legs.poses[pose_index, 3:])
     R_ball = R_platform @ platform.placement.rotation.T  # platform frame = ball frame * placement

@@ -68,8 +68,13 @@ def spherical_mount_rotation(robot: Robot) -> FloatArray:
     """Fixed rotation, shape (3, 3), of the spherical joint in leg 1's rod frame: its angles are 0 at home.
 
     Equals R_rod1^T R_platform at the home pose, with the rod frame of the universal joint
-    (arm frame Rz(a1) Ry(a2), see :mod:`hexa_check.robot.pinocchio_model`).
+    (arm frame Rz(a1) Ry(a2), see :mod:`hexa_check.robot.pinocchio_model`). 6-UPS and 6-PUS:
+    :func:`hexa_check.robot.urdf_prismatic.spherical_mount_rotation`.
     """
+    if robot.architecture in ("6-UPS", "6-PUS"):
+        from hexa_check.robot import urdf_prismatic
+
+        return urdf_prismatic.spherical_mount_rotation(robot)
     legs = solve_legs(robot, robot.home_pose)
     x_arm, y_arm, z_arm = (v[0, 0] for v in arm_frames(robot, legs.elbows))
     R_arm = np.column_stack([x_arm, y_arm, z_arm])
@@ -80,7 +85,14 @@ def spherical_mount_rotation(robot: Robot) -> FloatArray:
 
 
 def urdf_text(robot: Robot) -> str:
-    """The URDF (XML text) of ``robot``'s open tree, SI units (m, rad, kg, s)."""
+    """The URDF (XML text) of ``robot``'s open tree, SI units (m, rad, kg, s).
+
+    6-UPS and 6-PUS robots: :func:`hexa_check.robot.urdf_prismatic.prismatic_urdf_text`.
+    """
+    if robot.architecture in ("6-UPS", "6-PUS"):
+        from hexa_check.robot.urdf_prismatic import prismatic_urdf_text
+
+        return prismatic_urdf_text(robot)
     g = robot.hexa
     dyn = robot.dynamics
     arm_body = dyn.arm if dyn else None
