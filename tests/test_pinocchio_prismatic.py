@@ -137,3 +137,12 @@ def test_cli_robot_urdf_writes_a_parsable_file(name: str, tmp_path: Path) -> Non
     run = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
     assert pin.buildModelFromXML(out.read_text()).nq == 21
+
+
+@pytest.mark.parametrize("x", [(1.0, 0.0, 0.0), (0.3, -0.2, 0.83), (0.1, 0.2, 0.95), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)])
+def test_frame_with_x_is_a_rotation_with_first_column_x(x: tuple[float, float, float]) -> None:
+    from hexa_check.robot.urdf_prismatic import frame_with_x
+
+    R = frame_with_x(np.asarray(x))
+    assert np.allclose(R[:, 0], np.asarray(x) / np.linalg.norm(x), atol=1e-15, rtol=0)
+    assert np.allclose(R.T @ R, np.eye(3), atol=1e-15, rtol=0) and np.isclose(np.linalg.det(R), 1.0, atol=1e-15)
