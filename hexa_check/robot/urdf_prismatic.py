@@ -22,6 +22,8 @@ With the universal angles 0 at home the universal joints are far from their own 
 
 from __future__ import annotations
 
+from xml.sax.saxutils import quoteattr
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -64,7 +66,7 @@ def spherical_mount_rotation(robot: Robot) -> FloatArray:
 
 def prismatic_urdf_text(robot: Robot) -> str:
     """The URDF (XML text) of a 6-UPS or 6-PUS ``robot``'s open tree, SI units (m, rad, kg, s)."""
-    from hexa_check.robot import urdf as u
+    from hexa_check.robot import urdf_parts as u
 
     g = robot.geometry
     if not isinstance(g, UpsGeometry | PusGeometry):
@@ -92,7 +94,7 @@ def prismatic_urdf_text(robot: Robot) -> str:
         f"{u.num(u.PLACEHOLDER_INERTIA_KG_M2)} kg m^2): the robot file has no leg dynamics; not physical.",
         "  Intermediate links of the universal and spherical joints are massless (no inertial).",
         "-->",
-        f"<robot name={u.quoteattr(robot.name)}>",
+        f"<robot name={quoteattr(robot.name)}>",
         '  <link name="base"/>',
     ]
     M = home_leg_frames(robot)
@@ -158,7 +160,7 @@ def _prismatic(
     limit: tuple[float, float, float, float],
 ) -> str:
     """One prismatic joint along its local x, limits (lower [m], upper [m], effort [N], velocity [m/s])."""
-    from hexa_check.robot import urdf as u
+    from hexa_check.robot import urdf_parts as u
 
     text = u._joint(name, parent, child, xyz, rpy, "x", limit)
     return text.replace('type="revolute"', 'type="prismatic"', 1)
