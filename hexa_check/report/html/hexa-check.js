@@ -568,7 +568,8 @@
         pair.forEach(function (value) { if (value !== null && !seen[value]) { seen[value] = 1; lines.push({ y: value, color: "#777", dash: [3, 3] }); } });
       });
       if (lines.length) { lines[0].legend = "joint limits"; }
-      return TimeChart(element, { kind: "joints", t: data.joints.t, series: data.joints.series, hlines: lines, spans: data.spans, ylabel: "q [deg]", unit: "deg", digits: 2 });
+      var ylabel = data.joints.ylabel || "q [deg]";  // leg lengths in mm on prismatic robots
+      return TimeChart(element, { kind: "joints", t: data.joints.t, series: data.joints.series, hlines: lines, spans: data.spans, ylabel: ylabel, unit: /\[mm\]/.test(ylabel) ? "mm" : "deg", digits: 2 });
     }
     if (kind === "path3d") { return Path3D(element, data.path3d, stops); }
     if (kind === "map") { return MapPlot(element, data.maps[Number(element.dataset.map || 0)], stops, style); }

@@ -185,14 +185,14 @@ def _escape_figure(k: int, entry: dict[str, Any]) -> str:
 def _plots(result: TrajectoryResult, data: dict[str, Any]) -> str:
     figures = []
     if "index" in data:
-        joints = "Active joint angles q1..q6 against time; dashed lines: the joint limits."
+        title, joints = "Joint angles", "Active joint angles q1..q6 against time; dashed lines: the joint limits."
         if data.get("joints", {}).get("ylabel", "").startswith("leg length"):
-            joints = "Leg lengths q1..q6 against time; dashed lines: the stroke ends."
+            title, joints = "Leg lengths", "Leg lengths q1..q6 against time; dashed lines: the stroke ends."
         elif data.get("joints", {}).get("ylabel", "").startswith("slider"):
-            joints = "Slider positions q1..q6 against time; dashed lines: the slider limits."
+            title, joints = "Slider positions", "Slider positions q1..q6 against time; dashed lines: the slider limits."
         path = "Platform position coloured by I (same colours as the maps). Drag to rotate, wheel to zoom."
         figures.append(_figure("Index along the path", "index", INDEX_CAPTION, wide=True))
-        figures.append(_figure("Joint angles", "joints", joints, wide=True))
+        figures.append(_figure(title, "joints", joints, wide=True))
         figures.append(_figure("Path in 3D", "path3d", path))
         figures.extend(
             _figure(str(m["title"]), "map", MAP_CAPTION, f' data-map="{k}"') for k, m in enumerate(data["maps"])
