@@ -163,11 +163,13 @@ def test_replay_reports_a_branch_jump(tmp_path) -> None:  # type: ignore[no-unty
     assert any(f.cause == "unreachable" and "direct kinematics" in f.message for f in replayed.findings)
 
 
-def test_replay_cli(tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_replay_cli(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
     validated = validate_file(SAFE, ValidationOptions(escapes=False))
     log = tmp_path / "log.csv"
     _write_log(log, validated.sampled.times, validated.sampled.joints, unit="rad")
     assert run(["replay", str(log)]) == 0
+    # a replay's SAFE says what it does not rest on: nothing is proven between the log's rows
+    assert "certified: not evaluated (a joint log has no motion between its rows" in capsys.readouterr().out
     assert run(["replay", str(log), "--units", "deg"]) == 2  # the file says rad
 
 
