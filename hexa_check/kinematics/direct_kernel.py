@@ -13,7 +13,7 @@ import numpy as np
 from numba import njit
 
 from hexa_check.kinematics.jit import FAST, inline
-from hexa_check.kinematics.leg_ik import leg, pose_finite, rotation_entries
+from hexa_check.kinematics.leg_ik import leg, pose_finite, rotation_entries, rpy_rate_axes
 from hexa_check.kinematics.status import STATUS_UNREACHABLE
 
 DK_OK = 0
@@ -86,9 +86,7 @@ def _residual(p, B, l, c, f):
 def _jacobian(p, B, l, c, J):
     """d f_i / d p (6, 6) at pose p: (C_i - B_i) . dC_i/dp_k / l_i."""
     R = rotation_entries(p[3], p[4], p[5])
-    cth, sth = math.cos(p[4]), math.sin(p[4])
-    cph, sph = math.cos(p[5]), math.sin(p[5])
-    o = ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
+    o = rpy_rate_axes(p[4], p[5])
     for i in range(6):
         r0 = R[0] * c[i, 0] + R[1] * c[i, 1] + R[2] * c[i, 2]
         r1 = R[3] * c[i, 0] + R[4] * c[i, 1] + R[5] * c[i, 2]

@@ -48,6 +48,20 @@ def schur(G):
 
 
 @inline
+def least_constrained_translation(G, Ci, w0, w1, w2):
+    """v* = -C^-1 B^T omega* [m/s per unit twist]: the translation that goes with the rotation
+    omega* (the eigenvector of S for lambda_min) in the least-constrained twist; G and C^-1 packed
+    as in :func:`schur`."""
+    bt0 = G[6] * w0 + G[9] * w1 + G[12] * w2
+    bt1 = G[7] * w0 + G[10] * w1 + G[13] * w2
+    bt2 = G[8] * w0 + G[11] * w1 + G[14] * w2
+    v0 = -(Ci[0] * bt0 + Ci[1] * bt1 + Ci[2] * bt2)
+    v1 = -(Ci[1] * bt0 + Ci[3] * bt1 + Ci[4] * bt2)
+    v2 = -(Ci[2] * bt0 + Ci[4] * bt1 + Ci[5] * bt2)
+    return v0, v1, v2
+
+
+@inline
 def accumulate(G, c0, c1, c2, s0, s1, s2):
     """Add one rod's wrench w = [C x s; s] to the Gramian blocks G (21)."""
     m0 = c1 * s2 - c2 * s1

@@ -22,6 +22,15 @@ from hexa_check.kinematics.status import (
 
 
 @inline
+def rpy_rate_axes(pitch, yaw):
+    """The platform's angular velocity per unit rate of roll, pitch and yaw (rows: Rz Ry x, Rz y,
+    z) at ``pitch``, ``yaw`` [rad], for the RPY convention of :func:`rotation_entries`."""
+    cth, sth = math.cos(pitch), math.sin(pitch)
+    cph, sph = math.cos(yaw), math.sin(yaw)
+    return ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
+
+
+@inline
 def rotation_entries(roll, pitch, yaw):
     """The nine entries of R = Rz(yaw) Ry(pitch) Rx(roll), row-major."""
     cr, sr = math.cos(roll), math.sin(roll)

@@ -24,9 +24,9 @@ import math
 import numpy as np
 
 from hexa_check.kinematics.eigen3 import eigenvalues, eigenvector
-from hexa_check.kinematics.gramian import accumulate, schur
+from hexa_check.kinematics.gramian import accumulate, least_constrained_translation, schur
 from hexa_check.kinematics.jit import inline, kernel
-from hexa_check.kinematics.leg_ik import pose_finite, rotation_entries
+from hexa_check.kinematics.leg_ik import pose_finite, rotation_entries, rpy_rate_axes
 from hexa_check.kinematics.status import STATUS_NOT_FINITE, STATUS_OK, STATUS_TRANSLATIONAL, STATUS_UNREACHABLE
 
 MIN_LEG_LENGTH_M = 1e-9  #: a shorter leg has no direction: the pose is unreachable
@@ -120,19 +120,12 @@ def index_detail_kernel(poses, A, c, want_gradient, out_index, out_lambdas, out_
         out_index[n] = index
         out_lambdas[n, 0], out_lambdas[n, 1], out_lambdas[n, 2] = lam0, lam1, lam2
         w0, w1, w2 = eigenvector(S, lam0)
-        bt0 = G[6] * w0 + G[9] * w1 + G[12] * w2  # v* = -C^-1 B^T omega*
-        bt1 = G[7] * w0 + G[10] * w1 + G[13] * w2
-        bt2 = G[8] * w0 + G[11] * w1 + G[14] * w2
-        v0 = -(Ci[0] * bt0 + Ci[1] * bt1 + Ci[2] * bt2)
-        v1 = -(Ci[1] * bt0 + Ci[3] * bt1 + Ci[4] * bt2)
-        v2 = -(Ci[2] * bt0 + Ci[4] * bt1 + Ci[5] * bt2)
+        v0, v1, v2 = least_constrained_translation(G, Ci, w0, w1, w2)
         out_twist[n, 0], out_twist[n, 1], out_twist[n, 2] = w0, w1, w2
         out_twist[n, 3], out_twist[n, 4], out_twist[n, 5] = v0, v1, v2
         if not want_gradient or not index > 0.0:
             continue
-        cth, sth = math.cos(pose[4]), math.sin(pose[4])
-        cph, sph = math.cos(pose[5]), math.sin(pose[5])
-        o = ((cph * cth, sph * cth, -sth), (-sph, cph, 0.0), (0.0, 0.0, 1.0))
+        o = rpy_rate_axes(pose[4], pose[5])
         g = np.zeros(6)
         for i in range(6):
             c0, c1, c2 = legs[i, 0], legs[i, 1], legs[i, 2]
