@@ -10,7 +10,8 @@ import numpy as np
 from hexa_check.errors import InputError
 from hexa_check.locks import parse_locks as _parse_locks
 from hexa_check.robot.model import AxisLimits
-from hexa_check.units import Units
+from hexa_check.safe_text import token
+from hexa_check.units import Units, make_units
 from hexa_check.vocabulary import STOP_MODELS as STOP_MODELS  # the one list
 from hexa_check.yaml_source import (
     LocatedDict,
@@ -206,3 +207,29 @@ def check_thresholds_plausible(
             file,
             line,
         )
+
+
+def document_units(doc: LocatedDict, file: str) -> Units:
+    """``version: 1`` checked, and the file's ``units`` (every architecture's robot file starts so)."""
+    if doc["version"] != 1 or isinstance(doc["version"], bool):
+        raise InputError(f"version: expected 1, got {token(doc['version'])}", file, line_of(doc, "version"))
+    units_map = require_mapping(doc["units"], "units", file, line_of(doc, "units"))
+    check_keys(units_map, "units", required=["length", "angle"])
+    return make_units(units_map["length"], units_map["angle"], file, units_map.line)
+
+
+def home_and_tool(doc: LocatedDict, units: Units, file: str) -> tuple[np.ndarray, np.ndarray]:
+    """The ``home`` pose and the ``tool`` offset (zero when absent), SI [m, rad], each (6,)."""
+    home = np.array(units.pose_to_si(as_vector(doc["home"], 6, "home", file, line_of(doc, "home"))))
+    tool = np.zeros(6)
+    if "tool" in doc:
+        tool = np.array(units.pose_to_si(as_vector(doc["tool"], 6, "tool", file, line_of(doc, "tool"))))
+    return home, tool
+
+
+def controller_block(doc: LocatedDict, file: str) -> tuple[LocatedDict, float]:
+    """The ``controller`` block (empty when absent) and its ``rate_hz`` [Hz] (default 1000)."""
+    controller = require_mapping(doc.get("controller", {}), "controller", file, line_of(doc, "controller"))
+    check_keys(controller, "controller", required=[], optional=["rate_hz", "stops"])
+    rate_hz = get_number(controller, "rate_hz", "controller", minimum=1.0, maximum=100_000.0, default=1000.0)
+    return controller, rate_hz

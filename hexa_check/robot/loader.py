@@ -29,10 +29,11 @@ from hexa_check.robot.fields import _stop_models as _stop_models
 from hexa_check.robot.fields import _supervision as _supervision
 from hexa_check.robot.fields import _zero_tiny as _zero_tiny
 from hexa_check.robot.fields import check_thresholds_plausible as check_thresholds_plausible
+from hexa_check.robot.fields import controller_block, document_units, home_and_tool
 from hexa_check.robot.model import ARCHITECTURES, BodyInertia, Dynamics, Geometry, Robot
 from hexa_check.robot.servo import parse_servo
 from hexa_check.safe_text import token
-from hexa_check.units import Units, make_units
+from hexa_check.units import Units
 from hexa_check.vocabulary import STOP_MODELS as STOP_MODELS  # the one list
 from hexa_check.yaml_source import (
     LocatedDict,
@@ -119,16 +120,9 @@ def parse_robot(doc: Any, file: str) -> Robot:
         required=["version", "name", "units", "geometry", "elbow_branch", "home", "limits", "actuators"],
         optional=["architecture", "description", "source", "controller", "supervision", "dynamics", "tool", "ros"],
     )
-    if doc["version"] != 1 or isinstance(doc["version"], bool):
-        raise InputError(f"version: expected 1, got {token(doc['version'])}", file, line_of(doc, "version"))
-    units_map = require_mapping(doc["units"], "units", file, line_of(doc, "units"))
-    check_keys(units_map, "units", required=["length", "angle"])
-    units = make_units(units_map["length"], units_map["angle"], file, units_map.line)
+    units = document_units(doc, file)
     geometry = _geometry(doc, units, file)
-    home = np.array(units.pose_to_si(as_vector(doc["home"], 6, "home", file, line_of(doc, "home"))))
-    tool = np.zeros(6)
-    if "tool" in doc:
-        tool = np.array(units.pose_to_si(as_vector(doc["tool"], 6, "tool", file, line_of(doc, "tool"))))
+    home, tool = home_and_tool(doc, units, file)
     limits = require_mapping(doc["limits"], "limits", file, line_of(doc, "limits"))
     check_keys(limits, "limits", required=["active_joint", "universal_cone", "spherical_cone"])
     joint_limits = _joint_limits(limits, units, file)
@@ -138,9 +132,7 @@ def parse_robot(doc: Any, file: str) -> Robot:
     check_keys(actuators, "actuators", required=["motion", "braking"], optional=["torque", "servo"])
     motion = _axis_limits(actuators, "motion", units, file)
     braking = _axis_limits(actuators, "braking", units, file)
-    controller = require_mapping(doc.get("controller", {}), "controller", file, line_of(doc, "controller"))
-    check_keys(controller, "controller", required=[], optional=["rate_hz", "stops"])
-    rate_hz = get_number(controller, "rate_hz", "controller", minimum=1.0, maximum=100_000.0, default=1000.0)
+    controller, rate_hz = controller_block(doc, file)
     stop_models = _stop_models(controller, file)
     stop, release, lin_speed, ang_speed, locks = _supervision(doc, units, file)
     check_thresholds_plausible(float(np.min(geometry.rod_lengths)), "rods", units, stop, release, file, doc)

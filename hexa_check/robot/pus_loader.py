@@ -19,10 +19,13 @@ from hexa_check.robot.fields import (
     _stop_models,
     _supervision,
     check_thresholds_plausible,
+    controller_block,
+    document_units,
+    home_and_tool,
 )
 from hexa_check.robot.model import PusGeometry, Robot
 from hexa_check.safe_text import token
-from hexa_check.units import Units, make_units
+from hexa_check.units import Units
 from hexa_check.yaml_source import LocatedDict, as_vector, check_keys, get_number, line_of, require_mapping
 
 
@@ -44,16 +47,9 @@ def parse_pus_robot(doc: LocatedDict, file: str) -> Robot:
         ],
         optional=["description", "source", "controller", "supervision", "tool", "ros"],
     )
-    if doc["version"] != 1 or isinstance(doc["version"], bool):
-        raise InputError(f"version: expected 1, got {token(doc['version'])}", file, line_of(doc, "version"))
-    units_map = require_mapping(doc["units"], "units", file, line_of(doc, "units"))
-    check_keys(units_map, "units", required=["length", "angle"])
-    units = make_units(units_map["length"], units_map["angle"], file, units_map.line)
+    units = document_units(doc, file)
     geometry = _geometry(doc, units, file)
-    home = np.array(units.pose_to_si(as_vector(doc["home"], 6, "home", file, line_of(doc, "home"))))
-    tool = np.zeros(6)
-    if "tool" in doc:
-        tool = np.array(units.pose_to_si(as_vector(doc["tool"], 6, "tool", file, line_of(doc, "tool"))))
+    home, tool = home_and_tool(doc, units, file)
     limits = require_mapping(doc["limits"], "limits", file, line_of(doc, "limits"))
     check_keys(limits, "limits", required=["slider", "universal_cone", "spherical_cone"])
     slider = _slider(limits, units, file)
@@ -63,9 +59,7 @@ def parse_pus_robot(doc: LocatedDict, file: str) -> Robot:
     check_keys(actuators, "actuators", required=["motion", "braking"])
     motion = _axis_limits(actuators, "motion", units, file, prismatic=True)
     braking = _axis_limits(actuators, "braking", units, file, prismatic=True)
-    controller = require_mapping(doc.get("controller", {}), "controller", file, line_of(doc, "controller"))
-    check_keys(controller, "controller", required=[], optional=["rate_hz", "stops"])
-    rate_hz = get_number(controller, "rate_hz", "controller", minimum=1.0, maximum=100_000.0, default=1000.0)
+    controller, rate_hz = controller_block(doc, file)
     stop, release, lin_speed, ang_speed, locks = _supervision(doc, units, file)
     check_thresholds_plausible(float(np.min(geometry.rod_lengths)), "rods", units, stop, release, file, doc)
     robot = Robot(
