@@ -16,7 +16,8 @@ FloatArray = NDArray[np.float64]
 def torque_findings(
     robot: Robot, times: FloatArray, poses: FloatArray, lines: NDArray[np.int64], threshold_m: float
 ) -> tuple[dict[str, object] | None, list[Finding]]:
-    """Torque summary and one ``torque`` finding per span where an actuator exceeds its limit.
+    """Torque summary and one ``torque`` finding per span where an actuator exceeds its limit
+    (forces [N] and their limits on robots with prismatic actuators; the cause stays ``torque``).
 
     ``lines`` gives the input-file line of every sample. Nothing is computed when the robot
     file has no masses (``dynamics``). Samples whose torques cannot be evaluated (at a
@@ -37,9 +38,10 @@ def torque_findings(
         start = int(np.searchsorted(times, span["start_s"]))
         end = int(np.searchsorted(times, span["end_s"]))
         peak = span["peak_abs"]
-        what = f"{peak:.1f} N m" if peak is not None else "not evaluable (singular)"
+        unit = robot.effort_unit  # torques [N m]; forces [N] on prismatic actuators
+        what = f"{peak:.1f} {unit}" if peak is not None else "not evaluable (singular)"
         limit = robot.dynamics.torque_limits
-        limit_text = f" (limit {limit[span['actuator'] - 1]:.1f} N m)" if limit is not None else ""
+        limit_text = f" (limit {limit[span['actuator'] - 1]:.1f} {unit})" if limit is not None else ""
         findings.append(
             plain_finding(
                 "torque",
@@ -50,7 +52,7 @@ def torque_findings(
                 int(lines[start]),
                 0,
                 threshold_m,
-                f"actuator {span['actuator']} torque {what}{limit_text} from t = {times[start]:.3f} s",
+                f"actuator {span['actuator']} {robot.effort_name} {what}{limit_text} from t = {times[start]:.3f} s",
             )
         )
     return summary, findings

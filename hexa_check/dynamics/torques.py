@@ -51,7 +51,11 @@ MAX_CONDITION = 1e12
 
 @dataclass(frozen=True)
 class TorqueResult:
-    """Actuator torques at N samples (SI). NaN rows: pose unreachable or A singular (see ``valid``)."""
+    """Actuator torques at N samples (SI). NaN rows: pose unreachable or A singular (see ``valid``).
+
+    On a robot with prismatic actuators (6-UPS, 6-PUS) every "torque" is the actuator's force along
+    its slide [N] (``unit``); the maths is the same (the actuated joints' generalised forces).
+    """
 
     times: FloatArray  #: (N,) [s]
     torques: FloatArray  #: total actuator torques, gravity and inertia, (N, 6) [N m]
@@ -61,6 +65,7 @@ class TorqueResult:
     valid: NDArray[np.bool_]  #: torques evaluated, (N,)
     index: FloatArray  #: singularity index I at each sample, (N,) [m]
     condition: FloatArray  #: condition number of A = [S_a; J_c], (N,) (inf where unreachable)
+    unit: str = "N m"  #: of torques, gravity_torques and torque_limits: "N m", or "N" (prismatic actuators)
 
 
 def actuator_torques(
@@ -71,14 +76,15 @@ def actuator_torques(
     joint_acceleration: ArrayLike | None = None,
     gravity: ArrayLike = GRAVITY_BASE,
 ) -> TorqueResult:
-    """Actuator torques [N m] along ``poses`` (N, 6) [m, rad] at ``times`` (N,) [s].
+    """Actuator torques [N m] (forces [N] on 6-UPS / 6-PUS robots) along ``poses`` (N, 6) [m, rad] at
+    ``times`` (N,) [s].
 
     Args:
         robot: the robot; its file must have a ``dynamics`` block.
         poses: platform poses, one per sample, in time order.
         times: sample times, strictly increasing (N >= 3 when rates are not given) [s].
-        joint_velocity: actuator rates (N, 6) [rad/s]; default central differences of the IK.
-        joint_acceleration: actuator accelerations (N, 6) [rad/s^2]; default likewise.
+        joint_velocity: actuator rates (N, 6) [rad/s] ([m/s] prismatic); default central differences of the IK.
+        joint_acceleration: actuator accelerations (N, 6) [rad/s^2] ([m/s^2]); default likewise.
         gravity: gravity vector in the base frame [m/s^2].
     Raises:
         HexaCheckError: no dynamics in the robot file, or inconsistent shapes.
@@ -148,6 +154,7 @@ def actuator_torques(
         valid=valid,
         index=singularity_index(robot, poses),
         condition=condition,
+        unit=robot.effort_unit,
     )
 
 
@@ -181,6 +188,9 @@ def _second_derivative(q: FloatArray, t: FloatArray) -> FloatArray:
     out = np.empty_like(q)
     h0, h1 = np.diff(t)[:-1, None], np.diff(t)[1:, None]
     out[1:-1] = 2.0 * (h0 * q[2:] - (h0 + h1) * q[1:-1] + h1 * q[:-2]) / (h0 * h1 * (h0 + h1))
+    if q.shape[0] == 3:  # one interior value: constant (out[2] is not yet written)
+        out[0] = out[2] = out[1]
+        return out
     out[0], out[-1] = 2.0 * out[1] - out[2], 2.0 * out[-2] - out[-3]  # linear extrapolation
     return out
 
@@ -188,9 +198,9 @@ def _second_derivative(q: FloatArray, t: FloatArray) -> FloatArray:
 def torque_summary(result: TorqueResult, bands_m: tuple[float, ...] = (0.029, 0.031)) -> dict[str, object]:
     """A JSON-ready digest for reports: peaks per actuator, over-limit spans, peaks per index band.
 
-    Keys: ``unit`` ("N m"), ``limits`` (6 or None), ``max_abs`` and ``time_of_max_s`` (6 each,
-    None for an actuator never evaluated), ``gravity_max_abs`` (6), ``over_limit_spans`` (list
-    of {actuator 1..6, start_s, end_s, peak_abs}; peak None where not evaluable),
+    Keys: ``unit`` ("N m", or "N" for prismatic actuators), ``limits`` (6 or None), ``max_abs`` and
+    ``time_of_max_s`` (6 each, None for an actuator never evaluated), ``gravity_max_abs`` (6),
+    ``over_limit_spans`` (list of {actuator 1..6, start_s, end_s, peak_abs}; peak None where not evaluable),
     ``unevaluable_samples``, and ``by_index`` (max |tau| over samples whose index I [m] lies in
     each band cut at ``bands_m``, lowest band first, so the growth near the singular region shows).
     """
@@ -225,7 +235,7 @@ def torque_summary(result: TorqueResult, bands_m: tuple[float, ...] = (0.029, 0.
             }
         )
     return {
-        "unit": "N m",
+        "unit": result.unit,
         "limits": None if result.torque_limits is None else result.torque_limits.tolist(),
         "max_abs": [float(masked[peak_rows[j], j]) if evaluated[j] else None for j in range(6)],
         "time_of_max_s": [float(result.times[peak_rows[j]]) if evaluated[j] else None for j in range(6)],

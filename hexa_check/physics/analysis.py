@@ -54,7 +54,7 @@ class PhysicsResult:
     tracking_error_m: FloatArray  #: platform position error (M,) [m]
     joint_tracking_error_rad: FloatArray  #: max over the arms of |q - q_cmd| (M,) [rad]
     closure_error_m: FloatArray  #: (M,) [m]
-    torques: FloatArray  #: (M, 6) [N m]
+    torques: FloatArray  #: (M, 6) [N m] ([N] on prismatic actuators, as every effort here)
     torque_max_nm: FloatArray  #: peak |tau| per arm over every physics step (6,) [N m]
     saturated: NDArray[np.bool_]  #: (M, 6)
     torque_limits: FloatArray  #: (6,) [N m], inf: no clamp
@@ -63,6 +63,7 @@ class PhysicsResult:
     stop_kinematic: StopFigures | None
     timestep_s: float  #: physics step [s]
     trip_cycle: int | None = None  #: the logged cycle at which the supervisor tripped
+    effort_unit: str = "N m"  #: of torques and their limits: "N m", or "N" (forces of prismatic actuators)
 
     def as_json(self) -> dict[str, Any]:
         """The per-trajectory JSON fields of a physics run."""
@@ -74,6 +75,7 @@ class PhysicsResult:
             "torque_max_nm": self.torque_max_nm.tolist(),
             "torque_limits_nm": [None if np.isinf(v) else float(v) for v in self.torque_limits],
             "saturated_cycles": int(self.saturated.any(axis=1).sum()),
+            "effort_unit": self.effort_unit,
             "physics_timestep_s": self.timestep_s,
             "stop": None
             if self.stop_realised is None
@@ -135,6 +137,7 @@ def analyse(
         stop_kinematic=kinematic,
         timestep_s=timestep_s,
         trip_cycle=trip,
+        effort_unit=robot.effort_unit,
     )
 
 
@@ -189,8 +192,8 @@ def physics_findings(
                     int(lines[start]),
                     0,
                     threshold_m,
-                    f"actuator {j + 1} saturates at its {result.torque_limits[j]:.1f} N m limit in the physics "
-                    f"simulation from t = {times[start]:.3f} s to {times[stop - 1]:.3f} s",
+                    f"actuator {j + 1} saturates at its {result.torque_limits[j]:.1f} {result.effort_unit} limit "
+                    f"in the physics simulation from t = {times[start]:.3f} s to {times[stop - 1]:.3f} s",
                 )
             )
     real, kin = result.stop_realised, result.stop_kinematic

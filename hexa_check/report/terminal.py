@@ -63,13 +63,16 @@ def physics_lines(result: TrajectoryResult) -> list[str]:
     """The physics backend's figures as text lines (terminal and HTML)."""
     p: Any = result.physics
     limits = [v for v in p["torque_limits_nm"] if v is not None]
-    limit = f" (limit {min(limits):g} N m)" if limits else " (no limit)"
+    unit = p.get("effort_unit", "N m")  # "N": forces of prismatic actuators
+    word = "force" if unit == "N" else "torque"
+    limit = f" (limit {min(limits):g} {unit})" if limits else " (no limit)"
+    joints = p["joint_tracking_error_max_rad"] * 1e3  # [m] on prismatic actuators: shown in mm
+    joint_text = f"actuators max {joints:.3f} mm" if unit == "N" else f"joints max {joints:.3f} mrad"
     lines = [
         f"physics ({result.backend}, {p['physics_timestep_s'] * 1e3:g} ms steps): tracking max "
-        f"{p['tracking_error_max_m'] * 1e3:.3f} mm (tolerance {p['tracking_tolerance_m'] * 1e3:.2f} mm), joints max "
-        f"{p['joint_tracking_error_max_rad'] * 1e3:.3f} mrad, "
+        f"{p['tracking_error_max_m'] * 1e3:.3f} mm (tolerance {p['tracking_tolerance_m'] * 1e3:.2f} mm), {joint_text}, "
         f"loop closure max {p['loop_closure_error_max_m'] * 1e3:.4f} mm",
-        "torque max [N m] " + " ".join(f"{v:.1f}" for v in p["torque_max_nm"]) + limit
+        f"{word} max [{unit}] " + " ".join(f"{v:.1f}" for v in p["torque_max_nm"]) + limit
         + f", saturated in {p['saturated_cycles']} cycles",
     ]  # fmt: skip
     stop = p.get("stop")
@@ -156,11 +159,14 @@ def _print_report(console: Any, results: Sequence[TrajectoryResult]) -> None:
         if result.torques is not None:
             torques: Any = result.torques
             peaks, bands = torques["max_abs"], torques["by_index"]
+            unit = torques.get("unit", "N m")
+            words, symbol = ("forces", "F") if unit == "N" else ("torques", "tau")  # prismatic actuators: N
             band_text = ", ".join(f"{_band(b)}: {b['max_abs']:.1f}" for b in bands if b["max_abs"] is not None)
             console.print(
-                f"  torques: max |tau| {max(p for p in peaks if p is not None):.1f} N m; by I band {band_text} N m"
+                f"  {words}: max |{symbol}| {max(p for p in peaks if p is not None):.1f} {unit}; "
+                f"by I band {band_text} {unit}"
                 if any(p is not None for p in peaks)
-                else "  torques: not evaluable"
+                else f"  {words}: not evaluable"
             )
         if not result.findings:
             continue

@@ -9,7 +9,7 @@ import numpy as np
 
 from hexa_check.errors import InputError
 from hexa_check.locks import parse_locks as _parse_locks
-from hexa_check.robot.model import AxisLimits
+from hexa_check.robot.model import AxisLimits, BodyInertia, Dynamics
 from hexa_check.safe_text import token
 from hexa_check.units import Units, make_units
 from hexa_check.vocabulary import STOP_MODELS as STOP_MODELS  # the one list
@@ -233,3 +233,69 @@ def controller_block(doc: LocatedDict, file: str) -> tuple[LocatedDict, float]:
     check_keys(controller, "controller", required=[], optional=["rate_hz", "stops"])
     rate_hz = get_number(controller, "rate_hz", "controller", minimum=1.0, maximum=100_000.0, default=1000.0)
     return controller, rate_hz
+
+
+def body_inertia(block: Any, what: str, units: Units, file: str, line: int | None) -> BodyInertia:
+    """One ``dynamics`` body: ``{mass [kg], com [file length unit, body frame], inertia [Ixx, Iyy, Izz]
+    [kg m^2] about the centre of mass}``; com and inertia default to zero."""
+    body = require_mapping(block, what, file, line)
+    check_keys(body, what, required=["mass"], optional=["com", "inertia"])
+    mass = get_number(body, "mass", what, minimum=0)
+    k = units.length_to_m
+    com = (
+        np.array(as_vector(body["com"], 3, f"{what}.com", file, line_of(body, "com"))) * k
+        if "com" in body
+        else np.zeros(3)
+    )
+    inertia = np.zeros((3, 3))
+    if "inertia" in body:
+        diag = as_vector(body["inertia"], 3, f"{what}.inertia", file, line_of(body, "inertia"))
+        if min(diag) < 0:
+            raise InputError(
+                f"{what}.inertia: expected non-negative [Ixx, Iyy, Izz] in kg m^2", file, line_of(body, "inertia")
+            )
+        inertia = np.diag(diag)
+    return BodyInertia(mass, _frozen(com), _frozen(inertia))
+
+
+def dynamics_block(
+    doc: LocatedDict,
+    actuators: LocatedDict,
+    units: Units,
+    file: str,
+    legs: tuple[str, str] = ("arm", "rod"),
+    limit: tuple[str, str, str] = ("torque", "torque", "N m"),
+) -> Dynamics | None:
+    """The ``dynamics`` block (platform, the two leg bodies ``legs``, optional payload) and the actuator
+    effort limit ``actuators.<limit[0]>`` (``limit``: key, word, unit), or None without a dynamics block.
+
+    The Hexa: legs ("arm", "rod"), limit ("torque", "torque", "N m"); 6-UPS: ("cylinder", "piston") and
+    ("force", "force", "N"); 6-PUS: ("slider", "rod") and forces. The two leg bodies fill
+    :attr:`Dynamics.arm` (base side) and :attr:`Dynamics.rod` (platform side).
+    """
+    key, word, unit = limit
+    effort = None
+    if key in actuators:
+        raw = actuators[key]
+        line = line_of(actuators, key)
+        vec = (
+            np.array(as_vector(raw, 6, f"actuators.{key}", file, line))
+            if isinstance(raw, list)
+            else np.full(6, as_number(raw, f"actuators.{key}", file, line))
+        )
+        if np.any(vec <= 0):
+            raise InputError(f"actuators.{key}: expected positive limits [{unit}]", file, line)
+        effort = _frozen(vec)
+    if "dynamics" not in doc:
+        if effort is not None:
+            raise InputError(
+                f"actuators.{key}: {word} limits need masses to be checked; add a dynamics block "
+                f"(platform, {', '.join(legs)}) or remove the limit",
+                file,
+                line_of(actuators, key),
+            )
+        return None
+    dyn = require_mapping(doc["dynamics"], "dynamics", file, line_of(doc, "dynamics"))
+    check_keys(dyn, "dynamics", required=["platform", *legs], optional=["payload"])
+    parts = {name: body_inertia(dyn[name], f"dynamics.{name}", units, file, line_of(dyn, name)) for name in dyn}
+    return Dynamics(parts["platform"], parts[legs[0]], parts[legs[1]], parts.get("payload"), effort)

@@ -29,15 +29,14 @@ from hexa_check.robot.fields import _stop_models as _stop_models
 from hexa_check.robot.fields import _supervision as _supervision
 from hexa_check.robot.fields import _zero_tiny as _zero_tiny
 from hexa_check.robot.fields import check_thresholds_plausible as check_thresholds_plausible
-from hexa_check.robot.fields import controller_block, document_units, home_and_tool
-from hexa_check.robot.model import ARCHITECTURES, BodyInertia, Dynamics, Geometry, Robot
+from hexa_check.robot.fields import controller_block, document_units, dynamics_block, home_and_tool
+from hexa_check.robot.model import ARCHITECTURES, Dynamics, Geometry, Robot
 from hexa_check.robot.servo import parse_servo
 from hexa_check.safe_text import token
 from hexa_check.units import Units
 from hexa_check.vocabulary import STOP_MODELS as STOP_MODELS  # the one list
 from hexa_check.yaml_source import (
     LocatedDict,
-    as_number,
     as_vector,
     check_keys,
     get_number,
@@ -326,53 +325,9 @@ def _joint_limits(limits: LocatedDict, units: Units, file: str) -> np.ndarray:
 
 #: joint velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] beyond these are absurd (the Hexa:
 #: 3.1, 31, 1047) and overflow the timing maths (1e300 did)
-def _body(block: Any, what: str, units: Units, file: str, line: int | None) -> BodyInertia:
-    body = require_mapping(block, what, file, line)
-    check_keys(body, what, required=["mass"], optional=["com", "inertia"])
-    mass = get_number(body, "mass", what, minimum=0)
-    k = units.length_to_m
-    com = (
-        np.array(as_vector(body["com"], 3, f"{what}.com", file, line_of(body, "com"))) * k
-        if "com" in body
-        else np.zeros(3)
-    )
-    inertia = np.zeros((3, 3))
-    if "inertia" in body:
-        diag = as_vector(body["inertia"], 3, f"{what}.inertia", file, line_of(body, "inertia"))
-        if min(diag) < 0:
-            raise InputError(
-                f"{what}.inertia: expected non-negative [Ixx, Iyy, Izz] in kg m^2", file, line_of(body, "inertia")
-            )
-        inertia = np.diag(diag)
-    return BodyInertia(mass, _frozen(com), _frozen(inertia))
-
-
 def _dynamics(doc: LocatedDict, actuators: LocatedDict, units: Units, file: str) -> Dynamics | None:
-    torque = None
-    if "torque" in actuators:
-        raw = actuators["torque"]
-        line = line_of(actuators, "torque")
-        vec = (
-            np.array(as_vector(raw, 6, "actuators.torque", file, line))
-            if isinstance(raw, list)
-            else np.full(6, as_number(raw, "actuators.torque", file, line))
-        )
-        if np.any(vec <= 0):
-            raise InputError("actuators.torque: expected positive limits [N m]", file, line)
-        torque = _frozen(vec)
-    if "dynamics" not in doc:
-        if torque is not None:
-            raise InputError(
-                "actuators.torque: torque limits need masses to be checked; add a dynamics block "
-                "(platform, arm, rod) or remove the limit",
-                file,
-                line_of(actuators, "torque"),
-            )
-        return None
-    dyn = require_mapping(doc["dynamics"], "dynamics", file, line_of(doc, "dynamics"))
-    check_keys(dyn, "dynamics", required=["platform", "arm", "rod"], optional=["payload"])
-    parts = {key: _body(dyn[key], f"dynamics.{key}", units, file, line_of(dyn, key)) for key in dyn}
-    return Dynamics(parts["platform"], parts["arm"], parts["rod"], parts.get("payload"), torque)
+    """``dynamics`` (platform, arm, rod, payload) and ``actuators.torque`` [N m] (robot/fields.py)."""
+    return dynamics_block(doc, actuators, units, file)
 
 
 def _with_cone_axes_from_home(robot: Robot, doc: LocatedDict, file: str) -> Robot:

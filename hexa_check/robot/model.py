@@ -92,13 +92,21 @@ class BodyInertia:
 
 @dataclass(frozen=True)
 class Dynamics:
-    """Optional masses for torque estimates (issue: sim backend)."""
+    """Optional masses for torque (force) estimates and physics models.
+
+    The two leg bodies by architecture (robot file keys): 6-RUS ``arm`` and ``rod``; 6-UPS
+    ``cylinder`` (in :attr:`arm`: origin A_i, x along the leg) and ``piston`` (in :attr:`rod`: origin
+    at the platform joint C_i, x along the leg); 6-PUS ``slider`` (in :attr:`arm`: origin B_i, x
+    along the rail) and ``rod`` (origin B_i, x along the rod).
+    """
 
     platform: BodyInertia
-    arm: BodyInertia  #: arm frame: x along the arm
-    rod: BodyInertia  #: rod frame: x along the rod
+    arm: BodyInertia  #: arm frame: x along the arm (6-UPS: the cylinder; 6-PUS: the slider)
+    rod: BodyInertia  #: rod frame: x along the rod (6-UPS: the piston)
     payload: BodyInertia | None = None
-    torque_limits: FloatArray | None = None  #: [N m], shape (6,)
+    #: actuator effort limits, shape (6,): torques [N m] (6-RUS, ``actuators.torque``) or forces [N]
+    #: (6-UPS, 6-PUS, ``actuators.force``)
+    torque_limits: FloatArray | None = None
 
 
 @dataclass(frozen=True)
@@ -175,6 +183,16 @@ class Robot:
     def prismatic(self) -> bool:
         """Whether the actuators are prismatic (leg lengths [m]) rather than revolute ([rad])."""
         return self.architecture in ("6-UPS", "6-PUS")
+
+    @property
+    def effort_unit(self) -> str:
+        """The unit of actuator efforts: "N m" (torques, revolute) or "N" (forces, prismatic)."""
+        return "N" if self.prismatic else "N m"
+
+    @property
+    def effort_name(self) -> str:
+        """What an actuator effort is, in words: "torque" (revolute) or "force" (prismatic)."""
+        return "force" if self.prismatic else "torque"
 
     @property
     def reaction_s(self) -> float:

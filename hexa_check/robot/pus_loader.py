@@ -21,9 +21,11 @@ from hexa_check.robot.fields import (
     check_thresholds_plausible,
     controller_block,
     document_units,
+    dynamics_block,
     home_and_tool,
 )
 from hexa_check.robot.model import PusGeometry, Robot
+from hexa_check.robot.servo import parse_servo
 from hexa_check.safe_text import token
 from hexa_check.units import Units
 from hexa_check.yaml_source import LocatedDict, as_vector, check_keys, get_number, line_of, require_mapping
@@ -45,7 +47,7 @@ def parse_pus_robot(doc: LocatedDict, file: str) -> Robot:
             "limits",
             "actuators",
         ],
-        optional=["description", "source", "controller", "supervision", "tool", "ros"],
+        optional=["description", "source", "controller", "supervision", "dynamics", "tool", "ros"],
     )
     units = document_units(doc, file)
     geometry = _geometry(doc, units, file)
@@ -56,7 +58,7 @@ def parse_pus_robot(doc: LocatedDict, file: str) -> Robot:
     universal = _half_angle(limits, "universal_cone", units, file)
     spherical = _half_angle(limits, "spherical_cone", units, file)
     actuators = require_mapping(doc["actuators"], "actuators", file, line_of(doc, "actuators"))
-    check_keys(actuators, "actuators", required=["motion", "braking"])
+    check_keys(actuators, "actuators", required=["motion", "braking"], optional=["force", "servo"])
     motion = _axis_limits(actuators, "motion", units, file, prismatic=True)
     braking = _axis_limits(actuators, "braking", units, file, prismatic=True)
     controller, rate_hz = controller_block(doc, file)
@@ -82,6 +84,8 @@ def parse_pus_robot(doc: LocatedDict, file: str) -> Robot:
         escape_angular_speed=ang_speed,
         escape_locks=locks,
         description=str(doc.get("description", "")),
+        dynamics=dynamics_block(doc, actuators, units, file, ("slider", "rod"), ("force", "force", "N")),
+        servo=parse_servo(actuators, units.length_to_m, file, prismatic=True),
         line_of={k: v for k, v in doc.key_lines.items()},
         stop_models=_stop_models(controller, file),
         reaction_time_s=_reaction_time(doc, rate_hz, file),

@@ -19,6 +19,10 @@ from hexa_check.errors import InputError
 
 DEFAULT_STIFFNESS_NM_PER_RAD = 3000.0
 DEFAULT_DAMPING_NMS_PER_RAD = 30.0
+#: Prismatic drives (6-UPS, 6-PUS): kp [N/m] and kd [N s/m], our choice for the built-in hexapods
+#: (see :func:`prismatic_servo`).
+DEFAULT_STIFFNESS_N_PER_M = 2.0e5
+DEFAULT_DAMPING_NS_PER_M = 2.0e3
 #: Platform tracking error [m] beyond which a physics run reports a ``tracking`` finding.
 DEFAULT_TRACKING_TOLERANCE_M = 0.001
 
@@ -33,19 +37,29 @@ class Servo:
     feedforward: bool = True  #: add the model's torque feed-forward to the PD
 
 
-def parse_servo(actuators: Any, length_to_m: float, file: str) -> Servo:
-    """``actuators.servo`` of a robot file: {stiffness [N m/rad], damping [N m s/rad],
-    tracking_tolerance [file length unit], feedforward [bool]}, each optional; defaults when the block is absent."""
+def prismatic_servo() -> Servo:
+    """The default servo of a prismatic drive: kp 2e5 N/m holds a 100 N leg load within 0.5 mm
+    without the feed-forward (with it, within the model's error); kd 2e3 N s/m damps a leg carrying
+    about 5 kg of its share of platform and payload at about critical damping (2 sqrt(kp m) = 2e3).
+    Stable with the 0.25 ms physics step: sqrt(kp / m) dt = 0.05, far below 2."""
+    return Servo(DEFAULT_STIFFNESS_N_PER_M, DEFAULT_DAMPING_NS_PER_M)
+
+
+def parse_servo(actuators: Any, length_to_m: float, file: str, prismatic: bool = False) -> Servo:
+    """``actuators.servo`` of a robot file: {stiffness [N m/rad; N/m when ``prismatic``], damping
+    [N m s/rad; N s/m], tracking_tolerance [file length unit], feedforward [bool]}, each optional;
+    defaults when the block is absent (:class:`Servo`'s, or :func:`prismatic_servo`'s)."""
     from hexa_check.yaml_source import check_keys, get_number, line_of, require_mapping
 
+    default = prismatic_servo() if prismatic else Servo()
     if "servo" not in actuators:
-        return Servo()
+        return default
     block = require_mapping(actuators["servo"], "actuators.servo", file, line_of(actuators, "servo"))
     keys = ["stiffness", "damping", "tracking_tolerance", "feedforward"]
     check_keys(block, "actuators.servo", required=[], optional=keys)
     stiffness = get_number(block, "stiffness", "actuators.servo", minimum=0, strict_min=True,
-                           default=DEFAULT_STIFFNESS_NM_PER_RAD)  # fmt: skip
-    damping = get_number(block, "damping", "actuators.servo", minimum=0, default=DEFAULT_DAMPING_NMS_PER_RAD)
+                           default=default.stiffness)  # fmt: skip
+    damping = get_number(block, "damping", "actuators.servo", minimum=0, default=default.damping)
     tolerance = get_number(block, "tracking_tolerance", "actuators.servo", minimum=0, strict_min=True,
                            default=DEFAULT_TRACKING_TOLERANCE_M / length_to_m)  # fmt: skip
     feedforward = block.get("feedforward", True)

@@ -75,10 +75,19 @@ def prismatic_urdf_text(robot: Robot) -> str:
     dyn = robot.dynamics
     pairs = "\n".join(f"       {a} == {b} (position, 3D)" for a, b in u.loop_closures(robot))
     actuator = (
-        "leg{i}_active: prismatic, the leg length |C_i - A_i| [m] (stroke limits)"
+        "leg1_active .. leg6_active: prismatic, the leg length |C_i - A_i| [m] (stroke limits)"
         if ups
-        else "leg{i}_active: prismatic along the rail, the slider position q_i [m] (slider limits)"
+        else "leg1_active .. leg6_active: prismatic along the rail, the slider position q_i [m] (slider limits)"
     )
+    bodies = "cylinder and piston" if ups else "slider and rod"
+    mass_note = (
+        f"Inertial tags: masses from the robot file's dynamics ({bodies} in their own frames)."
+        if dyn
+        else f"Inertial tags: PLACEHOLDERS (mass {u.num(u.PLACEHOLDER_MASS_KG)} kg, inertia "
+        f"{u.num(u.PLACEHOLDER_INERTIA_KG_M2)} kg m^2): the robot file has no leg dynamics; not physical."
+    )
+    forces = dyn.torque_limits if dyn is not None and dyn.torque_limits is not None else None
+    base_body, platform_body = (dyn.arm, dyn.rod) if dyn is not None else (None, None)
     lines = [
         '<?xml version="1.0"?>',
         "<!--",
@@ -89,9 +98,10 @@ def prismatic_urdf_text(robot: Robot) -> str:
         pairs,
         f"  {actuator}.",
         "  Passive joints carry limits [-pi, pi]; their real limits are cones (robot file).",
-        "  Active joints: effort 0 means the robot file gives no force limit.",
-        f"  Inertial tags: PLACEHOLDERS (mass {u.num(u.PLACEHOLDER_MASS_KG)} kg, inertia "
-        f"{u.num(u.PLACEHOLDER_INERTIA_KG_M2)} kg m^2): the robot file has no leg dynamics; not physical.",
+        "  Active joints: effort 0 means the robot file gives no force limit."
+        if forces is None
+        else "  Active joints: effort = the robot file's force limit [N].",
+        f"  {mass_note}",
         "  Intermediate links of the universal and spherical joints are massless (no inertial).",
         "-->",
         f"<robot name={quoteattr(robot.name)}>",
@@ -101,15 +111,16 @@ def prismatic_urdf_text(robot: Robot) -> str:
     for k in range(6):
         i = k + 1
         lo, hi = robot.joint_limits[k]
-        active = (float(lo), float(hi), 0.0, float(robot.motion_limits.velocity[k]))
+        effort = 0.0 if forces is None else float(forces[k])
+        active = (float(lo), float(hi), effort, float(robot.motion_limits.velocity[k]))
         if isinstance(g, UpsGeometry):
             lines += [
                 u._joint(f"leg{i}_u1", "base", f"leg{i}_cross", g.base_joints[k], u.matrix_to_urdf_rpy(M[k]), "z"),
                 f'  <link name="leg{i}_cross"/>',
                 u._joint(f"leg{i}_u2", f"leg{i}_cross", f"leg{i}_cylinder", None, None, "y"),
-                u._link(f"leg{i}_cylinder", None),
+                u._link(f"leg{i}_cylinder", base_body),
                 _prismatic(f"leg{i}_active", f"leg{i}_cylinder", f"leg{i}_rod", None, None, active),
-                u._link(f"leg{i}_rod", None),
+                u._link(f"leg{i}_rod", platform_body),
                 u._joint(f"leg{i}_rod_end_mount", f"leg{i}_rod", f"leg{i}_rod_end", None, None),
                 f'  <link name="leg{i}_rod_end"/>',
             ]
@@ -119,13 +130,13 @@ def prismatic_urdf_text(robot: Robot) -> str:
                 _prismatic(
                     f"leg{i}_active", "base", f"leg{i}_slider", g.rail_points[k], u.matrix_to_urdf_rpy(R_rail), active
                 ),
-                u._link(f"leg{i}_slider", None),
+                u._link(f"leg{i}_slider", base_body),
                 u._joint(
                     f"leg{i}_u1", f"leg{i}_slider", f"leg{i}_cross", None, u.matrix_to_urdf_rpy(R_rail.T @ M[k]), "z"
                 ),
                 f'  <link name="leg{i}_cross"/>',
                 u._joint(f"leg{i}_u2", f"leg{i}_cross", f"leg{i}_rod", None, None, "y"),
-                u._link(f"leg{i}_rod", None, placeholder_com=(0.5 * g.rod_lengths[k], 0.0, 0.0)),
+                u._link(f"leg{i}_rod", platform_body, placeholder_com=(0.5 * g.rod_lengths[k], 0.0, 0.0)),
                 u._joint(f"leg{i}_rod_end_mount", f"leg{i}_rod", f"leg{i}_rod_end", (g.rod_lengths[k], 0.0, 0.0), None),
                 f'  <link name="leg{i}_rod_end"/>',
             ]

@@ -34,9 +34,29 @@ limits:
 actuators:
   motion: {velocity: 0.2, acceleration: 2.0, jerk: 40.0}
   braking: {velocity: 0.2, acceleration: 4.0, jerk: 80.0}
+  # Peak force per slider [N] (always N): a 200 W servo (about 1.9 N m peak) on a ball screw of
+  # 20 mm lead gives 2 pi T / lead = 600 N; 300 N leaves a margin. Our choice. The servo (kp 2e5 N/m,
+  # kd 2e3 N s/m) is the default for prismatic drives (hexa_check/robot/servo.py).
+  force: 300
 controller: {rate_hz: 1000, stops: [path, independent]}
 supervision:
   stop_threshold: 0.029
   release_threshold: 0.031
   reaction_time_s: 0.001
   escape: {linear_speed: 0.02, angular_speed: 12, lock: []}   # m/s, deg/s
+# Masses [kg], centres of mass [file length unit, m here; body frame] and principal inertias about the
+# centre of mass [kg m^2] (always kg and kg m^2). No published figures: our estimates, the built-in
+# hexa's rod, platform and payload (robot/builtin/hexa.yaml) with a slider for each arm.
+# - slider (frame: origin at the universal joint B_i on the carriage, x along the rail): a linear-guide
+#   carriage with the joint's fork, 0.5 kg, a 60 mm block: I = m a^2 / 6 = 3.0e-4.
+# - rod (frame: origin at B_i, x along the rod): carbon tube 0.4 m, 12 mm, plus ball cups: 0.1 kg;
+#   across 0.1 * 0.4^2 / 12 = 1.3e-3, along 0.1 * 0.006^2 / 2 = 1.8e-6.
+# - platform: aluminium plate of radius 0.12 m (joints at 0.1 m), 0.5 kg;
+#   disc: Izz = m r^2 / 2 = 3.6e-3, Ixx = Iyy = m r^2 / 4 = 1.8e-3.
+# - payload: a 0.5 kg tool, an 80 mm cube whose centre is 50 mm below the platform (+z);
+#   I = m a^2 / 6 = 5.3e-4.
+dynamics:
+  platform: {mass: 0.5, com: [0, 0, 0], inertia: [1.8e-3, 1.8e-3, 3.6e-3]}
+  slider: {mass: 0.5, com: [0, 0, 0], inertia: [3.0e-4, 3.0e-4, 3.0e-4]}
+  rod: {mass: 0.1, com: [0.2, 0, 0], inertia: [1.8e-6, 1.3e-3, 1.3e-3]}
+  payload: {mass: 0.5, com: [0, 0, 0.05], inertia: [5.3e-4, 5.3e-4, 5.3e-4]}
