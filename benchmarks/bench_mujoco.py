@@ -1,4 +1,5 @@
-"""The MuJoCo backend: simulated seconds per wall second on the shipped programmes (target >= 5x).
+"""The MuJoCo backend: simulated seconds per wall second on the shipped programmes (target >= 5x):
+the Hexa's four, and the 6-UPS hexapod's and 6-PUS linear Hexa's safe programmes on their robots.
 
 Each programme runs in-process under the supervisor with ``--backend mujoco`` (the model compiled
 once beforehand, numba kernels warm): best of three runs, for the supervised loop alone (physics
@@ -15,6 +16,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 PROGRAMMES = ("fig3_escape", "braking_fast_approach", "singular_crossing", "pick_place_safe")
+#: the other architectures' shipped safe programmes, each on its built-in robot (6-UPS, 6-PUS)
+OTHER_ARCHITECTURES = (("hexapod", "hexapod_safe"), ("linear_hexa", "linear_hexa_safe"))
 TARGET = 5.0
 REPEATS = 3
 
@@ -29,14 +32,15 @@ def main() -> None:
     from hexa_check.trajectory import load_trajectory
     from hexa_check.validation import ValidationOptions
 
-    robot = load_robot("hexa")
     start = time.perf_counter()
-    compiled_model(robot)
+    for robot_name in ("hexa", *(r for r, _ in OTHER_ARCHITECTURES)):
+        compiled_model(load_robot(robot_name))
     compiled_ms = (time.perf_counter() - start) * 1e3
-    print(f"MuJoCo model compiled in {compiled_ms:.0f} ms; physics step {TIMESTEP_S * 1e3:g} ms")
+    print(f"MuJoCo models (hexa, hexapod, linear_hexa) compiled in {compiled_ms:.0f} ms; step {TIMESTEP_S * 1e3:g} ms")
     print(f"{'programme':24} {'sim [s]':>8} {'loop x':>8} {'loop x CPU':>11} {'simulate x':>11} {'kinematic x':>12}")
     ratios = []
-    for name in PROGRAMMES:
+    for robot_name, name in [("hexa", p) for p in PROGRAMMES] + list(OTHER_ARCHITECTURES):
+        robot = load_robot(robot_name)
         trajectory = load_trajectory(str(ROOT / "trajectories" / f"{name}.yaml"))
         simulate_trajectory(robot, trajectory, ValidationOptions(backend="mujoco"))  # warm-up
         samples = sample_trajectory(robot, trajectory)

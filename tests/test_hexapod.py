@@ -334,17 +334,3 @@ def test_replay_reads_leg_lengths_in_length_units(hexapod, tmp_path: Path) -> No
     wrong = subprocess.run([*cmd, str(log)], cwd=ROOT, capture_output=True, text=True)
     assert wrong.returncode == 2
     assert "run.csv:1: units: 'deg' is not a length unit, expected m, mm or cm" in wrong.stderr, wrong.stderr
-
-
-@pytest.mark.parametrize(
-    "args",
-    [
-        ["robot", "mjcf", "--robot", "hexapod"],
-        ["robot", "mjcf", "--robot", "linear_hexa"],
-        ["simulate", "trajectories/hexapod_safe.yaml", "--backend", "mujoco"],
-    ],
-)
-def test_exports_and_physics_refuse_other_architectures(args: list[str]) -> None:
-    out = subprocess.run([sys.executable, "-m", "hexa_check.cli.main", *args], cwd=ROOT, capture_output=True, text=True)
-    assert out.returncode == 2 and out.stdout == ""
-    assert "this is available for 6-RUS robots only so far" in out.stderr and "Traceback" not in out.stderr

@@ -36,6 +36,8 @@ FloatArray = NDArray[np.float64]
 SETTLE_S = 0.3
 #: "At rest": every arm slower than this [rad/s] (standstill monitoring after a stop).
 STANDSTILL_RAD_S = 1e-3
+#: "At rest" for prismatic actuators (6-UPS, 6-PUS): every slide slower than this [m/s].
+STANDSTILL_M_S = 1e-4
 #: Longest wait for standstill after a stop's setpoints end [s].
 MAX_SETTLE_S = 1.0
 
@@ -109,7 +111,22 @@ class CompiledModel:
         limited = m.jnt_actfrclimited[[joint(f"leg{i}_active").id for i in range(1, 7)]].astype(bool)
         ranges = m.jnt_actfrcrange[[joint(f"leg{i}_active").id for i in range(1, 7)], 1]
         self.torque_limits = np.where(limited, ranges, np.inf)
-        self.u_offsets = np.stack(rod_frame_offsets(robot), axis=1)  # (6, 2): a1, a2 at home
+        #: (6, 2): universal angles a1, a2 of the MuJoCo bodies' frames at home (0 on prismatic robots:
+        #: their leg bodies sit in the home mount frames, hexa_check/physics/mjcf_prismatic.py)
+        self.u_offsets = np.zeros((6, 2)) if robot.prismatic else np.stack(rod_frame_offsets(robot), axis=1)
+        #: "at rest" [rad/s or m/s]
+        self.standstill = STANDSTILL_M_S if robot.prismatic else STANDSTILL_RAD_S
+        #: Log per cycle the effort the drives applied on average over the cycle's steps rather than
+        #: ``qfrc_actuator`` at the last step (prismatic robots). With ``implicitfast`` the velocity
+        #: servo acts implicitly: the force that accelerates the system in a step is qfrc_actuator -
+        #: kd dt qacc_implicit, and the step-to-step ripple of the PD makes one step's value unrepresentative;
+        #: averaged over the cycle that is mean(qfrc_actuator) - kd dt (qvel_end - qvel_start) / T. A
+        #: 1-DOF slide (1 kg, kp 2e5 N/m, kd 2e3 N s/m, 2 m/s^2) logs 1.44 N at the last step, 3.0 N
+        #: as the plain mean, 2.000 N so; on linear_hexa_safe the last-step value is off Pinocchio's
+        #: inverse dynamics by -0.30 kg x acceleration (5.6 % of the peak). The Hexa's log keeps the
+        #: last-step value (its outputs unchanged; the same correction applies there, kd 30 N m s/rad).
+        self.applied_efforts = robot.prismatic
+        self.kd_gains = np.array(m.actuator_gainprm[self.kd_act, 0])  #: kd of each drive [N s/m or N m s/rad]
 
     @property
     def timestep_s(self) -> float:
@@ -162,6 +179,7 @@ class MujocoBackend:
         self._platform_r = data.xmat[c.platform_body]
         self._sites = data.site_xpos
         self._badqacc = data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
+        self._applied = np.zeros(6)  #: the drives' applied efforts over the last cycle (prismatic robots)
 
     def start(self, joints: FloatArray) -> FloatArray:
         """Place the robot at rest at ``joints`` (6,) [rad], let it settle under gravity; return the arms."""
@@ -175,6 +193,7 @@ class MujocoBackend:
             self.data.ctrl[self.compiled.ff_act] = self._feedforward(np.zeros(6))
         self._mujoco.mj_step(self.compiled.model, self.data, nstep=max(1, round(SETTLE_S / self.compiled.timestep_s)))
         self.data.time = 0.0
+        self._applied = np.array(self._torque)  # at rest after the settling: the last step's value
         return self._record(self._setpoint, np.zeros(6), np.zeros(6, dtype=bool))
 
     def cycle(self, setpoint: FloatArray) -> FloatArray:
@@ -194,6 +213,10 @@ class MujocoBackend:
         peaks = np.zeros(6)
         torque, kp_ctrl = self._torque, self._kp_ctrl
         ramps = previous + c.ramp_fractions[n][:, None] * (target - previous)
+        applied = c.applied_efforts
+        if applied:
+            total = np.zeros(6)
+            rates_before = self._qvel[c.active_dof]
         for step in range(n):
             if kp_ctrl is not None:
                 kp_ctrl[:] = ramps[step]
@@ -201,7 +224,12 @@ class MujocoBackend:
                 ctrl[c.kp_act] = ramps[step]
             mujoco.mj_step(model, data)
             np.maximum(peaks, np.abs(torque), out=peaks)
+            if applied:
+                total += torque
         self._setpoint = target
+        if applied:  # the force the drives applied over the cycle (see CompiledModel.applied_efforts)
+            rate_change = (self._qvel[c.active_dof] - rates_before) / (n * c.timestep_s)
+            self._applied = total / n - c.kd_gains * c.timestep_s * rate_change
         if self._badqacc.number > 0 or not np.isfinite(self._qpos).all():
             raise HexaCheckError(
                 f"mujoco backend: the simulation went unstable at t = {data.time:.4f} s (servo gains too stiff for "
@@ -242,8 +270,8 @@ class MujocoBackend:
         return tau[:6] if np.all(np.isfinite(tau[:6])) else np.zeros(6)
 
     def moving(self) -> bool:
-        """Whether any arm still moves faster than :data:`STANDSTILL_RAD_S`."""
-        return bool(np.max(np.abs(self._qvel[self.compiled.active_dof])) > STANDSTILL_RAD_S)
+        """Whether any actuator still moves faster than :data:`STANDSTILL_RAD_S` (prismatic: :data:`STANDSTILL_M_S`)."""
+        return bool(np.max(np.abs(self._qvel[self.compiled.active_dof])) > self.compiled.standstill)
 
     def close(self) -> None:
         """Nothing to release: the simulation stays readable in ``log``."""
@@ -254,7 +282,7 @@ class MujocoBackend:
         log.setpoints.append(setpoint)
         log.joints.append(joints)
         log.joint_rates.append(self._qvel[c.active_dof])
-        log.torques.append(np.array(self._torque))
+        log.torques.append(self._applied.copy() if self.compiled.applied_efforts else np.array(self._torque))
         log.torque_peaks.append(peaks)
         log.saturated.append(saturated)
         log.platform_positions.append(self._platform_x.copy())
@@ -277,7 +305,12 @@ class MujocoBackend:
         if solution.status[0] != DK_OK or legs.status[0] != kernels.STATUS_OK:
             raise HexaCheckError("mujoco backend: the start joints do not assemble (direct kinematics failed)")
         pose = solution.poses[0]
-        a1, a2 = _universal_angles(legs.rods[0], arm_frames(robot, legs.elbows))
+        if robot.prismatic:
+            from hexa_check.physics.mjcf_prismatic import universal_angles
+
+            a1, a2 = universal_angles(robot, legs.rods[0])
+        else:
+            a1, a2 = _universal_angles(legs.rods[0], arm_frames(robot, legs.elbows))
         data.qpos[:] = 0.0
         data.qvel[:] = 0.0
         data.qpos[c.active_qpos] = legs.joints[0]

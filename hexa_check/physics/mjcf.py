@@ -57,9 +57,10 @@ class ModelOptions:
 
     payload: bool = True  #: weld the robot file's payload (if any) to the platform
     timestep_s: float = TIMESTEP_S  #: physics step [s]
-    stiffness: float | None = None  #: servo kp [N m/rad]; None: the robot file's (actuators.servo)
-    damping: float | None = None  #: servo kd [N m s/rad]; None: the robot file's
-    torque_limit_nm: float | None = None  #: override of actuators.torque [N m] (inf: no clamp)
+    stiffness: float | None = None  #: servo kp [N m/rad; N/m prismatic]; None: the robot file's (actuators.servo)
+    damping: float | None = None  #: servo kd [N m s/rad; N s/m prismatic]; None: the robot file's
+    #: override of actuators.torque [N m] (prismatic: of actuators.force [N]); inf: no clamp
+    torque_limit_nm: float | None = None
 
 
 def rod_frame_offsets(robot: Robot) -> tuple[FloatArray, FloatArray]:
@@ -78,11 +79,16 @@ def _universal_angles(rods: FloatArray, frames: tuple[FloatArray, ...]) -> tuple
 
 
 def mjcf_text(robot: Robot, options: ModelOptions | None = None) -> str:
-    """The MJCF (XML text) of ``robot``, SI units. Raises HexaCheckError without ``dynamics``."""
-    from hexa_check.kinematics.rotation import rpy_to_matrix
+    """The MJCF (XML text) of ``robot``, SI units. Raises HexaCheckError without ``dynamics``.
 
+    6-UPS and 6-PUS robots: :func:`hexa_check.physics.mjcf_prismatic.prismatic_mjcf_text`.
+    """
     options = options or ModelOptions()
-    g = robot.hexa  # 6-RUS only so far: an error naming the architecture on any other
+    if robot.prismatic:
+        from hexa_check.physics.mjcf_prismatic import prismatic_mjcf_text
+
+        return prismatic_mjcf_text(robot, options)
+    g = robot.hexa
     dyn = robot.dynamics
     if dyn is None:
         raise HexaCheckError(
@@ -93,7 +99,6 @@ def mjcf_text(robot: Robot, options: ModelOptions | None = None) -> str:
     kd = robot.servo.damping if options.damping is None else options.damping
     limits = _torque_limits(robot, options)
     a1, a2 = rod_frame_offsets(robot)
-    solref = f"{_n(SOLREF_STEPS * options.timestep_s)} {_n(SOLREF_DAMPING)}"
     payload = dyn.payload if options.payload else None
     lines = [
         f"<mujoco model={_q(robot.name)}>",
@@ -126,8 +131,22 @@ def mjcf_text(robot: Robot, options: ModelOptions | None = None) -> str:
             "      </body>",
             "    </body>",
         ]
+    return "\n".join(lines + platform_and_closures(robot, options, kp, kd)) + "\n"
+
+
+def platform_and_closures(robot: Robot, options: ModelOptions, kp: float, kd: float) -> list[str]:
+    """The MJCF lines every architecture shares, from the platform body to ``</mujoco>``: the free
+    platform (sites ``platform_joint{i}`` at c_i, the payload welded), the six ``connect`` closures
+    and the servo actuators (kp, kd, feed-forward) on ``leg{i}_active``."""
+    from hexa_check.kinematics.rotation import rpy_to_matrix
+
+    dyn = robot.dynamics
+    assert dyn is not None  # checked by the callers
+    g = robot.geometry
+    solref = f"{_n(SOLREF_STEPS * options.timestep_s)} {_n(SOLREF_DAMPING)}"
+    payload = dyn.payload if options.payload else None
     home = robot.home_pose
-    lines += [
+    lines = [
         f'    <body name="platform" pos="{_v(home[:3])}" quat="{_v(_quat(rpy_to_matrix(home[3:])))}">',
         '      <freejoint name="platform"/>',
         f"      {_inertial(dyn.platform)}",
@@ -146,7 +165,7 @@ def mjcf_text(robot: Robot, options: ModelOptions | None = None) -> str:
     lines += [f'    <velocity name="servo{i}_kd" joint="leg{i}_active" kv="{_n(kd)}"/>' for i in range(1, 7)]
     lines += [f'    <motor name="servo{i}_ff" joint="leg{i}_active"/>' for i in range(1, 7)]
     lines += ["  </actuator>", "</mujoco>"]
-    return "\n".join(lines) + "\n"
+    return lines
 
 
 def write_mjcf(robot: Robot, path: str | Path, options: ModelOptions | None = None) -> Path:
