@@ -1,4 +1,4 @@
-"""hexa-check: offline trajectory validator for the Hexa parallel robot.
+"""hexa-check: offline trajectory validator for parallel robots (Hexa, Gough-Stewart hexapods, linear Hexas).
 
 Public API (SI units: m, rad, s; docs/api.md)::
 

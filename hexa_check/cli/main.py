@@ -80,7 +80,7 @@ Exit codes: 0 safe, 1 findings (unsafe), 2 usage, input or internal error.""",
 )
 @click.version_option(__version__, prog_name="hexa-check")
 def cli() -> None:
-    """hexa-check: offline trajectory validator for the Hexa parallel robot.
+    """hexa-check: offline trajectory validator for parallel robots (Hexa, Gough-Stewart hexapods, linear Hexas).
 
     Samples the power-inspired singularity index I = sqrt(lambda_min) [m] along a programme at
     the controller rate and flags every stretch where the robot falls below the stop threshold

@@ -114,6 +114,7 @@ def shell(title: str, body: str, data_json: str | None = None, inline_assets: tu
         '<meta name="viewport" content="width=device-width, initial-scale=1">\n'
         f"{head}\n<title>{escape(title)}</title>\n</head>\n<body>\n"
         f"<main>\n{body}\n</main>\n"
-        f"<footer>hexa-check {escape(__version__)}: offline trajectory validator for the Hexa parallel robot</footer>\n"
+        f"<footer>hexa-check {escape(__version__)}: offline trajectory validator for "
+        "parallel robots (Hexa, Gough-Stewart hexapods, linear Hexas)</footer>\n"
         f"{data}{script}\n</body>\n</html>\n"
     )
