@@ -113,7 +113,8 @@ def test_mass_matrix_gives_the_kinetic_energy_of_every_body(robot, axis: int) ->
     M = np.zeros((model.nv, model.nv))
     mujoco.mj_fullM(model, data, M)
     expected = kinetic_energy(robot, poses, dt)[0]
-    assert abs(0.5 * v @ M @ v - expected) < 1e-6 * expected  # measured <= 5e-8
+    ratio = 0.5 * v @ M @ v / expected
+    assert abs(ratio - 1) < 1e-6  # measured <= 2.4e-8 (finite differences of the numpy form)
 
 
 @pytest.mark.parametrize("n", range(4), ids=["home", "shifted", "tilted", "turned"])

@@ -295,3 +295,17 @@ def test_force_limit_without_masses_is_refused(capsys, tmp_path: Path) -> None: 
     line = text.splitlines().index("  force: 1500") + 1
     assert f"robot.yaml:{line}: actuators.force: force limits need masses to be checked; add a dynamics block " in err
     assert "(platform, cylinder, piston)" in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize(
+    ("name", "keys"),
+    [
+        ("hexapod", ["platform", "cylinder", "piston", "payload", "force_limits"]),
+        ("linear_hexa", ["platform", "slider", "rod", "payload", "force_limits"]),
+        ("hexa", ["platform", "arm", "rod", "payload", "torque_limits"]),
+    ],
+)
+def test_robot_show_json_names_the_bodies_as_the_file(name: str, keys: list[str]) -> None:
+    dynamics = load_robot(name).as_json()["dynamics"]
+    assert list(dynamics) == keys
+    assert dynamics[keys[-1]] == [{"hexapod": 1500.0, "linear_hexa": 300.0, "hexa": 30.0}[name]] * 6

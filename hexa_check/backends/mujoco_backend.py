@@ -1,4 +1,8 @@
-"""The Hexa simulated in MuJoCo: position servos on the arms, the platform held by six ``connect`` loops.
+"""The robot simulated in MuJoCo: position servos on the actuators, the platform held by six ``connect`` loops.
+
+The Hexa's arms (angles [rad], torques [N m]) or the slides of a 6-UPS / 6-PUS robot (leg lengths
+or slider positions [m], forces [N]: the model of :mod:`hexa_check.physics.mjcf_prismatic`); the
+text below says "arm" for either.
 
 Each controller cycle (period T) the backend takes the supervisor's joint setpoint, interpolates
 it linearly from the previous one over the cycle's physics steps (the drive's setpoint

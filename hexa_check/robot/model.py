@@ -257,7 +257,7 @@ class Robot:
                 "angular_speed": self.escape_angular_speed,
                 "lock": list(self.escape_locks),
             },
-            "dynamics": None if self.dynamics is None else _dynamics_json(self.dynamics),
+            "dynamics": None if self.dynamics is None else _dynamics_json(self.dynamics, self.architecture),
             "servo": {
                 "stiffness": self.servo.stiffness,
                 "damping": self.servo.damping,
@@ -268,13 +268,20 @@ class Robot:
         }
 
 
-def _dynamics_json(dynamics: Dynamics) -> dict[str, object]:
-    bodies = {"platform": dynamics.platform, "arm": dynamics.arm, "rod": dynamics.rod, "payload": dynamics.payload}
+#: the robot file's names of the two leg bodies and of the effort limit, by architecture
+_DYNAMICS_KEYS = {"6-UPS": ("cylinder", "piston", "force_limits"), "6-PUS": ("slider", "rod", "force_limits")}
+
+
+def _dynamics_json(dynamics: Dynamics, architecture: str = "6-RUS") -> dict[str, object]:
+    """The dynamics as JSON, keyed as in the robot file (6-RUS: arm, rod, torque_limits [N m];
+    6-UPS: cylinder, piston, force_limits [N]; 6-PUS: slider, rod, force_limits [N])."""
+    base, top, limits = _DYNAMICS_KEYS.get(architecture, ("arm", "rod", "torque_limits"))
+    bodies = {"platform": dynamics.platform, base: dynamics.arm, top: dynamics.rod, "payload": dynamics.payload}
     out: dict[str, object] = {
         name: None if body is None else {"mass": body.mass, "com": body.com.tolist(), "inertia": body.inertia.tolist()}
         for name, body in bodies.items()
     }
-    out["torque_limits"] = None if dynamics.torque_limits is None else dynamics.torque_limits.tolist()
+    out[limits] = None if dynamics.torque_limits is None else dynamics.torque_limits.tolist()
     return out
 
 
