@@ -92,13 +92,21 @@ class BodyInertia:
 
 @dataclass(frozen=True)
 class Dynamics:
-    """Optional masses for torque estimates (issue: sim backend)."""
+    """Optional masses for torque (force) estimates and physics models.
+
+    The two leg bodies by architecture (robot file keys): 6-RUS ``arm`` and ``rod``; 6-UPS
+    ``cylinder`` (in :attr:`arm`: origin A_i, x along the leg) and ``piston`` (in :attr:`rod`: origin
+    at the platform joint C_i, x along the leg); 6-PUS ``slider`` (in :attr:`arm`: origin B_i, x
+    along the rail) and ``rod`` (origin B_i, x along the rod).
+    """
 
     platform: BodyInertia
-    arm: BodyInertia  #: arm frame: x along the arm
-    rod: BodyInertia  #: rod frame: x along the rod
+    arm: BodyInertia  #: arm frame: x along the arm (6-UPS: the cylinder; 6-PUS: the slider)
+    rod: BodyInertia  #: rod frame: x along the rod (6-UPS: the piston)
     payload: BodyInertia | None = None
-    torque_limits: FloatArray | None = None  #: [N m], shape (6,)
+    #: actuator effort limits, shape (6,): torques [N m] (6-RUS, ``actuators.torque``) or forces [N]
+    #: (6-UPS, 6-PUS, ``actuators.force``)
+    torque_limits: FloatArray | None = None
 
 
 @dataclass(frozen=True)
@@ -177,6 +185,16 @@ class Robot:
         return self.architecture in ("6-UPS", "6-PUS")
 
     @property
+    def effort_unit(self) -> str:
+        """The unit of actuator efforts: "N m" (torques, revolute) or "N" (forces, prismatic)."""
+        return "N" if self.prismatic else "N m"
+
+    @property
+    def effort_name(self) -> str:
+        """What an actuator effort is, in words: "torque" (revolute) or "force" (prismatic)."""
+        return "force" if self.prismatic else "torque"
+
+    @property
     def reaction_s(self) -> float:
         """Time from the trip sample to the start of the stop [s] (default: one controller period)."""
         return self.period_s if self.reaction_time_s is None else self.reaction_time_s
@@ -239,7 +257,7 @@ class Robot:
                 "angular_speed": self.escape_angular_speed,
                 "lock": list(self.escape_locks),
             },
-            "dynamics": None if self.dynamics is None else _dynamics_json(self.dynamics),
+            "dynamics": None if self.dynamics is None else _dynamics_json(self.dynamics, self.architecture),
             "servo": {
                 "stiffness": self.servo.stiffness,
                 "damping": self.servo.damping,
@@ -250,13 +268,20 @@ class Robot:
         }
 
 
-def _dynamics_json(dynamics: Dynamics) -> dict[str, object]:
-    bodies = {"platform": dynamics.platform, "arm": dynamics.arm, "rod": dynamics.rod, "payload": dynamics.payload}
+#: the robot file's names of the two leg bodies and of the effort limit, by architecture
+_DYNAMICS_KEYS = {"6-UPS": ("cylinder", "piston", "force_limits"), "6-PUS": ("slider", "rod", "force_limits")}
+
+
+def _dynamics_json(dynamics: Dynamics, architecture: str = "6-RUS") -> dict[str, object]:
+    """The dynamics as JSON, keyed as in the robot file (6-RUS: arm, rod, torque_limits [N m];
+    6-UPS: cylinder, piston, force_limits [N]; 6-PUS: slider, rod, force_limits [N])."""
+    base, top, limits = _DYNAMICS_KEYS.get(architecture, ("arm", "rod", "torque_limits"))
+    bodies = {"platform": dynamics.platform, base: dynamics.arm, top: dynamics.rod, "payload": dynamics.payload}
     out: dict[str, object] = {
         name: None if body is None else {"mass": body.mass, "com": body.com.tolist(), "inertia": body.inertia.tolist()}
         for name, body in bodies.items()
     }
-    out["torque_limits"] = None if dynamics.torque_limits is None else dynamics.torque_limits.tolist()
+    out[limits] = None if dynamics.torque_limits is None else dynamics.torque_limits.tolist()
     return out
 
 
