@@ -11,14 +11,17 @@ the proven bounds between samples in :mod:`hexa_check.certification`, the unsafe
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from hexa_check.options import ValidationOptions
-from hexa_check.results import Cause, TrajectoryResult, checked_result
+from hexa_check.results import CAUSES, Cause, Finding, TrajectoryResult, checked_result
 
 if TYPE_CHECKING:
+    from hexa_check.policy import Policy
     from hexa_check.robot.model import Robot
+    from hexa_check.sampling import SampledTrajectory
     from hexa_check.trajectory.model import Trajectory
 
 
@@ -31,20 +34,45 @@ def validate_trajectory(
     stop models (each checked; a sample is unsafe if any model's stop fails) and the reaction
     time (:func:`hexa_check.braking.reaction.with_reaction`).
     """
-    from hexa_check.braking.check import check_braking
-    from hexa_check.braking.combine import combine_stops, failing_models, verdicts
-    from hexa_check.braking.reaction import with_reaction
-    from hexa_check.certification import certified_margin, certify_path, is_certified
-    from hexa_check.findings import find_segments
     from hexa_check.policy import policy_robot, resolve_policy
     from hexa_check.sampling import sample_trajectory
 
     options = options or ValidationOptions()
     policy = resolve_policy(robot, trajectory, options)
     robot = policy_robot(robot, policy)
-    clock = [time.perf_counter()]
+    start = time.perf_counter()
     samples = sample_trajectory(robot, trajectory, policy.rate_hz)
-    clock.append(time.perf_counter())
+    return check_samples(samples, policy, seconds={"sample": time.perf_counter() - start})
+
+
+def check_samples(
+    samples: SampledTrajectory,
+    policy: Policy,
+    *,
+    seconds: dict[str, float] | None = None,
+    more_findings: Sequence[Finding] = (),
+    adjust: Callable[[Finding], Finding] | None = None,
+    **details: Any,
+) -> TrajectoryResult:
+    """The check of an already sampled trajectory under ``policy``: braking from every sample for
+    each of the policy's stop models (reaction time applied), the certificate between samples
+    (:func:`hexa_check.certification.certify_path`), the findings and the verdict.
+
+    ``validate`` samples a programme and calls this; ``replay`` calls it with a joint log's
+    samples (:func:`hexa_check.replay.samples_from_log`). ``samples.robot`` carries the policy's
+    thresholds (:func:`hexa_check.policy.policy_robot`). ``more_findings``: findings the caller
+    computed from the same samples (torques, the log's own checks), counted in the verdict;
+    ``adjust``: applied to each finding of the check itself; ``details``: further
+    :class:`TrajectoryResult` fields (``kind``, ``torques``, ...).
+    """
+    from hexa_check.braking.check import check_braking
+    from hexa_check.braking.combine import combine_stops, failing_models, verdicts
+    from hexa_check.braking.reaction import with_reaction
+    from hexa_check.certification import certified_margin, certify_path, is_certified
+    from hexa_check.findings import find_segments
+
+    robot = samples.robot
+    clock = [time.perf_counter()]
     threshold = policy.threshold_m
     per_model = [
         with_reaction(
@@ -64,13 +92,16 @@ def validate_trajectory(
     margin = certified_margin(certificate, braking.index_bound, threshold)
     clock.append(time.perf_counter())
     stop_causes = (Cause.BRAKING, Cause.UNCERTIFIED)  # findings of stops: name the models that fail
-    findings = tuple(
+    found = [
         replace(f, stop_models=failing_models(models, f.start_sample, f.end_sample)) if f.cause in stop_causes else f
         for f in find_segments(samples, braking, threshold, certificate)
-    )
+    ]
+    if adjust is not None:
+        found = [adjust(f) for f in found]
+    findings = tuple(sorted([*found, *more_findings], key=lambda f: (f.start_s, CAUSES.index(f.cause))))
     return checked_result(
-        trajectory.file,
-        trajectory.name,
+        samples.trajectory.file,
+        samples.trajectory.name,
         robot,
         samples.times,
         samples.index,
@@ -82,7 +113,8 @@ def validate_trajectory(
         policy=policy,
         certified=is_certified(certificate, margin) and not findings,
         certified_margin_m=margin,
-        seconds={"sample": clock[1] - clock[0], "braking": clock[2] - clock[1], "certify": clock[3] - clock[2]},
+        seconds={**(seconds or {}), "braking": clock[1] - clock[0], "certify": clock[2] - clock[1]},
         sampled=samples,
         braking=braking,
+        **details,
     )
