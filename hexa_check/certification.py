@@ -44,10 +44,18 @@ _LAST: list[tuple[weakref.ref[SampledTrajectory], float, PathCertificate]] = []
 
 def certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertificate:
     """Proven bounds over every period of ``samples`` against ``threshold_m`` [m] (the last
-    result is kept: the path stop model and the validation ask for the same one)."""
+    result is kept: the path stop model and the validation ask for the same one).
+
+    A joint log's samples (``replay``) are bounded under the log's motion assumption instead
+    (:func:`hexa_check.log_certificate.certify_log`)."""
     if _LAST and _LAST[0][0]() is samples and _LAST[0][1] == threshold_m:
         return _LAST[0][2]
-    certificate = _certify_path(samples, threshold_m)
+    if samples.sample_lines is not None:  # a joint log (replay): no programmed path between its rows
+        from hexa_check.log_certificate import certify_log
+
+        certificate = certify_log(samples, threshold_m)
+    else:
+        certificate = _certify_path(samples, threshold_m)
     _LAST[:] = [(weakref.ref(samples), threshold_m, certificate)]
     return certificate
 

@@ -129,6 +129,8 @@ class TrajectoryResult:
     stop_model: str = "independent"
     certified: bool | None = None  #: the proven bounds clear every criterion between samples and through every stop
     certified_margin_m: float | None = None  #: smallest proven I (path and stops) minus the stop threshold [m]
+    #: what the certificate assumes beyond the robot file (replay: the joints' motion between logged rows)
+    certificate_assumption: str | None = None
     findings: tuple[Finding, ...] = ()
     escapes: tuple[EscapeResult | None, ...] = ()  #: escape per finding (None: not computed)
     proposals: tuple[Proposal | None, ...] = ()  #: proposal per finding (empty without --propose)

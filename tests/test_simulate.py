@@ -134,22 +134,28 @@ def _write_log(path: Path, times: np.ndarray, joints: np.ndarray, unit: str = "d
 
 @pytest.mark.parametrize("name", ["fig3_escape", "braking_fast_approach", "singular_crossing", "pick_place_safe"])
 def test_replaying_a_joint_log_reproduces_validate(tmp_path, name: str) -> None:  # type: ignore[no-untyped-def]
-    # replay checks the per-axis stop (a log has no programmed path to brake along): compare alike
-    options = ValidationOptions(escapes=False, stop_model="independent")
+    # replay runs validate's check under the same policy (path + independent stops, reaction time)
+    options = ValidationOptions(escapes=False)
     validated = validate_file(str(ROOT / "trajectories" / f"{name}.yaml"), options)
     samples = validated.sampled
     log = tmp_path / f"{name}.csv"
     _write_log(log, samples.times, samples.joints)
     replayed = replay_file(str(log))
     assert replayed.status == validated.status
-    assert [f.cause for f in replayed.findings] == [f.cause for f in validated.findings]
-    for a, b in zip(replayed.findings, validated.findings, strict=False):
-        # validate also certifies the programmed path between samples (a log has no path between its
-        # rows): its segments may run on over periods it cannot prove, never end sooner
-        assert abs(a.start_s - b.start_s) <= 2e-3 and b.end_s - 10e-3 <= a.end_s <= b.end_s + 2e-3
+    assert replayed.stop_models == validated.stop_models == ("path", "independent")
+    # the log's certificate (joint motion between rows) is weaker than the programmed path's: its
+    # segments may begin a little sooner and it may add ``uncertified`` ones, never drop a finding
+    matched = [f for f in replayed.findings if f.cause != "uncertified"]
+    assert [f.cause for f in matched] == [f.cause for f in validated.findings if f.cause != "uncertified"]
+    for a, b in zip(matched, validated.findings, strict=False):
+        assert b.start_s - 10e-3 <= a.start_s <= b.start_s + 2e-3 and b.end_s - 10e-3 <= a.end_s <= b.end_s + 30e-3
         assert a.line >= 3  # a line of the log file
     assert np.nanmax(np.abs(replayed.sampled.poses - samples.poses)) < 1e-9
     assert replayed.index_min == pytest.approx(validated.index_min, abs=1e-9)
+    assert replayed.certified == validated.certified
+    if validated.certified_margin_m is not None:  # proven a little less far (not more) than along the path
+        assert replayed.certified_margin_m is not None
+        assert validated.certified_margin_m - 1e-3 <= replayed.certified_margin_m <= validated.certified_margin_m + 1e-4
 
 
 def test_replay_reports_a_branch_jump(tmp_path) -> None:  # type: ignore[no-untyped-def]
@@ -168,8 +174,10 @@ def test_replay_cli(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
     log = tmp_path / "log.csv"
     _write_log(log, validated.sampled.times, validated.sampled.joints, unit="rad")
     assert run(["replay", str(log)]) == 0
-    # a replay's SAFE says what it does not rest on: nothing is proven between the log's rows
-    assert "certified: not evaluated (a joint log has no motion between its rows" in capsys.readouterr().out
+    # a replay's SAFE is certified between the log's rows and says under which assumption
+    out = capsys.readouterr().out
+    assert "certified: yes, proven I >= " in out
+    assert "certificate assumes: between logged rows each joint accelerates at most at the robot's motion limit" in out
     assert run(["replay", str(log), "--units", "deg"]) == 2  # the file says rad
 
 

@@ -33,7 +33,13 @@ Exit codes: 0 safe, 1 findings, 2 input, usage or internal error."""
 @click.option(
     "--robot", "robot_ref", default=None, metavar="NAME|PATH", help="The robot the log comes from (default hexa)."
 )
-@click.option("--stop-model", type=click.Choice(STOP_MODELS), default=None, help="How the actuators brake.")
+@click.option(
+    "--stop-model",
+    type=click.Choice(STOP_MODELS),
+    default=None,
+    help="Check only this stop model (as validate: without it every model of the robot and the configuration "
+    "is checked, the path stop along the log's own path; dropping one is printed as a warning).",
+)
 @click.option(
     "--backend",
     type=click.Choice(["kinematic", "mujoco"]),
@@ -51,13 +57,20 @@ def replay(
     stop_model: str | None,
     backend: str,
 ) -> int:
-    """Direct kinematics of every logged cycle, the index, braking: findings as in validate."""
+    """Direct kinematics of every logged cycle, the index, braking: findings and policy as in validate.
+
+    Certified between rows under the assumption that the joints obey the robot's motion limits
+    there (the log's second differences are checked against it)."""
     from hexa_check.cli.report_options import finish_report, write_html
     from hexa_check.cli.validate_cmd import expand_paths
     from hexa_check.options import ValidationOptions
     from hexa_check.replay import replay_file
 
-    options = ValidationOptions(robot=robot_ref, stop_model=stop_model, backend=backend)
+    context = click.get_current_context()
+    # a configuration's stop model adds to the robot's through the policy (as in validate), not as --stop-model
+    if context.get_parameter_source("stop_model") == click.core.ParameterSource.DEFAULT_MAP:
+        stop_model = None
+    options = ValidationOptions(robot=robot_ref, stop_model=stop_model, backend=backend, config=context.obj)
     results = [replay_file(p, options, angle_unit) for p in expand_paths(files)]
     write_html(results, html_dir)
     return finish_report(results, fmt, output)

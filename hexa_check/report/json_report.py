@@ -84,6 +84,8 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
     )
     out["kind"] = result.kind
     out["policy"] = result.policy.as_json() if result.policy is not None else None
+    if result.certificate_assumption is not None:
+        out["certificate_assumption"] = result.certificate_assumption
     if result.kind in ("simulate", "replay"):
         out.update(physics_json(result))
     if result.torques is not None:

@@ -96,6 +96,7 @@ def _trajectory() -> dict[str, Any]:
         "stop_models": {"type": "array", "items": {"type": "string"}},
         "certified": {"type": ["boolean", "null"]},
         "certified_margin_m": _NUMBER_OR_NULL,
+        "certificate_assumption": {"type": "string", "description": "what the certificate assumes (replay)"},
         "segments": {"type": "array", "items": {"$ref": "#/$defs/segment"}},
         "kind": {"enum": ["validate", "simulate", "replay"]},
         "policy": {"$ref": "#/$defs/policy"},

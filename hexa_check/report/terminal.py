@@ -22,13 +22,6 @@ STATUS_STYLE = {
 }
 
 
-#: what a replay's verdict does not rest on (said in the terminal; the JSON has ``certified: null``)
-REPLAY_NOT_CERTIFIED = (
-    "certified: not evaluated (a joint log has no motion between its rows: I and the stops are checked "
-    "at the logged cycles only)"
-)
-
-
 def certified_text(result: TrajectoryResult) -> str:
     """One line on what the verdict rests on: the proven bound between samples and through stops."""
     margin = result.certified_margin_m
@@ -139,8 +132,8 @@ def _print_report(console: Any, results: Sequence[TrajectoryResult]) -> None:
         )
         if result.certified is not None:
             console.print("  " + certified_text(result))
-        elif result.kind == "replay" and result.status != Status.ERROR:
-            console.print("  " + REPLAY_NOT_CERTIFIED)
+        if result.certificate_assumption is not None:
+            console.print(f"  certificate assumes: {escape(result.certificate_assumption)}")
         if result.policy is not None:
             policy: Any = result.policy
             console.print(f"  policy: {escape(policy.summary())}")
