@@ -55,8 +55,15 @@ def approach(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, object]:
 
 
 def _json(capsys: pytest.CaptureFixture[str], argv: list[str]) -> tuple[int, dict]:  # type: ignore[type-arg]
+    """Exit code and the first trajectory entry of a ``--format json`` run (checked against the schema)."""
+    import jsonschema
+
+    from hexa_check.report.report_schema import report_schema
+
     code = run(argv)
-    return code, json.loads(capsys.readouterr().out)["trajectories"][0]
+    report = json.loads(capsys.readouterr().out)
+    assert [e.message for e in jsonschema.Draft202012Validator(report_schema()).iter_errors(report)] == []
+    return code, report["trajectories"][0]
 
 
 def test_replay_checks_every_declared_stop_model(approach, capsys, tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
@@ -65,6 +72,10 @@ def test_replay_checks_every_declared_stop_model(approach, capsys, tmp_path, mon
     assert code == ExitCode.FINDINGS
     assert entry["stop_model"] == "path+independent" and entry["stop_models"] == ["path", "independent"]
     assert entry["policy"]["stop_models"] == ["path", "independent"] and entry["policy"]["warnings"] == []
+    assert entry["policy"]["reaction_samples"] == 1 and entry["certified"] is False
+    assert entry["certificate_assumption"].startswith(
+        "between logged rows each joint accelerates at most at the robot's motion limit (|qdd| <= 1800 deg/s^2)"
+    )
     braking = [s for s in entry["segments"] if s["cause"] == "braking"]
     assert braking and "independent" in braking[0]["stop_models"]  # per finding, which model fails
     # the path model brakes along the log's own path: its stops are checked too (uncertified ones name it)
