@@ -202,7 +202,8 @@ def _replay_file(path: str, options: ValidationOptions | None, angle_unit: str |
 
             log, physics = simulate_log(robot, log)
         samples, failed = samples_from_log(robot, log)
-        policy = resolve_policy(robot, samples.trajectory, options)
+        # (a log's poses are the platform's, from its joints: no TCP frame to report)
+        policy = replace(resolve_policy(robot, samples.trajectory, options), tool=None)
         robot = policy_robot(robot, policy)
         samples = replace(samples, robot=robot)  # the policy's thresholds (the path stop reads them)
         threshold = policy.threshold_m
