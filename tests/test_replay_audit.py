@@ -294,3 +294,43 @@ def test_the_certificate_holds_against_dense_sampling(rate_hz: float) -> None:
             assert over["proven"] == 1.0 and over["slack"] < 2.5e-3, (trial, over)
         else:
             assert over["proven"] >= 0.75 and over["slack"] < 12e-3, (trial, over)
+
+
+@pytest.mark.parametrize("rate_hz", [100.0, 1000.0])
+def test_rows_at_rest_do_not_hide_an_oscillation(rate_hz: float) -> None:
+    """Every row at the same pose, but between rows each joint swings by A h^2 / pi^2 (a sine of
+    period 2 h at the acceleration limit) in the direction that lowers I fastest: the dense I dips
+    between every two rows (measured: 0.40-0.46 mm at 100 Hz, 4.0-4.5 um at 1 kHz off home), and
+    every proven bound lies below the dip. A certificate that took the rows' own I (no chord
+    deviation A h^2 / 8, no remainder A h / 2) would not."""
+    from hexa_check.index.measure import index_with_status
+    from hexa_check.joint_log import JointLog
+    from hexa_check.kinematics.direct import direct_kinematics
+    from hexa_check.kinematics.inverse import leg_limits
+    from hexa_check.log_certificate import certify_log
+    from hexa_check.replay import samples_from_log
+
+    robot = load_robot("hexa")
+    accel = robot.motion_limits.acceleration
+    h = 1.0 / rate_hz
+    for pose in ([0, 0, 0.42, 0, 0, 0], [0, 0, 0.42, 0.2, 0.15, 0.1], [0, 0, 0.43, -0.087, 0.42, 0]):
+        pose = np.array(pose, dtype=float)
+        q0 = leg_limits(robot, pose[None]).joints[0]
+        steps = q0 + 1e-6 * np.vstack([np.eye(6), -np.eye(6)])  # dI/dq by central differences
+        ends, _ = index_with_status(robot, direct_kinematics(robot, steps, guess=pose).poses)
+        swing = -np.sign(ends[:6] - ends[6:]) * accel * h * h / np.pi**2  # |qdd| = A at the swing's peak
+
+        def joint_fn(t: np.ndarray, q0=q0, swing=swing) -> np.ndarray:  # type: ignore[no-untyped-def]
+            return np.asarray(q0 + swing * np.sin(np.pi * t[:, None] / h))
+
+        times = np.arange(21) * h
+        samples, failed = samples_from_log(robot, JointLog("rest.csv", times, joint_fn(times), np.arange(21) + 3), pose)
+        assert not failed.any()
+        certificate = certify_log(samples, robot.stop_threshold_m)
+        fine = np.linspace(0.0, times[-1], 20 * 40 + 1)
+        dense, _ = index_with_status(robot, direct_kinematics(robot, joint_fn(fine), guess=pose).poses)
+        lowest = dense[np.arange(20)[:, None] * 40 + np.arange(41)[None, :]].min(axis=1)
+        dip = samples.index[0] - lowest.min()
+        assert dip > (2e-5 if rate_hz == 100.0 else 2e-7)  # the swing is real (home: 27 um, 0.27 um)
+        assert (certificate.index_bound <= lowest).all(), (pose, certificate.index_bound - lowest)
+        assert np.isfinite(certificate.index_bound).all()
