@@ -37,6 +37,7 @@ from hexa_check.trajectory.model import Step, Trajectory, frozen_array
 from hexa_check.units import SI
 
 if TYPE_CHECKING:
+    from hexa_check.policy import Policy
     from hexa_check.results import Finding
 
 LOG_RATE_TOLERANCE = 1e-3  #: relative: a median row period this far over the controller's counts as its (timestamps)
@@ -122,15 +123,17 @@ def check_log_rate(robot: Robot, log: JointLog) -> None:
     )
 
 
-def log_findings(samples: SampledTrajectory, threshold_m: float) -> list[Finding]:
+def log_findings(samples: SampledTrajectory, policy: Policy) -> list[Finding]:
     """The log's own checks against what its certificate assumes: rows whose second differences
     prove a joint above its acceleration limit (``limits``, where the per-row rates do not already
-    say so) and rows that leave controller cycles out (``uncertified``)."""
+    say so), rows that leave controller cycles out and, in a log that ends in motion, the rows
+    whose stops run past its end (``uncertified``)."""
     from hexa_check.findings import plain_finding
     from hexa_check.log_certificate import GAP_PERIODS, assumption_breaks, row_gaps, second_differences
     from hexa_check.runs import true_runs
 
     assert samples.sample_lines is not None  # (a joint log's samples)
+    threshold_m = policy.threshold_m
     lines, times, robot = samples.sample_lines, samples.times, samples.robot
     lim = robot.motion_limits
     breaks = assumption_breaks(samples)
@@ -170,7 +173,47 @@ def log_findings(samples: SampledTrajectory, threshold_m: float) -> list[Finding
             samples.index, step_name="joint log",
         )  # fmt: skip
         out.append(replace(finding, lines=(int(lines[k]), int(lines[k + 1]))))
+    past = _past_the_end(samples, policy)
+    if past is not None:
+        first = past
+        last = times.size - 1
+        speed = np.abs(samples.joint_velocity[last]) / lim.velocity
+        leg = int(np.argmax(speed))
+        message = (
+            f"the log ends in motion (leg {leg + 1} at {abs(samples.joint_velocity[last, leg]) * lim.scale:.3g} "
+            f"{lim.unit}/s at line {lines[last]}): the stops tripped from t = {times[first]:.3f} s on run past its "
+            "end, where the log does not say the path or the state, so they are not checked"
+        )
+        finding = plain_finding(
+            "uncertified", times, samples.poses, first, last, int(lines[first]), 0, threshold_m, message,
+            samples.index, step_name="joint log",
+        )  # fmt: skip
+        out.append(replace(finding, lines=(int(lines[first]), int(lines[last]))))
     return out
+
+
+END_REST_SHARE = 1e-3  #: a log whose last row moves slower than this share of every velocity limit ends at rest
+
+
+def _past_the_end(samples: SampledTrajectory, policy: Policy) -> int | None:
+    """In a log that ends in motion, the first row whose tripped stop runs past the last row:
+    within the reaction time of the end, or whose path stop's advance reaches the end (the path
+    stop takes the log's end as a rest point, as a programme's); None when the log ends at rest."""
+    lim = samples.robot.motion_limits
+    times = samples.times
+    n = times.size
+    if not (np.abs(samples.joint_velocity[n - 1]) > END_REST_SHARE * lim.velocity).any():
+        return None
+    first = max(n - 1 - policy.reaction_samples, 0)
+    if "path" in policy.stop_models:
+        from hexa_check.braking.path_stop import path_stops
+
+        _, _, duration, advance, _ = path_stops(samples)
+        with np.errstate(invalid="ignore"):  # (a stop with no duration is a ``braking`` finding already)
+            reaching = np.flatnonzero(np.isfinite(duration) & (times + advance >= times[n - 1] - 1e-9))
+        if reaching.size:
+            first = min(first, int(reaching[0]))
+    return first
 
 
 def replay_file(path: str, options: ValidationOptions | None = None, angle_unit: str | None = None) -> TrajectoryResult:
@@ -207,7 +250,7 @@ def _replay_file(path: str, options: ValidationOptions | None, angle_unit: str |
         robot = policy_robot(robot, policy)
         samples = replace(samples, robot=robot)  # the policy's thresholds (the path stop reads them)
         threshold = policy.threshold_m
-        more = log_findings(samples, threshold)
+        more = log_findings(samples, policy)
         if physics is None:
             from hexa_check.simulation import kinematic_physics
             from hexa_check.torque_check import torque_findings

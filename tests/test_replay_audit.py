@@ -215,7 +215,9 @@ def test_a_velocity_kink_breaks_the_assumption(tmp_path, capsys) -> None:  # typ
     code, entry = _json(capsys, ["replay", str(log), "--format", "json"])
     assert code == ExitCode.FINDINGS and entry["certified"] is False
     # (the path stop cannot follow the corner either: a ``braking`` finding of the path model)
-    assert {s["cause"] for s in entry["segments"]} <= {"limits", "braking", "torque"}
+    # (and the log ends in motion: its last stops are ``uncertified``)
+    assert {s["cause"] for s in entry["segments"]} <= {"limits", "braking", "torque", "uncertified"}
+    assert all(s["start_s"] > 0.39 for s in entry["segments"] if s["cause"] == "uncertified")
     kink = next(s for s in entry["segments"] if s["cause"] == "limits")
     assert kink["cause"] == "limits" and kink["lines"] == [201, 203]  # rows 198..200 (row 0 at line 3)
     assert kink["message"].startswith(
@@ -334,3 +336,22 @@ def test_rows_at_rest_do_not_hide_an_oscillation(rate_hz: float) -> None:
         assert dip > (2e-5 if rate_hz == 100.0 else 2e-7)  # the swing is real (home: 27 um, 0.27 um)
         assert (certificate.index_bound <= lowest).all(), (pose, certificate.index_bound - lowest)
         assert np.isfinite(certificate.index_bound).all()
+
+
+def test_a_log_that_ends_in_motion_does_not_pass_its_last_stops(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """A log cut at 1.5 s of pick_place_safe (the joints at 17 deg/s): the stops tripped in its last
+    rows run past its end (the path stop would take the end as a rest point, as a programme's)."""
+    validated = validate_file(str(ROOT / "trajectories" / "pick_place_safe.yaml"), ValidationOptions(escapes=False))
+    samples = validated.sampled
+    whole = replay_file(str(_write_log(tmp_path / "whole.csv", samples.times, samples.joints)))
+    assert whole.status == "safe" and whole.certified is True  # it ends at rest
+    cut = replay_file(str(_write_log(tmp_path / "cut.csv", samples.times[:1500], samples.joints[:1500])))
+    assert cut.status == "unsafe" and cut.certified is False
+    (end,) = cut.findings
+    assert end.cause == "uncertified" and end.end_s == pytest.approx(1.499) and end.lines[1] == 1502
+    assert 1.48 < end.start_s < 1.498  # the path stops from there reach the end (about 11 ms of path)
+    assert end.message.startswith("the log ends in motion (leg 5 at 17 deg/s at line 1502): the stops tripped")
+    # per-axis stops only: just the reaction time's rows
+    alone = replay_file(str(tmp_path / "cut.csv"), ValidationOptions(stop_model="independent"))
+    (end,) = alone.findings
+    assert end.start_s == pytest.approx(1.498)
