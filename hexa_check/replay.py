@@ -178,9 +178,10 @@ def log_findings(samples: SampledTrajectory, policy: Policy) -> list[Finding]:
         first = past
         last = times.size - 1
         speed = np.abs(samples.joint_velocity[last]) / lim.velocity
-        leg = int(np.argmax(speed))
+        fastest = int(np.argmax(speed))
         message = (
-            f"the log ends in motion (leg {leg + 1} at {abs(samples.joint_velocity[last, leg]) * lim.scale:.3g} "
+            f"the log ends in motion (leg {fastest + 1} at "
+            f"{abs(samples.joint_velocity[last, fastest]) * lim.scale:.3g} "
             f"{lim.unit}/s at line {lines[last]}): the stops tripped from t = {times[first]:.3f} s on run past its "
             "end, where the log does not say the path or the state, so they are not checked"
         )
