@@ -233,8 +233,10 @@ def _uncertified_message(
     periods = slice(first, max(end, first + 1))
     proven = float(np.min(certificate.index_bound[periods]))
     if proven < threshold_m:
-        low = f"I = {proven:.4f} m" if np.isfinite(proven) else "no bound"
-        return text + f" I is proven only above {low} (controller rate {samples.rate_hz:g} Hz)"
+        rate = f"(controller rate {samples.rate_hz:g} Hz)"
+        if not np.isfinite(proven):
+            return text + f" no lower bound of I could be proven {rate}"
+        return text + f" I is proven only above I = {proven:.4f} m {rate}"
     return text + " a joint limit or passive cone is not proven clear"
 
 

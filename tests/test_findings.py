@@ -395,3 +395,24 @@ def test_findings_responsible_step_one_period_into_a_step(tmp_path: Path, hexa: 
     assert samples.period_s == 0.0625
     assert samples.times[4] == 0.25 and samples.times[12] == 0.75 and samples.times[13] == 0.8125
     assert [responsible_step(samples, k) for k in (0, 2, 4, 5, 12, 13)] == [0, 0, 0, 1, 1, 2]
+
+
+@pytest.mark.parametrize(
+    ("bound", "says"), [(0.0281, "I is proven only above I = 0.0281 m"), (-np.inf, "no lower bound of I")]
+)
+def test_findings_uncertified_period_says_what_is_proven(base, bound: float, says: str) -> None:  # type: ignore[no-untyped-def]
+    """An uncertified stretch of path names its proven bound, or says there is none (it read
+    "proven only above no bound" when the bound was -inf)."""
+    from hexa_check.certification import PathCertificate
+
+    samples, braking = base
+    n = samples.times.size
+    index_bound = np.full(n - 1, 0.05)
+    index_bound[5:8] = bound
+    uncertified = np.zeros(n, dtype=np.bool_)
+    uncertified[5:9] = True
+    certificate = PathCertificate(index_bound, np.full(n - 1, 0.1), np.full(n - 1, 0.1), uncertified)
+    (finding,) = find_segments(samples, braking, THRESHOLD_M, certificate)
+    assert finding.cause == "uncertified"
+    assert says in finding.message
+    assert "no bound" not in finding.message
