@@ -11,32 +11,19 @@ cannot show it safe). Stops are certified in hexa_check.braking.check.
 from __future__ import annotations
 
 import weakref
-from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.index.bounds import GENERAL, PROPORTIONAL, pose_constants, pose_period_bounds
 from hexa_check.kinematics import kernels
-from hexa_check.kinematics.inverse import LegLimits
+from hexa_check.path_certificate import CHUNK_PERIODS, PathCertificate
 from hexa_check.sampling import SampledTrajectory
 from hexa_check.timing.envelope import period_lengths
 from hexa_check.timing.joint import JointPath
 from hexa_check.timing.piece import Piece
 
 FloatArray = NDArray[np.float64]
-
-CHUNK_PERIODS = 65_536  #: periods bounded at once (bounds the working memory)
-
-
-@dataclass(frozen=True)
-class PathCertificate:
-    """Proven bounds per controller period of the path; arrays (N-1,) unless said otherwise."""
-
-    index_bound: FloatArray  #: lowest I the period can reach [m] (-inf: not proven)
-    cone_bound: FloatArray  #: lowest passive-cone margin [rad] (-inf: not proven)
-    joint_bound: FloatArray  #: lowest active-joint margin [rad] (-inf: not proven)
-    uncertified: NDArray[np.bool_]  #: (N,) samples at the ends of a period that clear but is not proven
 
 
 _LAST: list[tuple[weakref.ref[SampledTrajectory], float, PathCertificate]] = []
@@ -72,7 +59,7 @@ def _certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertifi
     for lo in range(0, n - 1, CHUNK_PERIODS):  # chunks bound the working memory
         hi = min(lo + CHUNK_PERIODS, n - 1)
         rows = np.arange(lo, hi + 1)
-        base = pose_constants(robot, samples.poses[rows], samples.index[rows], _limits_rows(samples.limits, rows))
+        base = pose_constants(robot, samples.poses[rows], samples.index[rows], samples.limits.take(rows))
         first, second = base.subset(slice(0, hi - lo)), base.subset(slice(1, hi - lo + 1))
         part = slice(lo, hi)
         index_bound[part], cone[part], joint[part] = pose_period_bounds(
@@ -89,10 +76,6 @@ def _certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertifi
     uncertified[:-1] |= weak
     uncertified[1:] |= weak
     return PathCertificate(index_bound, cone, joint, uncertified)
-
-
-def _limits_rows(limits: LegLimits, rows: NDArray[np.intp]) -> LegLimits:
-    return LegLimits(*(getattr(limits, name)[rows] for name in LegLimits.__dataclass_fields__))
 
 
 def certified_margin(path: PathCertificate, stop_bound: FloatArray, threshold_m: float) -> float | None:
@@ -149,8 +132,8 @@ def _joint_move_periods(
         t1 = np.minimum(times[k + 1], end) - start
         travel = _joint_travel(piece, t0, t1)
         robot = samples.robot
-        b0 = pose_constants(robot, samples.poses[k], samples.index[k], _limits_rows(samples.limits, k))
-        b1 = pose_constants(robot, samples.poses[k + 1], samples.index[k + 1], _limits_rows(samples.limits, k + 1))
+        b0 = pose_constants(robot, samples.poses[k], samples.index[k], samples.limits.take(k))
+        b1 = pose_constants(robot, samples.poses[k + 1], samples.index[k + 1], samples.limits.take(k + 1))
         lowest, cones = joint_period_bounds(robot, b0, b1, travel, travel, PROPORTIONAL)
         margins = samples.limits.joint_margin
         index_bound[k] = lowest

@@ -15,7 +15,7 @@ from hexa_check.runs import true_runs
 from hexa_check.sampling import SampledTrajectory
 
 if TYPE_CHECKING:
-    from hexa_check.certification import PathCertificate
+    from hexa_check.path_certificate import PathCertificate
 
 FloatArray = NDArray[np.float64]
 

@@ -26,9 +26,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.certification import CHUNK_PERIODS, PathCertificate, _limits_rows
 from hexa_check.index.bounds import PROPORTIONAL, SINGLE_ENDED, joint_period_bounds, pose_constants
 from hexa_check.kinematics import kernels
+from hexa_check.path_certificate import CHUNK_PERIODS, PathCertificate
 from hexa_check.robot.model import Robot
 from hexa_check.sampling import SampledTrajectory
 
@@ -133,7 +133,7 @@ def certify_log(samples: SampledTrajectory, threshold_m: float) -> PathCertifica
     for lo in range(0, n - 1, CHUNK_PERIODS):  # chunks bound the working memory
         hi = min(lo + CHUNK_PERIODS, n - 1)
         rows = np.arange(lo, hi + 1)
-        base = pose_constants(robot, samples.poses[rows], samples.index[rows], _limits_rows(samples.limits, rows))
+        base = pose_constants(robot, samples.poses[rows], samples.index[rows], samples.limits.take(rows))
         first, second = base.subset(slice(0, hi - lo)), base.subset(slice(1, hi - lo + 1))
         part = slice(lo, hi)
         by_box = joint_period_bounds(robot, first, second, box[part], box[part], SINGLE_ENDED)

@@ -403,7 +403,7 @@ def test_findings_responsible_step_one_period_into_a_step(tmp_path: Path, hexa: 
 def test_findings_uncertified_period_says_what_is_proven(base, bound: float, says: str) -> None:  # type: ignore[no-untyped-def]
     """An uncertified stretch of path names its proven bound, or says there is none (it read
     "proven only above no bound" when the bound was -inf)."""
-    from hexa_check.certification import PathCertificate
+    from hexa_check.path_certificate import PathCertificate
 
     samples, braking = base
     n = samples.times.size

@@ -182,9 +182,14 @@ def test_cli_mjcf_and_simulate_say_forces(robot, tmp_path: Path) -> None:  # typ
 def test_replay_with_mujoco(robot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     path = str(ROOT / "trajectories" / f"{PROGRAMMES[robot.name]}.yaml")
     samples = validate_file(path, ValidationOptions(escapes=False)).sampled
+    # the log goes on for 0.5 s at the last pose, as a recording of a robot that comes to rest
+    # does: replay audits the simulated robot, and a log cut while it still settles (the servos
+    # lag the commands) ends in motion, which is an ``uncertified`` finding
+    joints = np.vstack([samples.joints[:-1], np.repeat(samples.joints[-1:], 500, axis=0)])
+    times = 1e-3 * np.arange(joints.shape[0])  # one row per 1 kHz cycle (the programme ends mid-cycle)
     log = tmp_path / "log.csv"
     rows = ["# units: m", "t,q1,q2,q3,q4,q5,q6"]
-    rows += [",".join(repr(float(v)) for v in (t, *q)) for t, q in zip(samples.times, samples.joints, strict=True)]
+    rows += [",".join(repr(float(v)) for v in (t, *q)) for t, q in zip(times, joints, strict=True)]
     log.write_text("\n".join(rows) + "\n")
     out = tmp_path / "replay.json"
     args = ["replay", str(log), "--robot", robot.name, "--backend", "mujoco", "--format", "json", "-o", str(out)]

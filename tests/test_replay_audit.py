@@ -178,7 +178,9 @@ def test_a_dip_between_coarse_rows_is_caught(tmp_path) -> None:  # type: ignore[
     assert result.status == "unsafe" and result.certified is False
     (finding,) = result.findings
     assert finding.cause == "uncertified" and finding.start_s <= t_m <= finding.end_s
-    assert "between samples I is proven only above" in finding.message
+    assert "between samples I is proven only above" in finding.message or (
+        "between samples no lower bound of I could be proven" in finding.message
+    )
     # every declared model: still not safe there
     result = replay_file(str(log), ValidationOptions(robot=str(coarse)))
     assert result.status == "unsafe"

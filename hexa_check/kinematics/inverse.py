@@ -27,6 +27,10 @@ class LegLimits:
     spherical_cos: FloatArray  #: cosine of the rod's angle from the spherical joint's cone axis, (N, 6)
     within_limits: NDArray[np.bool_]  #: reachable and inside every active and passive limit, (N,)
 
+    def take(self, rows: NDArray[np.intp]) -> LegLimits:
+        """The rows ``rows`` of every array."""
+        return LegLimits(*(getattr(self, name)[rows] for name in LegLimits.__dataclass_fields__))
+
     @property
     def reachable(self) -> NDArray[np.bool_]:
         """Every leg closes and none sits on a leg (inverse) singularity, shape (N,)."""

@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.errors import HexaCheckError
-from hexa_check.physics.mjcf import (
+from hexa_check.physics.mjcf_parts import (
     GRAVITY_M_S2,
     ModelOptions,
     _comment,
