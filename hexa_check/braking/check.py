@@ -32,14 +32,12 @@ from hexa_check.braking.result import (  # re-exported: the stop reasons and the
 )
 from hexa_check.braking.ruckig_stop import RuckigStopper, StopPath
 from hexa_check.braking.screen import hermite_minimum, needs_full_stop
-from hexa_check.braking.windows import boundary_times, stop_acceleration_bound, stop_window_states
+from hexa_check.braking.window_tree import window_tree_proof
 from hexa_check.errors import SolverError
 from hexa_check.index.bounds import (
     PROPORTIONAL,
     SINGLE_ENDED,
-    boundary_states,
     joint_period_bounds,
-    joint_windows_twist_bounds,
     pose_constants,
 )
 from hexa_check.index.measure import index_with_status
@@ -54,12 +52,7 @@ FloatArray = NDArray[np.float64]
 
 END_TOLERANCE_M = 1e-10  #: leg-length residual of the standstill poses [m]
 CHUNK_SAMPLES = 65_536  #: samples checked at once (bounds the working memory)
-WINDOW_BOX_RAD = 4e-3  #: joint travel per window the screen's proof starts from [rad]
-WINDOW_REFINE = 2  #: a failed proof is retried with this many times more windows
-SEED_EVERY = 8  #: stops whose window count is found from the joint box up; the rest start from theirs
-MARGIN_GUARD = 0.5  #: a stop's proof is refined until its margin is this share of its ends' (or WINDOW_MAX)
-WINDOW_MAX = 64  #: windows per stop at most; a stop not proven then is followed
-WINDOW_ROWS = 65_536  #: window boundaries proven at once (bounds the working memory)
+MARGIN_GUARD = 0.5  #: a stop's windows are refined until its margin is this share of its ends' (or the depth limit)
 
 
 def check_braking(
@@ -140,9 +133,7 @@ def _check_chunk(
         bound[mv], cones_proven[mv] = np.inf, True
     elif mv.size:
         if stopper.model == "independent":
-            bound[mv], cones_proven[mv] = _window_proof(
-                samples, rows, mv, box[mv], duration[mv], end_index[mv], threshold
-            )
+            bound[mv], cones_proven[mv] = _window_proof(samples, rows, mv, duration[mv], end_index[mv], threshold)
         else:
             bound[mv], cones_proven[mv] = _stop_proof(samples, rows, mv, box[mv])
     with np.errstate(invalid="ignore"):
@@ -189,104 +180,25 @@ def _window_proof(
     samples: SampledTrajectory,
     rows: slice,
     mv: NDArray[np.intp],
-    box: FloatArray,
     duration: FloatArray,
     end_index: FloatArray,
     threshold: float,
 ) -> tuple[FloatArray, NDArray[np.bool_]]:
     """Proven lower bound of I [m] over each whole independent-model stop, and whether every
-    passive cone is proven clear, window by window (hexa_check.braking.windows).
+    passive cone is proven clear, window by window (hexa_check.braking.window_tree).
 
-    A stop is cut into K windows: every ``SEED_EVERY``-th stop starts from its joint box
-    (``WINDOW_BOX_RAD`` per window), the others from the smaller count of the seeds either side;
-    until the bound reaches the threshold plus ``MARGIN_GUARD`` of the ends' margin, K is
-    multiplied by ``WINDOW_REFINE`` up to ``WINDOW_MAX`` (any K gives a proven bound).
+    A window is split until its bound reaches the threshold plus ``MARGIN_GUARD`` of the ends'
+    margin (and its cone margin is proven) or it is one of 2 ** DEPTH windows of its stop.
     """
     picked = np.arange(rows.start, rows.stop)[mv]
-    bound = np.full(mv.size, -np.inf)
-    cones = np.zeros(mv.size, dtype=np.bool_)
-    with np.errstate(invalid="ignore"):
-        wanted = np.ceil(np.nan_to_num(box.max(axis=1), nan=np.inf, posinf=1e9) / WINDOW_BOX_RAD)
-    windows = np.clip(2 ** np.ceil(np.log2(np.maximum(wanted, 1.0))), 1, WINDOW_MAX).astype(np.int64)
     ends = np.minimum(samples.index[picked], end_index)
-    provable = np.isfinite(duration)
     # proven, and not needlessly far below the stop's own ends (the reported margin is the lowest
     # proven bound: a coarse proof just above the threshold would understate it); a stop whose
-    # ends fail is followed, its proof refined to WINDOW_MAX for the reported bound (as before)
+    # ends fail is followed, its proof refined to the depth limit for the reported bound
     with np.errstate(invalid="ignore"):
         wanted_bound = np.where(ends >= threshold, threshold + MARGIN_GUARD * (ends - threshold), np.inf)
-    # neighbouring stops need about as many windows: every SEED_EVERY-th stop finds its count from
-    # the joint box up; the others start from the smaller count of the seeds either side
-    seeds = np.zeros(mv.size, dtype=np.bool_)
-    seeds[::SEED_EVERY] = True
-    seeds[-1] = True
-    _refine(samples, picked, duration, wanted_bound, windows, provable & seeds, bound, cones)
-    at = np.flatnonzero(seeds)
-    after = np.clip(np.searchsorted(at, np.arange(mv.size)), 0, at.size - 1)
-    before = np.clip(after - 1, 0, at.size - 1)
-    start = np.minimum(windows[at][before], windows[at][after])  # the seeds' counts (the box's if unprovable)
-    _refine(samples, picked, duration, wanted_bound, start, provable & ~seeds, bound, cones)
-    return bound, cones
-
-
-def _refine(
-    samples: SampledTrajectory,
-    picked: NDArray[np.intp],
-    duration: FloatArray,
-    wanted_bound: FloatArray,
-    windows: NDArray[np.int64],
-    todo: NDArray[np.bool_],
-    bound: FloatArray,
-    cones: NDArray[np.bool_],
-) -> None:
-    """Prove the stops ``todo`` with ``windows`` each, doubling where the proof falls short of
-    ``wanted_bound`` up to WINDOW_MAX (in place: ``bound``, ``cones``, and ``windows`` ends as the
-    count each stop used)."""
-    todo = todo.copy()
-    while todo.any():
-        for k in np.unique(windows[todo]):
-            members = np.flatnonzero(todo & (windows == k))
-            step = max(1, WINDOW_ROWS // (int(k) + 1))  # bounds the working memory
-            for first in range(0, members.size, step):
-                group = members[first : first + step]
-                b, c = _windows_bound(samples, picked[group], duration[group], int(k))
-                bound[group] = np.maximum(b, bound[group])
-                cones[group] |= c
-        done = (bound >= wanted_bound) & cones
-        todo &= ~done & (windows < WINDOW_MAX)
-        windows[todo] = np.minimum(windows[todo] * WINDOW_REFINE, WINDOW_MAX)
-
-
-def _windows_bound(
-    samples: SampledTrajectory, picked: NDArray[np.intp], duration: FloatArray, windows: int
-) -> tuple[FloatArray, NDArray[np.bool_]]:
-    """The window-by-window proof for the stops from samples ``picked``, each cut into ``windows``."""
-    robot = samples.robot
-    lim = robot.braking_limits
-    n = picked.size
-    q0 = samples.joints[picked]
-    position, rates, accels, low, high = stop_window_states(
-        samples.joint_velocity[picked],
-        samples.joint_acceleration[picked],
-        lim.acceleration,
-        lim.jerk,
-        duration,
-        windows,
-    )
-    joints = (q0[:, None, :] + position).reshape(-1, 6)
-    restart = np.zeros(n * (windows + 1), dtype=np.bool_)
-    restart[:: windows + 1] = True
-    guesses = np.repeat(samples.poses[picked], windows + 1, axis=0)
-    solution = direct_sequences(robot, joints, guesses, restart, jump_m=0.05)
-    # I, cone margins, sigma_b, |W_a|, g and the platform twist at every boundary
-    base, status, twist = boundary_states(robot, solution.poses, rates.reshape(-1, 6), accels.reshape(-1, 6))
-    resolved = ((solution.status == DK_OK) & (status == kernels.STATUS_OK)).reshape(n, windows + 1).all(axis=1)
-    # each window from both its ends: the joint box, or the actual twist plus a proven remainder
-    lengths = np.diff(boundary_times(duration, windows), axis=1)
-    accel = stop_acceleration_bound(samples.joint_acceleration[picked], lim.acceleration)
-    lowest, cone = joint_windows_twist_bounds(robot, base, twist, rates, position, low, high, lengths, accel, lim.jerk)
-    lowest = np.where(resolved & np.isfinite(lowest), lowest, -np.inf)
-    return lowest, np.asarray((cone >= 0) & resolved, dtype=np.bool_)
+    proof = window_tree_proof(samples, picked, duration, wanted_bound)
+    return proof.bound, proof.cones
 
 
 def _rows_of(limits: LegLimits | None, take: NDArray[np.intp]) -> LegLimits:

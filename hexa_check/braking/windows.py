@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 
 from hexa_check.braking.closed_form import _phase
 from hexa_check.kinematics.kernels import _FAST, _inline
+from hexa_check.kinematics.threads import run_rows
 
 FloatArray = NDArray[np.float64]
 
@@ -89,6 +90,82 @@ def windows_kernel(v0, a0, a_max, j_max, duration, windows, out_position, out_ve
                 out_accel[n, w + 1, i] = a
                 out_low[n, w, i] = low
                 out_high[n, w, i] = high
+
+
+@_inline
+def _advance(x, v, a, phase, used, left, jerks, lengths, tb, a_after, a_max, low, high):
+    """Walk one axis's profile ``left`` [s] on from (x, v, a) in ``phase`` (``used`` [s] into it),
+    as windows_kernel does; returns the new (x, v, a, phase, used, low, high)."""
+    while left > 0.0 and phase < 4:
+        if phase == 1 and used == 0.0 and tb > 0.0:
+            a = a_after if abs(a) > a_max else a  # the pre-phase ends exactly at the limit
+        step = min(lengths[phase] - used, left)
+        if step > 0.0:
+            x, v, a, low, high = _phase(x, v, a, jerks[phase], step, low, high)
+        used += step
+        left -= step
+        if used >= lengths[phase]:
+            phase += 1
+            used = 0.0
+    return x, v, a, phase, used, low, high
+
+
+@njit(cache=True, error_model="numpy", fastmath=_FAST, nogil=True)
+def segments_kernel(
+    stop, begin, end, v0, a0, a_max, j_max, out_position, out_velocity, out_accel, out_low, out_high
+):  # fmt: skip
+    """windows_kernel at given times: per segment w of stop ``stop[w]`` (initial states v0, a0
+    (N, 6)), from ``begin[w]`` to ``end[w]`` [s], the displacement, velocity and acceleration at
+    ``end[w]`` (out_position, out_velocity, out_accel (W, 6)) [rad, rad/s, rad/s^2] and the lowest /
+    highest displacement within the segment (out_low, out_high (W, 6)) [rad]."""
+    for w in range(stop.shape[0]):
+        n = stop[w]
+        for i in range(v0.shape[1]):
+            jb, tb, j1, t1, j2, t2, j3, t3, a_after = _phases(v0[n, i], a0[n, i], a_max[i], j_max[i])
+            jerks = (jb, j1, j2, j3)
+            lengths = (tb, t1, t2, t3)
+            x, v, a, phase, used, _, _ = _advance(
+                0.0, v0[n, i], a0[n, i], 0, 0.0, begin[w], jerks, lengths, tb, a_after, a_max[i], 0.0, 0.0
+            )
+            x, v, a, phase, used, low, high = _advance(
+                x, v, a, phase, used, end[w] - begin[w], jerks, lengths, tb, a_after, a_max[i], x, x
+            )
+            out_position[w, i] = x
+            out_velocity[w, i] = v
+            out_accel[w, i] = a
+            out_low[w, i] = low
+            out_high[w, i] = high
+
+
+def stop_segments(
+    velocity: FloatArray,
+    acceleration: FloatArray,
+    a_max: FloatArray,
+    j_max: FloatArray,
+    stop: NDArray[np.intp],
+    begin: FloatArray,
+    end: FloatArray,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Segments of the stops from joint ``velocity``, ``acceleration`` (N, 6) [rad/s, rad/s^2]:
+    segment w of stop ``stop[w]`` from ``begin[w]`` to ``end[w]`` [s] (W,). Returns the
+    displacement, velocity and acceleration at its end and its lowest / highest displacement,
+    (W, 6) each [rad, rad/s, rad/s^2, rad, rad]."""
+    w = stop.shape[0]
+    position, velocity_end, accel_end, low, high = (np.empty((w, 6)) for _ in range(5))
+    outs = (position, velocity_end, accel_end, low, high)
+    rows = (
+        np.ascontiguousarray(stop, dtype=np.intp),
+        np.ascontiguousarray(begin, dtype=np.float64),
+        np.ascontiguousarray(end, dtype=np.float64),
+    )
+    args = (
+        np.ascontiguousarray(velocity, dtype=np.float64),
+        np.ascontiguousarray(acceleration, dtype=np.float64),
+        np.ascontiguousarray(a_max, dtype=np.float64),
+        np.ascontiguousarray(j_max, dtype=np.float64),
+    )
+    run_rows(segments_kernel, rows, args, outs)
+    return position, velocity_end, accel_end, low, high
 
 
 def boundary_times(duration: FloatArray, windows: int) -> FloatArray:

@@ -53,6 +53,7 @@ from hexa_check.kinematics.bounds_kernel import (
     joint_windows_kernel,
     joint_windows_twist_kernel,
     neighbourhood_kernel,
+    node_windows_twist_kernel,
     pose_period_kernel,
 )
 from hexa_check.kinematics.inverse import LegLimits
@@ -122,6 +123,7 @@ __all__ = [
     "joint_period_bounds",
     "joint_windows_bounds",
     "joint_windows_twist_bounds",
+    "node_windows_bounds",
     "pose_constants",
     "pose_period_bounds",
 ]
@@ -353,6 +355,65 @@ def joint_windows_twist_bounds(
     )
     jerks = np.ascontiguousarray(jerk, dtype=np.float64)
     run_rows(joint_windows_twist_kernel, rows, (jerks, *_geometry(robot)), (index, cone))
+    return _fail_closed(index), _fail_closed(cone)
+
+
+def node_windows_bounds(
+    robot: Robot,
+    boundaries: PoseConstants,
+    twist: FloatArray,
+    velocity: FloatArray,
+    position: FloatArray,
+    time: FloatArray,
+    left: NDArray[np.intp],
+    right: NDArray[np.intp],
+    stop: NDArray[np.intp],
+    low: FloatArray,
+    high: FloatArray,
+    acceleration: FloatArray,
+    jerk: FloatArray,
+) -> tuple[FloatArray, FloatArray]:
+    """joint_windows_twist_bounds per window, the windows given by their end boundaries: window
+    w runs from boundary ``left[w]`` to ``right[w]`` (W,) of stop ``stop[w]``, with its excursion
+    ``low``, ``high`` (W, 6) [rad]. Per boundary (B of them): ``boundaries``, ``twist`` (B, 4),
+    ``velocity`` (B, 6) [rad/s], ``position`` (B, 6) [rad], ``time`` (B,) [s]; per stop
+    ``acceleration`` (N, 6) [rad/s^2]; ``jerk`` (6) [rad/s^3]. Returns each window's bounds of I
+    [m] and of the smallest cone margin [rad], (W,) each; -inf where not proven."""
+    w = left.shape[0]
+    if robot.architecture != "6-RUS":  # one window per stop through the joint-box rule
+        ends = np.stack([left, right], axis=1).ravel()
+        return joint_windows_twist_bounds(
+            robot,
+            boundaries.subset(ends),
+            twist[ends],
+            velocity[ends].reshape(w, 2, 6),
+            position[ends].reshape(w, 2, 6),
+            low.reshape(w, 1, 6),
+            high.reshape(w, 1, 6),
+            (time[right] - time[left]).reshape(w, 1),
+            acceleration[stop],
+            jerk,
+        )
+    index, cone = np.empty(w), np.empty(w)
+    rows: tuple[NDArray[np.generic], ...] = tuple(np.ascontiguousarray(x) for x in (left, right, stop, low, high))
+    nodes = tuple(
+        np.ascontiguousarray(x, dtype=np.float64)
+        for x in (
+            boundaries.index,
+            boundaries.sigma_b,
+            boundaries.wa_norm,
+            boundaries.conditioning,
+            boundaries.universal_margin,
+            boundaries.spherical_margin,
+            twist,
+            velocity,
+            position,
+            time,
+            acceleration,
+            jerk,
+        )
+    )
+    run_rows(node_windows_twist_kernel, rows, (*nodes, *_geometry(robot)), (index, cone))
     return _fail_closed(index), _fail_closed(cone)
 
 
