@@ -222,3 +222,29 @@ def test_node_windows_bounds_equal_the_per_stop_kernel(stops, robot_name: str) -
     np.testing.assert_allclose(cone_window.reshape(n, windows).min(axis=1), cone_stop, rtol=0, atol=1e-14)
     if robot_name == "hexa":
         assert np.isfinite(per_stop).sum() >= n // 4  # not vacuous
+
+
+def test_neighbouring_stops_continued_from_their_seed_stay_sound() -> None:
+    """Consecutive real stops of a fast approach (each stop's boundaries solved from its seed's,
+    a controller period or a few away): bounds never above the dense stop, cones likewise, and
+    every stop the uniform scheme proves with 1 .. 64 windows is proven."""
+    samples = sample_trajectory(ROBOT, load_trajectory(ROOT / "trajectories" / "braking_fast_approach.yaml"))
+    moving = np.flatnonzero(np.abs(samples.joint_velocity).max(axis=1) > 0.3)
+    rows = moving[moving.size // 2 : moving.size // 2 + 96]
+    assert (np.diff(rows) == 1).all()  # one run of neighbouring samples
+    threshold = ROBOT.stop_threshold_m
+    duration = _durations(samples, rows)
+    checked = rows[::4]
+    truth = np.array([_dense_truth(samples, int(k)) for k in checked])
+    ends = samples.index[rows]  # a looser guard than the screen's (standstill not needed here)
+    wanted = np.where(ends >= threshold, threshold + MARGIN_GUARD * (ends - threshold), np.inf)
+    proof = window_tree_proof(samples, rows, duration, wanted)
+    assert proof.continued > rows.size  # the neighbours' boundaries came from their seeds'
+    assert (proof.bound[::4] <= truth[:, 0] + 1e-12).all()
+    assert (truth[proof.cones[::4], 1] >= -1e-12).all()
+    proven = (proof.bound >= threshold) & proof.cones
+    for windows in (1 << d for d in range(DEPTH + 1)):
+        bound, cones = _uniform(samples, rows, duration, windows)
+        assert proven[(bound >= threshold + 1e-9) & cones].all(), windows
+        assert (proof.bound >= np.minimum(wanted, bound) - 1e-9).all(), windows
+    assert proven.sum() >= rows.size // 2

@@ -38,6 +38,8 @@ GRID = 1 << DEPTH  #: boundaries sit at u = g / GRID, g = 0 .. GRID
 SEED_EVERY = 8  #: stops whose partition is found from one window up; the stops between inherit theirs
 GROUP_STOPS = 32_768  #: stops proven at once (bounds the working memory)
 JUMP_M = 0.05  #: direct kinematics' branch-jump step [m or rad] (as for followed stops)
+#: a boundary is continued from its seed's (same grid position) only within this joint distance [rad]
+ANCHOR_RAD = 0.02
 
 #: split masks, one per stop: bit h set = the window at heap position h (level L, j-th of 2^L:
 #: h = 2^L + j) is split; 0 = one window
@@ -53,6 +55,7 @@ class WindowProof:
     masks: NDArray[np.uint64]  #: (N,) the split windows (heap bits, see START)
     windows: int = 0  #: windows bounded (the proof's cost)
     boundaries: int = 0  #: boundary states computed
+    continued: int = 0  #: of them, solved from a seed's boundary (not along their own stop)
 
 
 def window_tree_proof(
@@ -75,14 +78,40 @@ def window_tree_proof(
     seeds = np.zeros(n, dtype=np.bool_)
     seeds[::SEED_EVERY] = True
     seeds[-1] = True
-    _prove(samples, picked, duration, wanted, np.flatnonzero(provable & seeds), out)
+    anchors = _Anchors()
+    _prove(samples, picked, duration, wanted, np.flatnonzero(provable & seeds), out, anchors)
     at = np.flatnonzero(seeds)
     after = np.clip(np.searchsorted(at, np.arange(n)), 0, at.size - 1)
-    before = np.clip(after - 1, 0, at.size - 1)
+    before = np.clip(np.searchsorted(at, np.arange(n), side="right") - 1, 0, at.size - 1)
     others = np.flatnonzero(provable & ~seeds)
     out.masks[others] = out.masks[at[before[others]]] & out.masks[at[after[others]]]
-    _prove(samples, picked, duration, wanted, others, out)
+    anchors.finish(samples.joints[picked])
+    _prove(samples, picked, duration, wanted, others, out, anchors, at[before])
     return out
+
+
+class _Anchors:
+    """The seeds' boundary states (stop, grid position g, joints, pose, resolved), which the
+    boundaries of the stops after each seed are continued from (see _Group.solve_start)."""
+
+    def __init__(self) -> None:
+        self.parts: list[tuple[NDArray[np.intp], NDArray[np.int64], FloatArray, FloatArray, NDArray[np.bool_]]] = []
+
+    def add(
+        self, stop: NDArray[np.intp], g: NDArray[np.int64], x: FloatArray, pose: FloatArray, ok: NDArray[np.bool_]
+    ) -> None:
+        self.parts.append((stop, g, x, pose, ok))
+
+    def finish(self, trip_joints: FloatArray) -> None:
+        """Sort by (stop, g); ``trip_joints`` (N, 6) [rad]: every stop's joints at its trip."""
+        stop = np.concatenate([p[0] for p in self.parts]) if self.parts else np.empty(0, dtype=np.intp)
+        g = np.concatenate([p[1] for p in self.parts]) if self.parts else np.empty(0, dtype=np.int64)
+        order = np.argsort(stop * (GRID + 1) + g, kind="stable")
+        self.key = (stop * (GRID + 1) + g)[order]
+        cat = (lambda i: np.concatenate([p[i] for p in self.parts])[order]) if self.parts else None
+        self.joints = trip_joints[stop[order]] + cat(2) if cat else np.empty((0, 6))
+        self.pose = cat(3) if cat else np.empty((0, 6))
+        self.ok = cat(4) if cat else np.empty(0, dtype=np.bool_)
 
 
 def _prove(
@@ -92,11 +121,21 @@ def _prove(
     wanted: FloatArray,
     stops: NDArray[np.intp],
     out: WindowProof,
+    anchors: _Anchors,
+    anchor_of: NDArray[np.intp] | None = None,
 ) -> None:
-    """Prove ``stops`` (indices into ``picked``) from their start masks, group by group (in place)."""
+    """Prove ``stops`` (indices into ``picked``) from their start masks, group by group (in place).
+    Without ``anchor_of`` the stops' boundaries are recorded in ``anchors``; with it (N,), each
+    stop's first boundaries are continued from those of the seed ``anchor_of`` names."""
     for first in range(0, stops.size, GROUP_STOPS):
         group = stops[first : first + GROUP_STOPS]
-        _Group(samples, picked[group], duration[group], wanted[group], out.masks[group]).run(out, group)
+        proof = _Group(samples, picked[group], duration[group], wanted[group], out.masks[group])
+        if anchor_of is not None:
+            proof.anchors, proof.anchor = anchors, anchor_of[group]
+        proof.run(out, group)
+        if anchor_of is None:
+            d = proof.nodes
+            anchors.add(group[d["stop"]], d["g"], d["x"], d["pose"], d["ok"])
 
 
 #: what each boundary state holds: name -> (shape per boundary, dtype)
@@ -171,6 +210,72 @@ class _Group:
         self.duration, self.wanted, self.masks = duration, wanted, masks.copy()
         self.accel = stop_acceleration_bound(self.a0, self.lim.acceleration)
         self.nodes = _Nodes(4 * picked.size + 16)
+        self.anchors: _Anchors | None = None
+        self.anchor: NDArray[np.intp] | None = None  #: per stop, the seed its boundaries continue from
+        self.continued = 0
+
+    def _anchored(
+        self, stop: NDArray[np.intp], g: NDArray[np.int64], joints: FloatArray
+    ) -> tuple[NDArray[np.intp], NDArray[np.bool_]]:
+        """Per boundary (stop, grid position g, joints (B, 6) [rad]): the row of its seed's same
+        boundary in ``anchors``, and whether that one resolved and lies within ``ANCHOR_RAD`` of
+        ``joints`` (every joint)."""
+        if self.anchors is None or self.anchor is None or not self.anchors.key.size:
+            return np.zeros(stop.size, dtype=np.intp), np.zeros(stop.size, dtype=np.bool_)
+        key = self.anchor[stop] * (GRID + 1) + g
+        at = np.clip(np.searchsorted(self.anchors.key, key), 0, self.anchors.key.size - 1)
+        found = (self.anchors.key[at] == key) & self.anchors.ok[at]
+        found &= np.abs(joints - self.anchors.joints[at]).max(axis=1) <= ANCHOR_RAD
+        return at, found
+
+    def solve_start(
+        self, stop: NDArray[np.intp], g: NDArray[np.int64], joints: FloatArray, starts: NDArray[np.bool_]
+    ) -> tuple[FloatArray, NDArray[np.bool_]]:
+        """Direct kinematics of the start boundaries (per stop in time order; ``starts``: its trip).
+
+        A seed's boundaries are one warm-started sequence from the trip pose. A stop whose every
+        boundary after the trip is also one of its seed's, each within ``ANCHOR_RAD`` of its joints
+        (every joint), is solved across the stops instead: per seed boundary, a sequence from the
+        seed's pose through the same boundary of each stop after it (neighbouring stops, a
+        controller period apart: close poses; the branch-jump checks apply between them); a row
+        after a failure in its sequence counts as unresolved. Returns poses
+        (B, 6) and whether each resolved (B,).
+        """
+        poses, ok = np.full((stop.size, 6), np.nan), np.zeros(stop.size, dtype=np.bool_)
+        at, found = self._anchored(stop, g, joints)
+        every = np.ones(self.masks.size, dtype=np.bool_)
+        np.logical_and.at(every, stop, found | starts)
+        anchored = every[stop] & ~starts
+        self.continued += int(anchored.sum())
+        own = np.flatnonzero(~anchored)  # whole stops in time order, and the trips of the others
+        col = np.flatnonzero(anchored)
+        joints_rows, guesses, restart = [joints[own]], [self.pose0[stop[own]]], [starts[own]]
+        if col.size:
+            assert self.anchors is not None
+            col = col[np.lexsort((stop[col], at[col]))]
+            seq, first = np.unique(at[col], return_index=True)
+            rows = np.arange(col.size) + np.searchsorted(first, np.arange(col.size), side="right")
+            head = first + np.arange(seq.size)  # the seed's row heads each sequence
+            total = col.size + seq.size
+            j_col, p_col, r_col = np.empty((total, 6)), np.empty((total, 6)), np.zeros(total, dtype=np.bool_)
+            j_col[head], p_col[head], r_col[head] = self.anchors.joints[seq], self.anchors.pose[seq], True
+            j_col[rows], p_col[rows] = joints[col], self.anchors.pose[at[col]]
+            joints_rows.append(j_col)
+            guesses.append(p_col)
+            restart.append(r_col)
+        solution = direct_sequences(
+            self.robot, np.concatenate(joints_rows), np.concatenate(guesses), np.concatenate(restart), jump_m=JUMP_M
+        )
+        good = solution.status == DK_OK
+        poses[own], ok[own] = solution.poses[: own.size], good[: own.size]
+        if col.size:
+            good_col = good[own.size :]
+            # unresolved from the first failure of its sequence on (head included)
+            failures = np.cumsum(~good_col)
+            since_head = failures - np.repeat(failures[head] - (~good_col[head]), np.diff(np.append(head, total)))
+            poses[col] = solution.poses[own.size :][rows]
+            ok[col] = (since_head == 0)[rows]
+        return poses, ok
 
     def _times(self, stop: NDArray[np.intp], g: NDArray[np.int64]) -> FloatArray:
         fraction = 1.0 - np.sqrt(1.0 - g / GRID)
@@ -225,11 +330,8 @@ class _Group:
         starts = node_g == 0
         node_v[starts], node_a[starts] = self.v0[node_stop[starts]], self.a0[node_stop[starts]]
         node_x[left + 1], node_v[left + 1], node_a[left + 1] = x, v, a
-        joints = self.q0[node_stop] + node_x
-        solution = direct_sequences(self.robot, joints, self.pose0[node_stop], starts, jump_m=JUMP_M)
-        rows = nodes.append(
-            stop=node_stop, g=node_g, t=node_t, x=node_x, v=node_v, pose=solution.poses, ok=solution.status == DK_OK
-        )
+        node_pose, node_ok = self.solve_start(node_stop, node_g, self.q0[node_stop] + node_x, starts)
+        rows = nodes.append(stop=node_stop, g=node_g, t=node_t, x=node_x, v=node_v, pose=node_pose, ok=node_ok)
         self._states(rows, node_a)
         boundaries = n_nodes
         # the windows, round by round: a round's windows are the halves of the last round's short ones
@@ -252,10 +354,18 @@ class _Group:
             t_mid = self._times(s_stop, g_mid)
             x, v, a, low0, high0 = self._segments(s_stop, d["t"][s_left], t_mid)
             _, _, _, low1, high1 = self._segments(s_stop, t_mid, d["t"][s_right])
-            # direct kinematics of each midpoint warm-started from its window's start (a pair per
-            # midpoint: the start, already solved, gives the assembly mode's sign check)
-            pair_joints = np.stack([self.q0[s_stop] + d["x"][s_left], self.q0[s_stop] + x], axis=1).reshape(-1, 6)
-            guesses = np.repeat(d["pose"][s_left], 2, axis=0)
+            # direct kinematics of each midpoint warm-started from its window's start, or from the
+            # seed's same boundary where solve_start's rule allows (a pair per midpoint: the head,
+            # already solved, gives the assembly mode's sign check)
+            head_joints, head_pose = self.q0[s_stop] + d["x"][s_left], d["pose"][s_left]
+            mid_joints = self.q0[s_stop] + x
+            at, found = self._anchored(s_stop, g_mid, mid_joints)
+            self.continued += int(found.sum())
+            if found.any():
+                assert self.anchors is not None
+                head_joints[found], head_pose[found] = self.anchors.joints[at[found]], self.anchors.pose[at[found]]
+            pair_joints = np.stack([head_joints, mid_joints], axis=1).reshape(-1, 6)
+            guesses = np.repeat(head_pose, 2, axis=0)
             restart = np.zeros(2 * split.size, dtype=np.bool_)
             restart[::2] = True
             solution = direct_sequences(self.robot, pair_joints, guesses, restart, jump_m=JUMP_M)
@@ -283,6 +393,7 @@ class _Group:
         out.bound[group], out.cones[group], out.masks[group] = bound, cones, self.masks
         out.windows += windows
         out.boundaries += boundaries
+        out.continued += self.continued
 
 
 def _leaves(masks: NDArray[np.uint64]) -> tuple[NDArray[np.intp], NDArray[np.int64], NDArray[np.int64]]:
