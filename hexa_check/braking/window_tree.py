@@ -36,7 +36,7 @@ FloatArray = NDArray[np.float64]
 DEPTH = 6  #: a window is split at most this many times: 2 ** DEPTH windows per stop at most
 GRID = 1 << DEPTH  #: boundaries sit at u = g / GRID, g = 0 .. GRID
 SEED_EVERY = 8  #: stops whose partition is found from one window up; the stops between inherit theirs
-GROUP_STOPS = 32_768  #: stops proven at once (bounds the working memory)
+GROUP_STOPS = 16_384  #: stops proven at once (bounds the working memory)
 JUMP_M = 0.05  #: direct kinematics' branch-jump step [m or rad] (as for followed stops)
 #: a boundary is continued from its seed's (same grid position) only within this joint distance [rad]
 ANCHOR_RAD = 0.02
@@ -169,7 +169,7 @@ class _Nodes:
     def append(self, **values: NDArray[np.generic]) -> slice:
         count = next(iter(values.values())).shape[0]
         if self.size + count > self.data["t"].shape[0]:
-            capacity = max(2 * self.data["t"].shape[0], self.size + count)
+            capacity = max(self.data["t"].shape[0] * 3 // 2, self.size + count)
             for k, a in self.data.items():
                 grown = np.empty((capacity, *a.shape[1:]), dtype=a.dtype)
                 grown[: self.size] = a[: self.size]
@@ -209,7 +209,7 @@ class _Group:
         self.q0, self.pose0 = samples.joints[picked], samples.poses[picked]
         self.duration, self.wanted, self.masks = duration, wanted, masks.copy()
         self.accel = stop_acceleration_bound(self.a0, self.lim.acceleration)
-        self.nodes = _Nodes(4 * picked.size + 16)
+        self.nodes = _Nodes(3 * picked.size + 16)
         self.anchors: _Anchors | None = None
         self.anchor: NDArray[np.intp] | None = None  #: per stop, the seed its boundaries continue from
         self.continued = 0
@@ -243,8 +243,7 @@ class _Group:
         """
         poses, ok = np.full((stop.size, 6), np.nan), np.zeros(stop.size, dtype=np.bool_)
         at, found = self._anchored(stop, g, joints)
-        every = np.ones(self.masks.size, dtype=np.bool_)
-        np.logical_and.at(every, stop, found | starts)
+        every = np.bincount(stop, weights=~(found | starts), minlength=self.masks.size) == 0
         anchored = every[stop] & ~starts
         self.continued += int(anchored.sum())
         own = np.flatnonzero(~anchored)  # whole stops in time order, and the trips of the others
@@ -252,7 +251,7 @@ class _Group:
         joints_rows, guesses, restart = [joints[own]], [self.pose0[stop[own]]], [starts[own]]
         if col.size:
             assert self.anchors is not None
-            col = col[np.lexsort((stop[col], at[col]))]
+            col = col[np.argsort(at[col] * self.masks.size + stop[col], kind="stable")]
             seq, first = np.unique(at[col], return_index=True)
             rows = np.arange(col.size) + np.searchsorted(first, np.arange(col.size), side="right")
             head = first + np.arange(seq.size)  # the seed's row heads each sequence
@@ -349,11 +348,15 @@ class _Group:
             s_stop, s_level, s_g0 = w_stop[split], w_level[split], w_g0[split]
             s_left, s_right = w_left[split], w_right[split]
             heap = (np.int64(1) << s_level) + (s_g0 >> (DEPTH - s_level))
-            np.bitwise_or.at(self.masks, s_stop, np.left_shift(np.uint64(1), heap.astype(np.uint64)))
+            # (windows come sorted by stop: OR each stop's split bits in one reduction)
+            first = np.flatnonzero(np.r_[True, s_stop[1:] != s_stop[:-1]])
+            bits = np.bitwise_or.reduceat(np.left_shift(np.uint64(1), heap.astype(np.uint64)), first)
+            self.masks[s_stop[first]] |= bits
             g_mid = s_g0 + (GRID >> (s_level + 1))
             t_mid = self._times(s_stop, g_mid)
-            x, v, a, low0, high0 = self._segments(s_stop, d["t"][s_left], t_mid)
-            _, _, _, low1, high1 = self._segments(s_stop, t_mid, d["t"][s_right])
+            both = self._segments(np.repeat(s_stop, 2), np.stack([d["t"][s_left], t_mid], axis=1).ravel(),
+                                  np.stack([t_mid, d["t"][s_right]], axis=1).ravel())  # fmt: skip
+            x, v, a = both[0][::2], both[1][::2], both[2][::2]
             # direct kinematics of each midpoint warm-started from its window's start, or from the
             # seed's same boundary where solve_start's rule allows (a pair per midpoint: the head,
             # already solved, gives the assembly mode's sign check)
@@ -383,8 +386,7 @@ class _Group:
             w_g0 = np.stack([s_g0, g_mid], axis=1).ravel()
             w_left = np.stack([s_left, mid], axis=1).ravel()
             w_right = np.stack([mid, s_right], axis=1).ravel()
-            low = np.stack([low0, low1], axis=1).reshape(-1, 6)
-            high = np.stack([high0, high1], axis=1).reshape(-1, 6)
+            low, high = both[3], both[4]  # the halves in pairs, as the windows below
             own_i, own_c = self._bounds(w_stop, w_left, w_right, low, high)
             rounds.append((own_i, own_c, np.repeat(offset + split, 2)))
             offset += rounds[-2][0].size
@@ -439,7 +441,7 @@ def _combine(
         index[parent] = np.maximum(index[parent], halves_i)
         cone[parent] = np.maximum(cone[parent], halves_c)
     bound, cone_min = np.full(n, np.inf), np.full(n, np.inf)
-    top = slice(0, offsets[1])
-    np.minimum.at(bound, top_stop, index[top])
-    np.minimum.at(cone_min, top_stop, cone[top])
+    first = np.flatnonzero(np.r_[True, top_stop[1:] != top_stop[:-1]])  # (sorted by stop)
+    bound[top_stop[first]] = np.minimum.reduceat(index[: offsets[1]], first)
+    cone_min[top_stop[first]] = np.minimum.reduceat(cone[: offsets[1]], first)
     return bound, np.asarray(cone_min >= 0, dtype=np.bool_)

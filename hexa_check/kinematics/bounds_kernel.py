@@ -11,10 +11,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from hexa_check.kinematics.kernels import (
-    _FAST,
     STATUS_NOT_FINITE,
     STATUS_TRANSLATIONAL,
     STATUS_UNREACHABLE,
@@ -452,55 +450,15 @@ def _twist_drop(I, sb, wa, g, tw, qd, accel, jerk, lq, dt, cn, a, l, du, dsp):
     return _drop(I, sb, wa, g, pos, rot, lq, cn, a, l, du, dsp)[0]
 
 
-@njit(cache=True, error_model="numpy", fastmath=_FAST)  # not inlined: numba inlines no call of this many arguments
-def _twist_window(
-    I0, sb0, wa0, g0, um0, sm0, tw0, v0, x0, I1, sb1, wa1, g1, um1, sm1, tw1, v1, x1, low, high, dt, accel, jerk,
-    cn, a, l, lq0, lq1, qd0, qd1, du0, ds0, du1, ds1, hq0, hq1, hu0, hs0, hu1, hs1,
-):  # fmt: skip
-    """One window's bounds (I [m], smallest cone margin [rad]) from its two ends (constants
-    I, sb, wa, g (6), um (6), sm (6), twist norms tw (4), joint rates v (6) and displacements x (6)
-    at each end), its excursion low, high (6) [rad] and duration dt [s]: each end's drop the
-    direction-aware one (_twist_drop), or the joint-box drop (_joint_drop) where that is not
-    proven; or the window split at its time midpoint, each half from its own end. NaN counts as
-    -inf. lq0 .. hs1: scratch (6) each."""
-    for i in range(6):
-        lq0[i] = _window_box(x0[i], low[i], high[i])
-        lq1[i] = _window_box(x1[i], low[i], high[i])
-        qd0[i], qd1[i] = abs(v0[i]), abs(v1[i])
-    k0 = _twist_drop(I0, sb0, wa0, g0, tw0, qd0, accel, jerk, lq0, dt, cn, a, l, du0, ds0)
-    k1 = _twist_drop(I1, sb1, wa1, g1, tw1, qd1, accel, jerk, lq1, dt, cn, a, l, du1, ds1)
-    if not math.isfinite(k0):  # the joint box alone (it holds for any path in the box)
-        k0 = _joint_drop(I0, sb0, wa0, g0, lq0, cn, a, l, du0, ds0)
-    if not math.isfinite(k1):
-        k1 = _joint_drop(I1, sb1, wa1, g1, lq1, cn, a, l, du1, ds1)
-    bound = _single(I0, I1, k0, k1)
-    # or the window split at its time midpoint, each half from its own end: the halves'
-    # joint boxes from |qdot| tau + accel tau^2 / 2 (tau = dt / 2), capped by the window's
-    half = 0.5 * dt
-    for i in range(6):
-        hq0[i] = min(lq0[i], qd0[i] * half + 0.5 * accel[i] * half * half)
-        hq1[i] = min(lq1[i], qd1[i] * half + 0.5 * accel[i] * half * half)
-    h0 = _twist_drop(I0, sb0, wa0, g0, tw0, qd0, accel, jerk, hq0, half, cn, a, l, hu0, hs0)
-    h1 = _twist_drop(I1, sb1, wa1, g1, tw1, qd1, accel, jerk, hq1, half, cn, a, l, hu1, hs1)
-    bound = max(bound, _split(I0, I1, h0, h1))
-    index = bound if not math.isnan(bound) else -math.inf
-    cone = math.inf
-    for i in range(6):
-        u = max(_single(um0[i], um1[i], du0[i], du1[i]), _split(um0[i], um1[i], hu0[i], hu1[i]))
-        s = max(_single(sm0[i], sm1[i], ds0[i], ds1[i]), _split(sm0[i], sm1[i], hs0[i], hs1[i]))
-        cone = min(cone, u if not math.isnan(u) else -math.inf)
-        cone = min(cone, s if not math.isnan(s) else -math.inf)
-    return index, cone
-
-
 @_kernel
 def joint_windows_twist_kernel(
     I, sb, wa, g, um, sm, twist, velocity, position, low, high, dt, accel, jerk, cn, a, l, out_index, out_cone
 ):
-    """joint_windows_kernel with each window's bound _twist_window's: twist norms ``twist``
-    (N, K+1, 4) and joint rates ``velocity`` (N, K+1, 6) at the boundaries, window durations dt
-    (N, K) [s], per stop the largest |joint acceleration| ``accel`` (N, 6) [rad/s^2], the jerk
-    limits ``jerk`` (6) [rad/s^3]."""
+    """joint_windows_kernel with each end's drop the direction-aware one (_twist_drop), or the
+    joint-box drop (_joint_drop) where that is not proven: twist norms ``twist`` (N, K+1, 4) and joint rates
+    ``velocity`` (N, K+1, 6) at the boundaries, window durations dt (N, K) [s], per stop the
+    largest |joint acceleration| ``accel`` (N, 6) [rad/s^2], the jerk limits ``jerk`` (6)
+    [rad/s^3]."""
     lq0, lq1, qd0, qd1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
     du0, ds0, du1, ds1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
     hq0, hq1, hu0, hs0, hu1, hs1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6)
@@ -508,14 +466,38 @@ def joint_windows_twist_kernel(
         index = math.inf
         cone = math.inf
         for w in range(low.shape[1]):
-            b, c = _twist_window(
-                I[n, w], sb[n, w], wa[n, w], g[n, w], um[n, w], sm[n, w], twist[n, w], velocity[n, w], position[n, w],
-                I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], um[n, w + 1], sm[n, w + 1], twist[n, w + 1],
-                velocity[n, w + 1], position[n, w + 1], low[n, w], high[n, w], dt[n, w], accel[n], jerk, cn, a, l,
-                lq0, lq1, qd0, qd1, du0, ds0, du1, ds1, hq0, hq1, hu0, hs0, hu1, hs1,
-            )  # fmt: skip
-            index = min(index, b)
-            cone = min(cone, c)
+            for i in range(6):
+                lq0[i] = _window_box(position[n, w, i], low[n, w, i], high[n, w, i])
+                lq1[i] = _window_box(position[n, w + 1, i], low[n, w, i], high[n, w, i])
+                qd0[i], qd1[i] = abs(velocity[n, w, i]), abs(velocity[n, w + 1, i])
+            k0 = _twist_drop(I[n, w], sb[n, w], wa[n, w], g[n, w], twist[n, w], qd0, accel[n], jerk, lq0,
+                             dt[n, w], cn, a, l, du0, ds0)  # fmt: skip
+            k1 = _twist_drop(I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], twist[n, w + 1], qd1,
+                             accel[n], jerk, lq1, dt[n, w], cn, a, l, du1, ds1)  # fmt: skip
+            if not math.isfinite(k0):  # the joint box alone (it holds for any path in the box)
+                k0 = _joint_drop(I[n, w], sb[n, w], wa[n, w], g[n, w], lq0, cn, a, l, du0, ds0)
+            if not math.isfinite(k1):
+                k1 = _joint_drop(I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], lq1, cn, a, l, du1, ds1)
+            bound = _single(I[n, w], I[n, w + 1], k0, k1)
+            # or the window split at its time midpoint, each half from its own end: the halves'
+            # joint boxes from |qdot| tau + accel tau^2 / 2 (tau = dt / 2), capped by the window's
+            half = 0.5 * dt[n, w]
+            for i in range(6):
+                hq0[i] = min(lq0[i], qd0[i] * half + 0.5 * accel[n, i] * half * half)
+                hq1[i] = min(lq1[i], qd1[i] * half + 0.5 * accel[n, i] * half * half)
+            h0 = _twist_drop(I[n, w], sb[n, w], wa[n, w], g[n, w], twist[n, w], qd0, accel[n], jerk, hq0,
+                             half, cn, a, l, hu0, hs0)  # fmt: skip
+            h1 = _twist_drop(I[n, w + 1], sb[n, w + 1], wa[n, w + 1], g[n, w + 1], twist[n, w + 1], qd1,
+                             accel[n], jerk, hq1, half, cn, a, l, hu1, hs1)  # fmt: skip
+            bound = max(bound, _split(I[n, w], I[n, w + 1], h0, h1))
+            index = min(index, bound if not math.isnan(bound) else -math.inf)
+            for i in range(6):
+                u = max(_single(um[n, w, i], um[n, w + 1, i], du0[i], du1[i]),
+                        _split(um[n, w, i], um[n, w + 1, i], hu0[i], hu1[i]))  # fmt: skip
+                s = max(_single(sm[n, w, i], sm[n, w + 1, i], ds0[i], ds1[i]),
+                        _split(sm[n, w, i], sm[n, w + 1, i], hs0[i], hs1[i]))  # fmt: skip
+                cone = min(cone, u if not math.isnan(u) else -math.inf)
+                cone = min(cone, s if not math.isnan(s) else -math.inf)
         out_index[n] = index
         out_cone[n] = cone
 
@@ -525,23 +507,46 @@ def node_windows_twist_kernel(
     left, right, stop, low, high, I, sb, wa, g, um, sm, twist, velocity, position, time, accel, jerk, cn, a, l,
     out_index, out_cone,
 ):  # fmt: skip
-    """_twist_window for W windows given by their end boundaries: window w runs from boundary
-    ``left[w]`` to ``right[w]`` (W,) of stop ``stop[w]``, its excursion ``low``, ``high`` (W, 6)
-    [rad]; per boundary the constants I, sb, wa (B,), g, um, sm (B, 6), the twist norms (B, 4),
-    joint rates (B, 6) [rad/s], displacements (B, 6) [rad] and times (B,) [s]; per stop the
-    largest |joint acceleration| ``accel`` (N, 6) [rad/s^2]; the jerk limits (6) [rad/s^3].
-    Outputs per window: the bounds of I [m] and of the smallest cone margin [rad]."""
+    """joint_windows_twist_kernel's bound for W windows given by their end boundaries, one bound
+    per window: window w runs from boundary ``left[w]`` to ``right[w]`` (W,) of stop ``stop[w]``,
+    its excursion ``low``, ``high`` (W, 6) [rad]; per boundary the constants I, sb, wa (B,), g,
+    um, sm (B, 6), the twist norms (B, 4), joint rates (B, 6) [rad/s], displacements (B, 6) [rad]
+    and times (B,) [s]; per stop the largest |joint acceleration| ``accel`` (N, 6) [rad/s^2]; the
+    jerk limits (6) [rad/s^3]. Outputs per window: the bounds of I [m] and of the smallest cone
+    margin [rad]. (The window body is joint_windows_twist_kernel's; a test checks they agree.)"""
     lq0, lq1, qd0, qd1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
     du0, ds0, du1, ds1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
     hq0, hq1, hu0, hs0, hu1, hs1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6)
     for w in range(left.shape[0]):
-        p, q = left[w], right[w]
-        out_index[w], out_cone[w] = _twist_window(
-            I[p], sb[p], wa[p], g[p], um[p], sm[p], twist[p], velocity[p], position[p],
-            I[q], sb[q], wa[q], g[q], um[q], sm[q], twist[q], velocity[q], position[q],
-            low[w], high[w], time[q] - time[p], accel[stop[w]], jerk, cn, a, l,
-            lq0, lq1, qd0, qd1, du0, ds0, du1, ds1, hq0, hq1, hu0, hs0, hu1, hs1,
-        )  # fmt: skip
+        p, q, n = left[w], right[w], stop[w]
+        dt = time[q] - time[p]
+        for i in range(6):
+            lq0[i] = _window_box(position[p, i], low[w, i], high[w, i])
+            lq1[i] = _window_box(position[q, i], low[w, i], high[w, i])
+            qd0[i], qd1[i] = abs(velocity[p, i]), abs(velocity[q, i])
+        k0 = _twist_drop(I[p], sb[p], wa[p], g[p], twist[p], qd0, accel[n], jerk, lq0, dt, cn, a, l, du0, ds0)
+        k1 = _twist_drop(I[q], sb[q], wa[q], g[q], twist[q], qd1, accel[n], jerk, lq1, dt, cn, a, l, du1, ds1)
+        if not math.isfinite(k0):  # the joint box alone (it holds for any path in the box)
+            k0 = _joint_drop(I[p], sb[p], wa[p], g[p], lq0, cn, a, l, du0, ds0)
+        if not math.isfinite(k1):
+            k1 = _joint_drop(I[q], sb[q], wa[q], g[q], lq1, cn, a, l, du1, ds1)
+        bound = _single(I[p], I[q], k0, k1)
+        # or the window split at its time midpoint, each half from its own end (as there)
+        half = 0.5 * dt
+        for i in range(6):
+            hq0[i] = min(lq0[i], qd0[i] * half + 0.5 * accel[n, i] * half * half)
+            hq1[i] = min(lq1[i], qd1[i] * half + 0.5 * accel[n, i] * half * half)
+        h0 = _twist_drop(I[p], sb[p], wa[p], g[p], twist[p], qd0, accel[n], jerk, hq0, half, cn, a, l, hu0, hs0)
+        h1 = _twist_drop(I[q], sb[q], wa[q], g[q], twist[q], qd1, accel[n], jerk, hq1, half, cn, a, l, hu1, hs1)
+        bound = max(bound, _split(I[p], I[q], h0, h1))
+        out_index[w] = bound if not math.isnan(bound) else -math.inf
+        cone = math.inf
+        for i in range(6):
+            u = max(_single(um[p, i], um[q, i], du0[i], du1[i]), _split(um[p, i], um[q, i], hu0[i], hu1[i]))
+            s = max(_single(sm[p, i], sm[q, i], ds0[i], ds1[i]), _split(sm[p, i], sm[q, i], hs0[i], hs1[i]))
+            cone = min(cone, u if not math.isnan(u) else -math.inf)
+            cone = min(cone, s if not math.isnan(s) else -math.inf)
+        out_cone[w] = cone
 
 
 @_inline
