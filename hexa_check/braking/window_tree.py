@@ -4,17 +4,18 @@ A stop [0, T] is cut into windows by boundaries on a dyadic grid of the travel m
 [0, 1] (t = T (1 - sqrt(1 - u)): equal travel for a linear fall of speed, so the early, fast
 windows are short), at most ``2 ** DEPTH`` windows. Every window is bounded from its two
 boundary states with the single-ended rule of docs/certified_bounds.md, section 4
-(hexa_check.index.bounds.joint_windows_twist_bounds); any partition of a stop gives a proven
-bound (section 7). A window whose bound falls short of its stop's wanted bound (or whose cone
-margin is not proven) is split at its u-midpoint: only the new midpoint state is computed
-(closed-form joint state, direct kinematics warm-started from the window's start, the boundary
-constants), every other boundary is kept. A split window's bound is the better of its own and
+(hexa_check.index.bounds.node_windows_bounds); any partition of a stop gives a proven bound
+(section 7). A window whose bound falls short of its stop's wanted bound (or whose cone margin
+is not proven) is split at its u-midpoint: only the new midpoint state is computed (closed-form
+joint state, direct kinematics warm-started from the window's start or from the seed's same
+boundary, the boundary constants), every other boundary is kept. A split window's bound is the better of its own and
 the smaller of its two halves'; a stop's bound is the smallest over its windows.
 
 Start partitions: every ``SEED_EVERY``-th stop starts from one window; the stops between start
 from the windows both neighbouring seeds ended with (the common coarsening of their partitions:
-neighbouring stops, a controller period apart, need about the same windows). The start sets
-only the cost, never a window's bound.
+neighbouring stops, a controller period apart, need about the same windows), their boundaries
+solved across the stops from the seed's (_Group.solve_start). The start sets only the cost,
+never a window's bound.
 """
 
 from __future__ import annotations
