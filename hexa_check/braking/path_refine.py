@@ -69,12 +69,57 @@ def _sample_at(times, t, start):
 
 
 @njit(cache=True, fastmath=_FAST)
+def piece_proof(tau0, xa, xb, s_lo, s_hi, al_lo, al_hi, beta, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
+    """(proven, cursor): whether every joint keeps its braking velocity, acceleration and jerk
+    while tau runs over [tau0 + xa, tau0 + xb] [s] with sigma in [s_lo, s_hi], alpha in
+    [al_lo, al_hi] [1/s] and path jerk ``beta`` [1/s^2] (interval arithmetic over the sampled
+    bounds, see the module's docstring). ``cursor``: a sample index at or before tau0 + xa to
+    search from; returned advanced to the piece's first sample (for the next, later piece)."""
+    n = times.shape[0]
+    h = times[1] - times[0] if n > 1 else 1.0
+    lo = _sample_at(times, tau0 + xa, cursor)
+    cursor = lo
+    hi = _sample_at(times, tau0 + xb, lo)
+    lo = max(lo - 1, 0)
+    hi = min(hi + 2, n - 1)  # the sample at or after the piece's end, and one more
+    sa_lo, sa_hi = _mul(s_lo, s_hi, al_lo, al_hi)
+    for i in range(6):
+        p_lo, p_hi = np.inf, -np.inf
+        q_lo, q_hi = np.inf, -np.inf
+        r_lo, r_hi = np.inf, -np.inf
+        for m in range(lo, hi + 1):
+            p_lo, p_hi = min(p_lo, qd[m, i]), max(p_hi, qd[m, i])
+            q_lo, q_hi = min(q_lo, qdd[m, i]), max(q_hi, qdd[m, i])
+        # the nominal jerk: the mean jerks of the periods next to these samples
+        for m in range(max(lo - 1, 0), min(hi, n - 2) + 1):
+            r_lo, r_hi = min(r_lo, jerk[m, i]), max(r_hi, jerk[m, i])
+        if n < 2:
+            r_lo, r_hi = 0.0, 0.0
+        r_abs = max(abs(r_lo), abs(r_hi))
+        q_abs = max(abs(q_lo), abs(q_hi)) + h * r_abs
+        p_lo -= h * q_abs
+        p_hi += h * q_abs
+        q_lo -= h * r_abs
+        q_hi += h * r_abs
+        if max(abs(p_lo), abs(p_hi)) * s_hi > v_lim[i]:
+            return False, cursor
+        c_lo, c_hi = _mul(q_lo, q_hi, s_lo * s_lo, s_hi * s_hi)
+        d_lo, d_hi = _mul(p_lo, p_hi, al_lo, al_hi)
+        if c_lo + d_lo < -a_lim[i] or c_hi + d_hi > a_lim[i]:
+            return False, cursor
+        e_lo, e_hi = _mul(r_lo, r_hi, s_lo**3, s_hi**3)
+        f_lo, f_hi = _mul(3.0 * q_lo, 3.0 * q_hi, sa_lo, sa_hi)
+        g_lo, g_hi = _mul(p_lo, p_hi, beta, beta)
+        if e_lo + f_lo + g_lo < -j_lim[i] or e_hi + f_hi + g_hi > j_lim[i]:
+            return False, cursor
+    return True, cursor
+
+
+@njit(cache=True, fastmath=_FAST)
 def verify_profile(k, a, b, clip, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
     """Whether the stop of tau from sample k with path limits (a, b), ended at path advance
     ``clip`` [s of tau] at the latest, keeps every joint's braking limits (piecewise proof).
     ``jerk`` (N-1, 6) [rad/s^3]: the nominal mean jerk of each sampling period."""
-    n = times.shape[0]
-    h = times[1] - times[0] if n > 1 else 1.0
     t1, t2, t3, _peak = _stop_profile(a, b)
     tau0 = times[k]
     cursor = max(k - 1, 0)
@@ -92,43 +137,11 @@ def verify_profile(k, a, b, clip, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
                 return True  # the programme rests from here on: the stop has ended
             xb, sb, ab = _advance(tb, a, b)
             xb = min(xb, clip)
-            lo = _sample_at(times, tau0 + xa, cursor)
-            cursor = lo
-            hi = _sample_at(times, tau0 + xb, lo)
-            lo = max(lo - 1, 0)
-            hi = min(hi + 2, n - 1)  # the sample at or after the piece's end, and one more
-            s_lo, s_hi = sb, sa
-            al_lo, al_hi = min(aa, ab), max(aa, ab)
-            sa_lo, sa_hi = _mul(s_lo, s_hi, al_lo, al_hi)
-            for i in range(6):
-                p_lo, p_hi = np.inf, -np.inf
-                q_lo, q_hi = np.inf, -np.inf
-                r_lo, r_hi = np.inf, -np.inf
-                for m in range(lo, hi + 1):
-                    p_lo, p_hi = min(p_lo, qd[m, i]), max(p_hi, qd[m, i])
-                    q_lo, q_hi = min(q_lo, qdd[m, i]), max(q_hi, qdd[m, i])
-                # the nominal jerk: the mean jerks of the periods next to these samples
-                for m in range(max(lo - 1, 0), min(hi, n - 2) + 1):
-                    r_lo, r_hi = min(r_lo, jerk[m, i]), max(r_hi, jerk[m, i])
-                if n < 2:
-                    r_lo, r_hi = 0.0, 0.0
-                r_abs = max(abs(r_lo), abs(r_hi))
-                q_abs = max(abs(q_lo), abs(q_hi)) + h * r_abs
-                p_lo -= h * q_abs
-                p_hi += h * q_abs
-                q_lo -= h * r_abs
-                q_hi += h * r_abs
-                if max(abs(p_lo), abs(p_hi)) * s_hi > v_lim[i]:
-                    return False
-                c_lo, c_hi = _mul(q_lo, q_hi, s_lo * s_lo, s_hi * s_hi)
-                d_lo, d_hi = _mul(p_lo, p_hi, al_lo, al_hi)
-                if c_lo + d_lo < -a_lim[i] or c_hi + d_hi > a_lim[i]:
-                    return False
-                e_lo, e_hi = _mul(r_lo, r_hi, s_lo**3, s_hi**3)
-                f_lo, f_hi = _mul(3.0 * q_lo, 3.0 * q_hi, sa_lo, sa_hi)
-                g_lo, g_hi = _mul(p_lo, p_hi, beta, beta)
-                if e_lo + f_lo + g_lo < -j_lim[i] or e_hi + f_hi + g_hi > j_lim[i]:
-                    return False
+            ok, cursor = piece_proof(
+                tau0, xa, xb, sb, sa, min(aa, ab), max(aa, ab), beta, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim
+            )
+            if not ok:
+                return False
         start += length
     return True
 
