@@ -26,6 +26,7 @@ _PACKAGE = Path(__file__).parent
 #: that it names each module that uses numba
 KERNEL_MODULES = (
     "braking/closed_form.py",
+    "braking/path_pieces.py",
     "braking/path_profile.py",
     "braking/path_refine.py",
     "braking/path_stop.py",

@@ -15,7 +15,7 @@ import pytest
 
 from hexa_check.braking.check import check_braking
 from hexa_check.braking.closed_form import independent_stops
-from hexa_check.braking.path_stop import path_stops, programme_poses, rest_times, stop_advance, stop_times
+from hexa_check.braking.path_stop import path_stops, programme_poses, rest_times, stop_times
 from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.robot.loader import load_robot
@@ -40,11 +40,11 @@ def _sampled(robot, tmp_path: Path, body: str, start: str = "[0, 0, 420, 0, 0, 0
 
 def _dense_stop(samples, k: int, step_s: float = 1e-4):  # type: ignore[no-untyped-def]
     """The path stop from sample k at ``step_s``: times [s], poses (M, 6), joints (M, 6), duration."""
-    a, b, duration, advance, _ = path_stops(samples)
-    t = stop_times(float(duration[k]), step_s)
-    x, _, _ = stop_advance(t, np.full(t.size, a[k]), np.full(t.size, b[k]), np.full(t.size, advance[k]))
+    stops = path_stops(samples)
+    t = stop_times(float(stops.duration[k]), step_s)
+    x, _, _ = stops.positions(np.full(t.size, k), t)
     poses = programme_poses(samples, samples.times[k] + x)
-    return t, poses, leg_limits(samples.robot, poses).joints, float(duration[k])
+    return t, poses, leg_limits(samples.robot, poses).joints, float(stops.duration[k])
 
 
 def test_a_path_stop_stays_on_the_programmed_line(robot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
@@ -68,7 +68,7 @@ def test_a_path_stop_is_never_faster_than_the_slowest_axis_alone(robot) -> None:
     lim = robot.braking_limits
     for file in SHIPPED:
         samples = sample_trajectory(robot, load_trajectory(file))
-        _, _, duration, _, _ = path_stops(samples)
+        duration = path_stops(samples).duration
         axis, _, _, _ = independent_stops(
             samples.joint_velocity, samples.joint_acceleration, lim.acceleration, lim.jerk
         )
@@ -88,7 +88,7 @@ def test_a_vertical_move_stops_like_one_axis_in_closed_form(robot, tmp_path: Pat
     cruise = np.flatnonzero(calm & ahead & (np.abs(qd).min(axis=1) > 0.5 * np.abs(qd).max()))
     assert cruise.size > 100
     assert np.ptp(qd[cruise], axis=1).max() <= 1e-9 * np.abs(qd).max()  # the joints move alike
-    _, _, duration, _, _ = path_stops(samples)
+    duration = path_stops(samples).duration
     a_max, j_max = float(robot.braking_limits.acceleration[0]), float(robot.braking_limits.jerk[0])
     v0 = np.abs(qd[cruise, 0])
     closed = np.where(v0 >= a_max**2 / j_max, v0 / a_max + a_max / j_max, 2 * np.sqrt(v0 / j_max))
@@ -103,7 +103,7 @@ def test_every_joint_keeps_its_braking_limits_at_every_cycle(robot, file: Path) 
     """Joint acceleration and jerk of the stops, by finite differences of IK at 10 kHz."""
     samples = sample_trajectory(robot, load_trajectory(file))
     lim = robot.braking_limits
-    _, _, duration, _, _ = path_stops(samples)
+    duration = path_stops(samples).duration
     moving = np.flatnonzero(duration > 2e-3)
     h = 1e-4
     worst_a = worst_j = 0.0
@@ -135,8 +135,8 @@ def test_refined_stops_keep_every_joints_braking_limits(robot, tmp_path: Path, w
     else:
         samples = sample_trajectory(robot, load_trajectory(ROOT / "trajectories" / f"{which}.yaml"))
     lim = robot.braking_limits
-    _, _, whole, _, _ = path_stops(samples, refine=False)
-    _, _, duration, _, _ = path_stops(samples)
+    whole = path_stops(samples, refine=False).duration
+    duration = path_stops(samples).duration
     axis, _, _, _ = independent_stops(samples.joint_velocity, samples.joint_acceleration, lim.acceleration, lim.jerk)
     assert (duration <= whole).all()
     assert (duration >= axis.max(axis=1) - 1e-9).all()
@@ -163,7 +163,7 @@ def test_a_stop_past_a_steps_end_goes_on_along_the_next_step(robot, tmp_path: Pa
     handover = samples.pieces[1].start_s
     k = int(np.searchsorted(samples.times, handover)) - 3  # in the first step, just before its end
     assert samples.step_of_sample[k] == 0
-    _, _, _duration, advance, _ = path_stops(samples)
+    advance = path_stops(samples).advance
     assert samples.times[k] + advance[k] > handover + 0.01  # runs well into the next step
     _, poses, _, _ = _dense_stop(samples, k, samples.period_s)
     assert poses[-1, 1] > 0.5e-3  # moved along +y: the second move
@@ -280,7 +280,8 @@ def test_a_one_joint_move_stops_exactly_like_the_closed_form(robot, tmp_path: Pa
     samples = _one_joint_move(robot, tmp_path)
     qd = samples.joint_velocity
     assert np.abs(qd[:, 1:]).max() <= 1e-9 * np.abs(qd[:, 0]).max()  # one joint moves
-    _, _, duration, advance, _ = path_stops(samples)
+    stops = path_stops(samples)
+    duration, advance = stops.duration, stops.advance
     a_max, j_max = float(robot.braking_limits.acceleration[0]), float(robot.braking_limits.jerk[0])
     v0 = np.abs(qd[:, 0])
     closed = np.where(v0 >= a_max**2 / j_max, v0 / a_max + a_max / j_max, 2 * np.sqrt(v0 / j_max))
@@ -323,7 +324,8 @@ def test_path_stops_against_the_time_optimal_reference(robot, tmp_path: Path, gr
         samples = sample_trajectory(robot, load_trajectory(ROOT / "trajectories" / f"{which}.yaml"))
     else:
         samples = _sampled(robot, tmp_path, _random_programme(int(which)))
-    _, _, duration, advance, _ = path_stops(samples)
+    stops = path_stops(samples)
+    duration, advance = stops.duration, stops.advance
     rests = rest_times(samples)
     moving = np.flatnonzero((duration > 0) & (np.abs(samples.joint_velocity).max(axis=1) >= 1e-4))
     compared = 0
@@ -336,9 +338,77 @@ def test_path_stops_against_the_time_optimal_reference(robot, tmp_path: Path, gr
         assert duration[k] >= ref.duration_s - REF_GRID_S, k  # conservative: never faster
         assert duration[k] - ref.duration_s <= LONGER_BY_S[group], k
         assert advance[k] >= ref.advance_s - 1e-5, k  # ends no earlier along the path
-        distance = float(np.linalg.norm(poses[-1, :3] - poses[0, :3]))
-        assert distance >= ref.distance_m - 1e-5 * 0.5, k  # 0.5 m/s at most over 1e-5 s of path
+        # the length of path it covers (not the straight line: where the path turns back, as at
+        # a blend into a move from rest, a longer stop can end nearer its start)
+        covered = float(np.linalg.norm(np.diff(poses[:, :3], axis=0), axis=1).sum())
+        ref_covered = float(np.linalg.norm(np.diff(ref.poses[:, :3], axis=0), axis=1).sum())
+        assert covered >= ref_covered - 1e-5 * 0.5, k  # 0.5 m/s at most over 1e-5 s of path
         assert dense.min() <= ref.index_min_m + 5e-7, k  # it covers the reference's stretch (to 1e-5 s)
         assert ref.index_min_m - dense.min() <= LOWER_I_BY_M[group], k
         compared += 1
     assert compared >= REF_STOPS - 1
+
+
+# --- near a blend: the piecewise stops (hexa_check.braking.path_pieces) -----------------------
+
+#: Random programme 3, samples 0.20-0.40 s (its first blend: the two moves' jerk superposed,
+#: |q'''| up to 94 % of the braking jerk while joints reverse). Stage 2's constant (a, b) stopped
+#: in about 1.2 s from t = 0.265 s where the reference stops in 40 ms; measured with the
+#: piecewise stops (see the README): at most BLEND_LONGER_BY_S longer, BLEND_RATIO times.
+BLEND_LONGER_BY_S = 0.05
+BLEND_RATIO = 2.0
+
+
+def test_stops_near_a_blend_against_the_time_optimal_reference(robot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    from path_reference import OK, reference_stop
+
+    samples = _sampled(robot, tmp_path, _random_programme(3))
+    stops = path_stops(samples)
+    rests = rest_times(samples)
+    rows = np.flatnonzero((samples.times >= 0.20 - 1e-9) & (samples.times <= 0.40 + 1e-9))[::3]
+    rows = np.union1d(rows, [int(np.argmin(np.abs(samples.times - 0.265)))])
+    assert np.isin(rows, stops.piece_rows).sum() >= 20  # most of them are piecewise stops
+    worst_ratio = worst_longer = 0.0
+    for k in rows:
+        rest = float(rests[np.searchsorted(rests, samples.times[k] - 1e-12)])
+        ref = reference_stop(samples, int(k), rest)
+        assert ref.status == OK, (k, ref.status)
+        duration = float(stops.duration[k])
+        assert duration >= ref.duration_s - REF_GRID_S, k  # conservative: never faster
+        assert stops.advance[k] >= ref.advance_s - 1e-5, k  # ends no earlier along the path
+        _, poses, _, _ = _dense_stop(samples, int(k))
+        dense, _ = index_with_status(robot, poses)
+        assert dense.min() <= ref.index_min_m + 5e-7, k  # it covers the reference's stretch
+        worst_ratio = max(worst_ratio, duration / ref.duration_s)
+        worst_longer = max(worst_longer, duration - ref.duration_s)
+    assert worst_longer <= BLEND_LONGER_BY_S
+    assert worst_ratio <= BLEND_RATIO
+
+
+@pytest.mark.parametrize("which", ["pick_place_safe", 3], ids=str)
+def test_piecewise_stops_keep_every_joints_braking_limits(robot, tmp_path: Path, which) -> None:  # type: ignore[no-untyped-def]
+    """Every joint's acceleration and jerk along the piecewise stops, by finite differences of IK
+    at 10 kHz (the proof covers each piece's whole continuous time, not only the cycles); they
+    are shorter than stage 2's and never shorter than the slowest axis alone."""
+    if isinstance(which, int):
+        samples = _sampled(robot, tmp_path, _random_programme(which))
+    else:
+        samples = sample_trajectory(robot, load_trajectory(ROOT / "trajectories" / f"{which}.yaml"))
+    lim = robot.braking_limits
+    stops = path_stops(samples)
+    stage2 = path_stops(samples, pieces=False).duration
+    rows = stops.piece_rows
+    assert rows.size >= 10
+    assert (stops.duration[rows] < stage2[rows]).all()
+    axis, _, _, _ = independent_stops(samples.joint_velocity, samples.joint_acceleration, lim.acceleration, lim.jerk)
+    assert (stops.duration >= axis.max(axis=1) - 1e-9).all()
+    h = 1e-4
+    worst_a = worst_j = 0.0
+    for k in rows[:: max(1, rows.size // 40)]:
+        _, _, q, _ = _dense_stop(samples, int(k), h)
+        if q.shape[0] < 5:
+            continue
+        worst_a = max(worst_a, float((np.abs(np.diff(q[:-1], 2, axis=0) / h**2) / lim.acceleration).max()))
+        worst_j = max(worst_j, float((np.abs(np.diff(q[:-1], 3, axis=0) / h**3) / lim.jerk).max()))
+    assert 0.1 < worst_a <= 1.0 + 1e-3
+    assert 0.5 < worst_j <= 1.0 + JERK_SLACK

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_check.braking.path_stop import path_stops, programme_poses, stop_advance, stop_times, stretch_bounds
+from hexa_check.braking.path_stop import PathStops, path_stops, programme_poses, stop_times, stretch_bounds
 from hexa_check.braking.result import (
     FOLLOW_ROWS,
     STOP_CLEAR,
@@ -41,7 +41,8 @@ def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> 
     n = samples.times.size
     out = empty_result("path", n)
     threshold = stop_threshold(robot, samples.trajectory)
-    a, b, duration, advance, _ = path_stops(samples)
+    stops = path_stops(samples)
+    duration, advance = stops.duration, stops.advance
     refused = ~np.isfinite(duration)
     moving = refused | (duration > 0)
     certificate = certify_path(samples, threshold)
@@ -74,7 +75,7 @@ def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> 
     full = moving & ~refused & (exhaustive | ~proven)
     followed = np.flatnonzero(full)
     for part in range(0, followed.size, FOLLOW_ROWS):
-        _follow(samples, followed[part : part + FOLLOW_ROWS], a, b, duration, advance, threshold, proven, out)
+        _follow(samples, followed[part : part + FOLLOW_ROWS], stops, threshold, proven, out)
     out.evaluated[:] = full | ~moving
     return out
 
@@ -82,21 +83,18 @@ def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> 
 def _follow(
     samples: SampledTrajectory,
     rows: NDArray[np.intp],
-    a: FloatArray,
-    b: FloatArray,
-    duration: FloatArray,
-    advance: FloatArray,
+    stops: PathStops,
     threshold: float,
     proven: NDArray[np.bool_],
     out: BrakingResult,
 ) -> None:
     """Follow the path stops from ``rows`` every controller period (in place into ``out``)."""
     robot = samples.robot
-    cycles = [stop_times(float(duration[k]), samples.period_s) for k in rows]
+    cycles = [stop_times(float(stops.duration[k]), samples.period_s) for k in rows]
     sizes = np.array([c.size for c in cycles])
     owner = np.repeat(np.arange(rows.size), sizes)
     t = np.concatenate(cycles)
-    x, _, _ = stop_advance(t, a[rows][owner], b[rows][owner], advance[rows][owner])
+    x, _, _ = stops.positions(rows[owner], t)
     poses = programme_poses(samples, samples.times[rows][owner] + x)
     limits = leg_limits(robot, poses)
     index, status = index_with_status(robot, poses)

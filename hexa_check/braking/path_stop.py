@@ -44,6 +44,8 @@ path's own poses (tau(t_k) every controller period, pose from the path, joints f
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from numba import njit
 from numpy.typing import NDArray
@@ -242,13 +244,61 @@ def _jerk_bound(times: FloatArray, qdd: FloatArray) -> FloatArray:
     return out
 
 
+@dataclass(frozen=True)
+class PathStops:
+    """Path stops from the samples of a trajectory, each (N,) indexed by sample:
+
+    - ``a`` [1/s], ``b`` [1/s^2]: the constant profile's path limits (stages 1-2; NaN where the
+      stop is piecewise, stage 3);
+    - ``duration`` [s], ``advance`` [s of tau]: NaN where no stop keeps the braking limits;
+    - ``last``: the last sample of the whole-window construction's window;
+    - the piecewise stops (hexa_check.braking.path_pieces): their samples ``piece_rows`` (m,)
+      (sorted); stop i is the path jerks ``piece_beta`` [1/s^2] held for ``piece_length`` [s]
+      over pieces piece_start[i] .. piece_start[i + 1] - 1 (flat, (P,); piece_start (m + 1,)).
+    """
+
+    a: FloatArray
+    b: FloatArray
+    duration: FloatArray
+    advance: FloatArray
+    last: NDArray[np.int64]
+    piece_rows: NDArray[np.int64]
+    piece_start: NDArray[np.int64]
+    piece_beta: FloatArray
+    piece_length: FloatArray
+
+    def positions(self, rows: NDArray[np.intp], t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Path advance [s of tau], path speed sigma [1] and its rate alpha [1/s] at stop times
+        ``t`` (M,) [s] of the stops from samples ``rows`` (M,)."""
+        rows = np.asarray(rows, dtype=np.int64)
+        x, sigma, alpha = stop_advance(t, self.a[rows], self.b[rows], self.advance[rows])
+        if self.piece_rows.size:
+            from hexa_check.braking.path_pieces import pieces_advance_kernel
+
+            where = np.minimum(np.searchsorted(self.piece_rows, rows), self.piece_rows.size - 1)
+            piecewise = np.flatnonzero(self.piece_rows[where] == rows)
+            if piecewise.size:
+                outs = [np.empty(piecewise.size) for _ in range(3)]
+                pieces_advance_kernel(
+                    np.ascontiguousarray(t[piecewise], dtype=np.float64),
+                    where[piecewise],
+                    self.piece_start,
+                    self.piece_beta,
+                    self.piece_length,
+                    self.advance[rows[piecewise]],
+                    *outs,
+                )
+                x[piecewise], sigma[piecewise], alpha[piecewise] = outs
+        return x, sigma, alpha
+
+
 def path_stops(
-    samples: SampledTrajectory, rows: NDArray[np.intp] | None = None, refine: bool = True
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, NDArray[np.int64]]:
-    """Path stops from every sample (or the samples ``rows``; the other rows are left undefined):
-    (a [1/s], b [1/s^2], duration [s], advance [s of tau], last sample of the whole-window
-    construction's window), each (N,). ``refine``: shorten each by the phase-wise proof
-    (hexa_check.braking.path_refine); off, the whole-window construction alone."""
+    samples: SampledTrajectory, rows: NDArray[np.intp] | None = None, refine: bool = True, pieces: bool = True
+) -> PathStops:
+    """Path stops from every sample (or the samples ``rows``; the other rows are left undefined).
+    ``refine``: shorten each by the phase-wise proof (hexa_check.braking.path_refine); ``pieces``:
+    then rebuild the ones still far from their speed-only stop piece by piece
+    (hexa_check.braking.path_pieces); both off, the whole-window construction alone."""
     times = samples.times
     n = times.size
     qd, qdd = samples.joint_velocity, samples.joint_acceleration
@@ -256,60 +306,134 @@ def path_stops(
     rests = rest_times(samples)
     after = rests[np.minimum(np.searchsorted(rests, times - 1e-12, side="left"), rests.size - 1)]
     lim = samples.robot.braking_limits
+    a_lim = np.ascontiguousarray(lim.acceleration, dtype=np.float64)
+    j_lim = np.ascontiguousarray(lim.jerk, dtype=np.float64)
+    v_lim = np.ascontiguousarray(lim.velocity, dtype=np.float64)
+    todo = np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64)
     out = [np.empty(n) for _ in range(4)]
     last = np.empty(n, dtype=np.int64)
     run_rows(
         path_stop_kernel,
-        (np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64),),
+        (todo,),
         (
             times,
             np.ascontiguousarray(qd),
             np.ascontiguousarray(qdd),
             np.ascontiguousarray(qddd),
             np.ascontiguousarray(after),
-            np.ascontiguousarray(lim.acceleration, dtype=np.float64),
-            np.ascontiguousarray(lim.jerk, dtype=np.float64),
-            np.ascontiguousarray(lim.velocity, dtype=np.float64),
+            a_lim,
+            j_lim,
+            v_lim,
             *out,
             last,
         ),
         (),  # each thread writes its own rows k of the outputs
     )
+    piece_rows = np.zeros(0, dtype=np.int64)
+    piece_start = np.zeros(1, dtype=np.int64)
+    piece_beta, piece_length = np.zeros(0), np.zeros(0)
     if refine:
         from hexa_check.braking.path_refine import period_jerks, refine_kernel
 
+        jerks = period_jerks(times, qdd)
         run_rows(
             refine_kernel,
-            (np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64),),
+            (todo,),
             (
                 times,
                 np.ascontiguousarray(qd),
                 np.ascontiguousarray(qdd),
-                period_jerks(times, qdd),
+                jerks,
                 np.ascontiguousarray(after),
-                np.ascontiguousarray(lim.acceleration, dtype=np.float64),
-                np.ascontiguousarray(lim.jerk, dtype=np.float64),
-                np.ascontiguousarray(lim.velocity, dtype=np.float64),
+                a_lim,
+                j_lim,
+                v_lim,
                 *out,
             ),
             (),
         )
-    return out[0], out[1], out[2], out[3], last
+    if refine and pieces:
+        from hexa_check.braking.path_pieces import BLOCK, PIECE_ROWS, PIECES_ABOVE, WIDTH, pieces_kernel
+
+        duration = out[2].copy()  # stage 2's
+        from hexa_check.braking.closed_form import independent_stops
+
+        # which: stage-2 stops more than PIECES_ABOVE times the slowest axis's own time-optimal
+        # stop from the same state (no path stop is shorter); that stop only where stage 2 is
+        # already that much longer than the stop the joint speeds alone allow (cheap)
+        speed = np.abs(qd[todo])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            a0 = np.min(a_lim / speed, axis=1)
+            b0 = np.min(j_lim / speed, axis=1)
+            speed_only = np.where(b0 <= a0 * a0, 2.0 / np.sqrt(b0), 1.0 / a0 + a0 / b0)  # stop_profile
+            maybe = np.flatnonzero((duration[todo] > PIECES_ABOVE * speed_only) & np.isfinite(duration[todo]))
+        axis, _, _, _ = independent_stops(qd[todo[maybe]], qdd[todo[maybe]], a_lim, j_lim)
+        lower = axis.max(axis=1)
+        slow = duration[todo[maybe]] > PIECES_ABOVE * lower
+        todo_slow = todo[maybe]
+        candidates, lower = todo_slow[slow], lower[slow]
+        kept_rows, kept_count, kept_beta, kept_length = [], [], [], []
+        for first in range(0, candidates.size, PIECE_ROWS):  # in chunks: bounds the working memory
+            rows_part = candidates[first : first + PIECE_ROWS]
+            lower_part = np.ascontiguousarray(lower[first : first + PIECE_ROWS])
+            m = rows_part.size
+            count = np.zeros(m, dtype=np.int64)
+            beta, length = np.zeros((m, WIDTH)), np.zeros((m, WIDTH))
+            p_duration, p_advance = np.empty(m), np.empty(m)
+            run_rows(
+                pieces_kernel,
+                (np.arange(-(-m // BLOCK), dtype=np.int64),),
+                (
+                    rows_part,
+                    times,
+                    np.ascontiguousarray(qd),
+                    np.ascontiguousarray(qdd),
+                    jerks,
+                    np.ascontiguousarray(after),
+                    a_lim,
+                    j_lim,
+                    v_lim,
+                    np.ascontiguousarray(duration[rows_part]),
+                    lower_part,
+                    count,
+                    beta,
+                    length,
+                    p_duration,
+                    p_advance,
+                ),
+                (),
+                min_rows=2,  # a block is up to BLOCK searched or verified stops
+            )
+            better = np.flatnonzero(p_duration < duration[rows_part] * (1.0 - 1e-9))
+            rows_b = rows_part[better]
+            out[0][rows_b], out[1][rows_b] = np.nan, np.nan
+            out[2][rows_b], out[3][rows_b] = p_duration[better], p_advance[better]
+            used = np.arange(WIDTH)[None, :] < count[better][:, None]
+            kept_rows.append(rows_b)
+            kept_count.append(count[better])
+            kept_beta.append(beta[better][used])
+            kept_length.append(length[better][used])
+        if kept_rows:
+            piece_rows = np.concatenate(kept_rows)
+            piece_start = np.concatenate([[0], np.cumsum(np.concatenate(kept_count))]).astype(np.int64)
+            piece_beta, piece_length = np.concatenate(kept_beta), np.concatenate(kept_length)
+    return PathStops(out[0], out[1], out[2], out[3], last, piece_rows, piece_start, piece_beta, piece_length)
 
 
 def path_stop_at(samples: SampledTrajectory, k: int, period_s: float) -> StopPath:
     """The path stop from sample ``k`` every ``period_s`` [s] and at its end, as joint setpoints
     (what the supervisor commands when it trips there). Raises SolverError where no path stop
     keeps the braking limits (fail closed)."""
-    a, b, duration, advance, _ = path_stops(samples, np.array([k]))
-    if not np.isfinite(duration[k]):
+    stops = path_stops(samples, np.array([k]))
+    duration = float(stops.duration[k])
+    if not np.isfinite(duration):
         raise SolverError(f"no path stop within the braking limits from t = {samples.times[k]:.6g} s")
-    t = stop_times(float(duration[k]), period_s)
-    x, _sigma, _ = stop_advance(t, np.full(t.size, a[k]), np.full(t.size, b[k]), np.full(t.size, advance[k]))
+    t = stop_times(duration, period_s)
+    x, _sigma, _ = stops.positions(np.full(t.size, k), t)
     tau = samples.times[k] + x
     poses = programme_poses(samples, tau)
     joints = leg_limits(samples.robot, poses).joints
-    return StopPath(t, joints, float(duration[k]))
+    return StopPath(t, joints, duration)
 
 
 def stretch_bounds(

@@ -42,15 +42,17 @@ def run_rows(
     args: Sequence[Any],
     rows_out: Sequence[np.ndarray],
     restart: np.ndarray | None = None,
+    min_rows: int = MIN_ROWS,
 ) -> None:
     """Call ``kernel(*rows_in, *args, *rows_out)`` over row chunks (in parallel when long).
 
     ``restart`` (a row flag among ``rows_in`` for sequential kernels) is set at every chunk
-    start, so a warm-started sequence begins afresh there.
+    start, so a warm-started sequence begins afresh there. ``min_rows``: the row count below
+    which the kernel runs on the calling thread (lower for kernels whose rows are costly).
     """
     n = rows_in[0].shape[0]
     workers = thread_count()
-    if workers == 1 or n < MIN_ROWS:
+    if workers == 1 or n < min_rows:
         kernel(*rows_in, *args, *rows_out)
         return
     edges = np.linspace(0, n, workers + 1).astype(int)
