@@ -209,7 +209,8 @@ def _past_the_end(samples: SampledTrajectory, policy: Policy) -> int | None:
     if "path" in policy.stop_models:
         from hexa_check.braking.path_stop import path_stops
 
-        _, _, duration, advance, _ = path_stops(samples)
+        stops = path_stops(samples)
+        duration, advance = stops.duration, stops.advance
         with np.errstate(invalid="ignore"):  # (a stop with no duration is a ``braking`` finding already)
             reaching = np.flatnonzero(np.isfinite(duration) & (times + advance >= times[n - 1] - 1e-9))
         if reaching.size:
