@@ -36,6 +36,11 @@ def _pool(workers: int) -> ThreadPoolExecutor:
     return ThreadPoolExecutor(max_workers=workers, thread_name_prefix="hexa-check")
 
 
+# A forked child (``validate -j``'s worker processes) inherits the pool object but not its
+# threads: submitting to it would wait forever. The child starts a pool of its own.
+os.register_at_fork(after_in_child=_pool.cache_clear)
+
+
 def run_rows(
     kernel: Callable[..., Any],
     rows_in: Sequence[np.ndarray],
