@@ -7,11 +7,7 @@ beyond an active range or a passive cone is reported.
 
 from __future__ import annotations
 
-import numpy as np
-
-from hexa_check.braking.ruckig_stop import RuckigStopper
-from hexa_check.errors import SolverError
-from hexa_check.kinematics.direct import direct_sequences
+from hexa_check.braking.worst_pose import follow_stop
 from hexa_check.kinematics.inverse import leg_limits
 from hexa_check.limit_text import LimitExcess, worst_excess
 from hexa_check.sampling import SampledTrajectory
@@ -20,26 +16,12 @@ from hexa_check.sampling import SampledTrajectory
 def stop_excess(samples: SampledTrajectory, model: str, sample: int) -> tuple[LimitExcess, float] | None:
     """The worst joint-limit excursion of the stop from ``sample`` and its time into the stop [s];
     None when the stop stays within every limit (or cannot be computed)."""
-    robot = samples.robot
-    try:
-        if model == "path":  # along the programmed path (hexa_check.braking.path_stop)
-            from hexa_check.braking.path_stop import path_stop_at
-
-            path = path_stop_at(samples, sample, samples.period_s)
-        else:
-            path = RuckigStopper(robot.braking_limits, model).stop(
-                samples.joints[sample],
-                samples.joint_velocity[sample],
-                samples.joint_acceleration[sample],
-                samples.period_s,
-            )
-    except SolverError:
+    followed = follow_stop(samples, model, sample)
+    if followed is None:
         return None
-    restart = np.zeros(path.times.size, dtype=np.bool_)
-    restart[0] = True
-    guesses = np.repeat(samples.poses[sample][None, :], path.times.size, axis=0)
-    solution = direct_sequences(robot, path.joints, guesses, restart, jump_m=0.05)
-    found = worst_excess(robot, leg_limits(robot, solution.poses))
+    times, poses = followed
+    robot = samples.robot
+    found = worst_excess(robot, leg_limits(robot, poses))
     if found is None:
         return None
-    return found, float(path.times[found.row])
+    return found, float(times[found.row])

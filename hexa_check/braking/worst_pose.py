@@ -29,8 +29,10 @@ class StopWorstPose:
     into_s: float  #: time into the stop [s]
 
 
-def _follow(samples: SampledTrajectory, model: str, sample: int) -> tuple[FloatArray, FloatArray] | None:
-    """Times into the stop [s] and poses (M, 6) of the stop that begins at ``sample``."""
+def follow_stop(samples: SampledTrajectory, model: str, sample: int) -> tuple[FloatArray, FloatArray] | None:
+    """Times into the stop [s] and poses (M, 6) of the ``model`` stop that begins at ``sample``, every
+    controller cycle (Ruckig, or the path stop along the programme; direct kinematics warm-started
+    from the trip pose); None when the stop cannot be computed."""
     robot = samples.robot
     try:
         if model == "path":
@@ -59,7 +61,7 @@ def stop_worst_pose(samples: SampledTrajectory, models: tuple[str, ...], sample:
 
     best: StopWorstPose | None = None
     for model in models:
-        followed = _follow(samples, model, sample)
+        followed = follow_stop(samples, model, sample)
         if followed is None:
             continue
         times, poses = followed
