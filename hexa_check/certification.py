@@ -16,8 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.index.bounds import GENERAL, PROPORTIONAL, pose_constants, pose_period_bounds
-from hexa_check.kinematics import kernels
-from hexa_check.path_certificate import CHUNK_PERIODS, PathCertificate
+from hexa_check.path_certificate import CHUNK_PERIODS, PathCertificate, certificate_of
 from hexa_check.sampling import SampledTrajectory
 from hexa_check.timing.envelope import period_lengths
 from hexa_check.timing.joint import JointPath
@@ -66,16 +65,7 @@ def _certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertifi
             robot, first, second, length_x[part], length_rot[part], mode[part]
         )
     _joint_move_periods(samples, index_bound, cone, joint)
-    with np.errstate(invalid="ignore"):
-        clear = (
-            (samples.index_status == kernels.STATUS_OK) & samples.limits.within_limits & (samples.index >= threshold_m)
-        )
-        period_clear = clear[:-1] & clear[1:]
-        weak = period_clear & ~((index_bound >= threshold_m) & (cone >= 0) & (joint >= 0))
-    uncertified = np.zeros(n, dtype=np.bool_)
-    uncertified[:-1] |= weak
-    uncertified[1:] |= weak
-    return PathCertificate(index_bound, cone, joint, uncertified)
+    return certificate_of(samples, threshold_m, index_bound, cone, joint)
 
 
 def certified_margin(path: PathCertificate, stop_bound: FloatArray, threshold_m: float) -> float | None:

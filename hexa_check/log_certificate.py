@@ -28,7 +28,7 @@ from numpy.typing import NDArray
 
 from hexa_check.index.bounds import PROPORTIONAL, SINGLE_ENDED, joint_period_bounds, pose_constants
 from hexa_check.kinematics import kernels
-from hexa_check.path_certificate import CHUNK_PERIODS, PathCertificate
+from hexa_check.path_certificate import CHUNK_PERIODS, PathCertificate, certificate_of
 from hexa_check.robot.model import Robot
 from hexa_check.sampling import SampledTrajectory
 
@@ -72,6 +72,16 @@ def assumption_breaks(samples: SampledTrajectory) -> NDArray[np.bool_]:
     with np.errstate(invalid="ignore"):
         over = ~(np.abs(second_differences(samples.times, samples.joints)) <= limit)
     return np.asarray(over.any(axis=1), dtype=np.bool_)
+
+
+def broken_rows(samples: SampledTrajectory) -> NDArray[np.bool_]:
+    """Rows (N,) of every second difference that breaks the assumption (:func:`assumption_breaks`):
+    the row and its two neighbours, the three rows the difference is taken over."""
+    breaks = assumption_breaks(samples)
+    rows = breaks.copy()
+    rows[:-1] |= breaks[1:]
+    rows[1:] |= breaks[:-1]
+    return rows
 
 
 def row_gaps(samples: SampledTrajectory) -> NDArray[np.intp]:
@@ -149,19 +159,7 @@ def certify_log(samples: SampledTrajectory, threshold_m: float) -> PathCertifica
     with np.errstate(invalid="ignore"):
         joint = (np.minimum(margins[:-1], margins[1:]) - sag).min(axis=1)
     joint = np.where(np.isnan(joint), -np.inf, joint)
-    breaks = assumption_breaks(samples)
-    explained = breaks.copy()  # the rows of each broken second difference
-    explained[:-1] |= breaks[1:]
-    explained[1:] |= breaks[:-1]
+    explained = broken_rows(samples)
     broken = explained[:-1] & explained[1:]  # periods between two of those rows
     index_bound[broken], cone[broken], joint[broken] = -np.inf, -np.inf, -np.inf
-    with np.errstate(invalid="ignore"):
-        clear = (
-            (samples.index_status == kernels.STATUS_OK) & samples.limits.within_limits & (samples.index >= threshold_m)
-        )
-        period_clear = clear[:-1] & clear[1:]
-        weak = period_clear & ~((index_bound >= threshold_m) & (cone >= 0) & (joint >= 0)) & ~broken
-    uncertified = np.zeros(n, dtype=np.bool_)
-    uncertified[:-1] |= weak
-    uncertified[1:] |= weak
-    return PathCertificate(index_bound, cone, joint, uncertified)
+    return certificate_of(samples, threshold_m, index_bound, cone, joint, excluded=broken)

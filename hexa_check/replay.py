@@ -129,18 +129,15 @@ def log_findings(samples: SampledTrajectory, policy: Policy) -> list[Finding]:
     say so), rows that leave controller cycles out and, in a log that ends in motion, the rows
     whose stops run past its end (``uncertified``)."""
     from hexa_check.findings import plain_finding
-    from hexa_check.log_certificate import GAP_PERIODS, assumption_breaks, row_gaps, second_differences
+    from hexa_check.log_certificate import GAP_PERIODS, broken_rows, row_gaps, second_differences
     from hexa_check.runs import true_runs
 
     assert samples.sample_lines is not None  # (a joint log's samples)
     threshold_m = policy.threshold_m
     lines, times, robot = samples.sample_lines, samples.times, samples.robot
     lim = robot.motion_limits
-    breaks = assumption_breaks(samples)
-    rows = breaks.copy()
-    rows[:-1] |= breaks[1:]
-    rows[1:] |= breaks[:-1]
-    rows &= ~samples.over_motion_limits  # those rows are a ``limits`` finding of the check already
+    # rows over the motion limits per row are a ``limits`` finding of the check already
+    rows = broken_rows(samples) & ~samples.over_motion_limits
     out = []
     ratio = np.abs(second_differences(times, samples.joints)) / lim.acceleration
     for a, b in true_runs(rows):
