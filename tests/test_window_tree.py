@@ -248,3 +248,63 @@ def test_neighbouring_stops_continued_from_their_seed_stay_sound() -> None:
         assert proven[(bound >= threshold + 1e-9) & cones].all(), windows
         assert (proof.bound >= np.minimum(wanted, bound) - 1e-9).all(), windows
     assert proven.sum() >= rows.size // 2
+
+
+def test_node_windows_bounds_stop_at_the_wanted_bound_without_losing_it(stops) -> None:  # type: ignore[no-untyped-def]
+    """With a wanted bound per window, a window whose two halves prove it (and its cones) gets
+    the halves' bound: at least the wanted one, never above the full rule's, cones proven; every
+    other window gets the full rule's bound bit for bit. So whether a window is split, and hence
+    every verdict, is what the full rule gives."""
+    from hexa_check.index.bounds import node_windows_bounds
+
+    samples, rows = stops[0]
+    lim = ROBOT.braking_limits
+    duration = _durations(samples, rows)
+    windows = 8
+    qd, qdd = samples.joint_velocity[rows], samples.joint_acceleration[rows]
+    position, rates, accels, low, high = stop_window_states(qd, qdd, lim.acceleration, lim.jerk, duration, windows)
+    joints = (samples.joints[rows][:, None, :] + position).reshape(-1, 6)
+    restart = np.arange(joints.shape[0]) % (windows + 1) == 0
+    poses = direct_sequences(ROBOT, joints, np.repeat(samples.poses[rows], windows + 1, axis=0), restart).poses
+    base, _, twist = boundary_states(ROBOT, poses, rates.reshape(-1, 6), accels.reshape(-1, 6))
+    n = rows.size
+    left = (np.arange(n)[:, None] * (windows + 1) + np.arange(windows)[None, :]).ravel()
+    stop = np.repeat(np.arange(n), windows)
+    times = boundary_times(duration, windows).ravel()
+    accel = stop_acceleration_bound(qdd, lim.acceleration)
+    args = (ROBOT, base, twist, rates.reshape(-1, 6), position.reshape(-1, 6), times, left, left + 1, stop,
+            low.reshape(-1, 6), high.reshape(-1, 6), accel, lim.jerk)  # fmt: skip
+    full, full_cone = node_windows_bounds(*args)
+    rng = np.random.default_rng(5)
+    # wanted bounds around the full rule's: some windows reach theirs, some do not
+    wanted = np.where(np.isfinite(full), full + rng.uniform(-4e-3, 1e-3, full.size), 0.0)
+    early, early_cone = node_windows_bounds(*args, wanted)
+    reached = (full >= wanted) & (full_cone >= 0)
+    assert (((early >= wanted) & (early_cone >= 0)) == reached).all()  # the split decisions agree
+    assert (early[reached] <= full[reached] + 1e-15).all()
+    assert (early_cone[reached] <= full_cone[reached] + 1e-15).all()
+    np.testing.assert_array_equal(early[~reached], full[~reached])
+    np.testing.assert_array_equal(early_cone[~reached], full_cone[~reached])
+    assert reached.sum() >= full.size // 4 and (~reached).sum() >= full.size // 10  # both kinds occur
+
+
+def test_screen_refines_each_stop_to_the_guard_capped_by_the_programmes_lowest_margin() -> None:
+    """check_braking's wanted bound: every proven stop of a safe programme gets a bound of at least
+    the threshold plus MARGIN_GUARD of the smaller of its ends' margin and the programme's lowest
+    sampled margin, so the reported margin (the lowest bound) keeps MARGIN_GUARD of the lowest
+    ends' margin; and no stop far above the programme's lowest is refined to its own ends' guard
+    (the cap is what saves the windows)."""
+    from hexa_check.braking.check import check_braking
+
+    samples = sample_trajectory(ROBOT, load_trajectory(ROOT / "trajectories" / "pick_place_safe.yaml"))
+    threshold = ROBOT.stop_threshold_m
+    result = check_braking(samples)
+    moving = result.duration_s > 0
+    ends = np.minimum(samples.index, result.end_index)[moving]
+    lowest = float(np.nanmin(samples.index))
+    guard = threshold + MARGIN_GUARD * (np.minimum(ends, lowest) - threshold)
+    bound = result.index_bound[moving]
+    assert (bound >= guard - 1e-15).all()
+    assert bound.min() - threshold >= MARGIN_GUARD * (ends.min() - threshold) - 1e-15
+    own_guard = threshold + MARGIN_GUARD * (ends - threshold)
+    assert (bound < own_guard).sum() >= moving.sum() // 20  # the cap is used

@@ -52,7 +52,8 @@ FloatArray = NDArray[np.float64]
 
 END_TOLERANCE_M = 1e-10  #: leg-length residual of the standstill poses [m]
 CHUNK_SAMPLES = 65_536  #: samples checked at once (bounds the working memory)
-MARGIN_GUARD = 0.5  #: a stop's windows are refined until its margin is this share of its ends' (or the depth limit)
+MARGIN_GUARD = 0.5  #: a stop's windows are refined until its margin is this share of its ends' (at most of the
+#: programme's lowest sampled margin) or to the depth limit
 
 
 def check_braking(
@@ -187,16 +188,23 @@ def _window_proof(
     """Proven lower bound of I [m] over each whole independent-model stop, and whether every
     passive cone is proven clear, window by window (hexa_check.braking.window_tree).
 
-    A window is split until its bound reaches the threshold plus ``MARGIN_GUARD`` of the ends'
-    margin (and its cone margin is proven) or it is one of 2 ** DEPTH windows of its stop.
+    A window is split until its bound reaches the threshold plus ``MARGIN_GUARD`` of the smaller
+    of the ends' margin and the programme's lowest sampled margin (and its cone margin is proven)
+    or it is one of 2 ** DEPTH windows of its stop.
     """
     picked = np.arange(rows.start, rows.stop)[mv]
     ends = np.minimum(samples.index[picked], end_index)
     # proven, and not needlessly far below the stop's own ends (the reported margin is the lowest
-    # proven bound: a coarse proof just above the threshold would understate it); a stop whose
-    # ends fail is followed, its proof refined to the depth limit for the reported bound
+    # proven bound: a coarse proof just above the threshold would understate it). Only the lowest
+    # matters for the report, so no stop is refined beyond the programme's lowest sampled I: the
+    # reported margin stays at least MARGIN_GUARD of the lowest ends' margin, as with each stop's
+    # own ends. A stop whose ends fail is followed, its proof refined to the depth limit for the
+    # reported bound.
+    finite = samples.index[np.isfinite(samples.index)]
+    lowest = max(float(finite.min()), threshold) if finite.size else np.inf
     with np.errstate(invalid="ignore"):
-        wanted_bound = np.where(ends >= threshold, threshold + MARGIN_GUARD * (ends - threshold), np.inf)
+        guarded = threshold + MARGIN_GUARD * (np.minimum(ends, lowest) - threshold)
+        wanted_bound = np.where(ends >= threshold, guarded, np.inf)
     proof = window_tree_proof(samples, picked, duration, wanted_bound)
     return proof.bound, proof.cones
 

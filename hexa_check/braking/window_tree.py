@@ -304,7 +304,7 @@ class _Group:
         nodes = self.nodes
         lowest, cone = node_windows_bounds(
             self.robot, nodes.constants(), nodes["twist"], nodes["v"], nodes["x"], nodes["t"],
-            left, right, stop, low, high, self.accel, self.lim.jerk,
+            left, right, stop, low, high, self.accel, self.lim.jerk, self.wanted[stop],
         )  # fmt: skip
         resolved = nodes["ok"][left] & nodes["ok"][right]
         return np.where(resolved, lowest, -np.inf), np.where(resolved, cone, -np.inf)

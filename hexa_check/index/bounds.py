@@ -128,6 +128,10 @@ __all__ = [
     "pose_period_bounds",
 ]
 
+#: rows from which the stop windows' kernels (microseconds a row, independent rows) run on
+#: several threads (hexa_check.kinematics.threads.MIN_ROWS is for kernels of a few hundred ns a row)
+COSTLY_ROWS = 4096
+
 
 @dataclass(frozen=True)
 class PoseConstants:
@@ -216,7 +220,7 @@ def boundary_states(
         )
         return PoseConstants(index, sigma_b, wa, g, universal, spherical, joint), status, np.full((n, 4), np.nan)
     outs = (index, status, sigma_b, wa, g, universal, spherical, joint, twist)
-    run_rows(boundary_constants_kernel, (poses, rates, accels), args, outs)  # empty rates slice to empty
+    run_rows(boundary_constants_kernel, (poses, rates, accels), args, outs, min_rows=COSTLY_ROWS)  # empty rates: empty
     return PoseConstants(index, sigma_b, wa, g, universal, spherical, joint), status, twist
 
 
@@ -372,13 +376,18 @@ def node_windows_bounds(
     high: FloatArray,
     acceleration: FloatArray,
     jerk: FloatArray,
+    wanted: FloatArray | None = None,
 ) -> tuple[FloatArray, FloatArray]:
     """joint_windows_twist_bounds per window, the windows given by their end boundaries: window
     w runs from boundary ``left[w]`` to ``right[w]`` (W,) of stop ``stop[w]``, with its excursion
     ``low``, ``high`` (W, 6) [rad]. Per boundary (B of them): ``boundaries``, ``twist`` (B, 4),
     ``velocity`` (B, 6) [rad/s], ``position`` (B, 6) [rad], ``time`` (B,) [s]; per stop
     ``acceleration`` (N, 6) [rad/s^2]; ``jerk`` (6) [rad/s^3]. Returns each window's bounds of I
-    [m] and of the smallest cone margin [rad], (W,) each; -inf where not proven."""
+    [m] and of the smallest cone margin [rad], (W,) each; -inf where not proven.
+
+    ``wanted`` (W,) [m], optional: a window whose two halves (each from its own end) prove
+    I >= wanted and its cone margins >= 0 gets their bound (at most the full rule's, still proven;
+    the whole-window drops are not computed). None: the full rule everywhere."""
     w = left.shape[0]
     if robot.architecture != "6-RUS":  # one window per stop through the joint-box rule
         ends = np.stack([left, right], axis=1).ravel()
@@ -395,7 +404,10 @@ def node_windows_bounds(
             jerk,
         )
     index, cone = np.empty(w), np.empty(w)
-    rows: tuple[NDArray[np.generic], ...] = tuple(np.ascontiguousarray(x) for x in (left, right, stop, low, high))
+    enough = np.full(w, np.inf) if wanted is None else np.asarray(wanted, dtype=np.float64)
+    rows: tuple[NDArray[np.generic], ...] = tuple(
+        np.ascontiguousarray(x) for x in (left, right, stop, low, high, enough)
+    )
     nodes = tuple(
         np.ascontiguousarray(x, dtype=np.float64)
         for x in (
@@ -413,7 +425,7 @@ def node_windows_bounds(
             jerk,
         )
     )
-    run_rows(node_windows_twist_kernel, rows, (*nodes, *_geometry(robot)), (index, cone))
+    run_rows(node_windows_twist_kernel, rows, (*nodes, *_geometry(robot)), (index, cone), min_rows=COSTLY_ROWS)
     return _fail_closed(index), _fail_closed(cone)
 
 

@@ -504,8 +504,8 @@ def joint_windows_twist_kernel(
 
 @_kernel
 def node_windows_twist_kernel(
-    left, right, stop, low, high, I, sb, wa, g, um, sm, twist, velocity, position, time, accel, jerk, cn, a, l,
-    out_index, out_cone,
+    left, right, stop, low, high, wanted, I, sb, wa, g, um, sm, twist, velocity, position, time, accel, jerk, cn, a,
+    l, out_index, out_cone,
 ):  # fmt: skip
     """joint_windows_twist_kernel's bound for W windows given by their end boundaries, one bound
     per window: window w runs from boundary ``left[w]`` to ``right[w]`` (W,) of stop ``stop[w]``,
@@ -513,7 +513,11 @@ def node_windows_twist_kernel(
     um, sm (B, 6), the twist norms (B, 4), joint rates (B, 6) [rad/s], displacements (B, 6) [rad]
     and times (B,) [s]; per stop the largest |joint acceleration| ``accel`` (N, 6) [rad/s^2]; the
     jerk limits (6) [rad/s^3]. Outputs per window: the bounds of I [m] and of the smallest cone
-    margin [rad]. (The window body is joint_windows_twist_kernel's; a test checks they agree.)"""
+    margin [rad]. (The window body is joint_windows_twist_kernel's; a test checks they agree.)
+
+    ``wanted`` (W,) [m]: where the two halves (each from its own end) already prove I >= wanted[w]
+    and every cone margin >= 0, their bound is returned and the whole-window drops are not
+    computed (at most the full rule's, still proven and >= wanted; inf: always the full rule)."""
     lq0, lq1, qd0, qd1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
     du0, ds0, du1, ds1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
     hq0, hq1, hu0, hs0, hu1, hs1 = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6)
@@ -524,21 +528,30 @@ def node_windows_twist_kernel(
             lq0[i] = _window_box(position[p, i], low[w, i], high[w, i])
             lq1[i] = _window_box(position[q, i], low[w, i], high[w, i])
             qd0[i], qd1[i] = abs(velocity[p, i]), abs(velocity[q, i])
-        k0 = _twist_drop(I[p], sb[p], wa[p], g[p], twist[p], qd0, accel[n], jerk, lq0, dt, cn, a, l, du0, ds0)
-        k1 = _twist_drop(I[q], sb[q], wa[q], g[q], twist[q], qd1, accel[n], jerk, lq1, dt, cn, a, l, du1, ds1)
-        if not math.isfinite(k0):  # the joint box alone (it holds for any path in the box)
-            k0 = _joint_drop(I[p], sb[p], wa[p], g[p], lq0, cn, a, l, du0, ds0)
-        if not math.isfinite(k1):
-            k1 = _joint_drop(I[q], sb[q], wa[q], g[q], lq1, cn, a, l, du1, ds1)
-        bound = _single(I[p], I[q], k0, k1)
-        # or the window split at its time midpoint, each half from its own end (as there)
+        # the window split at its time midpoint, each half from its own end (as there): the
+        # halves' joint boxes from |qdot| tau + accel tau^2 / 2 (tau = dt / 2), capped by the window's
         half = 0.5 * dt
         for i in range(6):
             hq0[i] = min(lq0[i], qd0[i] * half + 0.5 * accel[n, i] * half * half)
             hq1[i] = min(lq1[i], qd1[i] * half + 0.5 * accel[n, i] * half * half)
         h0 = _twist_drop(I[p], sb[p], wa[p], g[p], twist[p], qd0, accel[n], jerk, hq0, half, cn, a, l, hu0, hs0)
         h1 = _twist_drop(I[q], sb[q], wa[q], g[q], twist[q], qd1, accel[n], jerk, hq1, half, cn, a, l, hu1, hs1)
-        bound = max(bound, _split(I[p], I[q], h0, h1))
+        halves = _split(I[p], I[q], h0, h1)
+        if halves >= wanted[w]:  # enough from the halves: the whole-window drops are not needed
+            cone = math.inf
+            for i in range(6):
+                cone = min(cone, _split(um[p, i], um[q, i], hu0[i], hu1[i]), _split(sm[p, i], sm[q, i], hs0[i], hs1[i]))
+            if cone >= 0.0:
+                out_index[w] = halves
+                out_cone[w] = cone
+                continue
+        k0 = _twist_drop(I[p], sb[p], wa[p], g[p], twist[p], qd0, accel[n], jerk, lq0, dt, cn, a, l, du0, ds0)
+        k1 = _twist_drop(I[q], sb[q], wa[q], g[q], twist[q], qd1, accel[n], jerk, lq1, dt, cn, a, l, du1, ds1)
+        if not math.isfinite(k0):  # the joint box alone (it holds for any path in the box)
+            k0 = _joint_drop(I[p], sb[p], wa[p], g[p], lq0, cn, a, l, du0, ds0)
+        if not math.isfinite(k1):
+            k1 = _joint_drop(I[q], sb[q], wa[q], g[q], lq1, cn, a, l, du1, ds1)
+        bound = max(_single(I[p], I[q], k0, k1), halves)
         out_index[w] = bound if not math.isnan(bound) else -math.inf
         cone = math.inf
         for i in range(6):
