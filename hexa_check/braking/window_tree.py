@@ -208,6 +208,7 @@ class _Group:
         self.samples, self.robot, self.lim = samples, robot, robot.braking_limits
         self.v0, self.a0 = samples.joint_velocity[picked], samples.joint_acceleration[picked]
         self.q0, self.pose0 = samples.joints[picked], samples.poses[picked]
+        self.trip_ok = samples.index_status[picked] == kernels.STATUS_OK
         self.duration, self.wanted, self.masks = duration, wanted, masks.copy()
         self.accel = stop_acceleration_bound(self.a0, self.lim.acceleration)
         self.nodes = _Nodes(3 * picked.size + 16)
@@ -247,7 +248,11 @@ class _Group:
         every = np.bincount(stop, weights=~(found | starts), minlength=self.masks.size) == 0
         anchored = every[stop] & ~starts
         self.continued += int(anchored.sum())
-        own = np.flatnonzero(~anchored)  # whole stops in time order, and the trips of the others
+        # the trip of a stop continued across the stops heads no sequence: its pose is the sample's
+        # own (direct kinematics from it would return it), resolved where the sample's index is
+        trips = np.flatnonzero(every[stop] & starts)
+        poses[trips], ok[trips] = self.pose0[stop[trips]], self.trip_ok[stop[trips]]
+        own = np.flatnonzero(~(anchored | (every[stop] & starts)))  # whole stops in time order
         col = np.flatnonzero(anchored)
         joints_rows, guesses, restart = [joints[own]], [self.pose0[stop[own]]], [starts[own]]
         if col.size:
