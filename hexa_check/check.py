@@ -19,6 +19,7 @@ from hexa_check.options import ValidationOptions
 from hexa_check.results import CAUSES, Cause, Finding, TrajectoryResult, checked_result
 
 if TYPE_CHECKING:
+    from hexa_check.braking.result import BrakingResult
     from hexa_check.policy import Policy
     from hexa_check.robot.model import Robot
     from hexa_check.sampling import SampledTrajectory
@@ -70,20 +71,22 @@ def check_samples(
     from hexa_check.braking.reaction import with_reaction
     from hexa_check.certification import certified_margin, certify_path, is_certified
     from hexa_check.findings import find_segments
+    from hexa_check.kinematics.threads import map_concurrent
 
     robot = samples.robot
     clock = [time.perf_counter()]
     threshold = policy.threshold_m
-    per_model = [
-        with_reaction(
+
+    def stops_of(model: str) -> BrakingResult:
+        return with_reaction(
             check_braking(samples, model, exhaustive=policy.exhaustive),
             samples,
             threshold,
             policy.reaction_samples,
             consume=True,  # the stops from each sample are not kept: only those the trips begin
         )
-        for model in policy.stop_models
-    ]
+
+    per_model = map_concurrent(stops_of, policy.stop_models)  # the models' checks overlap
     models = verdicts(per_model)  # the findings need each model's verdict only: its arrays go
     braking, _ = combine_stops(per_model, consume=True)
     del per_model

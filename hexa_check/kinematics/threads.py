@@ -69,3 +69,14 @@ def run_rows(
     ]
     for future in futures:
         future.result()
+
+
+def map_concurrent(function: Callable[[Any], Any], items: Sequence[Any]) -> list[Any]:
+    """``[function(x) for x in items]``, the items on threads of their own when there are several
+    items and cores (independent checks, e.g. one per stop model: their Python and small-kernel
+    stretches, which run on one thread, then overlap). The results come in the order of
+    ``items`` and do not depend on the threads; the first exception raised is re-raised."""
+    if len(items) < 2 or thread_count() == 1:
+        return [function(x) for x in items]
+    with ThreadPoolExecutor(max_workers=len(items), thread_name_prefix="hexa-check-each") as pool:
+        return list(pool.map(function, items))

@@ -1,0 +1,68 @@
+"""hexa_check.kinematics.threads.map_concurrent: the stop models' checks on threads of their own
+give what they give one after the other, in order; an error in one is raised."""
+
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hexa_check.kinematics.threads import map_concurrent
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_results_come_in_order_from_threads_of_their_own(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("HEXA_CHECK_THREADS", "2")
+    together = threading.Barrier(3, timeout=10)  # passes only when all three items run at once
+
+    def item(x: int) -> tuple[int, str]:
+        together.wait()
+        return x, threading.current_thread().name
+
+    names = map_concurrent(item, [3, 1, 2])
+    assert [x for x, _ in names] == [3, 1, 2]
+    assert len({n for _, n in names}) == 3 and threading.current_thread().name not in {n for _, n in names}
+    monkeypatch.setenv("HEXA_CHECK_THREADS", "1")  # one core: on the calling thread
+    assert {n for _, n in map_concurrent(lambda x: (x, threading.current_thread().name), [1, 2])} == {
+        threading.current_thread().name
+    }
+
+
+def test_an_error_in_one_item_is_raised(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("HEXA_CHECK_THREADS", "2")
+
+    def check(x: int) -> int:
+        if x == 2:
+            raise ValueError("model 2 failed")
+        return x
+
+    with pytest.raises(ValueError, match="model 2 failed"):
+        map_concurrent(check, [1, 2, 3])
+
+
+def test_both_stop_models_at_once_equal_one_after_the_other(monkeypatch: pytest.MonkeyPatch) -> None:
+    """validate's check with hexa's two declared models (path, independent) on two threads gives
+    the one-thread run's findings, margin and per-sample stops."""
+    from hexa_check.check import validate_trajectory
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.trajectory import load_trajectory
+
+    robot = load_robot("hexa")
+    trajectory = load_trajectory(ROOT / "trajectories" / "braking_fast_approach.yaml")
+    runs = []
+    for threads in ("1", "2"):
+        monkeypatch.setenv("HEXA_CHECK_THREADS", threads)
+        runs.append(validate_trajectory(robot, trajectory))
+    one, two = runs
+    assert len(one.findings) >= 1  # an unsafe programme: findings to compare
+    assert [(f.cause, f.start_s, f.end_s, f.stop_models) for f in one.findings] == [
+        (f.cause, f.start_s, f.end_s, f.stop_models) for f in two.findings
+    ]
+    assert one.status == two.status
+    assert one.certified_margin_m == two.certified_margin_m
+    assert one.braking is not None and two.braking is not None
+    for name in ("reason", "index_min", "index_bound", "end_poses", "duration_s"):
+        np.testing.assert_array_equal(getattr(one.braking, name), getattr(two.braking, name), err_msg=name)
