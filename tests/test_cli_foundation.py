@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -234,3 +235,37 @@ def test_help_imports_no_heavy_modules() -> None:
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=False)
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip().splitlines()[-1] == "0 []"
+
+
+def _as_program(args: list[str], env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
+    """``main()`` run as the program (no argv: the console script's call), with an atexit hook."""
+    code = (
+        "import atexit, sys\natexit.register(lambda: print('atexit ran', file=sys.stderr))\n"
+        f"sys.argv = ['hexa-check', *{args!r}]\nfrom hexa_check.cli.main import main\nmain()"
+    )
+    full_env = {**os.environ, **(env or {})}
+    return subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=False, env=full_env
+    )
+
+
+def test_program_ends_without_teardown_and_keeps_output_and_code() -> None:
+    # the command line's own exit skips the interpreter's teardown (0.3 s of numba's modules):
+    # the atexit hook does not run, and the output (a pipe) and the exit code are whole
+    result = _as_program(["inspect", "--pose", *PITCHED_POSE, "--json"])
+    assert result.returncode == 1, result.stderr
+    assert json.loads(result.stdout)["index"] < 0.029
+    assert "atexit ran" not in result.stderr
+    version = _as_program(["--version"])
+    assert (version.returncode, version.stdout.strip()) == (0, "hexa-check, version 0.1.0")
+
+
+def test_program_exits_as_usual_under_debug_and_with_an_argument_list() -> None:
+    debug = _as_program(["--version"], env={"HEXA_CHECK_DEBUG": "1"})
+    assert (debug.returncode, debug.stderr.strip()) == (0, "atexit ran")
+    code = (
+        "import atexit, sys\natexit.register(lambda: print('atexit ran', file=sys.stderr))\n"
+        "from hexa_check.cli.main import main\nmain(['--version'])"
+    )
+    listed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=False)
+    assert (listed.returncode, listed.stderr.strip()) == (0, "atexit ran")

@@ -94,9 +94,39 @@ def _shared(defaults: dict[str, Any]) -> dict[str, Any]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; return (and exit with) an :class:`ExitCode`."""
+    """Run the command line; return (and exit with) an :class:`ExitCode`.
+
+    As the program itself (``argv`` None: the console script, ``python -m``), it ends without
+    the interpreter's teardown (:func:`_leave`); called with an argument list, it raises
+    ``SystemExit`` as usual.
+    """
     code = run(argv)
+    if argv is None:
+        _leave(int(code))
     sys.exit(int(code))
+
+
+def _leave(code: int) -> None:
+    """End the process now with ``code``, skipping the interpreter's teardown, once the output is out.
+
+    Tearing down the modules numba loads (over 100 000 objects, traversed by the garbage
+    collector several times over) took about 0.3 s of every run after the last output. The
+    report files are closed by then (written whole, :mod:`hexa_check.atomic`); stdout and stderr
+    are flushed here. The usual exit is kept where something may still have to run at exit: a
+    profiler or tracer (``python -m cProfile``, coverage), ``python -i``, a failed flush (a closed
+    pipe), or ``HEXA_CHECK_DEBUG``.
+    """
+    if sys.getprofile() is not None or sys.gettrace() is not None or sys.flags.inspect:
+        return
+    if os.environ.get("HEXA_CHECK_DEBUG"):
+        return
+    try:
+        for stream in (sys.stdout, sys.stderr):
+            if stream is not None:
+                stream.flush()
+    except (OSError, ValueError):  # a closed pipe or stream: let the interpreter report it as before
+        return
+    os._exit(code)
 
 
 def run(argv: list[str] | None = None) -> int:
