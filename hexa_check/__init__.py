@@ -42,9 +42,11 @@ _API = ("as_arrays", "as_dict", "escape_from", "load_trajectory", "sample", "sim
 
 
 def _numba_cache() -> None:
+    from hexa_check.numba_blas import install
     from hexa_check.numba_cache import ensure_cache_dir
 
     ensure_cache_dir()  # a read-only install without HOME still runs (cache under the temp dir)
+    install()  # numba's BLAS check without importing all of scipy.linalg (numba_blas.py)
 
 
 _numba_cache()
