@@ -125,10 +125,9 @@ def _joint_move_periods(
         b0 = pose_constants(robot, samples.poses[k], samples.index[k], samples.limits.take(k))
         b1 = pose_constants(robot, samples.poses[k + 1], samples.index[k + 1], samples.limits.take(k + 1))
         lowest, cones = joint_period_bounds(robot, b0, b1, travel, travel, PROPORTIONAL)
-        margins = samples.limits.joint_margin
         index_bound[k] = lowest
         cone[k] = cones
-        joint[k] = np.minimum(margins[k].min(axis=1), margins[k + 1].min(axis=1))
+        joint[k] = np.minimum(b0.joint_margin.min(axis=1), b1.joint_margin.min(axis=1))
     if shared:
         _shared_periods(samples, np.array(sorted(shared), dtype=np.intp), index_bound, cone, joint)
 

@@ -177,7 +177,7 @@ def _message(
     elif cause == "joint_limit":
         k = start + int(np.argmax(flags["joint_limit"][window]))
         excess = worst_excess(samples.robot, samples.limits, np.array([k]))
-        margin = samples.limits.joint_margin[k]
+        margin = samples.limits.take(np.array([k])).joint_margin[0]
         if excess is not None:
             text = f"at t = {t[k]:.3f} s a joint leaves its limits (leg {excess.leg + 1}): {excess.text(leg=False)}"
         elif np.isfinite(margin).any():

@@ -98,6 +98,7 @@ def inspect_poses(robot: Robot, poses: FloatArray) -> list[PoseReport]:
     detail = index_detail(robot, poses, gradient=True)
     legs = solve_legs(robot, poses)
     within = legs.within_limits
+    margin, universal, spherical = legs.joint_margin, legs.universal_angle, legs.spherical_angle  # once, not per pose
     reports = []
     for n in range(legs.poses.shape[0]):
         status = int(detail.status[n])
@@ -113,9 +114,9 @@ def inspect_poses(robot: Robot, poses: FloatArray) -> list[PoseReport]:
                 least_constrained_twist=detail.least_constrained_twist[n],
                 gradient=detail.gradient[n],
                 joints=legs.joints[n],
-                joint_margin=legs.joint_margin[n],
-                universal_angle=legs.universal_angle[n],
-                spherical_angle=legs.spherical_angle[n],
+                joint_margin=margin[n],
+                universal_angle=universal[n],
+                spherical_angle=spherical[n],
                 elbows=legs.elbows[n],
                 platform_joints=legs.platform_joints[n],
                 stop_threshold_m=robot.stop_threshold_m,

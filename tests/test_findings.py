@@ -15,6 +15,7 @@ import pytest
 from hexa_check.braking.check import STOP_CLEAR, STOP_INDEX, check_braking
 from hexa_check.findings import CAUSE_TEXT, CAUSES, find_segments, responsible_step
 from hexa_check.kinematics import kernels
+from hexa_check.kinematics.inverse import LegLimits
 from hexa_check.robot.model import Robot
 from hexa_check.sampling import LimitNote, sample_trajectory
 from hexa_check.trajectory import load_trajectory
@@ -51,7 +52,7 @@ def base(tmp_path_factory: pytest.TempPathFactory, hexa: Robot):  # type: ignore
         index_status=np.zeros(n, dtype=np.int8),
         joint_velocity=np.zeros((n, 6)),
         joint_acceleration=np.zeros((n, 6)),
-        limits=replace(samples.limits, within_limits=np.ones(n, dtype=bool), joint_margin=np.full((n, 6), 0.5)),
+        limits=_with_margin(replace(samples.limits, within_limits=np.ones(n, dtype=bool)), np.full((n, 6), 0.5)),
         limit_notes=(),
     )
     braking = replace(
@@ -63,6 +64,12 @@ def base(tmp_path_factory: pytest.TempPathFactory, hexa: Robot):  # type: ignore
         end_poses=samples.poses + np.arange(n)[:, None] * 1e-4,
     )
     return samples, braking
+
+
+def _with_margin(limits: LegLimits, margin: np.ndarray) -> LegLimits:
+    """``limits`` whose joint_margin is ``margin`` (to rounding; NaN kept): per-row joint limits
+    around the joints (0.5 rad below, ``margin`` above), the joints themselves unchanged."""
+    return replace(limits, joint_lower=limits.joints - 0.5, joint_upper=limits.joints + margin)
 
 
 def _with(base, index=None, status=None, within=None, reason=None, stop_index=None, notes=None):  # type: ignore[no-untyped-def]
@@ -178,7 +185,7 @@ def test_findings_joint_limit_run_names_the_leg(base) -> None:  # type: ignore[n
     within[2:4] = False
     margin = np.full((samples.times.size, 6), 0.5)
     margin[2, 4] = -0.1
-    changed = replace(samples, limits=replace(samples.limits, within_limits=within, joint_margin=margin))
+    changed = replace(samples, limits=_with_margin(replace(samples.limits, within_limits=within), margin))
     (finding,) = find_segments(changed, base[1], THRESHOLD_M)
     assert (finding.cause, finding.start_sample, finding.end_sample) == ("joint_limit", 2, 3)
     assert finding.message == f"at t = {samples.times[2]:.3f} s a joint leaves its limits (leg 5)"
@@ -334,7 +341,7 @@ def test_findings_joint_limit_without_finite_margins(base) -> None:  # type: ign
     within[5] = False
     margin = np.full((samples.times.size, 6), 0.5)
     margin[5] = np.nan
-    changed = replace(samples, limits=replace(samples.limits, within_limits=within, joint_margin=margin))
+    changed = replace(samples, limits=_with_margin(replace(samples.limits, within_limits=within), margin))
     (finding,) = find_segments(changed, base[1], THRESHOLD_M)
     assert finding.cause == "joint_limit"
     assert finding.message == f"joint limits left at t = {samples.times[5]:.3f} s"

@@ -366,3 +366,40 @@ def test_joint_rates_from_a_twist(robot: Robot, jacobian_poses: np.ndarray) -> N
         numeric = (q_plus - q_minus) / (2.0 * FD_STEP)
         rel = np.linalg.norm(analytic - numeric) / np.linalg.norm(numeric)
         assert rel <= FD_RTOL, f"relative error {rel:.3g} at pose {pose}"
+
+
+@pytest.mark.parametrize("name", ["hexa", "hexapod", "linear_hexa"])
+def test_joint_margin_is_the_kernels_bit_for_bit_and_holds_no_array(name: str) -> None:
+    """LegLimits.joint_margin, computed from q and the limits on each call, equals the margin the
+    limits kernel writes, bit for bit (NaN where it writes NaN); the per-row limits it reads are
+    broadcast views of the robot's (no (N, 6) array kept per sample)."""
+    from hexa_check.kinematics.architecture import kinematics_of
+    from hexa_check.kinematics.inverse import leg_limits
+
+    robot = load_robot(name)
+    rng = np.random.default_rng(7)
+    poses = np.asarray(robot.home_pose) + rng.normal(size=(20_000, 6)) * [0.1, 0.1, 0.1, 0.4, 0.4, 0.6]
+    poses[:3] = np.nan
+    poses[3:6, 4] = np.inf
+    n = poses.shape[0]
+    q, margin, u_cos, s_cos = (np.empty((n, 6)) for _ in range(4))
+    status, within = np.empty(n, dtype=np.int8), np.empty(n, dtype=np.bool_)
+    args = (
+        *robot.geometry,
+        np.ascontiguousarray(robot.joint_limits[:, 0]),
+        np.ascontiguousarray(robot.joint_limits[:, 1]),
+        np.ascontiguousarray(robot.universal_cone_axes),
+        float(np.cos(robot.universal_cone_half_angle)),
+        np.ascontiguousarray(robot.spherical_cone_axes),
+        float(np.cos(robot.spherical_cone_half_angle)),
+    )
+    kinematics_of(robot).limits(poses, *args, q, status, margin, u_cos, s_cos, within)
+    limits = leg_limits(robot, poses)
+    computed = limits.joint_margin
+    assert np.array_equal(np.isnan(computed), np.isnan(margin))
+    assert np.isnan(margin).any(axis=1).sum() >= 6 and (~np.isnan(margin)).any()
+    finite = ~np.isnan(margin)
+    assert np.array_equal(computed[finite].view(np.int64), margin[finite].view(np.int64))
+    assert limits.joint_lower.strides[0] == 0 and limits.joint_upper.strides[0] == 0  # one row, broadcast
+    rows = np.array([10, 7, 10])
+    assert np.array_equal(limits.take(rows).joint_margin, computed[rows], equal_nan=True)

@@ -22,14 +22,27 @@ class LegLimits:
 
     joints: FloatArray  #: active joint angles q, shape (N, 6) [rad], in (-pi, pi]; NaN if unreachable
     status: NDArray[np.int8]  #: kernels.STATUS_* per pose, shape (N,)
-    joint_margin: FloatArray  #: distance of q to its nearer limit, negative outside, (N, 6) [rad]
     universal_cos: FloatArray  #: cosine of the rod's angle from the universal joint's cone axis, (N, 6)
     spherical_cos: FloatArray  #: cosine of the rod's angle from the spherical joint's cone axis, (N, 6)
     within_limits: NDArray[np.bool_]  #: reachable and inside every active and passive limit, (N,)
+    #: the active joints' limits per row, (N, 6) [rad] (6-UPS, 6-PUS: [m]): the robot's, broadcast
+    #: (a view that holds no memory of its own; its rows taken are copies)
+    joint_lower: FloatArray
+    joint_upper: FloatArray
 
     def take(self, rows: NDArray[np.intp]) -> LegLimits:
         """The rows ``rows`` of every array."""
         return LegLimits(*(getattr(self, name)[rows] for name in LegLimits.__dataclass_fields__))
+
+    @property
+    def joint_margin(self) -> FloatArray:
+        """Distance of q to its nearer limit, negative outside, (N, 6) [rad]; NaN where unreachable.
+
+        Computed on each call, as the kernels compute it (``min(q - lower, upper - q)``, the same
+        two roundings, so the same bits), rather than kept: a long programme's samples held it as
+        one more (N, 6) array through the whole check.
+        """
+        return np.minimum(self.joints - self.joint_lower, self.joint_upper - self.joints)
 
     @property
     def reachable(self) -> NDArray[np.bool_]:
@@ -118,7 +131,9 @@ def leg_limits(robot: Robot, poses: ArrayLike) -> LegLimits:
         float(np.cos(robot.spherical_cone_half_angle)),
     )
     run_rows(kinematics_of(robot).limits, (poses,), args, (q, status, margin, universal, spherical, within))
-    return LegLimits(q, status, margin, universal, spherical, within)
+    del margin  # LegLimits.joint_margin computes it again, the same, from q
+    lower, upper = (np.broadcast_to(robot.joint_limits[:, j], (n, 6)) for j in (0, 1))
+    return LegLimits(q, status, universal, spherical, within, lower, upper)
 
 
 def passive_joints_inside(robot: Robot, poses: ArrayLike) -> NDArray[np.bool_]:
