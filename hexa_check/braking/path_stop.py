@@ -69,7 +69,7 @@ GROWTH = 1.25  #: a window that is too short grows at least by this factor
 GOLDEN_STEPS = 14  #: golden-section steps of the path acceleration (0.618^14: 1e-3 of its cap)
 
 
-@njit(cache=True, fastmath=_FAST)
+@njit(cache=True, fastmath=_FAST, inline="always")
 def _path_jerk(a, P, Q, R, h, j_lim):
     """The largest path jerk b [1/s^2] the joints' jerk limits allow with path acceleration a."""
     b = np.inf
