@@ -41,7 +41,7 @@ import numpy as np
 from numba import njit
 
 from hexa_check.braking.path_profile import stop_profile as _stop_profile
-from hexa_check.braking.path_refine import _sample_at, piece_proof
+from hexa_check.braking.path_refine import MEMO, _sample_at, piece_proof
 from hexa_check.kinematics.kernels import _FAST
 
 PIECES = 10  #: pieces per speed-only stop duration (the piece length)
@@ -61,7 +61,7 @@ WARM = (1.02, 1.0, 0.97, 0.93, 0.88, 0.8)  #: time factors f tried on the previo
 PIECES_ABOVE = 2.0  #: stage-2 stops longer than this times the slowest axis's own stop are rebuilt
 
 
-@njit(cache=True, fastmath=_FAST)
+@njit(cache=True, fastmath=_FAST, inline="always")
 def step(x, s, al, beta, dt):
     """(x, sigma, alpha) after ``dt`` [s] at constant path jerk ``beta`` [1/s^2] (exact cubic)."""
     return (
@@ -71,8 +71,8 @@ def step(x, s, al, beta, dt):
     )
 
 
-@njit(cache=True, fastmath=_FAST)
-def _proven(tau0, x, s, al, beta, length, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
+@njit(cache=True, fastmath=_FAST, inline="always")
+def _proven(tau0, x, s, al, beta, length, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo):
     """Whether the piece (path jerk ``beta`` for ``length`` [s] from (x, sigma, alpha <= 0)) keeps
     alpha <= 0 and sigma >= 0 (to rounding) and every joint's braking limits (proven up to
     ``clip``); with alpha <= 0 sigma falls and alpha is linear, so both lie between their values
@@ -99,12 +99,13 @@ def _proven(tau0, x, s, al, beta, length, clip, cursor, times, qd, qdd, jerk, a_
         a_lim,
         j_lim,
         v_lim,
+        memo,
     )
     return ok
 
 
 @njit(cache=True, fastmath=_FAST)
-def _way_back(tau0, x, s, al, delta, budget, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
+def _way_back(tau0, x, s, al, delta, budget, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo):
     """(ok, first path jerk [1/s^2]): whether alpha can be brought from ``al`` <= 0 back to 0 before
     sigma reverses, each piece with the most positive proven path jerk (the fastest way back;
     its first piece's jerk, 0 where alpha is 0 already); not ok either if it takes longer than
@@ -117,11 +118,11 @@ def _way_back(tau0, x, s, al, delta, budget, clip, cursor, times, qd, qdd, jerk,
         cursor = _sample_at(times, tau0 + x, cursor)
         full = -al / delta  # alpha reaches 0 at the piece's end
         beta = full
-        if not _proven(tau0, x, s, al, full, delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
+        if not _proven(tau0, x, s, al, full, delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo):
             good, bad = 0.0, full
             for _ in range(U_BISECTIONS):
                 mid = 0.5 * (good + bad)
-                if _proven(tau0, x, s, al, mid, delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
+                if _proven(tau0, x, s, al, mid, delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo):
                     good = mid
                 else:
                     bad = mid
@@ -151,7 +152,7 @@ def _time_to(x, s, al, beta, length, target):
 
 
 @njit(cache=True, fastmath=_FAST)
-def _ending(tau0, x, s, al, b0, limit, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
+def _ending(tau0, x, s, al, b0, limit, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo):
     """(beta1, t1, beta2, t2) of a proven end of the stop from (x, sigma, alpha <= 0) no longer
     than ``limit`` [s]: alpha < 0, the one-phase tail r = alpha^2 / (2 sigma) (t2 = 0); alpha = 0,
     the closed-form stop at path jerk bt = b0 2^-i (-bt for t1, +bt for t2). t1 = -1 where none."""
@@ -165,7 +166,7 @@ def _ending(tau0, x, s, al, b0, limit, clip, cursor, times, qd, qdd, jerk, a_lim
         xp, sp, ap = x, s, al
         for _ in range(TAIL_PARTS):
             if not _proven(
-                tau0, xp, sp, ap, r, total / TAIL_PARTS, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim
+                tau0, xp, sp, ap, r, total / TAIL_PARTS, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo
             ):
                 return 0.0, -1.0, 0.0, 0.0
             xp, sp, ap = step(xp, sp, ap, r, total / TAIL_PARTS)
@@ -181,7 +182,7 @@ def _ending(tau0, x, s, al, b0, limit, clip, cursor, times, qd, qdd, jerk, a_lim
             beta = -bt if phase == 0 else bt
             for _ in range(2):
                 ok = ok and _proven(
-                    tau0, xp, sp, ap, beta, 0.5 * half, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim
+                    tau0, xp, sp, ap, beta, 0.5 * half, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo
                 )
                 xp, sp, ap = step(xp, sp, ap, beta, 0.5 * half)
         if ok:
@@ -190,7 +191,7 @@ def _ending(tau0, x, s, al, b0, limit, clip, cursor, times, qd, qdd, jerk, a_lim
 
 
 @njit(cache=True, fastmath=_FAST)
-def _search(k, times, qd, qdd, jerk, clip, before, lower, a_lim, j_lim, v_lim, beta_row, length_row):
+def _search(k, times, qd, qdd, jerk, clip, before, lower, a_lim, j_lim, v_lim, memo, beta_row, length_row):
     """The piecewise stop from sample k, searched (see the module's docstring): its pieces into
     beta_row, length_row; returns their count, 0 where none is proven or none is shorter than
     ``before`` [s] (stage 2's stop: the search gives up once it cannot beat it); ``lower`` [s]:
@@ -215,7 +216,7 @@ def _search(k, times, qd, qdd, jerk, clip, before, lower, a_lim, j_lim, v_lim, b
         cursor = _sample_at(times, tau0 + x, cursor)
         if count > 0:
             e1, l1, e2, l2 = _ending(
-                tau0, x, s, al, b0, END_WITHIN * delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim
+                tau0, x, s, al, b0, END_WITHIN * delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo
             )
             if l1 >= 0.0:
                 if l1 > 0.0:
@@ -234,7 +235,7 @@ def _search(k, times, qd, qdd, jerk, clip, before, lower, a_lim, j_lim, v_lim, b
             if it >= BISECTIONS and (hi != beta_u or count > 0):
                 break  # more halvings on the first piece while none is proven (a blend's jerk)
             mid = 0.5 * (lo + hi)
-            if _proven(tau0, x, s, al, mid, delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
+            if _proven(tau0, x, s, al, mid, delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo):
                 hi = mid
             else:
                 lo = mid
@@ -244,7 +245,22 @@ def _search(k, times, qd, qdd, jerk, clip, before, lower, a_lim, j_lim, v_lim, b
             ok = True
             if x1 < clip:
                 ok, nu = _way_back(
-                    tau0, x1, s1, a1, delta, before - t - delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim
+                    tau0,
+                    x1,
+                    s1,
+                    a1,
+                    delta,
+                    before - t - delta,
+                    clip,
+                    cursor,
+                    times,
+                    qd,
+                    qdd,
+                    jerk,
+                    a_lim,
+                    j_lim,
+                    v_lim,
+                    memo,
                 )
             if not ok:
                 lo, hi = hi, beta_u
@@ -267,9 +283,10 @@ def _search(k, times, qd, qdd, jerk, clip, before, lower, a_lim, j_lim, v_lim, b
                         a_lim,
                         j_lim,
                         v_lim,
+                        memo,
                     )
                     ok = ok and _proven(
-                        tau0, x, s, al, mid, delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim
+                        tau0, x, s, al, mid, delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo
                     )
                     if ok:
                         hi, nu = mid, next_u
@@ -283,7 +300,22 @@ def _search(k, times, qd, qdd, jerk, clip, before, lower, a_lim, j_lim, v_lim, b
             nu = 0.0
             if x1 < clip:
                 ok, nu = _way_back(
-                    tau0, x1, s1, a1, delta, before - t - delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim
+                    tau0,
+                    x1,
+                    s1,
+                    a1,
+                    delta,
+                    before - t - delta,
+                    clip,
+                    cursor,
+                    times,
+                    qd,
+                    qdd,
+                    jerk,
+                    a_lim,
+                    j_lim,
+                    v_lim,
+                    memo,
                 )
                 if not ok:
                     break  # cannot happen (it is the rest of a proven way back): fail closed
@@ -313,7 +345,7 @@ def _replay(count, beta_row, length_row, clip):
 
 
 @njit(cache=True, fastmath=_FAST)
-def _verify(k, count, beta_row, length_row, times, qd, qdd, jerk, clip, a_lim, j_lim, v_lim):
+def _verify(k, count, beta_row, length_row, times, qd, qdd, jerk, clip, a_lim, j_lim, v_lim, memo):
     """Whether the piecewise stop (count pieces) from sample k is proven piece by piece, ending
     with sigma = alpha = 0 (to rounding) or where tau reaches ``clip``."""
     tau0 = times[k]
@@ -324,7 +356,7 @@ def _verify(k, count, beta_row, length_row, times, qd, qdd, jerk, clip, a_lim, j
             return True
         cursor = _sample_at(times, tau0 + x, cursor)
         if not _proven(
-            tau0, x, s, al, beta_row[i], length_row[i], clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim
+            tau0, x, s, al, beta_row[i], length_row[i], clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo
         ):
             return False
         x, s, al = step(x, s, al, beta_row[i], length_row[i])
@@ -360,6 +392,7 @@ def pieces_kernel(
     path jerks f^2, lengths / f), proven piece by piece and shorter than stage 2's, and is
     searched only if none is."""
     m = rows.shape[0]
+    memo = np.full(MEMO, -1.0)  # piece_proof's scratch, one per thread
     for blk in blocks:
         for j in range(blk * BLOCK, min((blk + 1) * BLOCK, m)):
             k = rows[j]
@@ -373,12 +406,27 @@ def pieces_kernel(
                         out_beta[j, i], out_length[j, i] = out_beta[j - 1, i] * f * f, out_length[j - 1, i] / f
                     if _replay(prev, out_beta[j], out_length[j], clip)[0] >= before[j] * (1.0 - 1e-9):
                         break  # no shorter than stage 2's: search instead
-                    if _verify(k, prev, out_beta[j], out_length[j], times, qd, qdd, jerk, clip, a_lim, j_lim, v_lim):
+                    if _verify(
+                        k, prev, out_beta[j], out_length[j], times, qd, qdd, jerk, clip, a_lim, j_lim, v_lim, memo
+                    ):
                         count = prev
                         break
             if count == 0:
                 count = _search(
-                    k, times, qd, qdd, jerk, clip, before[j], lower[j], a_lim, j_lim, v_lim, out_beta[j], out_length[j]
+                    k,
+                    times,
+                    qd,
+                    qdd,
+                    jerk,
+                    clip,
+                    before[j],
+                    lower[j],
+                    a_lim,
+                    j_lim,
+                    v_lim,
+                    memo,
+                    out_beta[j],
+                    out_length[j],
                 )
             if count > 0:
                 out_count[j] = count
