@@ -267,27 +267,30 @@ def _search(k, times, qd, qdd, jerk, clip, before, lower, a_lim, j_lim, v_lim, m
                 for _ in range(WAY_BISECTIONS):
                     mid = 0.5 * (lo + hi)
                     x1, s1, a1 = step(x, s, al, mid, delta)
-                    ok, next_u = _way_back(
-                        tau0,
-                        x1,
-                        s1,
-                        a1,
-                        delta,
-                        before - t - delta,
-                        clip,
-                        cursor,
-                        times,
-                        qd,
-                        qdd,
-                        jerk,
-                        a_lim,
-                        j_lim,
-                        v_lim,
-                        memo,
-                    )
-                    ok = ok and _proven(
+                    # the piece first: its way back (many pieces) only matters where it is proven
+                    ok = _proven(
                         tau0, x, s, al, mid, delta, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo
                     )
+                    next_u = 0.0
+                    if ok:
+                        ok, next_u = _way_back(
+                            tau0,
+                            x1,
+                            s1,
+                            a1,
+                            delta,
+                            before - t - delta,
+                            clip,
+                            cursor,
+                            times,
+                            qd,
+                            qdd,
+                            jerk,
+                            a_lim,
+                            j_lim,
+                            v_lim,
+                            memo,
+                        )
                     if ok:
                         hi, nu = mid, next_u
                     else:

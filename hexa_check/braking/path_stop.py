@@ -232,13 +232,13 @@ def rest_times(samples: SampledTrajectory) -> FloatArray:
     return np.unique(np.asarray(out, dtype=np.float64))
 
 
-def _jerk_bound(times: FloatArray, qdd: FloatArray) -> FloatArray:
-    """The nominal jerk per sample (N, 6) [rad/s^3]: the larger mean jerk of the two periods next
-    to it (differences of the sampled joint acceleration)."""
-    out = np.zeros_like(qdd)
-    if times.size < 2:
+def _jerk_bound(jerks: FloatArray, n: int) -> FloatArray:
+    """The nominal jerk per sample (N, 6) [rad/s^3]: the larger magnitude of the mean jerks
+    ``jerks`` (N-1, 6) (path_refine.period_jerks) of the two periods next to it."""
+    out = np.zeros((n, jerks.shape[1]))
+    if n < 2:
         return out
-    mean = np.abs(np.diff(qdd, axis=0)) / np.diff(times)[:, None]
+    mean = np.abs(jerks)
     out[:-1] = mean
     np.maximum(out[1:], mean, out=out[1:])
     return out
@@ -302,7 +302,10 @@ def path_stops(
     times = samples.times
     n = times.size
     qd, qdd = samples.joint_velocity, samples.joint_acceleration
-    qddd = _jerk_bound(times, qdd)
+    from hexa_check.braking.path_refine import period_jerks, refine_kernel
+
+    jerks = period_jerks(times, qdd)  # signed, per period: stages 2 and 3; their magnitudes: stage 1
+    qddd = _jerk_bound(jerks, n)
     rests = rest_times(samples)
     after = rests[np.minimum(np.searchsorted(rests, times - 1e-12, side="left"), rests.size - 1)]
     lim = samples.robot.braking_limits
@@ -333,9 +336,6 @@ def path_stops(
     piece_start = np.zeros(1, dtype=np.int64)
     piece_beta, piece_length = np.zeros(0), np.zeros(0)
     if refine:
-        from hexa_check.braking.path_refine import period_jerks, refine_kernel
-
-        jerks = period_jerks(times, qdd)
         run_rows(
             refine_kernel,
             (todo,),
