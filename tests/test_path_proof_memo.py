@@ -1,14 +1,15 @@
-"""The path stop's piece proof reuses the widened sample bounds of its last sample range (a
-per-thread scratch, ``memo``): a proof with a memo left by earlier proofs must decide exactly as
-one with a fresh memo, whichever ranges came before (same start and another end, another start
-and the same end, a proof that stopped at its first joint and left the others unbounded).
+"""The piecewise path stop's piece proof reuses the widened sample bounds of its last sample range
+(a per-thread scratch, ``memo``): a proof with a memo left by earlier proofs must decide exactly
+as one with a fresh memo and as the memo-free proof of stage 2, whichever ranges came before
+(same start and another end, another start and the same end, a proof that stopped at its first
+joint and left the others unbounded).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from hexa_check.braking.path_refine import MEMO, piece_proof
+from hexa_check.braking.path_refine import MEMO, kept_piece_proof, piece_proof
 
 RATE_HZ = 1000.0
 
@@ -48,9 +49,9 @@ def test_a_proof_with_an_earlier_memo_decides_as_one_with_a_fresh_memo() -> None
         beta = rng.normal(0.0, 2000.0)
         args = (tau0, xa, xb, s_lo, s_hi, al_lo, al_hi, beta, 0, *arrays)
         before = shared[:3].copy()
-        ok_shared, cursor_shared = piece_proof(*args, shared)
-        ok_fresh, cursor_fresh = piece_proof(*args, np.full(MEMO, -1.0))
-        assert (ok_shared, cursor_shared) == (ok_fresh, cursor_fresh), args
+        ok_shared, cursor_shared = kept_piece_proof(*args, shared)
+        ok_fresh, cursor_fresh = kept_piece_proof(*args, np.full(MEMO, -1.0))
+        assert (ok_shared, cursor_shared) == (ok_fresh, cursor_fresh) == piece_proof(*args), args
         lo = max(int(np.searchsorted(times, tau0 + xa, side="right")) - 2, 0)
         hi = min(int(np.searchsorted(times, tau0 + xb, side="right")) + 1, times.size - 1)
         if before[0] == lo and before[1] == hi:

@@ -11,7 +11,7 @@ piece:
 - pieces of ``delta`` = max(speed-only stop, slowest axis's own stop) / ``PIECES`` [s], each
   with a constant beta, so (x, sigma, alpha) follow the exact cubic; alpha stays <= 0, so over
   a piece sigma falls monotonically and alpha is linear (both between their end values);
-- a piece is **proven** (``_proven``: path_refine.piece_proof, interval arithmetic on the
+- a piece is **proven** (``_proven``: path_refine.kept_piece_proof, interval arithmetic on the
   signed sampled bounds of q', q'', q''' over the stretch of path it covers, widened as in
   stage 2) when every joint's braking velocity, acceleration (+-A) and jerk (+-J) hold over its
   whole continuous time;
@@ -41,7 +41,7 @@ import numpy as np
 from numba import njit
 
 from hexa_check.braking.path_profile import stop_profile as _stop_profile
-from hexa_check.braking.path_refine import MEMO, _sample_at, piece_proof
+from hexa_check.braking.path_refine import MEMO, _sample_at, kept_piece_proof
 from hexa_check.kinematics.kernels import _FAST
 
 PIECES = 10  #: pieces per speed-only stop duration (the piece length)
@@ -82,7 +82,7 @@ def _proven(tau0, x, s, al, beta, length, clip, cursor, times, qd, qdd, jerk, a_
         return False
     if x >= clip:
         return True
-    ok, _ = piece_proof(
+    ok, _ = kept_piece_proof(
         tau0,
         x,
         min(x1, clip),
@@ -395,7 +395,7 @@ def pieces_kernel(
     path jerks f^2, lengths / f), proven piece by piece and shorter than stage 2's, and is
     searched only if none is."""
     m = rows.shape[0]
-    memo = np.full(MEMO, -1.0)  # piece_proof's scratch, one per thread
+    memo = np.full(MEMO, -1.0)  # kept_piece_proof's scratch, one per thread
     for blk in blocks:
         for j in range(blk * BLOCK, min((blk + 1) * BLOCK, m)):
             k = rows[j]
