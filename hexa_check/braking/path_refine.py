@@ -69,58 +69,6 @@ def _sample_at(times, t, start):
     return i
 
 
-@njit(cache=True, fastmath=_FAST, inline="always")
-def _piece_samples(tau0, xa, xb, cursor, times):
-    """(lo, hi, cursor): the samples a piece over [tau0 + xa, tau0 + xb] is bounded over (one more
-    before it, two past its end) and its first sample (the next, later piece's cursor)."""
-    n = times.shape[0]
-    lo = _sample_at(times, tau0 + xa, cursor)
-    cursor = lo
-    hi = _sample_at(times, tau0 + xb, lo)
-    return max(lo - 1, 0), min(hi + 2, n - 1), cursor
-
-
-@njit(cache=True, fastmath=_FAST, inline="always")
-def _joint_bounds(i, lo, hi, times, qd, qdd, jerk):
-    """Joint i's signed bounds (p_lo, p_hi, q_lo, q_hi, r_lo, r_hi) of the nominal joint velocity,
-    acceleration and jerk over samples lo .. hi, the first two widened by the mean-value slack
-    (see the module's docstring)."""
-    n = times.shape[0]
-    h = times[1] - times[0] if n > 1 else 1.0
-    p_lo, p_hi = np.inf, -np.inf
-    q_lo, q_hi = np.inf, -np.inf
-    r_lo, r_hi = np.inf, -np.inf
-    for m in range(lo, hi + 1):
-        p_lo, p_hi = min(p_lo, qd[m, i]), max(p_hi, qd[m, i])
-        q_lo, q_hi = min(q_lo, qdd[m, i]), max(q_hi, qdd[m, i])
-    # the nominal jerk: the mean jerks of the periods next to these samples
-    for m in range(max(lo - 1, 0), min(hi, n - 2) + 1):
-        r_lo, r_hi = min(r_lo, jerk[m, i]), max(r_hi, jerk[m, i])
-    if n < 2:
-        r_lo, r_hi = 0.0, 0.0
-    r_abs = max(abs(r_lo), abs(r_hi))
-    q_abs = max(abs(q_lo), abs(q_hi)) + h * r_abs
-    return p_lo - h * q_abs, p_hi + h * q_abs, q_lo - h * r_abs, q_hi + h * r_abs, r_lo, r_hi
-
-
-@njit(cache=True, fastmath=_FAST, inline="always")
-def _joint_proven(
-    i, p_lo, p_hi, q_lo, q_hi, r_lo, r_hi, s_lo, s_hi, al_lo, al_hi, sa_lo, sa_hi, beta, a_lim, j_lim, v_lim
-):
-    """Whether joint i keeps its braking velocity, acceleration and jerk (interval arithmetic on
-    its bounds and those of sigma, alpha, their product sa and the path jerk beta)."""
-    if max(abs(p_lo), abs(p_hi)) * s_hi > v_lim[i]:
-        return False
-    c_lo, c_hi = _mul(q_lo, q_hi, s_lo * s_lo, s_hi * s_hi)
-    d_lo, d_hi = _mul(p_lo, p_hi, al_lo, al_hi)
-    if c_lo + d_lo < -a_lim[i] or c_hi + d_hi > a_lim[i]:
-        return False
-    e_lo, e_hi = _mul(r_lo, r_hi, s_lo**3, s_hi**3)
-    f_lo, f_hi = _mul(3.0 * q_lo, 3.0 * q_hi, sa_lo, sa_hi)
-    g_lo, g_hi = _mul(p_lo, p_hi, beta, beta)
-    return not (e_lo + f_lo + g_lo < -j_lim[i] or e_hi + f_hi + g_hi > j_lim[i])
-
-
 @njit(cache=True, fastmath=_FAST)
 def piece_proof(tau0, xa, xb, s_lo, s_hi, al_lo, al_hi, beta, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
     """(proven, cursor): whether every joint keeps its braking velocity, acceleration and jerk
@@ -172,14 +120,20 @@ def piece_proof(tau0, xa, xb, s_lo, s_hi, al_lo, al_hi, beta, cursor, times, qd,
 def kept_piece_proof(
     tau0, xa, xb, s_lo, s_hi, al_lo, al_hi, beta, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo
 ):
-    """piece_proof (the same bounds and interval arithmetic, in helpers; the monolithic form
-    compiles faster for stage 2's one-off proofs), keeping the joints' bounds over its sample
-    range in ``memo`` (MEMO,), the calling thread's scratch: the piecewise search's bisections
-    prove many pieces over the same samples and bound them once (joint by joint: a proof that
-    fails at a joint leaves the later joints to the next proof over these samples); another
-    sample range overwrites it. Inlined into its callers: a call with its seven array arguments
-    costs more than the proof. tests/test_path_proof_memo.py checks both decide alike."""
-    lo, hi, cursor = _piece_samples(tau0, xa, xb, cursor, times)
+    """piece_proof (the same bounds and interval arithmetic), keeping the joints' bounds over its
+    sample range in ``memo`` (MEMO,), the calling thread's scratch: the piecewise search's
+    bisections prove many pieces over the same samples and bound them once (joint by joint: a
+    proof that fails at a joint leaves the later joints to the next proof over these samples);
+    another sample range overwrites it. Inlined into its callers: a call with its seven array
+    arguments costs more than the proof. tests/test_path_proof_memo.py checks both decide alike
+    (stage 2 keeps piece_proof: its proofs are one-off, and the memo would only cost there)."""
+    n = times.shape[0]
+    h = times[1] - times[0] if n > 1 else 1.0
+    lo = _sample_at(times, tau0 + xa, cursor)
+    cursor = lo
+    hi = _sample_at(times, tau0 + xb, lo)
+    lo = max(lo - 1, 0)
+    hi = min(hi + 2, n - 1)  # the sample at or after the piece's end, and one more
     if not (memo[0] == lo and memo[1] == hi):  # another sample range: no joint's bounds yet
         memo[0], memo[1], memo[2] = lo, hi, 0
     sa_lo, sa_hi = _mul(s_lo, s_hi, al_lo, al_hi)
@@ -188,14 +142,37 @@ def kept_piece_proof(
         if i < memo[2]:  # this joint's bounds over these samples, from an earlier proof
             p_lo, p_hi, q_lo = memo[at], memo[at + 1], memo[at + 2]
             q_hi, r_lo, r_hi = memo[at + 3], memo[at + 4], memo[at + 5]
-        else:
-            p_lo, p_hi, q_lo, q_hi, r_lo, r_hi = _joint_bounds(i, lo, hi, times, qd, qdd, jerk)
+        else:  # the signed bounds over the samples, widened (joint by joint: a failing proof stops early)
+            p_lo, p_hi = np.inf, -np.inf
+            q_lo, q_hi = np.inf, -np.inf
+            r_lo, r_hi = np.inf, -np.inf
+            for m in range(lo, hi + 1):
+                p_lo, p_hi = min(p_lo, qd[m, i]), max(p_hi, qd[m, i])
+                q_lo, q_hi = min(q_lo, qdd[m, i]), max(q_hi, qdd[m, i])
+            # the nominal jerk: the mean jerks of the periods next to these samples
+            for m in range(max(lo - 1, 0), min(hi, n - 2) + 1):
+                r_lo, r_hi = min(r_lo, jerk[m, i]), max(r_hi, jerk[m, i])
+            if n < 2:
+                r_lo, r_hi = 0.0, 0.0
+            r_abs = max(abs(r_lo), abs(r_hi))
+            q_abs = max(abs(q_lo), abs(q_hi)) + h * r_abs
+            p_lo -= h * q_abs
+            p_hi += h * q_abs
+            q_lo -= h * r_abs
+            q_hi += h * r_abs
             memo[at], memo[at + 1], memo[at + 2] = p_lo, p_hi, q_lo
             memo[at + 3], memo[at + 4], memo[at + 5] = q_hi, r_lo, r_hi
             memo[2] = i + 1
-        if not _joint_proven(
-            i, p_lo, p_hi, q_lo, q_hi, r_lo, r_hi, s_lo, s_hi, al_lo, al_hi, sa_lo, sa_hi, beta, a_lim, j_lim, v_lim
-        ):
+        if max(abs(p_lo), abs(p_hi)) * s_hi > v_lim[i]:
+            return False, cursor
+        c_lo, c_hi = _mul(q_lo, q_hi, s_lo * s_lo, s_hi * s_hi)
+        d_lo, d_hi = _mul(p_lo, p_hi, al_lo, al_hi)
+        if c_lo + d_lo < -a_lim[i] or c_hi + d_hi > a_lim[i]:
+            return False, cursor
+        e_lo, e_hi = _mul(r_lo, r_hi, s_lo**3, s_hi**3)
+        f_lo, f_hi = _mul(3.0 * q_lo, 3.0 * q_hi, sa_lo, sa_hi)
+        g_lo, g_hi = _mul(p_lo, p_hi, beta, beta)
+        if e_lo + f_lo + g_lo < -j_lim[i] or e_hi + f_hi + g_hi > j_lim[i]:
             return False, cursor
     return True, cursor
 
