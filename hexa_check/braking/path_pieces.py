@@ -71,7 +71,7 @@ def step(x, s, al, beta, dt):
     )
 
 
-@njit(cache=True, fastmath=_FAST, inline="always")
+@njit(cache=True, fastmath=_FAST)
 def _proven(tau0, x, s, al, beta, length, clip, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim, memo):
     """Whether the piece (path jerk ``beta`` for ``length`` [s] from (x, sigma, alpha <= 0)) keeps
     alpha <= 0 and sigma >= 0 (to rounding) and every joint's braking limits (proven up to
