@@ -46,6 +46,12 @@ def validate_trajectory(
     return check_samples(samples, policy, seconds={"sample": time.perf_counter() - start})
 
 
+#: programmes up to this many samples check their stop models at once, on threads of their own
+#: (10-minute benchmark, 604k samples, cold: 9.2-9.4 s against 10.8-11.1 s one after the other,
+#: but 872 MiB peak against 666-679 MiB: each model's per-sample stops and working memory at once)
+OVERLAP_SAMPLES = 200_000
+
+
 def check_samples(
     samples: SampledTrajectory,
     policy: Policy,
@@ -78,15 +84,19 @@ def check_samples(
     threshold = policy.threshold_m
 
     def stops_of(model: str) -> BrakingResult:
-        return with_reaction(
+        tripped = with_reaction(
             check_braking(samples, model, exhaustive=policy.exhaustive),
             samples,
             threshold,
             policy.reaction_samples,
             consume=True,  # the stops from each sample are not kept: only those the trips begin
         )
+        return replace(tripped, end_joints=None)  # read for the travel only (an (N, 6) array less)
 
-    per_model = map_concurrent(stops_of, policy.stop_models)  # the models' checks overlap
+    if samples.times.size <= OVERLAP_SAMPLES:  # the models' checks overlap on the second core
+        per_model = map_concurrent(stops_of, policy.stop_models)
+    else:  # one after the other: the peak holds one model's working memory
+        per_model = [stops_of(model) for model in policy.stop_models]
     models = verdicts(per_model)  # the findings need each model's verdict only: its arrays go
     braking, _ = combine_stops(per_model, consume=True)
     del per_model

@@ -52,11 +52,25 @@ def test_both_stop_models_at_once_equal_one_after_the_other(monkeypatch: pytest.
 
     robot = load_robot("hexa")
     trajectory = load_trajectory(ROOT / "trajectories" / "braking_fast_approach.yaml")
+    import hexa_check.check as check_module
+
     runs = []
     for threads in ("1", "2"):
         monkeypatch.setenv("HEXA_CHECK_THREADS", threads)
         runs.append(validate_trajectory(robot, trajectory))
     one, two = runs
+    # a long programme checks its models one after the other (the memory peak): the same results
+    import hexa_check.kinematics.threads as threads_module
+
+    def not_at_once(*_: object) -> None:
+        raise AssertionError("the models of a long programme are checked at once")
+
+    monkeypatch.setattr(check_module, "OVERLAP_SAMPLES", 0)
+    monkeypatch.setattr(threads_module, "map_concurrent", not_at_once)
+    after = validate_trajectory(robot, trajectory)
+    assert [(f.cause, f.start_s, f.end_s) for f in after.findings] == [
+        (f.cause, f.start_s, f.end_s) for f in two.findings
+    ]
     assert len(one.findings) >= 1  # an unsafe programme: findings to compare
     assert [(f.cause, f.start_s, f.end_s, f.stop_models) for f in one.findings] == [
         (f.cause, f.start_s, f.end_s, f.stop_models) for f in two.findings

@@ -103,3 +103,28 @@ def test_reaction_in_place_equals_the_copy_on_a_programme() -> None:
         np.testing.assert_allclose(consumed.distance_m, literal, rtol=1e-12, atol=0)
         travel = np.abs(consumed.end_joints - samples.joints).max(axis=1)
         np.testing.assert_array_equal(consumed.joint_travel_rad, travel)
+
+
+def test_the_checked_stops_keep_no_standstill_joints_and_their_travel_is_the_literal_one() -> None:
+    """check_samples drops each model's (N, 6) standstill joints once the reaction time is applied
+    (the travel from the trip pose is their only reader); the combined result's joint travel is
+    still the literal max |standstill joints of the stop begun r samples later - trip joints|
+    of the worst model per sample."""
+    from hexa_check.check import validate_trajectory
+
+    robot = load_robot("hexa")
+    trajectory = load_trajectory(ROOT / "trajectories" / "braking_fast_approach.yaml")
+    result = validate_trajectory(robot, trajectory)
+    assert result.braking is not None and result.sampled is not None
+    assert result.braking.end_joints is None
+    samples = result.sampled
+    r = result.policy.reaction_samples if result.policy is not None else 0
+    assert r >= 1
+    per_model = [
+        with_reaction(check_braking(samples, m), samples, robot.stop_threshold_m, r) for m in ("path", "independent")
+    ]
+    combined, choice = combine_stops(per_model)
+    assert combined.end_joints is not None
+    literal = np.abs(combined.end_joints - samples.joints).max(axis=1)
+    np.testing.assert_array_equal(result.braking.joint_travel_rad, literal)
+    assert (choice == 0).any() and (choice == 1).any()  # both models decide some samples

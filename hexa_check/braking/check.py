@@ -112,6 +112,7 @@ def _check_chunk(
     # stops where it is: its standstill pose and index are its own
     end_poses, end_index, estimate = out.end_poses[rows], out.end_index[rows], out.index_min[rows]
     end_poses[:], end_index[:], estimate[:] = poses, index, index
+    assert out.end_joints is not None  # (a fresh result holds them)
     out.end_joints[rows] = end_joints
     screened_ok = np.ones(moving.size, dtype=np.bool_)  # read for moving samples only
     bound, cones_proven = out.index_bound[rows], np.zeros(moving.size, dtype=np.bool_)

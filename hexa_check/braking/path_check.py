@@ -57,14 +57,19 @@ def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> 
         proven = (bound >= threshold) & (cone >= 0) & (joint >= 0)
     ends = samples.times + np.where(refused, 0.0, advance)
     out.end_poses[:] = programme_poses(samples, ends)
+    end_joints = out.end_joints
+    assert end_joints is not None  # (a fresh result holds them)
     for first in range(0, n, END_ROWS):  # the legs of the end poses in chunks: only their joints are kept
         chunk = slice(first, min(first + END_ROWS, n))
-        out.end_joints[chunk] = leg_limits(robot, out.end_poses[chunk]).joints
+        end_joints[chunk] = leg_limits(robot, out.end_poses[chunk]).joints
         out.end_index[chunk] = index_with_status(robot, out.end_poses[chunk])[0]
     out.duration_s[:] = np.where(refused, np.nan, duration)
     out.index_min[:] = np.minimum(samples.index, out.end_index)  # the estimate where not followed
     out.index_bound[:] = bound
-    out.joint_travel_rad[:] = np.abs(out.end_joints - samples.joints).max(axis=1)
+    travel = out.joint_travel_rad  # the largest joint travel, joint by joint: no (N, 6) temporaries
+    travel[:] = np.abs(end_joints[:, 0] - samples.joints[:, 0])
+    for i in range(1, end_joints.shape[1]):
+        np.maximum(travel, np.abs(end_joints[:, i] - samples.joints[:, i]), out=travel)
     out.distance_m[:] = np.linalg.norm(out.end_poses[:, :3] - samples.poses[:, :3], axis=1)
     reason = out.reason
     with np.errstate(invalid="ignore"):
@@ -101,12 +106,14 @@ def _follow(
     resolved = (status == kernels.STATUS_OK) & np.isfinite(index) & limits.reachable
     value = np.where(resolved, index, -np.inf)
     starts = np.concatenate([[0], np.cumsum(sizes)])
+    end_joints = out.end_joints
+    assert end_joints is not None  # (a fresh result holds them)
     for j, k in enumerate(rows):
         lo, hi = starts[j], starts[j + 1]
         worst = lo + int(np.argmin(value[lo:hi]))
         out.index_min[k] = index[worst] if resolved[worst] else np.nan
         out.index_min_time_s[k] = t[worst]
-        out.end_poses[k], out.end_index[k], out.end_joints[k] = poses[hi - 1], index[hi - 1], limits.joints[hi - 1]
+        out.end_poses[k], out.end_index[k], end_joints[k] = poses[hi - 1], index[hi - 1], limits.joints[hi - 1]
         if not resolved[lo:hi].all():
             out.reason[k] = STOP_UNREACHABLE
         elif not limits.within_limits[lo:hi].all():

@@ -361,10 +361,12 @@ def path_stops(
         # which: stage-2 stops more than PIECES_ABOVE times the slowest axis's own time-optimal
         # stop from the same state (no path stop is shorter); that stop only where stage 2 is
         # already that much longer than the stop the joint speeds alone allow (cheap)
-        speed = np.abs(qd[todo])
+        a0, b0 = np.full(todo.size, np.inf), np.full(todo.size, np.inf)
         with np.errstate(divide="ignore", invalid="ignore"):
-            a0 = np.min(a_lim / speed, axis=1)
-            b0 = np.min(j_lim / speed, axis=1)
+            for i in range(qd.shape[1]):  # joint by joint: no (N, 6) temporaries (the memory peak)
+                speed = np.abs(qd[todo, i])
+                np.minimum(a0, a_lim[i] / speed, out=a0)
+                np.minimum(b0, j_lim[i] / speed, out=b0)
             speed_only = np.where(b0 <= a0 * a0, 2.0 / np.sqrt(b0), 1.0 / a0 + a0 / b0)  # stop_profile
             maybe = np.flatnonzero((duration[todo] > PIECES_ABOVE * speed_only) & np.isfinite(duration[todo]))
         axis, _, _, _ = independent_stops(qd[todo[maybe]], qdd[todo[maybe]], a_lim, j_lim)

@@ -36,7 +36,9 @@ class BrakingResult:
 
     model: str  #: "independent", "phase" or "path"
     duration_s: FloatArray  #: (N,) stop duration [s]
-    end_joints: FloatArray  #: (N, 6) [rad] at standstill
+    #: (N, 6) [rad] at standstill; None once the reaction time is applied (check.check_samples):
+    #: only the travel from the trip pose reads it
+    end_joints: FloatArray | None
     end_poses: FloatArray  #: (N, 6) [m, rad] at standstill
     end_index: FloatArray  #: (N,) [m], I at ``end_poses``
     index_min: FloatArray  #: (N,) lowest I during the stop [m]: exact where ``evaluated``
