@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hexa_check.braking.windows import stop_acceleration_bound, stop_segments
-from hexa_check.index.bounds import PoseConstants, boundary_states, certifiable, node_windows_bounds
+from hexa_check.index.bounds import COSTLY_ROWS, PoseConstants, boundary_states, certifiable, node_windows_bounds
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.direct import DK_OK, direct_sequences
 from hexa_check.sampling import SampledTrajectory
@@ -269,8 +269,9 @@ class _Group:
             guesses.append(p_col)
             restart.append(r_col)
         solution = direct_sequences(
-            self.robot, np.concatenate(joints_rows), np.concatenate(guesses), np.concatenate(restart), jump_m=JUMP_M
-        )
+            self.robot, np.concatenate(joints_rows), np.concatenate(guesses), np.concatenate(restart), jump_m=JUMP_M,
+            min_rows=COSTLY_ROWS, whole_sequences=True,
+        )  # fmt: skip
         good = solution.status == DK_OK
         poses[own], ok[own] = solution.poses[: own.size], good[: own.size]
         if col.size:
@@ -377,7 +378,9 @@ class _Group:
             guesses = np.repeat(head_pose, 2, axis=0)
             restart = np.zeros(2 * split.size, dtype=np.bool_)
             restart[::2] = True
-            solution = direct_sequences(self.robot, pair_joints, guesses, restart, jump_m=JUMP_M)
+            solution = direct_sequences(
+                self.robot, pair_joints, guesses, restart, jump_m=JUMP_M, min_rows=COSTLY_ROWS, whole_sequences=True
+            )  # pairs are never cut
             status = solution.status.reshape(-1, 2)
             mid_rows = nodes.append(
                 stop=s_stop, g=g_mid, t=t_mid, x=x, v=v, pose=solution.poses[1::2],

@@ -164,7 +164,7 @@ def stop_segments(
         np.ascontiguousarray(a_max, dtype=np.float64),
         np.ascontiguousarray(j_max, dtype=np.float64),
     )
-    run_rows(segments_kernel, rows, args, outs)
+    run_rows(segments_kernel, rows, args, outs, min_rows=8192)  # (about 0.3 us a row, independent rows)
     return position, velocity_end, accel_end, low, high
 
 

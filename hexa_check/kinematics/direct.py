@@ -19,7 +19,7 @@ from hexa_check.kinematics.direct_kernel import (
     DK_NOT_FINITE,
     DK_OK,
 )
-from hexa_check.kinematics.threads import run_rows
+from hexa_check.kinematics.threads import MIN_ROWS, run_rows
 from hexa_check.robot.model import Robot
 
 FloatArray = NDArray[np.float64]
@@ -85,11 +85,16 @@ def direct_sequences(
     tol_m: float = 1e-12,
     max_iter: int = 30,
     jump_m: float = 5e-3,
+    min_rows: int = MIN_ROWS,
+    whole_sequences: bool = False,
 ) -> DirectSolution:
     """Direct kinematics of several sequences at once: each ``restart`` row begins a new one.
 
     A restart row (and any row after a failure) starts Newton from its own ``guesses`` row;
     the others are warm-started along their sequence. Shapes: joints, guesses (N, 6); restart (N,).
+    ``min_rows``, ``whole_sequences``: as for :func:`hexa_check.kinematics.threads.run_rows` (with
+    ``whole_sequences`` the threads' chunks begin at sequence starts where they can, so that many
+    short sequences are not cut).
     """
     n = joints.shape[0]
     poses = np.empty((n, 6))
@@ -102,5 +107,7 @@ def direct_sequences(
         (*robot.geometry, tol_m, max_iter, jump_m),
         (poses, status, residual),
         restart=restart,
+        min_rows=min_rows,
+        whole_sequences=whole_sequences,
     )
     return DirectSolution(poses, status, residual)

@@ -48,12 +48,16 @@ def run_rows(
     rows_out: Sequence[np.ndarray],
     restart: np.ndarray | None = None,
     min_rows: int = MIN_ROWS,
+    whole_sequences: bool = False,
 ) -> None:
     """Call ``kernel(*rows_in, *args, *rows_out)`` over row chunks (in parallel when long).
 
     ``restart`` (a row flag among ``rows_in`` for sequential kernels) is set at every chunk
-    start, so a warm-started sequence begins afresh there. ``min_rows``: the row count below
-    which the kernel runs on the calling thread (lower for kernels whose rows are costly).
+    start, so a warm-started sequence begins afresh there; with ``whole_sequences`` each chunk
+    edge moves on to the next row that already begins a sequence (when there is one before the
+    next edge), so that no sequence is cut and the results do not depend on the thread count.
+    ``min_rows``: the row count below which the kernel runs on the calling thread (lower for
+    kernels whose rows are costly).
     """
     n = rows_in[0].shape[0]
     workers = thread_count()
@@ -61,6 +65,13 @@ def run_rows(
         kernel(*rows_in, *args, *rows_out)
         return
     edges = np.linspace(0, n, workers + 1).astype(int)
+    if restart is not None and whole_sequences:
+        starts = np.flatnonzero(restart)
+        for j in range(1, workers):
+            at = starts[np.searchsorted(starts, edges[j]) :]
+            if at.size and at[0] < edges[j + 1]:
+                edges[j] = at[0]
+        edges = np.unique(edges)
     if restart is not None:
         restart[edges[:-1]] = True
     futures = [
