@@ -412,3 +412,24 @@ def test_piecewise_stops_keep_every_joints_braking_limits(robot, tmp_path: Path,
         worst_j = max(worst_j, float((np.abs(np.diff(q[:-1], 3, axis=0) / h**3) / lim.jerk).max()))
     assert 0.1 < worst_a <= 1.0 + 1e-3
     assert 0.5 < worst_j <= 1.0 + JERK_SLACK
+
+
+def test_a_nan_period_bound_proves_no_stretch_over_it(robot) -> None:  # type: ignore[no-untyped-def]
+    """stretch_bounds: a period whose certificate bound is NaN (not evaluable) proves nothing for
+    the stops whose stretch spans it (-inf, fail closed), and leaves the other stretches alone."""
+    from hexa_check.braking.path_stop import stretch_bounds
+
+    samples = sample_trajectory(robot, load_trajectory(ROOT / "trajectories" / "pick_place_safe.yaml"))
+    n = samples.times.size
+    advance = np.full(n, 5 * samples.period_s)  # each stop's stretch: five periods on
+    bounds = [np.full(n - 1, 0.05), np.full(n - 1, 0.1), np.full(n - 1, 0.2)]
+    clean = stretch_bounds(samples, advance, *bounds)
+    k = n // 2
+    for b in bounds:
+        b[k] = np.nan
+    spoilt = stretch_bounds(samples, advance, *bounds)
+    over = (np.arange(n) <= k) & (np.arange(n) + 5 > k)  # the stretches that span period k
+    for before, after in zip(clean, spoilt, strict=True):
+        assert np.isfinite(before[over]).all()
+        assert (after[over] == -np.inf).all()
+        np.testing.assert_array_equal(after[~over], before[~over])

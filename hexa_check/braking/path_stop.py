@@ -446,17 +446,22 @@ def stretch_bounds(
     joint_bound: FloatArray,
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Per sample: proven lowest I [m], cone and joint margins [rad] over its stop's stretch of
-    path, from the path certificate's per-period bounds (N-1,)."""
+    path, from the path certificate's per-period bounds (N-1,). A NaN bound is no proof: it counts
+    as -inf (the kernel's running minimum would skip it)."""
     n = samples.times.size
     outs = [np.empty(n) for _ in range(3)]
     pad = np.full(1, -np.inf)
+
+    def closed(bound: FloatArray) -> FloatArray:
+        return np.concatenate([np.where(np.isnan(bound), -np.inf, bound), pad])
+
     _stretch_bounds_kernel(
         samples.times,
         np.ascontiguousarray(advance),
         np.ascontiguousarray(samples.index),
-        np.concatenate([index_bound, pad]),
-        np.concatenate([cone_bound, pad]),
-        np.concatenate([joint_bound, pad]),
+        closed(index_bound),
+        closed(cone_bound),
+        closed(joint_bound),
         *outs,
     )
     return outs[0], outs[1], outs[2]
