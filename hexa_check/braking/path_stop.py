@@ -315,43 +315,20 @@ def path_stops(
     todo = np.arange(n, dtype=np.int64) if rows is None else np.asarray(rows, dtype=np.int64)
     out = [np.empty(n) for _ in range(4)]
     last = np.empty(n, dtype=np.int64)
+    qd, qdd, after = (np.ascontiguousarray(x) for x in (qd, qdd, after))  # once, for every stage's kernel
+    limits = (a_lim, j_lim, v_lim)
     run_rows(
         path_stop_kernel,
         (todo,),
-        (
-            times,
-            np.ascontiguousarray(qd),
-            np.ascontiguousarray(qdd),
-            np.ascontiguousarray(qddd),
-            np.ascontiguousarray(after),
-            a_lim,
-            j_lim,
-            v_lim,
-            *out,
-            last,
-        ),
+        (times, qd, qdd, np.ascontiguousarray(qddd), after, *limits, *out, last),
         (),  # each thread writes its own rows k of the outputs
     )
+    motion = (times, qd, qdd, jerks, after, *limits)  # stages 2 and 3: the period jerks, signed
     piece_rows = np.zeros(0, dtype=np.int64)
     piece_start = np.zeros(1, dtype=np.int64)
     piece_beta, piece_length = np.zeros(0), np.zeros(0)
     if refine:
-        run_rows(
-            refine_kernel,
-            (todo,),
-            (
-                times,
-                np.ascontiguousarray(qd),
-                np.ascontiguousarray(qdd),
-                jerks,
-                np.ascontiguousarray(after),
-                a_lim,
-                j_lim,
-                v_lim,
-                *out,
-            ),
-            (),
-        )
+        run_rows(refine_kernel, (todo,), (*motion, *out), ())
     if refine and pieces:
         from hexa_check.braking.path_pieces import BLOCK, PIECE_ROWS, PIECES_ABOVE, WIDTH, pieces_kernel
 
@@ -387,14 +364,7 @@ def path_stops(
                 (np.arange(-(-m // BLOCK), dtype=np.int64),),
                 (
                     rows_part,
-                    times,
-                    np.ascontiguousarray(qd),
-                    np.ascontiguousarray(qdd),
-                    jerks,
-                    np.ascontiguousarray(after),
-                    a_lim,
-                    j_lim,
-                    v_lim,
+                    *motion,
                     np.ascontiguousarray(duration[rows_part]),
                     lower_part,
                     count,
