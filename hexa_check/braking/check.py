@@ -74,8 +74,12 @@ def check_braking(
     out = empty_result(model, n)
     slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)
     stopper = RuckigStopper(samples.robot.braking_limits, model)
+    finite = samples.index[np.isfinite(samples.index)]
+    lowest = float(finite.min()) if finite.size else np.inf  # the programme's, for every chunk's guard
     for first in range(0, n, CHUNK_SAMPLES):
-        _check_chunk(samples, stopper, exhaustive, slope, out, slice(first, min(first + CHUNK_SAMPLES, n)), _certify)
+        _check_chunk(
+            samples, stopper, exhaustive, slope, out, slice(first, min(first + CHUNK_SAMPLES, n)), lowest, _certify
+        )
     return out
 
 
@@ -86,9 +90,11 @@ def _check_chunk(
     slope: FloatArray,
     out: BrakingResult,
     rows: slice,
+    lowest_sampled: float,
     certify: bool = True,
 ) -> None:
-    """The stops from the samples ``rows``, written into ``out`` (in place)."""
+    """The stops from the samples ``rows``, written into ``out`` (in place); ``lowest_sampled``:
+    the programme's lowest finite sampled I [m] (inf: none), which caps the proofs' guard."""
     robot = samples.robot
     lim = robot.braking_limits
     q, qd, qdd = samples.joints[rows], samples.joint_velocity[rows], samples.joint_acceleration[rows]
@@ -135,7 +141,9 @@ def _check_chunk(
         bound[mv], cones_proven[mv] = np.inf, True
     elif mv.size:
         if stopper.model == "independent":
-            bound[mv], cones_proven[mv] = _window_proof(samples, rows, mv, duration[mv], end_index[mv], threshold)
+            bound[mv], cones_proven[mv] = _window_proof(
+                samples, rows, mv, duration[mv], end_index[mv], threshold, lowest_sampled
+            )
         else:
             bound[mv], cones_proven[mv] = _stop_proof(samples, rows, mv, box[mv])
     with np.errstate(invalid="ignore"):
@@ -185,6 +193,7 @@ def _window_proof(
     duration: FloatArray,
     end_index: FloatArray,
     threshold: float,
+    lowest_sampled: float,
 ) -> tuple[FloatArray, NDArray[np.bool_]]:
     """Proven lower bound of I [m] over each whole independent-model stop, and whether every
     passive cone is proven clear, window by window (hexa_check.braking.window_tree).
@@ -201,8 +210,7 @@ def _window_proof(
     # reported margin stays at least MARGIN_GUARD of the lowest ends' margin, as with each stop's
     # own ends. A stop whose ends fail is followed, its proof refined to the depth limit for the
     # reported bound.
-    finite = samples.index[np.isfinite(samples.index)]
-    lowest = max(float(finite.min()), threshold) if finite.size else np.inf
+    lowest = max(lowest_sampled, threshold)
     with np.errstate(invalid="ignore"):
         guarded = threshold + MARGIN_GUARD * (np.minimum(ends, lowest) - threshold)
         wanted_bound = np.where(ends >= threshold, guarded, np.inf)

@@ -250,9 +250,10 @@ class _Group:
         self.continued += int(anchored.sum())
         # the trip of a stop continued across the stops heads no sequence: its pose is the sample's
         # own (direct kinematics from it would return it), resolved where the sample's index is
-        trips = np.flatnonzero(every[stop] & starts)
+        lone_trip = every[stop] & starts
+        trips = np.flatnonzero(lone_trip)
         poses[trips], ok[trips] = self.pose0[stop[trips]], self.trip_ok[stop[trips]]
-        own = np.flatnonzero(~(anchored | (every[stop] & starts)))  # whole stops in time order
+        own = np.flatnonzero(~(anchored | lone_trip))  # whole stops in time order
         col = np.flatnonzero(anchored)
         joints_rows, guesses, restart = [joints[own]], [self.pose0[stop[own]]], [starts[own]]
         if col.size:
