@@ -186,6 +186,25 @@ def test_segments_at_given_times_equal_the_uniform_windows() -> None:
     assert (np.abs(a) > lim.acceleration).any()  # some start beyond the braking acceleration
 
 
+def _uniform_windows(samples, rows, windows: int):  # type: ignore[no-untyped-def]
+    """The stops from ``rows`` cut into ``windows`` uniform windows: their durations (N,), the
+    boundary states (stop_window_states: displacements, rates, accelerations (N, K+1, 6), window
+    excursions low / high (N, K, 6)), the boundary poses by direct kinematics (N (K+1), 6), and per
+    window its left boundary, its stop and the boundary times, as node_windows_bounds takes them."""
+    lim = ROBOT.braking_limits
+    duration = _durations(samples, rows)
+    qd, qdd = samples.joint_velocity[rows], samples.joint_acceleration[rows]
+    position, rates, accels, low, high = stop_window_states(qd, qdd, lim.acceleration, lim.jerk, duration, windows)
+    joints = (samples.joints[rows][:, None, :] + position).reshape(-1, 6)
+    restart = np.arange(joints.shape[0]) % (windows + 1) == 0
+    poses = direct_sequences(ROBOT, joints, np.repeat(samples.poses[rows], windows + 1, axis=0), restart).poses
+    n = rows.size
+    left = (np.arange(n)[:, None] * (windows + 1) + np.arange(windows)[None, :]).ravel()
+    stop = np.repeat(np.arange(n), windows)
+    times = boundary_times(duration, windows).ravel()
+    return duration, (position, rates, accels, low, high), poses, (left, stop, times)
+
+
 @pytest.mark.parametrize("robot_name", ["hexa", "hexapod", "linear_hexa"])
 def test_node_windows_bounds_equal_the_per_stop_kernel(stops, robot_name: str) -> None:  # type: ignore[no-untyped-def]
     """node_windows_bounds (each window from its two boundaries, by index) gives, window by window,
@@ -196,24 +215,18 @@ def test_node_windows_bounds_equal_the_per_stop_kernel(stops, robot_name: str) -
     robot = ROBOT if robot_name == "hexa" else load_robot(robot_name)
     samples, rows = stops[0]
     lim = ROBOT.braking_limits
-    duration = _durations(samples, rows)
     windows = 16
-    qd, qdd = samples.joint_velocity[rows], samples.joint_acceleration[rows]
-    position, rates, accels, low, high = stop_window_states(qd, qdd, lim.acceleration, lim.jerk, duration, windows)
-    joints = (samples.joints[rows][:, None, :] + position).reshape(-1, 6)
-    restart = np.arange(joints.shape[0]) % (windows + 1) == 0
-    poses = direct_sequences(ROBOT, joints, np.repeat(samples.poses[rows], windows + 1, axis=0), restart).poses
+    duration, (position, rates, accels, low, high), poses, (left, stop, times) = _uniform_windows(
+        samples, rows, windows
+    )
     poses[3] = np.nan  # a boundary that did not resolve
     base, _, twist = boundary_states(robot, poses, rates.reshape(-1, 6), accels.reshape(-1, 6))
     lengths = np.diff(boundary_times(duration, windows), axis=1)
-    accel = stop_acceleration_bound(qdd, lim.acceleration)
+    accel = stop_acceleration_bound(samples.joint_acceleration[rows], lim.acceleration)
     per_stop, cone_stop = joint_windows_twist_bounds(
         robot, base, twist, rates, position, low, high, lengths, accel, lim.jerk
     )
     n = rows.size
-    left = (np.arange(n)[:, None] * (windows + 1) + np.arange(windows)[None, :]).ravel()
-    stop = np.repeat(np.arange(n), windows)
-    times = boundary_times(duration, windows).ravel()
     per_window, cone_window = node_windows_bounds(
         robot, base, twist, rates.reshape(-1, 6), position.reshape(-1, 6), times, left, left + 1, stop,
         low.reshape(-1, 6), high.reshape(-1, 6), accel, lim.jerk,
@@ -259,19 +272,9 @@ def test_node_windows_bounds_stop_at_the_wanted_bound_without_losing_it(stops) -
 
     samples, rows = stops[0]
     lim = ROBOT.braking_limits
-    duration = _durations(samples, rows)
-    windows = 8
-    qd, qdd = samples.joint_velocity[rows], samples.joint_acceleration[rows]
-    position, rates, accels, low, high = stop_window_states(qd, qdd, lim.acceleration, lim.jerk, duration, windows)
-    joints = (samples.joints[rows][:, None, :] + position).reshape(-1, 6)
-    restart = np.arange(joints.shape[0]) % (windows + 1) == 0
-    poses = direct_sequences(ROBOT, joints, np.repeat(samples.poses[rows], windows + 1, axis=0), restart).poses
+    _, (position, rates, accels, low, high), poses, (left, stop, times) = _uniform_windows(samples, rows, 8)
     base, _, twist = boundary_states(ROBOT, poses, rates.reshape(-1, 6), accels.reshape(-1, 6))
-    n = rows.size
-    left = (np.arange(n)[:, None] * (windows + 1) + np.arange(windows)[None, :]).ravel()
-    stop = np.repeat(np.arange(n), windows)
-    times = boundary_times(duration, windows).ravel()
-    accel = stop_acceleration_bound(qdd, lim.acceleration)
+    accel = stop_acceleration_bound(samples.joint_acceleration[rows], lim.acceleration)
     args = (ROBOT, base, twist, rates.reshape(-1, 6), position.reshape(-1, 6), times, left, left + 1, stop,
             low.reshape(-1, 6), high.reshape(-1, 6), accel, lim.jerk)  # fmt: skip
     full, full_cone = node_windows_bounds(*args)
