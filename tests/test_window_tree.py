@@ -311,3 +311,37 @@ def test_screen_refines_each_stop_to_the_guard_capped_by_the_programmes_lowest_m
     assert bound.min() - threshold >= MARGIN_GUARD * (ends.min() - threshold) - 1e-15
     own_guard = threshold + MARGIN_GUARD * (ends - threshold)
     assert (bound < own_guard).sum() >= moving.sum() // 20  # the cap is used
+
+
+def test_proof_standstills_are_the_stops_own_and_feed_the_wanted_rule() -> None:
+    """The proof's last boundary of each stop is its standstill: the pose equals direct kinematics
+    of Ruckig's end joints (solved from the trip pose, on its own), I there equals the index of
+    that pose, and the wanted rule is called with exactly those I (the braking check reads its
+    standstills and the guard from here)."""
+    samples = sample_trajectory(ROBOT, load_trajectory(ROOT / "trajectories" / "braking_fast_approach.yaml"))
+    moving = np.flatnonzero(np.abs(samples.joint_velocity).max(axis=1) > 0.05)
+    rows = moving[:: max(1, moving.size // 300)]
+    duration = _durations(samples, rows)
+    seen: list[tuple[np.ndarray, np.ndarray]] = []
+
+    def rule(stops: np.ndarray, end_index: np.ndarray) -> np.ndarray:
+        seen.append((stops.copy(), end_index.copy()))
+        return np.full(stops.size, np.inf)
+
+    proof = window_tree_proof(samples, rows, duration, rule)
+    assert proof.end_known.all() and proof.end_ok.all()
+    stopper = RuckigStopper(ROBOT.braking_limits)
+    ends = np.array([
+        stopper.calculate(samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k]).at_time(
+            duration[j]
+        )[0]
+        for j, k in enumerate(rows)
+    ])  # fmt: skip
+    alone = direct_sequences(ROBOT, ends, samples.poses[rows], np.ones(rows.size, dtype=np.bool_), jump_m=0.05)
+    assert (alone.status == DK_OK).all()
+    np.testing.assert_allclose(proof.end_pose, alone.poses, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(proof.end_index, singularity_index(ROBOT, proof.end_pose), rtol=0, atol=1e-15)
+    called = np.full(rows.size, np.nan)
+    for stops, end_index in seen:
+        called[stops] = end_index
+    np.testing.assert_array_equal(called, proof.end_index)  # every stop, once its standstill was solved

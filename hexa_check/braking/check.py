@@ -32,7 +32,7 @@ from hexa_check.braking.result import (  # re-exported: the stop reasons and the
 )
 from hexa_check.braking.ruckig_stop import RuckigStopper, StopPath
 from hexa_check.braking.screen import hermite_minimum, needs_full_stop
-from hexa_check.braking.window_tree import window_tree_proof
+from hexa_check.braking.window_tree import WindowProof, window_tree_proof
 from hexa_check.errors import SolverError
 from hexa_check.index.bounds import (
     PROPORTIONAL,
@@ -124,28 +124,22 @@ def _check_chunk(
     bound, cones_proven = out.index_bound[rows], np.zeros(moving.size, dtype=np.bool_)
     bound[:] = index  # a sample at rest stays where it is
     mv = np.flatnonzero(moving)
-    if mv.size:
-        # standstill poses: direct kinematics along the sequence of stop ends (warm-started,
-        # one sequence per run of moving samples within a step), from the trip sample's pose
-        step = samples.step_of_sample[rows][mv]
-        restart = np.ones(mv.size, dtype=np.bool_)
-        restart[1:] = (step[1:] != step[:-1]) | (np.diff(mv) != 1)
-        ends = direct_sequences(robot, end_joints[mv], poses[mv], restart, tol_m=END_TOLERANCE_M, jump_m=0.05)
-        moving_index, moving_status = index_with_status(robot, ends.poses)
-        passive_ok = passive_joints_inside(robot, ends.poses)  # active joints: the excursion above
-        end_poses[mv], end_index[mv] = ends.poses, moving_index
-        screened_ok[mv] = (ends.status == DK_OK) & (moving_status == kernels.STATUS_OK) & passive_ok & excursion_ok[mv]
-        estimate[mv] = hermite_minimum(index[mv], slope[rows][mv], moving_index, duration[mv])
     threshold = stop_threshold(robot, samples.trajectory)
+    proof = None  # the independent model's window proof: it solves each stop's standstill too
+    if certify and mv.size and stopper.model == "independent":
+        proof = _window_proof(samples, rows, mv, duration[mv], threshold, lowest_sampled)
+    if mv.size:
+        stand_poses, moving_index, resolved = _standstills(samples, rows, mv, end_joints[mv], proof)
+        passive_ok = passive_joints_inside(robot, stand_poses)  # active joints: the excursion above
+        end_poses[mv], end_index[mv] = stand_poses, moving_index
+        screened_ok[mv] = resolved & passive_ok & excursion_ok[mv]
+        estimate[mv] = hermite_minimum(index[mv], slope[rows][mv], moving_index, duration[mv])
     if not certify:  # the benchmark's reference only (0.1.0): standstill checks, no proof
         bound[mv], cones_proven[mv] = np.inf, True
+    elif proof is not None:
+        bound[mv], cones_proven[mv] = proof.bound, proof.cones
     elif mv.size:
-        if stopper.model == "independent":
-            bound[mv], cones_proven[mv] = _window_proof(
-                samples, rows, mv, duration[mv], end_index[mv], threshold, lowest_sampled
-            )
-        else:
-            bound[mv], cones_proven[mv] = _stop_proof(samples, rows, mv, box[mv])
+        bound[mv], cones_proven[mv] = _stop_proof(samples, rows, mv, box[mv])
     with np.errstate(invalid="ignore"):
         proven = screened_ok & (bound >= threshold) & cones_proven
     # the Hermite estimate is no proof: it can only send more stops to be followed
@@ -191,19 +185,19 @@ def _window_proof(
     rows: slice,
     mv: NDArray[np.intp],
     duration: FloatArray,
-    end_index: FloatArray,
     threshold: float,
     lowest_sampled: float,
-) -> tuple[FloatArray, NDArray[np.bool_]]:
-    """Proven lower bound of I [m] over each whole independent-model stop, and whether every
-    passive cone is proven clear, window by window (hexa_check.braking.window_tree).
+) -> WindowProof:
+    """Proven lower bound of I [m] over each whole independent-model stop, whether every passive
+    cone is proven clear, window by window (hexa_check.braking.window_tree), and each stop's
+    standstill pose.
 
     A window is split until its bound reaches the threshold plus ``MARGIN_GUARD`` of the smaller
     of the ends' margin and the programme's lowest sampled margin (and its cone margin is proven)
     or it is one of 2 ** DEPTH windows of its stop.
     """
     picked = np.arange(rows.start, rows.stop)[mv]
-    ends = np.minimum(samples.index[picked], end_index)
+    trip_index = samples.index[picked]
     # proven, and not needlessly far below the stop's own ends (the reported margin is the lowest
     # proven bound: a coarse proof just above the threshold would understate it). Only the lowest
     # matters for the report, so no stop is refined beyond the programme's lowest sampled I: the
@@ -211,11 +205,52 @@ def _window_proof(
     # own ends. A stop whose ends fail is followed, its proof refined to the depth limit for the
     # reported bound.
     lowest = max(lowest_sampled, threshold)
-    with np.errstate(invalid="ignore"):
-        guarded = threshold + MARGIN_GUARD * (np.minimum(ends, lowest) - threshold)
-        wanted_bound = np.where(ends >= threshold, guarded, np.inf)
-    proof = window_tree_proof(samples, picked, duration, wanted_bound)
-    return proof.bound, proof.cones
+
+    def wanted_bound(stops: NDArray[np.intp], end_index: FloatArray) -> FloatArray:
+        ends = np.minimum(trip_index[stops], end_index)
+        with np.errstate(invalid="ignore"):
+            guarded = threshold + MARGIN_GUARD * (np.minimum(ends, lowest) - threshold)
+            return np.asarray(np.where(ends >= threshold, guarded, np.inf), dtype=np.float64)
+
+    return window_tree_proof(samples, picked, duration, wanted_bound)
+
+
+def _standstills(
+    samples: SampledTrajectory,
+    rows: slice,
+    mv: NDArray[np.intp],
+    end_joints: FloatArray,
+    proof: WindowProof | None,
+) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
+    """The standstill poses (M, 6), their I [m] and whether direct kinematics and I resolved
+    there, of the moving stops ``mv`` of ``rows`` (joints ``end_joints`` (M, 6) [rad]).
+
+    From the window proof where it solved them (its last boundary of each stop); the others by
+    direct kinematics along the sequence of stop ends (warm-started, one sequence per run of
+    moving samples within a step), from the trip sample's pose.
+    """
+    robot = samples.robot
+    stand_poses, stand_index = np.full((mv.size, 6), np.nan), np.full(mv.size, np.nan)
+    resolved = np.zeros(mv.size, dtype=np.bool_)
+    todo = np.arange(mv.size)
+    if proof is not None:
+        known = proof.end_known
+        stand_poses[known], stand_index[known], resolved[known] = (
+            proof.end_pose[known], proof.end_index[known], proof.end_ok[known],
+        )  # fmt: skip
+        todo = np.flatnonzero(~known)
+    if todo.size:
+        at = mv[todo]
+        step = samples.step_of_sample[rows][at]
+        restart = np.ones(at.size, dtype=np.bool_)
+        restart[1:] = (step[1:] != step[:-1]) | (np.diff(at) != 1)
+        ends = direct_sequences(
+            robot, end_joints[todo], samples.poses[rows][at], restart, tol_m=END_TOLERANCE_M, jump_m=0.05
+        )
+        index_there, status = index_with_status(robot, ends.poses)
+        stand_poses[todo], stand_index[todo] = ends.poses, index_there
+        resolved[todo] = (ends.status == DK_OK) & (status == kernels.STATUS_OK)
+    return stand_poses, stand_index, resolved
 
 
 def _rows_of(limits: LegLimits | None, take: NDArray[np.intp]) -> LegLimits:

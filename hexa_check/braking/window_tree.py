@@ -20,7 +20,8 @@ never a window's bound.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -45,6 +46,10 @@ ANCHOR_RAD = 0.02
 #: split masks, one per stop: bit h set = the window at heap position h (level L, j-th of 2^L:
 #: h = 2^L + j) is split; 0 = one window
 
+#: the wanted bound of stops from their standstill: (stops, as indices into ``picked``; their
+#: standstill I [m], NaN where unresolved) -> the bound [m] each stop's windows are refined to
+WantedRule = Callable[[NDArray[np.intp], FloatArray], FloatArray]
+
 
 @dataclass
 class WindowProof:
@@ -57,22 +62,31 @@ class WindowProof:
     windows: int = 0  #: windows bounded (the proof's cost)
     boundaries: int = 0  #: boundary states computed
     continued: int = 0  #: of them, solved from a seed's boundary (not along their own stop)
+    #: per stop, its standstill boundary (the last): whether the proof computed it (stops with a
+    #: finite duration), its pose (N, 6), I [m] (NaN: unresolved) and whether direct kinematics
+    #: and I resolved there; the braking check takes its standstill from here
+    end_known: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=np.bool_))
+    end_pose: FloatArray = field(default_factory=lambda: np.empty((0, 6)))
+    end_index: FloatArray = field(default_factory=lambda: np.empty(0))
+    end_ok: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=np.bool_))
 
 
 def window_tree_proof(
     samples: SampledTrajectory,
     picked: NDArray[np.intp],
     duration: FloatArray,
-    wanted: FloatArray,
+    wanted: FloatArray | WantedRule,
 ) -> WindowProof:
     """Prove the independent-model stops from samples ``picked`` (N,) clear, window by window.
 
-    ``duration`` (N,) [s] (a stop with a non-finite one is not proven), ``wanted`` (N,) [m]: a
-    window is split until its bound reaches its stop's value (inf: to the depth limit) and its
-    cone margin is proven >= 0.
+    ``duration`` (N,) [s] (a stop with a non-finite one is not proven), ``wanted`` (N,) [m] or a
+    WantedRule (evaluated once each stop's standstill is solved): a window is split until its
+    bound reaches its stop's value (inf: to the depth limit) and its cone margin is proven >= 0.
     """
     n = picked.size
     out = WindowProof(np.full(n, -np.inf), np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.uint64))
+    out.end_known, out.end_ok = np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.bool_)
+    out.end_pose, out.end_index = np.full((n, 6), np.nan), np.full(n, np.nan)
     if n == 0 or not certifiable(samples.robot):  # nothing to prove, or no proven bound at all
         return out
     provable = np.isfinite(duration)
@@ -89,6 +103,13 @@ def window_tree_proof(
     anchors.finish(samples.joints[picked])
     _prove(samples, picked, duration, wanted, others, out, anchors, at[before])
     return out
+
+
+def _wanted_of(wanted: FloatArray | WantedRule, group: NDArray[np.intp]) -> Callable[[FloatArray], FloatArray]:
+    """The wanted bounds of the stops ``group`` from their standstill I (given, or by the rule)."""
+    if callable(wanted):
+        return lambda end_index: wanted(group, end_index)
+    return lambda _end_index: wanted[group]
 
 
 class _Anchors:
@@ -119,7 +140,7 @@ def _prove(
     samples: SampledTrajectory,
     picked: NDArray[np.intp],
     duration: FloatArray,
-    wanted: FloatArray,
+    wanted: FloatArray | WantedRule,
     stops: NDArray[np.intp],
     out: WindowProof,
     anchors: _Anchors,
@@ -130,7 +151,7 @@ def _prove(
     stop's first boundaries are continued from those of the seed ``anchor_of`` names."""
     for first in range(0, stops.size, GROUP_STOPS):
         group = stops[first : first + GROUP_STOPS]
-        proof = _Group(samples, picked[group], duration[group], wanted[group], out.masks[group])
+        proof = _Group(samples, picked[group], duration[group], _wanted_of(wanted, group), out.masks[group])
         if anchor_of is not None:
             proof.anchors, proof.anchor = anchors, anchor_of[group]
         proof.run(out, group)
@@ -201,15 +222,17 @@ class _Group:
         samples: SampledTrajectory,
         picked: NDArray[np.intp],
         duration: FloatArray,
-        wanted: FloatArray,
+        wanted: Callable[[FloatArray], FloatArray],
         masks: NDArray[np.uint64],
     ) -> None:
+        """``wanted``: the stops' wanted bounds [m] from their standstill I [m] (see WantedRule)."""
         robot = samples.robot
         self.samples, self.robot, self.lim = samples, robot, robot.braking_limits
         self.v0, self.a0 = samples.joint_velocity[picked], samples.joint_acceleration[picked]
         self.q0, self.pose0 = samples.joints[picked], samples.poses[picked]
         self.trip_ok = samples.index_status[picked] == kernels.STATUS_OK
-        self.duration, self.wanted, self.masks = duration, wanted, masks.copy()
+        self.duration, self.wanted_of, self.masks = duration, wanted, masks.copy()
+        self.wanted = np.full(picked.size, np.inf)  #: set once the standstills are solved (run)
         self.accel = stop_acceleration_bound(self.a0, self.lim.acceleration)
         self.nodes = _Nodes(3 * picked.size + 16)
         self.anchors: _Anchors | None = None
@@ -340,6 +363,12 @@ class _Group:
         node_pose, node_ok = self.solve_start(node_stop, node_g, self.q0[node_stop] + node_x, starts)
         rows = nodes.append(stop=node_stop, g=node_g, t=node_t, x=node_x, v=node_v, pose=node_pose, ok=node_ok)
         self._states(rows, node_a)
+        end_rows = rows.start + ends
+        end_ok = nodes["ok"][end_rows]
+        end_index = np.where(end_ok, nodes["index"][end_rows], np.nan)
+        self.wanted = np.asarray(self.wanted_of(end_index), dtype=np.float64)
+        out.end_known[group], out.end_pose[group] = True, nodes["pose"][end_rows]
+        out.end_index[group], out.end_ok[group] = end_index, end_ok
         boundaries = n_nodes
         # the windows, round by round: a round's windows are the halves of the last round's short ones
         w_stop, w_level, w_g0, w_left, w_right = stop, level, g0, rows.start + left, rows.start + left + 1
