@@ -80,3 +80,63 @@ def test_both_stop_models_at_once_equal_one_after_the_other(monkeypatch: pytest.
     assert one.braking is not None and two.braking is not None
     for name in ("reason", "index_min", "index_bound", "end_poses", "duration_s"):
         np.testing.assert_array_equal(getattr(one.braking, name), getattr(two.braking, name), err_msg=name)
+
+
+def test_at_most_at_once_items_run_together(monkeypatch: pytest.MonkeyPatch) -> None:
+    """``at_once`` bounds the items in flight (the stop checks' chunks: their working memory)."""
+    monkeypatch.setenv("HEXA_CHECK_THREADS", "2")
+    lock, running, most = threading.Lock(), [0], [0]
+    pair = threading.Barrier(2, timeout=10)  # the first two items meet: two do run at once
+
+    def item(x: int) -> int:
+        with lock:
+            running[0] += 1
+            most[0] = max(most[0], running[0])
+        if x < 2:
+            pair.wait()
+        with lock:
+            running[0] -= 1
+        return x * x
+
+    assert map_concurrent(item, list(range(7)), at_once=2) == [x * x for x in range(7)]
+    assert most[0] == 2
+
+
+def test_braking_chunks_on_threads_equal_one_after_the_other(monkeypatch: pytest.MonkeyPatch) -> None:
+    """check_braking's chunks on two threads give, array by array and bit for bit, what one
+    thread gives chunk after chunk (an unsafe fast approach: followed stops, findings, proofs)."""
+    import dataclasses
+
+    import hexa_check.braking.check as braking_check
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.sampling import sample_trajectory
+    from hexa_check.trajectory import load_trajectory
+
+    samples = sample_trajectory(
+        load_robot("hexa"), load_trajectory(ROOT / "trajectories" / "braking_fast_approach.yaml")
+    )
+    monkeypatch.setattr(braking_check, "CHUNK_SAMPLES", 97)  # many chunks, of an odd size
+    runs = []
+    for threads in ("1", "2"):
+        monkeypatch.setenv("HEXA_CHECK_THREADS", threads)
+        runs.append(braking_check.check_braking(samples))
+    one, two = runs
+    assert samples.times.size > 10 * 97
+    assert (one.reason != braking_check.STOP_CLEAR).any() and one.evaluated.any()  # not vacuous
+    for field in dataclasses.fields(one):
+        a, b = getattr(one, field.name), getattr(two, field.name)
+        if isinstance(a, np.ndarray):
+            np.testing.assert_array_equal(a, b, err_msg=field.name)
+        else:
+            assert a == b, field.name
+
+
+def test_one_heap_is_set_where_glibc_is() -> None:
+    """share_one_heap sets glibc's arena count (the command line calls it first); elsewhere it
+    reports that it did nothing."""
+    import subprocess
+    import sys
+
+    code = "from hexa_check.heap import share_one_heap; print(share_one_heap())"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    assert out.strip() == ("True" if sys.platform.startswith("linux") else "False")

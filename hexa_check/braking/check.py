@@ -44,6 +44,7 @@ from hexa_check.index.measure import index_with_status
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.direct import DK_OK, direct_sequences
 from hexa_check.kinematics.inverse import LegLimits, leg_limits, passive_joints_inside
+from hexa_check.kinematics.threads import map_concurrent
 from hexa_check.policy import stop_threshold
 from hexa_check.robot.model import Robot
 from hexa_check.sampling import SampledTrajectory
@@ -51,7 +52,8 @@ from hexa_check.sampling import SampledTrajectory
 FloatArray = NDArray[np.float64]
 
 END_TOLERANCE_M = 1e-10  #: leg-length residual of the standstill poses [m]
-CHUNK_SAMPLES = 65_536  #: samples checked at once (bounds the working memory)
+CHUNK_SAMPLES = 32_768  #: samples checked at once (bounds the working memory) ...
+CHUNKS_AT_ONCE = 2  #: ... by each of this many threads
 MARGIN_GUARD = 0.5  #: a stop's windows are refined until its margin is this share of its ends' (at most of the
 #: programme's lowest sampled margin) or to the depth limit
 
@@ -62,7 +64,9 @@ def check_braking(
     """Stops from every sample of ``samples`` under the robot's braking limits.
 
     Samples are checked in chunks of ``CHUNK_SAMPLES`` (the stops of different samples are
-    independent), so the working memory stays bounded however long the programme is.
+    independent), so the working memory stays bounded however long the programme is;
+    ``CHUNKS_AT_ONCE`` chunks run on threads of their own (one chunk's Python overlaps the
+    other's compiled kernels; the results do not depend on it).
     ``_certify=False`` is internal, for the benchmark only: 0.1.0's unsound screen (a stop the
     Hermite estimate clears is checked at its standstill only), to measure what the proof costs.
     """
@@ -73,13 +77,16 @@ def check_braking(
     n = samples.times.size
     out = empty_result(model, n)
     slope = np.gradient(samples.index, samples.times) if n > 1 else np.zeros(n)
-    stopper = RuckigStopper(samples.robot.braking_limits, model)
     finite = samples.index[np.isfinite(samples.index)]
     lowest = float(finite.min()) if finite.size else np.inf  # the programme's, for every chunk's guard
-    for first in range(0, n, CHUNK_SAMPLES):
-        _check_chunk(
-            samples, stopper, exhaustive, slope, out, slice(first, min(first + CHUNK_SAMPLES, n)), lowest, _certify
-        )
+
+    def check(rows: slice) -> None:  # (a Ruckig instance per chunk: chunks may run on threads of their own)
+        stopper = RuckigStopper(samples.robot.braking_limits, model)
+        _check_chunk(samples, stopper, exhaustive, slope, out, rows, lowest, _certify)
+
+    # chunks write disjoint rows of ``out``; two at once overlap one's Python with the other's kernels
+    chunks = [slice(first, min(first + CHUNK_SAMPLES, n)) for first in range(0, n, CHUNK_SAMPLES)]
+    map_concurrent(check, chunks, at_once=CHUNKS_AT_ONCE)
     return out
 
 

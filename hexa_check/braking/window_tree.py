@@ -38,7 +38,7 @@ FloatArray = NDArray[np.float64]
 DEPTH = 6  #: a window is split at most this many times: 2 ** DEPTH windows per stop at most
 GRID = 1 << DEPTH  #: boundaries sit at u = g / GRID, g = 0 .. GRID
 SEED_EVERY = 8  #: stops whose partition is found from one window up; the stops between inherit theirs
-GROUP_STOPS = 16_384  #: stops proven at once (bounds the working memory)
+GROUP_STOPS = 8_192  #: stops proven at once (bounds the working memory)
 JUMP_M = 0.05  #: direct kinematics' branch-jump step [m or rad] (as for followed stops)
 #: a boundary is continued from its seed's (same grid position) only within this joint distance [rad]
 ANCHOR_RAD = 0.02

@@ -82,12 +82,15 @@ def run_rows(
         future.result()
 
 
-def map_concurrent(function: Callable[[Any], Any], items: Sequence[Any]) -> list[Any]:
+def map_concurrent(function: Callable[[Any], Any], items: Sequence[Any], at_once: int | None = None) -> list[Any]:
     """``[function(x) for x in items]``, the items on threads of their own when there are several
-    items and cores (independent checks, e.g. one per stop model: their Python and small-kernel
-    stretches, which run on one thread, then overlap). The results come in the order of
-    ``items`` and do not depend on the threads; the first exception raised is re-raised."""
-    if len(items) < 2 or thread_count() == 1:
+    items and cores (independent checks, e.g. one per stop model or per chunk of samples: their
+    Python and small-kernel stretches, which run on one thread, then overlap the others' compiled
+    kernels). ``at_once``: at most this many items in flight (bounds the working memory; default:
+    all). The results come in the order of ``items`` and do not depend on the threads; the first
+    exception raised is re-raised."""
+    workers = len(items) if at_once is None else min(at_once, len(items))
+    if workers < 2 or thread_count() == 1:
         return [function(x) for x in items]
-    with ThreadPoolExecutor(max_workers=len(items), thread_name_prefix="hexa-check-each") as pool:
+    with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="hexa-check-each") as pool:
         return list(pool.map(function, items))
