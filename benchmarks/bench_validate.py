@@ -18,6 +18,9 @@ from pathlib import Path
 
 import yaml
 
+from hexa_check.heap import tune_process_memory
+
+tune_process_memory()  # as the command line does (before numpy is imported): the in-process figures match it
 ROOT = Path(__file__).resolve().parents[1]
 #: one pick-and-place cycle (mm/deg, about 4.6 s): the segments of the shipped example
 CYCLE = yaml.safe_load((ROOT / "trajectories" / "pick_place_safe.yaml").read_text())["segments"]

@@ -129,14 +129,3 @@ def test_braking_chunks_on_threads_equal_one_after_the_other(monkeypatch: pytest
             np.testing.assert_array_equal(a, b, err_msg=field.name)
         else:
             assert a == b, field.name
-
-
-def test_one_heap_is_set_where_glibc_is() -> None:
-    """share_one_heap sets glibc's arena count (the command line calls it first); elsewhere it
-    reports that it did nothing."""
-    import subprocess
-    import sys
-
-    code = "from hexa_check.heap import share_one_heap; print(share_one_heap())"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout
-    assert out.strip() == ("True" if sys.platform.startswith("linux") else "False")

@@ -131,9 +131,9 @@ def _leave(code: int) -> None:
 
 def run(argv: list[str] | None = None) -> int:
     """Run the command line and return the exit code without exiting (tests use this)."""
-    from hexa_check.heap import share_one_heap
+    from hexa_check.heap import tune_process_memory
 
-    share_one_heap()  # before the row kernels' threads start
+    tune_process_memory()  # before numpy is imported and the row kernels' threads start
     try:
         from hexa_check.config import config_defaults_for_validate, load_config
 
