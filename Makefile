@@ -37,7 +37,7 @@ demo: $(STAMP) ## Validate the shipped example trajectories, simulate one in MuJ
 	 echo "next: source $(VENV)/bin/activate (or call $(BIN)/hexa-check) to run the README's hexa-check commands"
 
 test: $(STAMP) browser ## Run the whole test suite
-	$(BIN)/python -m pytest -q -n auto  # one worker per core (pytest-xdist)
+	NUMPY_MADVISE_HUGEPAGE=0 $(BIN)/python -m pytest -q -n auto  # one worker per core (pytest-xdist); small pages as the command line (hexa_check/heap.py)
 
 bench: $(STAMP) ## Benchmarks: index against the literal per-sample form, 10-minute validation, MuJoCo backend
 	@$(BIN)/python -m compileall -q hexa_check >/dev/null
