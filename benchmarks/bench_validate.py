@@ -49,15 +49,18 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "bench_10min.yaml"
         programme(path)
-        walls = []
+        walls, user, system = [], [], []
         for _ in range(COLD_RUNS):
-            start = time.perf_counter()
+            start, before = time.perf_counter(), resource.getrusage(resource.RUSAGE_CHILDREN)
             proc = subprocess.run(
                 [exe, "validate", str(path), "--format", "json", "-o", str(Path(tmp) / "out.json")],
                 capture_output=True,
                 text=True,
             )
             walls.append(time.perf_counter() - start)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            user.append(after.ru_utime - before.ru_utime)
+            system.append(after.ru_stime - before.ru_stime)
         peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
         import json
 
@@ -98,6 +101,10 @@ def main() -> None:
     print(
         f"  cold-start wall    {walls[len(walls) // 2]:6.2f} s median of {COLD_RUNS} "
         f"(min {walls[0]:.2f}, max {walls[-1]:.2f})   target <= 3 s"
+    )
+    print(
+        f"  CPU of a cold run  {sorted(user)[len(user) // 2]:6.2f} s user, {sorted(system)[len(system) // 2]:.2f} s "
+        f"system (medians; system time is page faults mostly, hexa_check/heap.py)"
     )
     print(f"  peak RSS           {peak:6.0f} MiB      target <= 700 MiB both models (issue 13), 600 MiB (issue 10)")
     print(f"  sampling I alone   {sample_s:6.2f} s (warm, best of 3)")
