@@ -21,7 +21,7 @@ never a window's bound.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -59,16 +59,16 @@ class WindowProof:
     bound: FloatArray  #: (N,) [m]
     cones: NDArray[np.bool_]  #: (N,)
     masks: NDArray[np.uint64]  #: (N,) the split windows (heap bits, see START)
-    windows: int = 0  #: windows bounded (the proof's cost)
-    boundaries: int = 0  #: boundary states computed
-    continued: int = 0  #: of them, solved from a seed's boundary (not along their own stop)
     #: per stop, its standstill boundary (the last): whether the proof computed it (stops with a
     #: finite duration), its pose (N, 6), I [m] (NaN: unresolved) and whether direct kinematics
     #: and I resolved there; the braking check takes its standstill from here
-    end_known: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=np.bool_))
-    end_pose: FloatArray = field(default_factory=lambda: np.empty((0, 6)))
-    end_index: FloatArray = field(default_factory=lambda: np.empty(0))
-    end_ok: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=np.bool_))
+    end_known: NDArray[np.bool_]
+    end_pose: FloatArray
+    end_index: FloatArray
+    end_ok: NDArray[np.bool_]
+    windows: int = 0  #: windows bounded (the proof's cost)
+    boundaries: int = 0  #: boundary states computed
+    continued: int = 0  #: of them, solved from a seed's boundary (not along their own stop)
 
 
 def window_tree_proof(
@@ -84,9 +84,10 @@ def window_tree_proof(
     bound reaches its stop's value (inf: to the depth limit) and its cone margin is proven >= 0.
     """
     n = picked.size
-    out = WindowProof(np.full(n, -np.inf), np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.uint64))
-    out.end_known, out.end_ok = np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.bool_)
-    out.end_pose, out.end_index = np.full((n, 6), np.nan), np.full(n, np.nan)
+    out = WindowProof(
+        np.full(n, -np.inf), np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.uint64),
+        np.zeros(n, dtype=np.bool_), np.full((n, 6), np.nan), np.full(n, np.nan), np.zeros(n, dtype=np.bool_),
+    )  # fmt: skip
     if n == 0 or not certifiable(samples.robot):  # nothing to prove, or no proven bound at all
         return out
     provable = np.isfinite(duration)
