@@ -69,6 +69,44 @@ def _sample_at(times, t, start):
     return i
 
 
+@njit(cache=True, fastmath=_FAST, inline="always")
+def _widened_bounds(lo, hi, i, n, h, qd, qdd, jerk):
+    """Joint i's signed bounds (p_lo, p_hi, q_lo, q_hi, r_lo, r_hi) of its sampled rate,
+    acceleration and mean period jerk over the samples lo .. hi of ``n``, widened over a sampling
+    period ``h`` [s] (see the module's docstring)."""
+    p_lo, p_hi = np.inf, -np.inf
+    q_lo, q_hi = np.inf, -np.inf
+    r_lo, r_hi = np.inf, -np.inf
+    for m in range(lo, hi + 1):
+        p_lo, p_hi = min(p_lo, qd[m, i]), max(p_hi, qd[m, i])
+        q_lo, q_hi = min(q_lo, qdd[m, i]), max(q_hi, qdd[m, i])
+    # the nominal jerk: the mean jerks of the periods next to these samples
+    for m in range(max(lo - 1, 0), min(hi, n - 2) + 1):
+        r_lo, r_hi = min(r_lo, jerk[m, i]), max(r_hi, jerk[m, i])
+    if n < 2:
+        r_lo, r_hi = 0.0, 0.0
+    r_abs = max(abs(r_lo), abs(r_hi))
+    q_abs = max(abs(q_lo), abs(q_hi)) + h * r_abs
+    return p_lo - h * q_abs, p_hi + h * q_abs, q_lo - h * r_abs, q_hi + h * r_abs, r_lo, r_hi
+
+
+@njit(cache=True, fastmath=_FAST, inline="always")
+def _joint_keeps_limits(p_lo, p_hi, q_lo, q_hi, r_lo, r_hi, s_lo, s_hi, al_lo, al_hi, sa_lo, sa_hi, beta, a, j, v):
+    """Whether a joint with those bounds keeps its braking velocity ``v``, acceleration ``a`` and
+    jerk ``j`` while sigma, alpha and sigma alpha lie in their intervals and the path jerk is
+    ``beta`` (interval arithmetic)."""
+    if max(abs(p_lo), abs(p_hi)) * s_hi > v:
+        return False
+    c_lo, c_hi = _mul(q_lo, q_hi, s_lo * s_lo, s_hi * s_hi)
+    d_lo, d_hi = _mul(p_lo, p_hi, al_lo, al_hi)
+    if c_lo + d_lo < -a or c_hi + d_hi > a:
+        return False
+    e_lo, e_hi = _mul(r_lo, r_hi, s_lo**3, s_hi**3)
+    f_lo, f_hi = _mul(3.0 * q_lo, 3.0 * q_hi, sa_lo, sa_hi)
+    g_lo, g_hi = _mul(p_lo, p_hi, beta, beta)
+    return not (e_lo + f_lo + g_lo < -j or e_hi + f_hi + g_hi > j)
+
+
 @njit(cache=True, fastmath=_FAST)
 def piece_proof(tau0, xa, xb, s_lo, s_hi, al_lo, al_hi, beta, cursor, times, qd, qdd, jerk, a_lim, j_lim, v_lim):
     """(proven, cursor): whether every joint keeps its braking velocity, acceleration and jerk
@@ -85,33 +123,11 @@ def piece_proof(tau0, xa, xb, s_lo, s_hi, al_lo, al_hi, beta, cursor, times, qd,
     hi = min(hi + 2, n - 1)  # the sample at or after the piece's end, and one more
     sa_lo, sa_hi = _mul(s_lo, s_hi, al_lo, al_hi)
     for i in range(6):
-        p_lo, p_hi = np.inf, -np.inf
-        q_lo, q_hi = np.inf, -np.inf
-        r_lo, r_hi = np.inf, -np.inf
-        for m in range(lo, hi + 1):
-            p_lo, p_hi = min(p_lo, qd[m, i]), max(p_hi, qd[m, i])
-            q_lo, q_hi = min(q_lo, qdd[m, i]), max(q_hi, qdd[m, i])
-        # the nominal jerk: the mean jerks of the periods next to these samples
-        for m in range(max(lo - 1, 0), min(hi, n - 2) + 1):
-            r_lo, r_hi = min(r_lo, jerk[m, i]), max(r_hi, jerk[m, i])
-        if n < 2:
-            r_lo, r_hi = 0.0, 0.0
-        r_abs = max(abs(r_lo), abs(r_hi))
-        q_abs = max(abs(q_lo), abs(q_hi)) + h * r_abs
-        p_lo -= h * q_abs
-        p_hi += h * q_abs
-        q_lo -= h * r_abs
-        q_hi += h * r_abs
-        if max(abs(p_lo), abs(p_hi)) * s_hi > v_lim[i]:
-            return False, cursor
-        c_lo, c_hi = _mul(q_lo, q_hi, s_lo * s_lo, s_hi * s_hi)
-        d_lo, d_hi = _mul(p_lo, p_hi, al_lo, al_hi)
-        if c_lo + d_lo < -a_lim[i] or c_hi + d_hi > a_lim[i]:
-            return False, cursor
-        e_lo, e_hi = _mul(r_lo, r_hi, s_lo**3, s_hi**3)
-        f_lo, f_hi = _mul(3.0 * q_lo, 3.0 * q_hi, sa_lo, sa_hi)
-        g_lo, g_hi = _mul(p_lo, p_hi, beta, beta)
-        if e_lo + f_lo + g_lo < -j_lim[i] or e_hi + f_hi + g_hi > j_lim[i]:
+        p_lo, p_hi, q_lo, q_hi, r_lo, r_hi = _widened_bounds(lo, hi, i, n, h, qd, qdd, jerk)
+        if not _joint_keeps_limits(
+            p_lo, p_hi, q_lo, q_hi, r_lo, r_hi, s_lo, s_hi, al_lo, al_hi, sa_lo, sa_hi, beta,
+            a_lim[i], j_lim[i], v_lim[i],
+        ):  # fmt: skip
             return False, cursor
     return True, cursor
 
@@ -143,36 +159,14 @@ def kept_piece_proof(
             p_lo, p_hi, q_lo = memo[at], memo[at + 1], memo[at + 2]
             q_hi, r_lo, r_hi = memo[at + 3], memo[at + 4], memo[at + 5]
         else:  # the signed bounds over the samples, widened (joint by joint: a failing proof stops early)
-            p_lo, p_hi = np.inf, -np.inf
-            q_lo, q_hi = np.inf, -np.inf
-            r_lo, r_hi = np.inf, -np.inf
-            for m in range(lo, hi + 1):
-                p_lo, p_hi = min(p_lo, qd[m, i]), max(p_hi, qd[m, i])
-                q_lo, q_hi = min(q_lo, qdd[m, i]), max(q_hi, qdd[m, i])
-            # the nominal jerk: the mean jerks of the periods next to these samples
-            for m in range(max(lo - 1, 0), min(hi, n - 2) + 1):
-                r_lo, r_hi = min(r_lo, jerk[m, i]), max(r_hi, jerk[m, i])
-            if n < 2:
-                r_lo, r_hi = 0.0, 0.0
-            r_abs = max(abs(r_lo), abs(r_hi))
-            q_abs = max(abs(q_lo), abs(q_hi)) + h * r_abs
-            p_lo -= h * q_abs
-            p_hi += h * q_abs
-            q_lo -= h * r_abs
-            q_hi += h * r_abs
+            p_lo, p_hi, q_lo, q_hi, r_lo, r_hi = _widened_bounds(lo, hi, i, n, h, qd, qdd, jerk)
             memo[at], memo[at + 1], memo[at + 2] = p_lo, p_hi, q_lo
             memo[at + 3], memo[at + 4], memo[at + 5] = q_hi, r_lo, r_hi
             memo[2] = i + 1
-        if max(abs(p_lo), abs(p_hi)) * s_hi > v_lim[i]:
-            return False, cursor
-        c_lo, c_hi = _mul(q_lo, q_hi, s_lo * s_lo, s_hi * s_hi)
-        d_lo, d_hi = _mul(p_lo, p_hi, al_lo, al_hi)
-        if c_lo + d_lo < -a_lim[i] or c_hi + d_hi > a_lim[i]:
-            return False, cursor
-        e_lo, e_hi = _mul(r_lo, r_hi, s_lo**3, s_hi**3)
-        f_lo, f_hi = _mul(3.0 * q_lo, 3.0 * q_hi, sa_lo, sa_hi)
-        g_lo, g_hi = _mul(p_lo, p_hi, beta, beta)
-        if e_lo + f_lo + g_lo < -j_lim[i] or e_hi + f_hi + g_hi > j_lim[i]:
+        if not _joint_keeps_limits(
+            p_lo, p_hi, q_lo, q_hi, r_lo, r_hi, s_lo, s_hi, al_lo, al_hi, sa_lo, sa_hi, beta,
+            a_lim[i], j_lim[i], v_lim[i],
+        ):  # fmt: skip
             return False, cursor
     return True, cursor
 
