@@ -374,7 +374,7 @@ def test_joint_margin_is_the_kernels_bit_for_bit_and_holds_no_array(name: str) -
     limits kernel writes, bit for bit (NaN where it writes NaN); the per-row limits it reads are
     broadcast views of the robot's (no (N, 6) array kept per sample)."""
     from hexa_check.kinematics.architecture import kinematics_of
-    from hexa_check.kinematics.inverse import leg_limits
+    from hexa_check.kinematics.inverse import leg_limits, limits_kernel_args
 
     robot = load_robot(name)
     rng = np.random.default_rng(7)
@@ -384,16 +384,7 @@ def test_joint_margin_is_the_kernels_bit_for_bit_and_holds_no_array(name: str) -
     n = poses.shape[0]
     q, margin, u_cos, s_cos = (np.empty((n, 6)) for _ in range(4))
     status, within = np.empty(n, dtype=np.int8), np.empty(n, dtype=np.bool_)
-    args = (
-        *robot.geometry,
-        np.ascontiguousarray(robot.joint_limits[:, 0]),
-        np.ascontiguousarray(robot.joint_limits[:, 1]),
-        np.ascontiguousarray(robot.universal_cone_axes),
-        float(np.cos(robot.universal_cone_half_angle)),
-        np.ascontiguousarray(robot.spherical_cone_axes),
-        float(np.cos(robot.spherical_cone_half_angle)),
-    )
-    kinematics_of(robot).limits(poses, *args, q, status, margin, u_cos, s_cos, within)
+    kinematics_of(robot).limits(poses, *limits_kernel_args(robot), q, status, margin, u_cos, s_cos, within)
     limits = leg_limits(robot, poses)
     computed = limits.joint_margin
     assert np.array_equal(np.isnan(computed), np.isnan(margin))

@@ -111,6 +111,20 @@ class LegSolution:
         return self.limits.within_limits
 
 
+def limits_kernel_args(robot: Robot) -> tuple[object, ...]:
+    """The robot's arguments of its architecture's limits kernel, between the poses and the
+    outputs: geometry, active joint limits [rad], cone axes and the cosines of the half angles."""
+    return (
+        *robot.geometry,
+        np.ascontiguousarray(robot.joint_limits[:, 0]),
+        np.ascontiguousarray(robot.joint_limits[:, 1]),
+        np.ascontiguousarray(robot.universal_cone_axes),
+        float(np.cos(robot.universal_cone_half_angle)),
+        np.ascontiguousarray(robot.spherical_cone_axes),
+        float(np.cos(robot.spherical_cone_half_angle)),
+    )
+
+
 def leg_limits(robot: Robot, poses: ArrayLike) -> LegLimits:
     """Joint angles and limit state at ``poses`` (N, 6) [m, rad], in one compiled pass."""
     poses = as_pose_array(poses)
@@ -121,15 +135,7 @@ def leg_limits(robot: Robot, poses: ArrayLike) -> LegLimits:
     universal = np.empty((n, 6))
     spherical = np.empty((n, 6))
     within = np.empty(n, dtype=np.bool_)
-    args = (
-        *robot.geometry,
-        np.ascontiguousarray(robot.joint_limits[:, 0]),
-        np.ascontiguousarray(robot.joint_limits[:, 1]),
-        np.ascontiguousarray(robot.universal_cone_axes),
-        float(np.cos(robot.universal_cone_half_angle)),
-        np.ascontiguousarray(robot.spherical_cone_axes),
-        float(np.cos(robot.spherical_cone_half_angle)),
-    )
+    args = limits_kernel_args(robot)
     run_rows(kinematics_of(robot).limits, (poses,), args, (q, status, margin, universal, spherical, within))
     del margin  # LegLimits.joint_margin computes it again, the same, from q
     lower, upper = (np.broadcast_to(robot.joint_limits[:, j], (n, 6)) for j in (0, 1))
