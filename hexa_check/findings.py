@@ -270,32 +270,18 @@ def _stop_text(samples: SampledTrajectory, braking: BrakingResult, start: int, e
 
 
 def _over_limits_text(samples: SampledTrajectory, start: int, end: int) -> str:
-    """The worst joint rate of a ``limits`` run: which leg, velocity or acceleration, value and limit."""
-    lim = samples.robot.motion_limits
+    """The worst joint rate of a ``limits`` run: which leg, velocity, acceleration or jerk, value
+    and limit (hexa_check.motion_limits)."""
+    from hexa_check.motion_limits import motion_excess
+
     rows = slice(start, end + 1)
-    ratios = np.stack(
-        [
-            np.abs(samples.joint_velocity[rows]) / lim.velocity,
-            np.abs(samples.joint_acceleration[rows]) / lim.acceleration,
-        ]
-    )
-    if not np.isfinite(ratios).all():
-        k = start + int(np.argmax(~np.isfinite(ratios).all(axis=(0, 2))))
-        return f"joint rates cannot be evaluated at t = {samples.times[k]:.3f} s (fail closed)"
-    tolerance = np.array([1 + 1e-6, 1 + 1e-3])[:, None, None]
-    over = ratios > tolerance
-    which = int(np.flatnonzero(over.any(axis=(1, 2)))[0]) if over.any() else int(np.argmax(ratios.max(axis=(1, 2))))
-    row, leg = np.unravel_index(int(np.argmax(ratios[which])), ratios[which].shape)
-    k = start + int(row)
-    if which == 0:
-        value, limit, what = samples.joint_velocity[k, leg], lim.velocity[leg], f"{lim.unit}/s velocity"
-    else:
-        value, limit, what = samples.joint_acceleration[k, leg], lim.acceleration[leg], f"{lim.unit}/s^2 acceleration"
-    unit = what.split()[0]
-    return (
-        f"leg {leg + 1} at {abs(np.degrees(value)):.0f} {what} (limit {np.degrees(limit):.0f} {unit}) "
-        f"at t = {samples.times[k]:.3f} s"
-    )
+    motion = samples.motion
+    if motion is None:  # a joint log: its rows' velocity and acceleration
+        skipped = np.zeros(end + 1 - start, dtype=np.bool_)
+        qd, qdd = samples.joint_velocity[rows], samples.joint_acceleration[rows]
+        motion = motion_excess(samples.robot.motion_limits, samples.times[rows], qd, qdd, skipped, jerk=False)
+        rows = slice(0, end + 1 - start)
+    return motion.text(rows, samples.robot.motion_limits)
 
 
 def plain_finding(

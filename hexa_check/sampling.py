@@ -19,6 +19,7 @@ from hexa_check.kinematics.architecture import kinematics_of
 from hexa_check.kinematics.inverse import LegLimits, leg_limits
 from hexa_check.kinematics.threads import run_rows
 from hexa_check.kinematics.tool import tcp_to_platform
+from hexa_check.motion_limits import MOTION_STEP_S, MotionExcess, motion_excess
 from hexa_check.robot.model import Robot
 from hexa_check.timing.joint import JointPath
 from hexa_check.timing.path import HoldPath, LinearPath
@@ -54,6 +55,9 @@ class SampledTrajectory:
     sample_lines: NDArray[np.int64] | None = None  #: input-file line of every sample (joint logs)
     tool: FloatArray | None = None  #: TCP offset [m, rad] (6,); None: ``poses`` are the programme's poses
     tcp_poses: FloatArray | None = None  #: (N, 6) [m, rad] the programme's (TCP) poses, with a tool
+    #: the programmed motion against the motion limits, at least every motion_limits.MOTION_STEP_S;
+    #: None (joint logs): the samples' velocity and acceleration alone
+    motion: MotionExcess | None = None
 
     @property
     def period_s(self) -> float:
@@ -67,7 +71,11 @@ class SampledTrajectory:
 
     @property
     def over_motion_limits(self) -> NDArray[np.bool_]:
-        """Samples whose joint velocity or acceleration exceed the motion limits, (N,)."""
+        """Samples whose joint velocity, acceleration or jerk, at the sample or between it and the
+        next one, exceed the motion limits (N,) (``motion``; samples steps: see ``motion``); a
+        joint log's rows: velocity and acceleration at the rows."""
+        if self.motion is not None:
+            return self.motion.over
         lim = self.robot.motion_limits
         with np.errstate(invalid="ignore"):
             # written as "not within" so that NaN rates count as over the limits (fail closed)
@@ -107,6 +115,7 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
     limits = leg_limits(robot, poses)
     index, status = index_with_status(robot, poses)
     step_of_sample = np.array([pieces[k].step.index for k in range(len(pieces))], dtype=np.int32)[which]
+    motion = _motion_check(robot, pieces, times, which, qd, qdd, tool)
     return SampledTrajectory(
         trajectory=trajectory,
         robot=robot,
@@ -124,7 +133,33 @@ def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | Non
         limit_notes=tuple(notes),
         tool=tool,
         tcp_poses=tcp_poses,
+        motion=motion,
     )
+
+
+def _motion_check(
+    robot: Robot,
+    pieces: list[Piece],
+    times: FloatArray,
+    which: NDArray[np.int32],
+    qd: FloatArray,
+    qdd: FloatArray,
+    tool: FloatArray | None,
+) -> MotionExcess:
+    """The motion limits at the samples and, where they are more than MOTION_STEP_S apart, at
+    points that subdivide every period (hexa_check.motion_limits)."""
+    in_samples = np.array([p.step.kind == "samples" for p in pieces], dtype=np.bool_)
+    if times.size < 2 or float(np.max(np.diff(times))) <= MOTION_STEP_S * (1.0 + 1e-9):
+        return motion_excess(robot.motion_limits, times, qd, qdd, in_samples[which])
+    parts = np.maximum(1, np.ceil(np.diff(times) / MOTION_STEP_S - 1e-9)).astype(np.intp)
+    owner = np.append(np.repeat(np.arange(times.size - 1), parts), times.size - 1)
+    first = np.concatenate([[0], np.cumsum(parts)[:-1]])
+    fraction = (np.arange(owner.size - 1) - np.repeat(first, parts)) / np.repeat(parts, parts)
+    dense = np.append(times[:-1][owner[:-1]] + fraction * np.diff(times)[owner[:-1]], times[-1])
+    starts = np.array([p.start_s for p in pieces])
+    dense_which = np.clip(np.searchsorted(starts, dense, side="right") - 1, 0, len(pieces) - 1).astype(np.int32)
+    _, dense_qd, dense_qdd, _ = _poses_and_joint_rates(robot, pieces, dense, dense_which, tool)
+    return motion_excess(robot.motion_limits, dense, dense_qd, dense_qdd, in_samples[dense_which], owner)
 
 
 def _poses_and_joint_rates(

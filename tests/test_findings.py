@@ -16,6 +16,7 @@ from hexa_check.braking.check import STOP_CLEAR, STOP_INDEX, check_braking
 from hexa_check.findings import CAUSE_TEXT, CAUSES, find_segments, responsible_step
 from hexa_check.kinematics import kernels
 from hexa_check.kinematics.inverse import LegLimits
+from hexa_check.motion_limits import motion_excess
 from hexa_check.robot.model import Robot
 from hexa_check.sampling import LimitNote, sample_trajectory
 from hexa_check.trajectory import load_trajectory
@@ -301,7 +302,9 @@ def test_findings_motion_limits_run(base) -> None:  # type: ignore[no-untyped-de
     samples, braking = base
     velocity = samples.joint_velocity.copy()
     velocity[9, 2] = 2.0 * samples.robot.motion_limits.velocity[2]
-    (finding,) = find_segments(replace(samples, joint_velocity=velocity), braking, THRESHOLD_M)
+    skipped = np.zeros(samples.times.size, dtype=bool)
+    motion = motion_excess(samples.robot.motion_limits, samples.times, velocity, samples.joint_acceleration, skipped)
+    (finding,) = find_segments(replace(samples, joint_velocity=velocity, motion=motion), braking, THRESHOLD_M)
     assert (finding.cause, finding.start_sample, finding.end_sample) == ("limits", 9, 9)
     assert finding.message == f"leg 3 at 360 deg/s velocity (limit 180 deg/s) at t = {samples.times[9]:.3f} s"
 

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from hexa_check.proposals.reshape import MARGIN_M, find_reshape
-from hexa_check.proposals.slowdown import describe_slowdown, find_slowdown
+from hexa_check.proposals.slowdown import describe_slowdown, find_slowdown, scaled_step
 from hexa_check.results import Cause, Finding, Status
 from hexa_check.robot.model import Robot
 from hexa_check.trajectory.model import Step, Trajectory
@@ -120,6 +120,9 @@ def propose_for(
             break
         slower = (Cause.BRAKING, Cause.LIMITS, Cause.UNCERTIFIED)  # what a slower step can fix
         origin = _origins(trajectory, changes)  # adjusted step -> the input's step it replaces
+        if _match_blend_partners(trajectory, check.findings, origin, changes, slowed, notes):
+            adjusted = _with(trajectory, changes)
+            continue
         fixable = [
             f for f in check.findings if f.cause in slower and isinstance(changes.get(origin[f.step_index]), Step)
         ]
@@ -135,11 +138,49 @@ def propose_for(
                     total = factor * slowdown.factor
                     again = describe_slowdown(trajectory.steps[first], slowdown.step, trajectory, total)
                     notes[notes.index(note)] = again
+                    proposals = [Proposal(q.kind, again) if q.summary == note else q for q in proposals]
                     slowed[first] = (total, again)
                 else:
                     notes.append(slowdown.summary)
         adjusted = _with(trajectory, changes)
     return proposals, adjusted, notes, changes
+
+
+def _match_blend_partners(
+    trajectory: Trajectory,
+    findings: tuple[Finding, ...],
+    origin: list[int],
+    changes: dict[int, Step | tuple[Step, ...]],
+    slowed: dict[int, tuple[float, str]],
+    notes: list[str],
+) -> bool:
+    """Slow an unchanged step to the speed factor of the slowed step it blends with, where the
+    adjusted trajectory has a ``limits`` finding there (in place; True if any was). Two blended
+    moves at different speeds overlap their jerk phases differently from the programme's: their
+    jerks can add beyond the limit (hexa_check.motion_limits); at one factor the corner is the
+    programmed one, only slower."""
+    steps = trajectory.steps
+    matched = False
+    for finding in findings:
+        if finding.cause != Cause.LIMITS:
+            continue
+        i = origin[finding.step_index]
+        pairs = [(a, a + 1) for a in (i - 1, i) if 0 <= a < len(steps) - 1 and steps[a].blend_m]
+        for pair in pairs:
+            ahead = [k for k in pair if k in slowed]
+            behind = [k for k in pair if k not in changes]
+            if len(ahead) != 1 or len(behind) != 1:
+                continue
+            done, todo = ahead[0], behind[0]
+            factor = slowed[done][0]
+            changes[todo] = scaled_step(steps[todo], factor)
+            note = describe_slowdown(steps[todo], changes[todo], trajectory, factor).replace(
+                "so that every stop ends clear", f"as the move it blends with (line {steps[done].line})"
+            )
+            notes.append(note)
+            slowed[todo] = (factor, note)
+            matched = True
+    return matched
 
 
 def _joint_vias(

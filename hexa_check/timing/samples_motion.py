@@ -8,7 +8,8 @@ away from rest at speed, ends at speed, or kinks, so shows as joint acceleration
 
 For every knot interval of a spline the joint rates are evaluated on the interval's own cubic
 (the pose polynomial, not the spline across a knot) at its start and at points no further
-apart than one controller period of the robot, independently of the sampling rate:
+apart than one controller period of the robot and than ``MOTION_STEP_S`` (1 ms),
+independently of the sampling rate:
 q_dot, q_ddot by central differences of the IK in time (step ``TIME_STEP_S``, at most an
 eighth of the interval) and the jerk by a central difference of q_ddot. At the spline's two
 ends the acceleration jumps from 0 (rest) to the spline's: the controller applies that step
@@ -29,6 +30,7 @@ from numpy.typing import NDArray
 
 from hexa_check.kinematics.architecture import kinematics_of
 from hexa_check.kinematics.threads import run_rows
+from hexa_check.motion_limits import MOTION_STEP_S, RATE_TOL, VELOCITY_TOL, figure
 from hexa_check.runs import true_runs
 from hexa_check.timing.path import SplinePath
 
@@ -39,8 +41,6 @@ if TYPE_CHECKING:
 FloatArray = NDArray[np.float64]
 
 TIME_STEP_S = 1e-4  #: finite-difference step in time for q_dot, q_ddot and the jerk (of q_ddot) [s]
-VELOCITY_TOL = 1e-6  #: relative tolerance on the velocity limit (as the sampled check)
-RATE_TOL = 1e-3  #: relative tolerance on the acceleration and jerk limits
 QUANTITIES = (("velocity", "/s"), ("acceleration", "/s^2"), ("jerk", "/s^3"))  #: after the joint unit
 
 
@@ -118,11 +118,13 @@ def _knot_rows(group: list[Piece], file: str) -> tuple[list[int], list[int], lis
 def joint_rates(robot: Robot, path: SplinePath) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
     """Joint velocity [rad/s], acceleration [rad/s^2] and jerk [rad/s^3], each (P, 6), along a
     spline, at the spline-clock times (P,) [s] returned first: every knot, and points at most one
-    controller period of the robot apart within each interval (each on its interval's cubic)."""
+    controller period of the robot, and at most MOTION_STEP_S, apart within each interval (each
+    on its interval's cubic)."""
     knots = path.times
     spline = path.spline
     widths = np.diff(knots)
-    per = np.maximum(2, np.ceil(widths / robot.period_s - 1e-9)).astype(np.int64)
+    spacing = min(robot.period_s, MOTION_STEP_S)
+    per = np.maximum(2, np.ceil(widths / spacing - 1e-9)).astype(np.int64)
     interval = np.repeat(np.arange(widths.size), per)
     starts = np.concatenate([[0], np.cumsum(per)[:-1]])
     fraction = (np.arange(interval.size) - np.repeat(starts, per)) / np.repeat(per, per)
@@ -205,8 +207,8 @@ def _group_notes(robot: Robot, group: list[Piece], file: str) -> list[LimitNote]
         if which == 2 and step_jerk[worst, leg] / lim.jerk[leg] >= ratios[2, worst, leg] - 1e-12:
             value = float(step_jerk[worst, leg])
         text = (
-            f"samples need leg {leg + 1} at {value * lim.scale:.0f} {unit} {name} "
-            f"(limit {limit * lim.scale:.0f} {unit}) at t = {t:.3f} s{_context(float(clock[worst]), knots)}"
+            f"samples need leg {leg + 1} at {figure(value * lim.scale)} {unit} {name} "
+            f"(limit {figure(limit * lim.scale)} {unit}) at t = {t:.3f} s{_context(float(clock[worst]), knots)}"
         )
         notes.append(
             LimitNote(
