@@ -173,8 +173,8 @@ def _match_blend_partners(
                 continue
             done, todo = ahead[0], behind[0]
             factor = slowed[done][0]
-            changes[todo] = scaled_step(steps[todo], factor)
-            note = describe_slowdown(steps[todo], changes[todo], trajectory, factor).replace(
+            slower = changes[todo] = scaled_step(steps[todo], factor)
+            note = describe_slowdown(steps[todo], slower, trajectory, factor).replace(
                 "so that every stop ends clear", f"as the move it blends with (line {steps[done].line})"
             )
             notes.append(note)
