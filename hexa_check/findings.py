@@ -242,11 +242,18 @@ def _uncertified_message(
 
 def _stop_text(samples: SampledTrajectory, braking: BrakingResult, start: int, end: int, stop_worst: int | None) -> str:
     """What the failing stops of a braking run do: reach a low index, leave a joint limit (which
-    joint, by how much), or leave what direct kinematics can resolve."""
-    from hexa_check.braking.result import STOP_INDEX, STOP_JOINT_LIMIT
+    joint, by how much), leave what direct kinematics can resolve, or cannot be built within the
+    braking limits (path stops)."""
+    from hexa_check.braking.result import STOP_INDEX, STOP_JOINT_LIMIT, STOP_NO_STOP
 
     t = samples.times
     reason = braking.reason[start : end + 1]
+    if (reason == STOP_NO_STOP).any() and not (reason == STOP_INDEX).any():
+        k = start + int(np.argmax(reason == STOP_NO_STOP))
+        text = f"no path stop from t = {t[k]:.3f} s is proven within the braking limits (velocity, acceleration, jerk)"
+        if samples.period_s > 1e-3 * (1 + 1e-9):  # the construction widens the joint rates by one period
+            text += f"; its bounds widen the programme's joint rates by a {samples.period_s * 1e3:.3g} ms period"
+        return text
     if (reason == STOP_INDEX).any() or not (reason == STOP_JOINT_LIMIT).any():
         low = np.where(reason == STOP_INDEX, braking.index_min[start : end + 1], np.nan)
         k = start + int(np.nanargmin(low)) if np.isfinite(low).any() else (start if stop_worst is None else stop_worst)

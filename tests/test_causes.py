@@ -134,6 +134,32 @@ def test_a_braking_finding_caused_by_a_joint_limit_names_the_joint(
     assert angle == pytest.approx(furthest, abs=0.02)  # cycle by cycle vs the exact peak
 
 
+def test_a_path_stop_that_cannot_be_built_says_so_not_a_joint_limit(
+    tmp_path: Path, hexa_doc: dict[str, Any], write_robot: Any
+) -> None:
+    """Brakes weaker than the drives: from the move's start no path stop keeps the braking limits
+    (the path model refuses it, fail closed). 0.1.1 said "a stop ... leaves the joint limits"
+    with every joint far inside its range (an audit's case)."""
+    from hexa_check.braking.path_stop import path_stops
+
+    hexa_doc["actuators"]["braking"] = {"velocity": 180, "acceleration": 600, "jerk": 20000}
+    hexa_doc["controller"]["stops"] = ["path"]
+    robot = write_robot(tmp_path, hexa_doc, "soft_brakes.yaml")
+    path = _write(
+        tmp_path, "soft", "[0, 0, 450, 0, 0, 0]", ["linear: {to: [100, 0, 450, 0, 0, 0], speed: 300}"], robot=robot.name
+    )
+    result = _validate(path)
+    finding = next(f for f in result.findings if f.cause == "braking")
+    match = re.search(r"no path stop from t = (\d+\.\d+) s is proven within the braking limits", finding.message)
+    assert match and "joint limits" not in finding.message, finding.message
+    samples = result.sampled
+    k = int(np.argmin(np.abs(samples.times - float(match.group(1)))))
+    begins = k + 1  # the stop begins one controller period after the trip (the default reaction time)
+    assert np.isnan(path_stops(samples, np.array([begins])).duration[begins])  # the reference: refused there
+    margin = np.degrees(samples.limits.take(np.array([begins])).joint_margin[0])
+    assert margin.min() > 5.0  # every joint far inside its range
+
+
 LIMITS_VALUE = re.compile(r"at (\d+) (deg/s(?:\^[23])?)\b.*?\(limit (\d+) (deg/s(?:\^[23])?)")
 
 

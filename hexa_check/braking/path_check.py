@@ -17,6 +17,7 @@ from hexa_check.braking.result import (
     STOP_CLEAR,
     STOP_INDEX,
     STOP_JOINT_LIMIT,
+    STOP_NO_STOP,
     STOP_UNCERTIFIED,
     STOP_UNREACHABLE,
     BrakingResult,
@@ -75,7 +76,7 @@ def check_path_braking(samples: SampledTrajectory, exhaustive: bool = False) -> 
     with np.errstate(invalid="ignore"):
         reason[~moving & ~np.isfinite(samples.index)] = STOP_UNREACHABLE
         reason[~moving & np.isfinite(samples.index) & (samples.index < threshold)] = STOP_INDEX
-    reason[refused] = STOP_JOINT_LIMIT  # no path stop within the braking limits: fail closed
+    reason[refused] = STOP_NO_STOP  # no path stop within the braking limits: fail closed
     out.index_min[refused], out.index_bound[refused] = np.nan, -np.inf
     full = moving & ~refused & (exhaustive | ~proven)
     followed = np.flatnonzero(full)

@@ -20,6 +20,7 @@ STOP_INDEX = 1  #: the index falls below the stop threshold during the stop
 STOP_JOINT_LIMIT = 2  #: a joint leaves its range (or a passive joint its cone) during the stop
 STOP_UNREACHABLE = 3  #: direct kinematics fails or jumps branch during the stop
 STOP_UNCERTIFIED = 4  #: every cycle clears, but no proven bound between the cycles does
+STOP_NO_STOP = 5  #: no stop of the model keeps the braking limits from this state (path stops)
 
 STOP_REASON_TEXT = {
     STOP_CLEAR: "clear",
@@ -27,6 +28,7 @@ STOP_REASON_TEXT = {
     STOP_JOINT_LIMIT: "a joint leaves its limits during the stop",
     STOP_UNREACHABLE: "the platform pose during the stop cannot be resolved",
     STOP_UNCERTIFIED: "the stop clears at every cycle but is not proven clear between them",
+    STOP_NO_STOP: "no stop along the path keeps the braking limits from this state",
 }
 
 
