@@ -171,6 +171,17 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
                 file,
                 line,
             )
+        multiple = value / floor
+        if abs(multiple - round(multiple)) > RATE_TOLERANCE * multiple:
+            shown = f"--rate {value:g}" if key == "--rate" else f"rate: {value:g} Hz"
+            below, above = max(1, math.floor(multiple)) * floor, math.ceil(multiple) * floor
+            raise InputError(
+                f"{shown} is not a whole multiple of the controller rate of robot {robot.file} ({floor:g} Hz): "
+                f"the samples would miss controller cycles, where a stop can begin; expected e.g. "
+                f"{below:g} or {above:g} Hz",
+                file,
+                line,
+            )
         rate = value
         sources["rate"] = COMMAND_LINE if file is None else at(file, line)
         used_config |= config is not None and file == config.file and file is not None
@@ -255,6 +266,12 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
     if tool is not None and trajectory.tool is not None:
         sources["tool"] = at(trajectory.file, trajectory.lines.get("tool"))
     period = 1.0 / rate
+    if robot.reaction_s < 1.0 / floor * (1.0 - RATE_TOLERANCE):
+        warnings.append(
+            f"supervision.reaction_time_s {robot.reaction_s * 1e3:g} ms of robot {robot.file} is shorter than one "
+            f"controller period ({1e3 / floor:g} ms), the earliest a supervisor can command a stop: stops are "
+            "checked as if they began sooner than the robot can begin them"
+        )
     return Policy(
         robot_file=robot.file,
         robot_name=robot.name,

@@ -21,7 +21,7 @@ import yaml
 
 from hexa_check.cli.main import run
 from hexa_check.exit_codes import ExitCode
-from hexa_check.validation import validate_file
+from hexa_check.validation import ValidationOptions, validate_file
 
 ROOT = Path(__file__).resolve().parents[1]
 SINGULAR = ROOT / "trajectories" / "singular_crossing.yaml"
@@ -104,6 +104,42 @@ def test_a_higher_rate_is_allowed_and_reported(capsys: pytest.CaptureFixture[str
     assert report["rate_hz"] == 2000.0
     assert report["policy"]["rate_hz"] == 2000.0 and report["policy"]["robot_rate_hz"] == 1000.0
     assert report["policy"]["sources"]["rate"] == "command line"
+
+
+@pytest.mark.parametrize("rate", ["1500", "1000.5", "2500.5"])
+def test_a_rate_that_is_not_a_whole_multiple_of_the_controllers_is_refused(
+    capsys: pytest.CaptureFixture[str], rate: str
+) -> None:
+    """At 1500 Hz on a 1 kHz controller every other controller cycle (t = 1, 3, 5 ms ...) is no
+    sample: no stop from it would be checked (an audit's case)."""
+    code, _out, err = _run(capsys, "validate", str(SINGULAR), "--rate", rate, "--no-escape")
+    assert code == ExitCode.ERROR
+    (line,) = err.splitlines()
+    assert line.startswith(f"<command line>: --rate {float(rate):g} is not a whole multiple of the controller rate")
+    assert "expected e.g." in line
+
+
+def test_a_whole_multiple_samples_every_controller_cycle(capsys: pytest.CaptureFixture[str]) -> None:
+    code, report = _json(capsys, str(SINGULAR), "--rate", "3000")
+    assert code == ExitCode.FINDINGS and report["rate_hz"] == 3000.0
+    samples = validate_file(str(SINGULAR), ValidationOptions(rate_hz=3000.0, escapes=False)).sampled
+    cycles = np.arange(0.0, samples.duration_s, 1e-3)
+    assert np.abs(samples.times[np.searchsorted(samples.times, cycles - 1e-12)] - cycles).max() < 1e-12
+
+
+def test_a_reaction_shorter_than_one_period_is_a_policy_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    robot = _robot_file(tmp_path, supervision__reaction_time_s=0)
+    path = _copy(FAST, tmp_path, robot=robot)
+    code, report = _json(capsys, str(path))
+    assert code == ExitCode.FINDINGS
+    (warning,) = report["policy"]["warnings"]
+    assert warning.startswith(
+        f"supervision.reaction_time_s 0 ms of robot {robot} is shorter than one controller period"
+    )
+    code, out, _ = _run(capsys, "validate", str(path), "--no-escape")
+    assert "warning: supervision.reaction_time_s 0 ms" in out
 
 
 def test_the_robot_file_sets_the_floor(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
