@@ -28,8 +28,10 @@ def validate_file(path: str, options: ValidationOptions | None = None) -> Trajec
     try:
         return _validate(path, options)
     except HexaCheckError as exc:
-        line = getattr(exc, "line", None)
-        return TrajectoryResult(file=path, status=Status.ERROR, error=str(exc), error_line=line)
+        from hexa_check.errors import error_location
+
+        line, file = error_location(exc, path)
+        return TrajectoryResult(file=path, status=Status.ERROR, error=str(exc), error_line=line, error_file=file)
     except Exception as exc:  # our bug: this file is an error, the others are still checked
         from hexa_check.errors import internal_error_line
 

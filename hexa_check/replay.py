@@ -288,6 +288,9 @@ def _replay_file(path: str, options: ValidationOptions | None, angle_unit: str |
             certificate_assumption=assumption_text(robot),
         )
     except HexaCheckError as exc:
+        from hexa_check.errors import error_location
+
+        line, file = error_location(exc, path)
         return TrajectoryResult(
-            file=path, status=Status.ERROR, error=str(exc), error_line=getattr(exc, "line", None), kind="replay"
+            file=path, status=Status.ERROR, error=str(exc), error_line=line, error_file=file, kind="replay"
         )

@@ -143,7 +143,8 @@ class TrajectoryResult:
     backend: str = "kinematic"  #: simulate, replay: "kinematic" or "mujoco"
     physics: dict[str, object] | None = None  #: simulate, replay: tracking, closure, torque peaks, the real stop
     error: str | None = None  #: one line, for status "error"
-    error_line: int | None = None
+    error_line: int | None = None  #: the error's line, in ``error_file`` if set, else in ``file``
+    error_file: str | None = None  #: the file the error is in when not ``file`` (a samples CSV, a robot file)
     seconds: dict[str, float] = field(default_factory=dict)  #: wall time per stage [s]
     sampled: SampledTrajectory | None = field(default=None, repr=False, compare=False)
     braking: BrakingResult | None = field(default=None, repr=False, compare=False)

@@ -21,8 +21,9 @@ def render_github(results: Sequence[TrajectoryResult]) -> str:
     for result in results:
         file = _escape_property(result.file)
         if result.status == Status.ERROR:
+            at = file if result.error_file is None else _escape_property(result.error_file)
             line = f",line={result.error_line}" if result.error_line else ""
-            out.append(f"::error file={file}{line},title=hexa-check input error::{_escape_data(result.error or '')}")
+            out.append(f"::error file={at}{line},title=hexa-check input error::{_escape_data(result.error or '')}")
         if result.policy is not None:
             policy = result.policy
             out.append(f"::notice file={file},title=hexa-check policy::{_escape_data(policy.summary())}")

@@ -64,8 +64,10 @@ def report_issues(results: Sequence[TrajectoryResult], root: str | None = None) 
     for result in results:
         path = relative_path(result.file, root)
         if result.status == "error":
-            message = without_location(result.error or "error", result.file, result.error_line)
-            raw.append((INPUT_ERROR, "error", path, result.error_line or 1, message, result.file))
+            where = result.error_file or result.file
+            message = without_location(result.error or "error", where, result.error_line)
+            at = path if result.error_file is None else relative_path(result.error_file, root)
+            raw.append((INPUT_ERROR, "error", at, result.error_line or 1, message, result.file))
         if result.policy is not None:
             for warning in result.policy.warnings:
                 raw.append((POLICY_WEAKENED, "warning", path, 1, warning, result.file))

@@ -60,6 +60,8 @@ def trajectory_json(result: TrajectoryResult) -> dict[str, Any]:
     out["error"] = result.error  # (null unless status is "error": every entry has the same keys)
     out["line"] = result.error_line
     if result.status == Status.ERROR:
+        if result.error_file is not None:
+            out["line_file"] = result.error_file  # the error's line is in this file, not the trajectory
         out.update(dict.fromkeys(TRAJECTORY_KEYS))
         out.update({"name": result.name, "samples": 0, "stop_models": [], "segments": [], "kind": result.kind})
         return out

@@ -68,8 +68,9 @@ def render_markdown(results: Sequence[TrajectoryResult], root: str | None = None
     if errors:
         out += ["", "### Input errors", "", "| where | error |", "|---|---|"]
         for r in errors:
-            where = cell(relative_path(r.file, root) + (f":{r.error_line}" if r.error_line else ""))
-            out.append(f"| `{where}` | {cell(without_location(r.error or 'error', r.file, r.error_line))} |")
+            at = r.error_file or r.file
+            where = cell(relative_path(at, root) + (f":{r.error_line}" if r.error_line else ""))
+            out.append(f"| `{where}` | {cell(without_location(r.error or 'error', at, r.error_line))} |")
     warnings = [(r, w) for r in results if r.policy is not None for w in r.policy.warnings]
     if warnings:
         out += ["", "### Policy warnings", "", "| trajectory | warning |", "|---|---|"]

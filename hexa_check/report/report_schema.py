@@ -82,6 +82,7 @@ def _trajectory() -> dict[str, Any]:
         "status": {"enum": ["safe", "unsafe", "error"]},
         "error": {**_STRING_OR_NULL, "description": "file:line: message, for status error"},
         "line": {"type": ["integer", "null"], "description": "the error's line"},
+        "line_file": {"type": "string", "description": "the file of the error's line when not the trajectory"},
         "name": {"type": "string"},
         "robot": {**_STRING_OR_NULL, "description": "the robot file's path, or builtin:NAME"},
         "robot_sha256": _STRING_OR_NULL,

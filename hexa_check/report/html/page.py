@@ -53,7 +53,7 @@ def render_page(result: TrajectoryResult, page_dir: str | Path | None = None) ->
         f'<nav><a href="index.html">&larr; all trajectories</a></nav>\n<h1>{badge(result.status)} {escape(title)}</h1>'
     )
     if result.status == "error":
-        where = f'<p class="file">{file_link(result.file, result.error_line, page_dir)}</p>'
+        where = f'<p class="file">{file_link(result.error_file or result.file, result.error_line, page_dir)}</p>'
         return shell(f"hexa-check: {title}", f'{head}\n{where}\n<p class="error">{escape(result.error or "")}</p>')
     data = result.html_data if result.html_data is not None else page_data(result)  # else: computed here
     parts = [head, _summary(result, page_dir), _findings(result, page_dir), _escapes(result, page_dir)]
