@@ -82,3 +82,11 @@ def bounded_pose(pose_si: list[float], units: Units, what: str, file: str | None
                 line,
             )
     return pose_si
+
+
+def command_line_pose(pose: tuple[float, ...] | list[float], units: Units, option: str = "--pose") -> list[float]:
+    """A pose from the command line in ``units``, in SI [m m m rad rad rad]; an :class:`InputError`
+    (exit 2) for a value that is not finite or of an absurd magnitude, as a file's pose would be."""
+    if not all(math.isfinite(v) for v in pose):
+        raise InputError(f"{option}: expected finite numbers, got {' '.join(f'{v:g}' for v in pose)}")
+    return bounded_pose(units.pose_to_si(list(pose)), units, option, None, None)

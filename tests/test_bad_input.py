@@ -460,6 +460,34 @@ def test_bad_command_line_references(
     assert len(located) == 1, captured.out + captured.err
 
 
+@pytest.mark.parametrize(
+    ("argv", "fragment"),
+    [  # an audit's cases: 0.1.1 computed on these (exit 1, or exit 0 and a map of NaN)
+        (["inspect", "--pose", "0", "0", "400", "0", "0", "nan", "--units", "mm,deg"], "--pose: expected finite"),
+        (["inspect", "--pose", "0", "0", "400", "0", "0", "1e300", "--units", "mm,deg"], "1e+300 deg is absurd"),
+        (["inspect", "--pose", "0", "0", "1e9", "0", "0", "0", "--units", "mm,deg"], "1e+09 mm is absurd"),
+        (["escape", "--pose", "0", "0", "400", "0", "0", "1e9", "--units", "mm,deg"], "1e+09 deg is absurd"),
+        (["inspect", "--poses", "{huge}", "--units", "mm,deg"], "pose: 1e+09 mm is absurd"),
+        (["map", "--range", "x=nan:5", "-o", "{folder}/m.svg"], "--range x=nan:5: expected finite numbers"),
+        (["map", "--range", "x=-inf:5", "-o", "{folder}/m.svg"], "--range x=-inf:5: expected finite numbers"),
+        (["map", "--fix", "0,0,nan,0,0,0", "-o", "{folder}/m.svg"], "--fix: expected finite numbers"),
+        (["map", "--range", "x=1e300:1e301", "-o", "{folder}/m.svg"], "absurd for a pose"),
+    ],
+)
+def test_absurd_numbers_on_the_command_line_are_refused(
+    argv: list[str], fragment: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    huge = tmp_path / "huge.csv"
+    huge.write_text("x,y,z,roll,pitch,yaw\n0,0,1e9,0,0,0\n")
+    code = run([a.format(huge=huge, folder=tmp_path) for a in argv])
+    captured = capsys.readouterr()
+    assert code == ExitCode.ERROR
+    _assert_clean(captured.out, captured.err)
+    located = [line for line in (captured.out + captured.err).splitlines() if fragment in line]
+    assert len(located) == 1, captured.out + captured.err
+    assert not (tmp_path / "m.svg").exists()  # nothing drawn
+
+
 # --- joint logs: read_joint_log (and hexa-check replay when it exists) -----------------------------
 
 

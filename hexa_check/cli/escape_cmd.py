@@ -43,14 +43,14 @@ def escape(
     from hexa_check.escape import escape as run_escape
     from hexa_check.locks import parse_lock_option
     from hexa_check.robot.loader import load_robot
-    from hexa_check.units import parse_units_option
+    from hexa_check.units import command_line_pose, parse_units_option
 
     if pose is None:
         raise InputError("--pose X Y Z ROLL PITCH YAW is required")
     units = parse_units_option(units_text)
     robot = load_robot(robot_ref)
     lock_list = parse_lock_option(locks)
-    result = run_escape(robot, np.array(units.pose_to_si(list(pose))), lock_list or robot.escape_locks, rate_hz)
+    result = run_escape(robot, np.array(command_line_pose(pose, units)), lock_list or robot.escape_locks, rate_hz)
     if as_json:
         from hexa_check.report.json_text import json_text
 

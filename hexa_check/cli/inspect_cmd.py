@@ -36,13 +36,13 @@ def inspect(
     from hexa_check.pose_file import read_pose_csv
     from hexa_check.pose_report import inspect_poses
     from hexa_check.robot.loader import load_robot
-    from hexa_check.units import parse_units_option
+    from hexa_check.units import command_line_pose, parse_units_option
 
     units = parse_units_option(units_text)
     if (pose is None) == (poses_file is None):
         raise InputError("give exactly one of --pose X Y Z ROLL PITCH YAW or --poses FILE")
     robot = load_robot(robot_ref)
-    poses = np.array([units.pose_to_si(list(pose))]) if pose is not None else read_pose_csv(poses_file or "", units)
+    poses = np.array([command_line_pose(pose, units)]) if pose is not None else read_pose_csv(poses_file or "", units)
     reports = inspect_poses(robot, poses)
     if as_json:
         payload: Any = [r.as_json() for r in reports] if poses_file else reports[0].as_json()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -85,7 +86,13 @@ def map_command(
     suffix = Path(output).suffix.lower() if output else ""
     if output and suffix not in SUFFIXES:
         raise InputError(f"-o {output}: expected a .svg, .png or .html file")
-    fixed = robot.home_pose.copy() if fix_text is None else np.array(units.pose_to_si(_numbers(fix_text, 6, "--fix")))
+    from hexa_check.units import command_line_pose
+
+    fixed = (
+        robot.home_pose.copy()
+        if fix_text is None
+        else np.array(command_line_pose(_numbers(fix_text, 6, "--fix"), units, "--fix"))
+    )
     bounds = _bounds(ranges, axes, fixed, units)
     smap = slice_map(robot, axes, fixed, bounds[0], bounds[1], (resolution, resolution))
     if output:
@@ -105,6 +112,8 @@ def _numbers(text: str, count: int, option: str) -> list[float]:
         values = []
     if len(values) != count:
         raise InputError(f"{option}: expected {count} comma-separated numbers, got {text!r}")
+    if not all(math.isfinite(v) for v in values):
+        raise InputError(f"{option}: expected finite numbers, got {text!r}")
     return values
 
 
@@ -124,6 +133,7 @@ def _bounds(
     from hexa_check.errors import InputError
     from hexa_check.report.map import ANGULAR
     from hexa_check.robot.model import POSE_AXES
+    from hexa_check.units import MAX_ANGLE_RAD, MAX_POSITION_M
 
     given: dict[int, tuple[float, float]] = {}
     names = ", ".join(POSE_AXES[a] for a in axes)
@@ -134,6 +144,13 @@ def _bounds(
         if axis not in axes or hi <= lo:
             raise InputError(f"--range {text!r}: expected AXIS=LO:HI for a map axis ({names}), LO < HI")
         given[axis] = (lo * _scale(axis, units), hi * _scale(axis, units))
+        bound = MAX_ANGLE_RAD if ANGULAR[axis] else MAX_POSITION_M
+        if max(abs(v) for v in given[axis]) > bound:
+            unit = units.angle if ANGULAR[axis] else units.length
+            raise InputError(
+                f"--range {text!r}: absurd for a pose; expected at most {bound / _scale(axis, units):g} {unit} "
+                "in magnitude"
+            )
     out = []
     for axis in axes:
         half = math.radians(DEFAULT_HALF_SPAN_DEG) if ANGULAR[axis] else DEFAULT_HALF_SPAN_M
