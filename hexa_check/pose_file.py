@@ -38,7 +38,7 @@ def read_pose_csv(path: str | Path, units: Units) -> NDArray[np.float64]:
             raise InputError(f"expected six numbers (x y z roll pitch yaw), got {len(values)}", path, number)
         if not all(math.isfinite(v) for v in values):
             raise InputError("expected finite numbers, got NaN or infinity", path, number)
-        rows.append(bounded_pose(units.pose_to_si(values), units, "pose", path, number))
+        rows.append(bounded_pose(units.pose_to_si(values), units, "pose", str(path), number))
     if not rows:
         raise InputError("no poses, expected one pose per line (x y z roll pitch yaw)", path, 1)
     return np.array(rows)
