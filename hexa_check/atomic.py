@@ -162,6 +162,21 @@ def make_folder(folder: str | Path) -> None:
         raise InputError(f"cannot create output folder: {exc.strerror}", folder) from None
 
 
+def check_folder(folder: str | Path) -> None:
+    """An :class:`InputError` now if ``folder`` could not be created or written later: a file in
+    its place or on its path, or its nearest existing folder not writable (read-only, no
+    permission). Nothing is created: a run checks its output folders before its work."""
+    folder = Path(folder)
+    existing = folder
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if not existing.is_dir():
+        raise InputError("is not a folder, expected a folder for the output", existing)
+    if not os.access(existing, os.W_OK | os.X_OK):
+        what = "cannot write into it" if existing == folder else f"cannot create it in {str(existing)!r}"
+        raise InputError(f"output folder: {what} (read-only or no permission)", folder)
+
+
 def _remove_stale_temporaries(target: Path) -> None:
     """Remove ``.<name>.<pid>.<random>.tmp`` (and 0.1.0's ``.<name>.<random>.tmp``) left by a dead run.
 

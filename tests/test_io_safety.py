@@ -554,3 +554,20 @@ def test_a_read_only_install_without_home_still_runs(tmp_path: Path) -> None:
     assert done.returncode == ExitCode.SAFE, done.stderr
     assert "no locator available" not in done.stderr
     assert any((tmp_path / "tmp").glob("hexa-check-numba-*/*"))
+
+
+def test_a_proposal_folder_that_cannot_be_made_is_refused_before_any_check(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """0.1.1 found it file by file after the checks: the unsafe file became an ``error`` entry with
+    its findings dropped, the safe one stayed (an audit's case). Now the run stops at once."""
+    blocker = tmp_path / "blocker"
+    blocker.write_text("a file where the folder would go\n")
+    fast = Path(hexa_check.__file__).parents[1] / "trajectories" / "braking_fast_approach.yaml"
+    report = tmp_path / "r.json"
+    report.write_text("PRECIOUS")
+    code = run(["validate", str(fast), "--propose", str(blocker / "sub"), "--format", "json", "-o", str(report)])
+    captured = capsys.readouterr()
+    assert code == ExitCode.ERROR
+    assert captured.err.splitlines() == [f"{blocker}: is not a folder, expected a folder for the output"]
+    assert report.read_text() == "PRECIOUS" and blocker.read_text().startswith("a file")

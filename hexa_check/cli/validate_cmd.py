@@ -125,6 +125,10 @@ def validate(
         note_input(path)
     if output:
         refuse_input(output, "report")
+    if propose_dir:  # a folder the proposals cannot go to is refused now, not file by file after the checks
+        from hexa_check.atomic import check_folder
+
+        check_folder(propose_dir)
     context = click.get_current_context()
     # the configuration's rate and stop model reach the policy through the config itself (located,
     # and a stop model there adds to the robot's instead of replacing them): not as options
