@@ -141,9 +141,12 @@ def log_findings(samples: SampledTrajectory, policy: Policy) -> list[Finding]:
     out = []
     ratio = np.abs(second_differences(times, samples.joints)) / lim.acceleration
     for a, b in true_runs(rows):
-        window = ratio[a:b]
+        # the difference that breaks the assumption may sit at a row next to the run (its own row
+        # already a per-row ``limits`` finding): its neighbours are in the run for it
+        first, last = max(a - 1, 0), min(b + 1, times.size)
+        window = ratio[first:last]
         row, leg = np.unravel_index(int(np.nanargmax(np.where(np.isnan(window), np.inf, window))), window.shape)
-        k = a + int(row)
+        k = first + int(row)
         value = abs(ratio[k, leg] * lim.acceleration[leg]) * lim.scale
         message = (
             f"rows at lines {lines[max(k - 1, 0)]}-{lines[min(k + 1, times.size - 1)]} imply leg {leg + 1} accelerates "

@@ -357,3 +357,27 @@ def test_a_log_that_ends_in_motion_does_not_pass_its_last_stops(tmp_path) -> Non
     alone = replay_file(str(tmp_path / "cut.csv"), ValidationOptions(stop_model="independent"))
     (end,) = alone.findings
     assert end.start_s == pytest.approx(1.498)
+
+
+def test_a_broken_assumption_is_named_with_the_difference_that_breaks_it(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A log moving at 10 deg/s from its first row, replayed in MuJoCo (whose robot starts at rest):
+    the row that breaks the certificate's assumption is a per-row ``limits`` finding, and the
+    finding for its neighbours named their own small second difference, "564 deg/s^2 ... (limit
+    1800 deg/s^2)" (an audit's case). Every figure such a finding names is beyond the limit."""
+    pytest.importorskip("mujoco")
+    times = np.arange(201) * 1e-3
+    start = np.radians([41.74, 42.22, 42.52, 41.88, 42.75, 42.95])
+    joints = start + np.radians(10.0) * times[:, None]
+    log = _write_log(tmp_path / "moving.csv", times, joints)
+    report = tmp_path / "r.json"
+    run(["replay", str(log), "--backend", "mujoco", "--format", "json", "-o", str(report)])
+    import json
+    import re
+
+    segments = json.loads(report.read_text())["trajectories"][0]["segments"]
+    named = [re.search(r"accelerates at (\d+) deg/s\^2 or more.*limit (\d+) deg/s\^2", s["message"]) for s in segments]
+    figures = [(float(m.group(1)), float(m.group(2))) for m in named if m]
+    assert figures, [s["message"] for s in segments]
+    assert all(value > limit for value, limit in figures), figures
