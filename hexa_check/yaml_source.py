@@ -332,6 +332,10 @@ def get_number(
     )
 
 
+#: what YAML 1.2 and JSON read as a number but YAML 1.1 as text: 1e2, -3E-4 (no decimal point)
+_EXPONENT_WITHOUT_DOT = re.compile(r"[-+]?[0-9]+[eE][-+]?[0-9]+")
+
+
 def as_number(
     value: Any,
     what: str,
@@ -344,7 +348,11 @@ def as_number(
 ) -> float:
     """``value`` as a finite float inside the given bounds, else :class:`InputError`."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise InputError(f"{what}: expected a number, got {_kind(value)}", file, line)
+        hint = ""
+        if isinstance(value, str) and _EXPONENT_WITHOUT_DOT.fullmatch(value.strip()):
+            mantissa, _, exponent = value.strip().lower().partition("e")
+            hint = f" (YAML 1.1 reads an exponent without a decimal point as text: write {mantissa}.0e{exponent})"
+        raise InputError(f"{what}: expected a number, got {_kind(value)}{hint}", file, line)
     try:
         number = float(value)
     except OverflowError:  # an integer of hundreds of digits

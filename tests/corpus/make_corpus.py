@@ -475,6 +475,12 @@ T = {
         "1e+300 deg is absurd",
         prog("  - linear: {to: [10, 0, 420, 0, 1.0e+300, 0], speed: 100}"),
     ),
+    "exponent_without_dot": (
+        "a speed of 1e2 (YAML 1.1 reads it as text, YAML 1.2 and the JSON Schema as 100; 0.1.1: no hint)",
+        8,
+        "got the text '1e2' (YAML 1.1 reads an exponent without a decimal point as text: write 1.0e2)",
+        prog("  - linear: {to: [10, 0, 420, 0, 0, 0], speed: 1e2}"),
+    ),
     "aliased_name": (
         "a 400-byte name that aliases to 260,000 texts (0.1.0: a 7.9 MB error line)",
         9,
