@@ -30,13 +30,13 @@ def test_every_proposal_validation_uses_the_runs_options(tmp_path: Path, monkeyp
     monkeypatch.setattr(pipeline, "validate_trajectory", spy)
     source = tmp_path / "fast.yaml"
     source.write_text(FAST.read_text().replace("robot: hexa\n", "robot: hexa\nmargin: 0.5\n"))
-    options = ValidationOptions(rate_hz=1250.0, exhaustive=True, propose_dir=str(tmp_path / "out"), escapes=False)
+    options = ValidationOptions(rate_hz=2000.0, exhaustive=True, propose_dir=str(tmp_path / "out"), escapes=False)
     result = validate_file(str(source), options)
     assert result.proposal_file is not None
     assert len(seen) > 5  # the run, the bisection of the slowdown, the re-check
     for n, (used, margin) in enumerate(seen):
         assert used is not None
-        assert (used.rate_hz, used.exhaustive) == (1250.0, True)
+        assert (used.rate_hz, used.exhaustive) == (2000.0, True)
         # the run's own call, then the proposal's: every declared model
         assert used.stop_model == (None if n == 0 else "path+independent")
         assert margin == pytest.approx(0.0005)
