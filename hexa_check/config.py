@@ -5,7 +5,7 @@ Searched from the current directory upwards: in each folder ``hexa-check.toml`` 
 ruff does); the first found wins, none found is an empty :class:`Config`. Keys (all optional)::
 
     robot = "robots/cell3.yaml"     # built-in name or robot file (relative: to the config file)
-    rate = 2000                     # sampling rate [Hz], 1 .. 100000; never below the robot's controller rate
+    rate = 2000                     # sampling rate [Hz], 1 .. 100000; a whole multiple of the robot's controller rate
     stop_model = "phase"            # independent | phase | path, checked in addition to the robot's stop models
     locks = ["z"]                   # escape locks, out of x y z roll pitch yaw (at most five)
     format = "junit"                # terminal | json | junit | github

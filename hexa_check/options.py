@@ -17,7 +17,7 @@ class ValidationOptions:
     """What to check and how; None means "from the trajectory file, else the robot"."""
 
     robot: str | None = None  #: robot name or path overriding the file's
-    rate_hz: float | None = None  #: ``--rate`` [Hz]; never below the robot's controller rate
+    rate_hz: float | None = None  #: ``--rate`` [Hz]; a whole multiple of the robot's controller rate
     stop_model: str | None = None  #: ``--stop-model``: check only these ("a+b"); dropping one is a warning
     exhaustive: bool = False  #: follow every stop cycle by cycle (no screen)
     escapes: bool = True  #: compute the escape of every finding
