@@ -281,14 +281,14 @@ def _over_limits_text(samples: SampledTrajectory, start: int, end: int) -> str:
     and limit (hexa_check.motion_limits)."""
     from hexa_check.motion_limits import motion_excess
 
-    rows = slice(start, end + 1)
     motion = samples.motion
     if motion is None:  # a joint log: its rows' velocity and acceleration
+        rows = slice(start, end + 1)
         skipped = np.zeros(end + 1 - start, dtype=np.bool_)
         qd, qdd = samples.joint_velocity[rows], samples.joint_acceleration[rows]
         motion = motion_excess(samples.robot.motion_limits, samples.times[rows], qd, qdd, skipped, jerk=False)
-        rows = slice(0, end + 1 - start)
-    return motion.text(rows, samples.robot.motion_limits)
+        start, end = 0, end - start
+    return motion.text(start, end, samples.robot.motion_limits)
 
 
 def plain_finding(

@@ -35,30 +35,33 @@ QUANTITIES = ("velocity", "acceleration", "jerk")  #: MotionExcess.kind indexes 
 
 @dataclass(frozen=True)
 class MotionExcess:
-    """Per sample (N,): the worst motion-limit ratio at the sample and its check points up to the
-    next sample (the mean jerk of each interval belongs to the point that starts it).
+    """Which samples (N,) exceed a motion limit at the sample or at its check points up to the
+    next sample (the mean jerk of an interval belongs to the point that starts it), and, for
+    those samples only (``rows``, (M,), sorted), the worst excess: ``ratio`` |value| / limit
+    divided by the quantity's tolerance (> 1; NaN where the joint rates cannot be evaluated, fail
+    closed), ``kind`` indexing QUANTITIES, ``leg`` (0-based), the signed ``value`` [rad/s,
+    rad/s^2, rad/s^3; m/s^k on prismatic legs] at ``time_s`` [s]. Only the samples over a limit
+    keep their detail: a long programme within its limits holds one flag per sample."""
 
-    ``ratio`` is |value| / limit divided by the quantity's tolerance (> 1: over the limit; NaN
-    where the joint rates cannot be evaluated), ``kind`` indexes QUANTITIES, ``leg`` is 0-based,
-    ``value`` the signed rate [rad/s, rad/s^2, rad/s^3; m/s^k on prismatic legs] at
-    ``time_s`` [s]; ``over``: beyond a limit or not evaluable (fail closed)."""
-
+    over: NDArray[np.bool_]
+    rows: NDArray[np.intp]
     ratio: FloatArray
     kind: NDArray[np.int8]
     leg: NDArray[np.int8]
     value: FloatArray
     time_s: FloatArray
-    over: NDArray[np.bool_]
 
-    def text(self, rows: slice, limits: AxisLimits) -> str:
-        """The worst excess over ``rows``, e.g. "leg 4 at -109530 deg/s^3 jerk (limit 60000 deg/s^3)
-        at t = 0.292 s"; a row whose rates cannot be evaluated first (fail closed)."""
-        ratio = self.ratio[rows]
-        first = rows.start or 0
+    def text(self, start: int, end: int, limits: AxisLimits) -> str:
+        """The worst excess of samples ``start`` .. ``end`` (inclusive), e.g. "leg 4 at -109530
+        deg/s^3 jerk (limit 60000 deg/s^3) at t = 0.292 s"; rates that cannot be evaluated first."""
+        a, b = np.searchsorted(self.rows, [start, end + 1])
+        if a == b:
+            return "joint rates beyond the motion limits"
+        ratio = self.ratio[a:b]
         if np.isnan(ratio).any():
-            k = first + int(np.argmax(np.isnan(ratio)))
+            k = a + int(np.argmax(np.isnan(ratio)))
             return f"joint rates cannot be evaluated at t = {self.time_s[k]:.3f} s (fail closed)"
-        k = first + int(np.argmax(ratio))
+        k = a + int(np.argmax(ratio))
         kind, leg = int(self.kind[k]), int(self.leg[k])
         limit = (limits.velocity, limits.acceleration, limits.jerk)[kind][leg]
         unit = limits.unit + ("/s", "/s^2", "/s^3")[kind]
@@ -110,14 +113,12 @@ def motion_excess(
                 best[worse], kind[worse], leg[worse], value[worse] = ratio[worse], q, i, rate[worse]
     best[skipped], unknown[skipped] = 0.0, False
     best[unknown] = np.nan
-    if owner is None:  # the samples themselves
-        return MotionExcess(best, kind, leg, value, times, np.asarray(~(best <= 1.0), dtype=np.bool_))
-    starts = np.searchsorted(owner, np.arange(int(owner[-1]) + 1))
-    worst = _worst_of_groups(best, starts)
-    ratio = best[worst]
-    return MotionExcess(
-        ratio, kind[worst], leg[worst], value[worst], times[worst], np.asarray(~(ratio <= 1.0), dtype=np.bool_)
-    )
+    if owner is not None:  # per sample, its worst point
+        worst = _worst_of_groups(best, np.searchsorted(owner, np.arange(int(owner[-1]) + 1)))
+        best, kind, leg, value, times = best[worst], kind[worst], leg[worst], value[worst], times[worst]
+    over = np.asarray(~(best <= 1.0), dtype=np.bool_)
+    rows = np.flatnonzero(over)
+    return MotionExcess(over, rows, best[rows], kind[rows], leg[rows], value[rows], times[rows])
 
 
 def _worst_of_groups(ratio: FloatArray, starts: NDArray[np.intp]) -> NDArray[np.intp]:

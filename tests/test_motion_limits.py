@@ -80,12 +80,12 @@ def test_a_slow_controller_checks_the_motion_between_its_samples(tmp_path: Path)
     # what the samples alone show: no mean jerk of a 50 ms period is beyond the limit
     coarse = np.abs(np.diff(samples.joint_acceleration, axis=0) / np.diff(samples.times)[:, None])
     assert coarse.max() < samples.robot.motion_limits.jerk.max()
-    over = np.flatnonzero(samples.motion.over)
-    assert over.size and samples.motion.kind[over[0]] == 2  # jerk
-    worst = int(np.nanargmax(samples.motion.ratio))
-    fast_worst = int(np.nanargmax(fast.motion.ratio))
-    assert samples.motion.ratio[worst] == pytest.approx(fast.motion.ratio[fast_worst], rel=1e-3)
-    assert samples.times[worst] <= samples.motion.time_s[worst] < samples.times[worst + 1]
+    motion = samples.motion
+    assert motion.rows.size and motion.kind[0] == 2  # jerk
+    worst = int(np.nanargmax(motion.ratio))
+    assert motion.ratio[worst] == pytest.approx(np.nanmax(fast.motion.ratio), rel=1e-3)
+    k = motion.rows[worst]
+    assert samples.times[k] <= motion.time_s[worst] < samples.times[k + 1]
 
 
 def test_a_samples_step_on_a_slow_controller_is_checked_between_its_periods(tmp_path: Path) -> None:
@@ -126,20 +126,23 @@ def test_motion_excess_reads_velocity_acceleration_and_mean_jerk() -> None:
     qd, qdd = np.zeros((6, 6)), np.zeros((6, 6))
     skipped = np.zeros(6, dtype=bool)
     clear = motion_excess(lim, times, qd, qdd, skipped)
-    assert not clear.over.any() and np.all(clear.ratio == 0.0)
+    assert not clear.over.any() and clear.rows.size == 0
     qdd[3, 4] = 2.0 * lim.jerk[4] * 1e-3  # mean jerk of 2x the limit into sample 3 and out of it
     out = motion_excess(lim, times, qd, qdd, skipped)
-    assert out.over.tolist() == [False, False, True, True, False, False]
-    assert out.kind[2] == 2 and out.leg[2] == 4 and out.value[2] == pytest.approx(2.0 * lim.jerk[4])
-    assert out.ratio[2] == pytest.approx(2.0 / (1 + 1e-3))
+    assert out.over.tolist() == [False, False, True, True, False, False] and out.rows.tolist() == [2, 3]
+    assert out.kind[0] == 2 and out.leg[0] == 4 and out.value[0] == pytest.approx(2.0 * lim.jerk[4])
+    assert out.ratio[0] == pytest.approx(2.0 / (1 + 1e-3))
+    assert out.text(0, 5, lim) == "leg 5 at 120000 deg/s^3 jerk (limit 60000 deg/s^3) at t = 0.002 s"
     assert not motion_excess(lim, times, qd, qdd, skipped, jerk=False).over.any()
     qd[1, 0] = 1.5 * lim.velocity[0]
     both = motion_excess(lim, times, qd, qdd, skipped)
-    assert both.kind[1] == 0 and both.value[1] == pytest.approx(1.5 * lim.velocity[0])
+    assert both.rows.tolist() == [1, 2, 3] and both.kind[0] == 0
+    assert both.value[0] == pytest.approx(1.5 * lim.velocity[0])
+    assert both.text(1, 1, lim) == "leg 1 at 270 deg/s velocity (limit 180 deg/s) at t = 0.001 s"
     qd[5, 1] = np.nan  # cannot be evaluated: over (fail closed), and named first
     nan = motion_excess(lim, times, qd, qdd, skipped)
-    assert nan.over[5] and np.isnan(nan.ratio[5])
-    assert "cannot be evaluated at t = 0.005 s" in nan.text(slice(0, 6), lim)
+    assert nan.over[5] and np.isnan(nan.ratio[-1])
+    assert "cannot be evaluated at t = 0.005 s" in nan.text(0, 5, lim)
     skipped[:] = True  # every point in a samples step: that step's own check
     assert not motion_excess(lim, times, qd, qdd, skipped).over.any()
 
@@ -153,8 +156,7 @@ def test_motion_excess_on_subdivided_periods_keeps_each_samples_worst_point() ->
     qd[3, 3] = 0.5 * lim.velocity[3]
     out = motion_excess(lim, times, qd, np.zeros((5, 6)), np.zeros(5, dtype=bool), owner)
     assert out.over.tolist() == [True, False, False]
-    assert (out.leg[0], out.time_s[0]) == (2, 0.25)
-    assert out.ratio[1] == pytest.approx(0.5 / (1 + 1e-6))
+    assert (out.rows.tolist(), out.leg[0], out.time_s[0]) == ([0], 2, 0.25)
 
 
 @pytest.mark.parametrize(
