@@ -52,6 +52,7 @@ class _Located(NamedTuple):
     file: str
     time_lines: list[int]
     pose_lines: list[int]
+    first_line: int | None = None  # where the samples begin: the inline times, the CSV's header
 
 
 def parse_samples(block: LocatedDict, what: str, units: Units, current: FloatArray) -> Samples:
@@ -93,7 +94,7 @@ def _inline(block: LocatedDict, what: str) -> _Located:
             file,
             line_of(block, "poses"),
         )
-    return _Located(times, poses, file, time_lines, pose_lines)
+    return _Located(times, poses, file, time_lines, pose_lines, line_of(block, "times") or block.line)
 
 
 def _read_csv(block: LocatedDict, what: str, units: Units) -> _Located:
@@ -118,7 +119,7 @@ def _read_csv(block: LocatedDict, what: str, units: Units) -> _Located:
         data = rows[1:]
         lines = [n for n, _ in data]
         times, poses = read_quaternion_rows([raw for _, raw in data], lines, csv, units)
-        return _Located(times, poses, csv, lines, lines)
+        return _Located(times, poses, csv, lines, lines, header_line)
     if names != CSV_COLUMNS:
         raise InputError(
             f"header {token(header)}: expected {CSV_HEADER!r} or {QUATERNION_HEADER!r} (t in s, poses in the "
@@ -129,7 +130,7 @@ def _read_csv(block: LocatedDict, what: str, units: Units) -> _Located:
     data = rows[1:]
     lines = [n for n, _ in data]
     table = _parse_table([raw for _, raw in data], lines, csv)
-    return _Located(table[:, 0].tolist(), table[:, 1:].tolist(), csv, lines, lines)
+    return _Located(table[:, 0].tolist(), table[:, 1:].tolist(), csv, lines, lines, header_line)
 
 
 def _parse_table(rows: list[str], lines: list[int], csv: str) -> np.ndarray:
@@ -169,7 +170,7 @@ def _row_problem(row: str) -> str | None:
 def _validated(located: _Located, what: str, units: Units, current: FloatArray, source: str | None) -> Samples:
     times, file = located.times, located.file
     if len(times) < MIN_SAMPLES:
-        where = located.time_lines[-1] if times else None
+        where = located.time_lines[-1] if times else located.first_line
         raise InputError(f"{what}: {len(times)} sample(s); expected at least {MIN_SAMPLES}", file, where)
     if times[0] < 0:
         raise InputError(

@@ -475,6 +475,12 @@ T = {
         "1e+300 deg is absurd",
         prog("  - linear: {to: [10, 0, 420, 0, 1.0e+300, 0], speed: 100}"),
     ),
+    "samples_empty": (
+        "a samples step without rows (0.1.1: no line)",
+        8,
+        "0 sample(s); expected at least 2",
+        prog("  - samples: {times: [], poses: []}"),
+    ),
     "exponent_without_dot": (
         "a speed of 1e2 (YAML 1.1 reads it as text, YAML 1.2 and the JSON Schema as 100; 0.1.1: no hint)",
         8,
