@@ -439,3 +439,20 @@ def test_alias_bomb_is_rejected_quickly(tmp_path: Path) -> None:
         load_robot(path)
     elapsed = time.perf_counter() - start
     assert elapsed < 1.0, f"the alias bomb took {elapsed:.1f} s to reject"
+
+
+def test_robot_show_prints_a_files_name_without_terminal_controls(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A name with an escape sequence, a direction override and rich markup (an audit's case: they
+    reached the terminal raw), and a 5000-character description."""
+    text = (Path(__file__).parents[1] / "hexa_check" / "robot" / "builtin" / "hexa.yaml").read_text()
+    text = text.replace("\nname: hexa\n", '\nname: "bad\\e[31mRED\\u202e[bold]x"\n', 1)
+    text = text.replace("\ndescription: ", f"\ndescription: {'d' * 5000} ", 1)
+    robot = tmp_path / "odd.yaml"
+    robot.write_text(text)
+    assert run(["robot", "show", "--robot", str(robot)]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert "\x1b" not in first and "\u202e" not in first
+    assert first.startswith("bad\\x1b[31mRED\\u202e[bold]x  ")
+    assert len(first) < 400 and "characters, cut" in first

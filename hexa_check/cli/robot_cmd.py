@@ -37,8 +37,15 @@ def show(robot_ref: str, as_json: bool) -> int:
     from hexa_check.index.measure import singularity_index
 
     console = make_console()
-    console.print(f"[bold]{model.name}[/]  {model.description}")
-    console.print(f"file: {model.file}\nsource: {model.source}")
+    from rich.markup import escape
+
+    from hexa_check.safe_text import cap, printable
+
+    def shown(text: str) -> str:  # a file's text: no terminal controls, no markup, not a page long
+        return escape(cap(printable(str(text)), 200))
+
+    console.print(f"[bold]{shown(model.name)}[/]  {shown(model.description)}")
+    console.print(f"file: {shown(model.file)}\nsource: {shown(model.source)}")
     if model.prismatic:
         return _show_ups(model, console, box)
     g = model.hexa
