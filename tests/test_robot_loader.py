@@ -456,3 +456,21 @@ def test_robot_show_prints_a_files_name_without_terminal_controls(
     assert "\x1b" not in first and "\u202e" not in first
     assert first.startswith("bad\\x1b[31mRED\\u202e[bold]x  ")
     assert len(first) < 400 and "characters, cut" in first
+
+
+@pytest.mark.parametrize("name", ["hexa", "hexapod", "linear_hexa"])
+def test_robot_show_states_what_validate_checks_with(name: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """Stop models, reaction time, tool and braking velocity are in the table as in --json (an audit
+    found them only there), and each line once (the reach line was printed twice)."""
+    assert run(["robot", "show", "--robot", name, "--json"]) == 0
+    import json
+
+    doc = json.loads(capsys.readouterr().out)
+    assert run(["robot", "show", "--robot", name]) == 0
+    out = capsys.readouterr().out
+    stops = "+".join(doc["stop_models"])
+    assert f"stops {stops}, reaction {doc['reaction_time_s'] * 1e3:g} ms" in out
+    assert "tool (TCP in the platform frame): none" in out
+    assert sum(line.startswith("reach through home") for line in out.splitlines()) == 1
+    braking = next(line for line in out.splitlines() if line.startswith("braking limits:"))
+    assert len(braking.split(",")) == 3  # velocity, acceleration, jerk

@@ -13,6 +13,7 @@ from hexa_check.vocabulary import STOP_MODELS
 Log format: CSV with a header t,q1,q2,q3,q4,q5,q6 (time [s], six actuator angles), units per
 column (q1[deg]) or in a comment line '# units: deg', or given with --units.
 
+\b
 Examples:
   hexa-check replay robot_log.csv --units deg
   hexa-check replay logs/*.csv --format junit -o reports/replay.xml

@@ -2,14 +2,26 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import click
 import numpy as np
 
 from hexa_check.cli.options import json_option, robot_option
 from hexa_check.exit_codes import ExitCode
 
+if TYPE_CHECKING:
+    from hexa_check.robot.model import Robot
 
-@click.group()
+
+@click.group(
+    epilog="""\b
+Examples:
+  hexa-check robot show --robot hexa            # the table; --json for every field in SI
+  hexa-check robot show --robot my_robot.yaml
+  hexa-check robot urdf --robot hexapod -o hexapod.urdf
+  hexa-check robot mjcf -o hexa.xml             # the MuJoCo model simulate --backend mujoco uses"""
+)
 def robot() -> None:
     """Robot descriptions: built-in ones by name (hexa) or your own YAML file."""
 
@@ -75,17 +87,29 @@ def show(robot_ref: str, as_json: bool) -> int:
     m, b = model.motion_limits, model.braking_limits
     console.print(
         f"elbow branch {int(g.elbow_branch):+d}   home {_vec(model.home_pose)} (I = {home_index:.4f} m)\n"
-        f"reach through home at the home attitude (joints inside their limits; I not checked): {box.text()}\n"
-        f"thresholds: stop {model.stop_threshold_m} m, release {model.release_threshold_m} m   "
-        f"controller {model.rate_hz:g} Hz\n"
+        f"{_supervision_text(model)}\n"
         f"motion limits: {np.degrees(m.velocity).max():.0f} deg/s, {np.degrees(m.acceleration).max():.0f} deg/s^2, "
         f"{np.degrees(m.jerk).max():.0f} deg/s^3\n"
-        f"braking limits: {np.degrees(b.acceleration).max():.0f} deg/s^2, {np.degrees(b.jerk).max():.0f} deg/s^3\n"
+        f"braking limits: {np.degrees(b.velocity).max():.0f} deg/s, {np.degrees(b.acceleration).max():.0f} deg/s^2, "
+        f"{np.degrees(b.jerk).max():.0f} deg/s^3\n"
         f"passive cones: universal {np.degrees(model.universal_cone_half_angle):.0f} deg, "
         f"spherical {np.degrees(model.spherical_cone_half_angle):.0f} deg\n"
         f"reach through home at the home attitude (joints inside their limits; I not checked): {box.text()}"
     )
     return ExitCode.SAFE
+
+
+def _supervision_text(model: Robot) -> str:
+    """Thresholds, controller rate, stop models, reaction time and tool: what ``validate`` checks with."""
+    tool = "none"
+    if np.any(model.tool):
+        tool = f"[{' '.join(f'{v * 1e3:g}' for v in model.tool[:3])} mm, "
+        tool += f"{' '.join(f'{np.degrees(v):g}' for v in model.tool[3:])} deg]"
+    return (
+        f"thresholds: stop {model.stop_threshold_m} m, release {model.release_threshold_m} m   "
+        f"controller {model.rate_hz:g} Hz, stops {'+'.join(model.stop_models)}, reaction "
+        f"{model.reaction_s * 1e3:g} ms\ntool (TCP in the platform frame): {tool}"
+    )
 
 
 @robot.command(epilog="Example:\n\n  hexa-check robot urdf -o hexa.urdf")
@@ -168,10 +192,9 @@ def _show_ups(model, console, box) -> ExitCode:
     cones = "rod directions at home" if pus else "base and platform normals"
     console.print(
         f"{branch}home {_vec(model.home_pose)} (I = {home_index:.4f} m)\n"
-        f"thresholds: stop {model.stop_threshold_m} m, release {model.release_threshold_m} m   "
-        f"controller {model.rate_hz:g} Hz\n"
+        f"{_supervision_text(model)}\n"
         f"motion limits: {m.velocity.max():g} m/s, {m.acceleration.max():g} m/s^2, {m.jerk.max():g} m/s^3\n"
-        f"braking limits: {b.acceleration.max():g} m/s^2, {b.jerk.max():g} m/s^3\n"
+        f"braking limits: {b.velocity.max():g} m/s, {b.acceleration.max():g} m/s^2, {b.jerk.max():g} m/s^3\n"
         f"passive cones (about the {cones}): universal "
         f"{np.degrees(model.universal_cone_half_angle):.0f} deg, "
         f"spherical {np.degrees(model.spherical_cone_half_angle):.0f} deg\n"

@@ -8,8 +8,10 @@ from hexa_check.exit_codes import ExitCode
 
 
 @click.command(
-    epilog="Examples:\n\n  hexa-check schema -o trajectory.schema.json\n\n"
-    "  hexa-check schema --report -o report.schema.json   # of validate --format json"
+    epilog="""\b
+Examples:
+  hexa-check schema -o trajectory.schema.json
+  hexa-check schema --report -o report.schema.json   # of validate --format json"""
 )
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE instead of stdout.")
 @click.option("--report", is_flag=True, help="The schema of the JSON report (--format json) instead.")
