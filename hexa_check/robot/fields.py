@@ -11,7 +11,7 @@ from hexa_check.errors import InputError
 from hexa_check.locks import parse_locks as _parse_locks
 from hexa_check.robot.model import AxisLimits, BodyInertia, Dynamics
 from hexa_check.safe_text import token
-from hexa_check.units import Units, make_units
+from hexa_check.units import Units, bounded_pose, make_units
 from hexa_check.vocabulary import STOP_MODELS as STOP_MODELS  # the one list
 from hexa_check.yaml_source import (
     LocatedDict,
@@ -220,11 +220,15 @@ def document_units(doc: LocatedDict, file: str) -> Units:
 
 def home_and_tool(doc: LocatedDict, units: Units, file: str) -> tuple[np.ndarray, np.ndarray]:
     """The ``home`` pose and the ``tool`` offset (zero when absent), SI [m, rad], each (6,)."""
-    home = np.array(units.pose_to_si(as_vector(doc["home"], 6, "home", file, line_of(doc, "home"))))
-    tool = np.zeros(6)
+    home_line = line_of(doc, "home")
+    home = units.pose_to_si(as_vector(doc["home"], 6, "home", file, home_line))
+    tool = [0.0] * 6
     if "tool" in doc:
-        tool = np.array(units.pose_to_si(as_vector(doc["tool"], 6, "tool", file, line_of(doc, "tool"))))
-    return home, tool
+        tool_line = line_of(doc, "tool")
+        tool = bounded_pose(
+            units.pose_to_si(as_vector(doc["tool"], 6, "tool", file, tool_line)), units, "tool", file, tool_line
+        )
+    return np.array(bounded_pose(home, units, "home", file, home_line)), np.array(tool)
 
 
 def controller_block(doc: LocatedDict, file: str) -> tuple[LocatedDict, float]:

@@ -697,6 +697,12 @@ RB = {
     ),
     "unknown_key": ("misspelt geometry", 6, "did you mean 'geometry'", robot({6: "geometery:"})),
     "missing_actuators": ("no actuators", 3, "missing key 'actuators'", robot(drop=(22, 23, 24))),
+    "tool_absurd": (
+        "a tool 5000 m from the platform (0.1.1: loaded; the first trajectory failed at its start)",
+        18,
+        "tool: 5000 m is absurd",
+        robot({17: "home: [0, 0, 0.4, 0, 0, 0]\ntool: [0, 0, 5000.0, 0, 0, 0]"}),
+    ),
     "nan_arm": ("NaN arm length", 14, "expected a finite number", robot({14: "  arm_length: .nan"})),
     "inf_rod": ("infinite rod length", 15, "expected a finite number", robot({15: "  rod_length: .inf"})),
     "negative_rod": ("negative rod length", 15, "expected a number > 0", robot({15: "  rod_length: -0.4"})),
