@@ -72,7 +72,7 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None, prismatic: b
             continue
         if not stripped:
             continue
-        fields = [f for f in re.split(r"[,;\s]+", stripped) if f]
+        fields = _fields(stripped, path, number)
         if header is None and _sim_columns(fields) is not None:  # a `simulate --log-dir` log: SI columns
             si_unit = "m" if prismatic else "rad"  # the simulation log is in SI (its q columns say _rad)
             if (angle_unit or declared or si_unit) != si_unit:
@@ -154,6 +154,19 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None, prismatic: b
 
 
 SIM_LOG_COLUMNS = ("t_s", *(f"q{i}_rad" for i in range(1, 7)))  #: what replay takes from a simulation log
+
+
+def _fields(row: str, path: str, number: int) -> list[str]:
+    """The values of one row: separated by commas or semicolons (none empty; one at the row's end is
+    allowed), else by white space."""
+    if "," not in row and ";" not in row:
+        return row.split()
+    fields = [f.strip() for f in re.split(r"[,;]", row)]
+    if len(fields) > 1 and fields[-1] == "":  # one separator at the end of the row: no value after it
+        fields.pop()
+    if "" in fields:
+        raise InputError(f"column {fields.index('') + 1} is empty, expected a value in every column", path, number)
+    return fields
 
 
 def _sim_columns(fields: list[str]) -> list[int] | None:

@@ -524,6 +524,12 @@ L = {
         "header: expected columns t,q1,q2,q3,q4,q5,q6",
         "\n".join(["# units: deg", "t,a1,a2,a3,a4,a5,a6", ROW0, ROW1]),
     ),
+    "empty_value": (
+        "a row with an empty value (0.1.1: 'expected 7 values, got 6')",
+        6,
+        "column 2 is empty, expected a value in every column",
+        "\n".join(["# units: deg", J, ROW0, "0.001,,2,3,4,5,6"]),
+    ),
     "short_row": (
         "a row with six values",
         6,
