@@ -156,7 +156,7 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None, prismatic: b
 SIM_LOG_COLUMNS = ("t_s", *(f"q{i}_rad" for i in range(1, 7)))  #: what replay takes from a simulation log
 
 
-def _fields(row: str, path: str, number: int) -> list[str]:
+def _fields(row: str, path: str | Path, number: int) -> list[str]:
     """The values of one row: separated by commas or semicolons (none empty; one at the row's end is
     allowed), else by white space."""
     if "," not in row and ";" not in row:
