@@ -105,6 +105,8 @@ def _read_csv(block: LocatedDict, what: str, units: Units) -> _Located:
     path = Path(ref)
     if not path.is_absolute():
         path = Path(block.file).parent / path
+    if path.is_dir():
+        raise InputError(f"{what}.file: {ref!r} is a folder, expected a CSV file (looked for {path})", block.file, line)
     if not path.is_file():
         raise InputError(f"{what}.file: no such CSV file {ref!r} (looked for {path})", block.file, line)
     csv = str(path)
