@@ -623,3 +623,16 @@ def test_a_yaml_trajectory_over_8_mib_points_to_csv_samples(tmp_path: Path, caps
         f"{path}: trajectory file is 9.0 MiB of YAML, expected at most 8 MiB "
         "(long sample lists belong in a CSV file: samples: {file: poses.csv})"
     )
+
+
+def test_a_folder_given_as_the_samples_csv_is_named_a_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    (tmp_path / "adir").mkdir()
+    traj = tmp_path / "t.yaml"
+    traj.write_text(
+        "version: 1\nrobot: hexa\nunits: {length: mm, angle: deg}\nstart: [0, 0, 420, 0, 0, 0]\nsegments:\n"
+        "  - samples: {file: adir}\n"
+    )
+    assert run(["validate", str(traj)]) == ExitCode.ERROR
+    captured = capsys.readouterr()
+    _assert_clean(captured.out, captured.err)
+    assert captured.err.startswith(f"{traj}:6: segments[0].samples.file: 'adir' is a folder, expected a CSV file")
