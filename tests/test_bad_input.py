@@ -625,7 +625,9 @@ def test_a_yaml_trajectory_over_8_mib_points_to_csv_samples(tmp_path: Path, caps
     )
 
 
-def test_a_folder_given_as_the_samples_csv_is_named_a_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_folder_given_as_the_samples_csv_is_named_a_folder(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     (tmp_path / "adir").mkdir()
     traj = tmp_path / "t.yaml"
     traj.write_text(
