@@ -52,7 +52,7 @@ def _certify_path(samples: SampledTrajectory, threshold_m: float) -> PathCertifi
     if n < 2:
         empty = np.empty(0)
         return PathCertificate(empty, empty, empty, np.zeros(n, dtype=np.bool_))
-    length_x, length_rot, straight = period_lengths(samples.pieces, samples.times)
+    length_x, length_rot, straight = period_lengths(samples.pieces, samples.times, samples.tool)
     mode = np.where(straight, PROPORTIONAL, GENERAL).astype(np.int8)
     index_bound, cone, joint = np.empty(n - 1), np.empty(n - 1), np.empty(n - 1)
     for lo in range(0, n - 1, CHUNK_PERIODS):  # chunks bound the working memory
@@ -175,7 +175,7 @@ def _shared_periods(
                 part, part_cone = joint_period_bounds(robot, b0, b1, travel, travel, PROPORTIONAL)
                 part_joint = np.array([min(base.joint_margin[j].min(), base.joint_margin[j + 1].min())])
             else:
-                length_x, length_rot, straight = period_lengths(tuple(pieces), np.array([u0, u1]))
+                length_x, length_rot, straight = period_lengths(tuple(pieces), np.array([u0, u1]), samples.tool)
                 mode = np.where(straight, PROPORTIONAL, GENERAL).astype(np.int8)
                 part, part_cone, part_joint = pose_period_bounds(robot, b0, b1, length_x, length_rot, mode)
             lowest = min(lowest, float(part[0]))

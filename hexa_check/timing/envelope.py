@@ -8,13 +8,16 @@ path length (integral of |omega|) [rad], per kind of step:
   int |ds/dt| dt <= |s(t_k+1) - s(t_k)| + 2 (t_k+1 - t_k) max(0, -min ds/dt), the minimum of
   ds/dt taken exactly over the Ruckig profile (a quadratic per constant-jerk phase); blended
   moves add up (velocities add; |omega| <= sum of each move's angle times its |ds/dt|);
-- samples step: a cubic spline per pose component, whose second derivative is linear between
-  knots, so |f''| <= A (its largest value at a knot) and sup |f'| over the period <=
+- samples step: the executed cubic spline (its own end conditions and clock), whose second
+  derivative is linear between knots, so over a period |f''| <= A (its largest value at the
+  period's ends and the knots inside it) and sup |f'| over the period <=
   (|f'(t_k)| + |f'(t_k+1)| + A h) / 2; position length <= h |sup f'_xyz|, rotation length <=
   h (sup |roll'| + sup |pitch'| + sup |yaw'|) (|omega| <= the sum of the rates of
-  Rz Ry Rx); two knots interpolate linearly (f' constant);
+  Rz Ry Rx); outside its knots the pose is held;
 - dwell: zero.
 A period that crosses steps sums the parts. A path kind not listed gives no bound (fail closed).
+With a tool the pieces give the TCP's path; the platform's position length adds the tool's lever
+arm times the rotation length.
 """
 
 from __future__ import annotations
@@ -58,9 +61,16 @@ def _s_length(profile: PathProfile, t0: FloatArray, t1: FloatArray) -> FloatArra
     return np.asarray(np.abs(s1 - s0) + 2.0 * backward_speed(profile) * (t1c - t0c))
 
 
-def period_lengths(pieces: tuple[Piece, ...], times: FloatArray) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
+def period_lengths(
+    pieces: tuple[Piece, ...], times: FloatArray, tool: FloatArray | None = None
+) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
     """Position [m] and rotation [rad] path-length bounds per period (N-1,), inf where unknown, and
-    whether both grow with one scalar (the period lies in one linear move or dwell)."""
+    whether both grow with one scalar (the period lies in one linear move or dwell).
+
+    With a ``tool`` (the TCP in the platform frame [m, rad], (6,)) the pieces give the TCP's path
+    and the lengths are the platform's: it turns as the TCP does, and its origin sits the tool's
+    lever arm r away, so its speed is at most |v_TCP| + |omega| |r|: position length + |r| x
+    rotation length (both still grow with the one scalar where the TCP's do)."""
     n = times.size - 1
     length_x, length_rot = np.zeros(max(n, 0)), np.zeros(max(n, 0))
     parts = np.zeros(max(n, 0), dtype=np.int64)
@@ -86,6 +96,8 @@ def period_lengths(pieces: tuple[Piece, ...], times: FloatArray) -> tuple[FloatA
             straight[k] = False
         if isinstance(piece.path, CircularPath):  # an arc: its length bound holds, but it is not a line
             straight[k] = False
+    if tool is not None:
+        length_x = length_x + float(np.linalg.norm(tool[:3])) * length_rot
     return length_x, length_rot, straight & (parts <= 1)
 
 
@@ -113,17 +125,23 @@ def _piece_lengths(piece: Piece, t0: FloatArray, t1: FloatArray) -> tuple[FloatA
 
 
 def _spline_lengths(path: SplinePath, t0: FloatArray, t1: FloatArray) -> tuple[FloatArray, FloatArray]:
-    h = t1 - t0
-    if path.times.size < 3:
-        slope = (path.poses_at_knots[-1] - path.poses_at_knots[0]) / (path.times[-1] - path.times[0])
-        sup = np.broadcast_to(np.abs(slope), (t0.size, 6))
-    else:
-        from scipy.interpolate import CubicSpline
-
-        spline = CubicSpline(path.times, path.poses_at_knots, axis=0)
-        first, second = spline.derivative(1), spline.derivative(2)
-        curvature = np.abs(second(path.times)).max(axis=0)  # (6,): |f''| is largest at a knot
-        sup = (np.abs(first(t0)) + np.abs(first(t1)) + curvature * h[:, None]) / 2.0
+    """The executed spline's own lengths (``path.spline``: its end conditions, on its clock with
+    ``offset_s``; held, so still, outside its knots): f'' is linear between knots, so over a
+    period |f''| is at most its largest value at the period's ends and the knots inside it, and
+    sup |f'| <= (|f'(c0)| + |f'(c1)| + A (c1 - c0)) / 2 (f' is A-Lipschitz)."""
+    spline = path.spline
+    first, second = spline.derivative(1), spline.derivative(2)
+    knots = path.times
+    c0 = np.clip(t0 + path.offset_s, knots[0], knots[-1])
+    c1 = np.clip(t1 + path.offset_s, knots[0], knots[-1])
+    curvature = np.maximum(np.abs(second(c0)), np.abs(second(c1)))  # (P, 6)
+    at_knots = np.abs(second(knots))  # (M, 6)
+    inside_from = np.searchsorted(knots, c0, side="right")
+    inside_to = np.searchsorted(knots, c1, side="left")
+    for j in np.flatnonzero(inside_to > inside_from):  # periods with knots inside: few
+        curvature[j] = np.maximum(curvature[j], at_knots[inside_from[j] : inside_to[j]].max(axis=0))
+    h = c1 - c0
+    sup = (np.abs(first(c0)) + np.abs(first(c1)) + curvature * h[:, None]) / 2.0
     position = h * np.sqrt((sup[:, :3] ** 2).sum(axis=1))
     rotation = h * sup[:, 3:].sum(axis=1)
     return np.asarray(position), np.asarray(rotation)
