@@ -462,7 +462,7 @@ def test_bad_command_line_references(
 
 @pytest.mark.parametrize(
     ("argv", "fragment"),
-    [  # an audit's cases: 0.1.1 computed on these (exit 1, or exit 0 and a map of NaN)
+    [  # an audit's cases: computed on before (exit 1, or exit 0 and a map of NaN)
         (["inspect", "--pose", "0", "0", "400", "0", "0", "nan", "--units", "mm,deg"], "--pose: expected finite"),
         (["inspect", "--pose", "0", "0", "400", "0", "0", "1e300", "--units", "mm,deg"], "1e+300 deg is absurd"),
         (["inspect", "--pose", "0", "0", "1e9", "0", "0", "0", "--units", "mm,deg"], "1e+09 mm is absurd"),

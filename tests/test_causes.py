@@ -138,7 +138,7 @@ def test_a_path_stop_that_cannot_be_built_says_so_not_a_joint_limit(
     tmp_path: Path, hexa_doc: dict[str, Any], write_robot: Any
 ) -> None:
     """Brakes weaker than the drives: from the move's start no path stop keeps the braking limits
-    (the path model refuses it, fail closed). 0.1.1 said "a stop ... leaves the joint limits"
+    (the path model refuses it, fail closed). It said "a stop ... leaves the joint limits"
     with every joint far inside its range (an audit's case)."""
     from hexa_check.braking.path_stop import path_stops
 

@@ -559,7 +559,7 @@ def test_a_read_only_install_without_home_still_runs(tmp_path: Path) -> None:
 def test_a_proposal_folder_that_cannot_be_made_is_refused_before_any_check(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    """0.1.1 found it file by file after the checks: the unsafe file became an ``error`` entry with
+    """It was found file by file after the checks: the unsafe file became an ``error`` entry with
     its findings dropped, the safe one stayed (an audit's case). Now the run stops at once."""
     blocker = tmp_path / "blocker"
     blocker.write_text("a file where the folder would go\n")

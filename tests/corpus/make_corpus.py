@@ -476,13 +476,13 @@ T = {
         prog("  - linear: {to: [10, 0, 420, 0, 1.0e+300, 0], speed: 100}"),
     ),
     "samples_empty": (
-        "a samples step without rows (0.1.1: no line)",
+        "a samples step without rows (before: no line)",
         8,
         "0 sample(s); expected at least 2",
         prog("  - samples: {times: [], poses: []}"),
     ),
     "exponent_without_dot": (
-        "a speed of 1e2 (YAML 1.1 reads it as text, YAML 1.2 and the JSON Schema as 100; 0.1.1: no hint)",
+        "a speed of 1e2 (YAML 1.1 reads it as text, YAML 1.2 and the JSON Schema as 100; before: no hint)",
         8,
         "got the text '1e2' (YAML 1.1 reads an exponent without a decimal point as text: write 1.0e2)",
         prog("  - linear: {to: [10, 0, 420, 0, 0, 0], speed: 1e2}"),
@@ -525,7 +525,7 @@ L = {
         "\n".join(["# units: deg", "t,a1,a2,a3,a4,a5,a6", ROW0, ROW1]),
     ),
     "empty_value": (
-        "a row with an empty value (0.1.1: 'expected 7 values, got 6')",
+        "a row with an empty value (before: 'expected 7 values, got 6')",
         6,
         "column 2 is empty, expected a value in every column",
         "\n".join(["# units: deg", J, ROW0, "0.001,,2,3,4,5,6"]),
@@ -704,7 +704,7 @@ RB = {
     "unknown_key": ("misspelt geometry", 6, "did you mean 'geometry'", robot({6: "geometery:"})),
     "missing_actuators": ("no actuators", 3, "missing key 'actuators'", robot(drop=(22, 23, 24))),
     "tool_absurd": (
-        "a tool 5000 m from the platform (0.1.1: loaded; the first trajectory failed at its start)",
+        "a tool 5000 m from the platform (before: loaded; the first trajectory failed at its start)",
         18,
         "tool: 5000 m is absurd",
         robot({17: "home: [0, 0, 0.4, 0, 0, 0]\ntool: [0, 0, 5000.0, 0, 0, 0]"}),

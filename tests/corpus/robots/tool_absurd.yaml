@@ -1,4 +1,4 @@
-# a tool 5000 m from the platform (0.1.1: loaded; the first trajectory failed at its start)
+# a tool 5000 m from the platform (before: loaded; the first trajectory failed at its start)
 # expect: 18: tool: 5000 m is absurd
 version: 1
 name: bad

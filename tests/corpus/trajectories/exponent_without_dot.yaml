@@ -1,4 +1,4 @@
-# a speed of 1e2 (YAML 1.1 reads it as text, YAML 1.2 and the JSON Schema as 100; 0.1.1: no hint)
+# a speed of 1e2 (YAML 1.1 reads it as text, YAML 1.2 and the JSON Schema as 100; before: no hint)
 # expect: 8: got the text '1e2' (YAML 1.1 reads an exponent without a decimal point as text: write 1.0e2)
 version: 1
 robot: hexa

@@ -1,4 +1,4 @@
-# a samples step without rows (0.1.1: no line)
+# a samples step without rows (before: no line)
 # expect: 8: 0 sample(s); expected at least 2
 version: 1
 robot: hexa
