@@ -151,3 +151,30 @@ def test_path_stop_poses_are_the_sampled_platform_poses(tool: list[float] | None
     assert finite.mean() > 0.99
     np.testing.assert_allclose(read_back[finite, :3], samples.poses[finite, :3], atol=1e-9)
     np.testing.assert_allclose(read_back[finite, 3:], samples.poses[finite, 3:], atol=1e-9)
+
+
+def test_a_move_of_the_tcp_is_timed_for_the_platform_it_moves() -> None:
+    """A roll about a TCP 600 mm from the platform, capped only by its angular speed: the timing
+    took the TCP poses for platform poses, so the platform's joints broke the jerk limit (an
+    audit's case: three false ``limits`` findings). Reference: finite differences of the
+    sampled joints (the platform's, by the IK)."""
+    text = textwrap.dedent(
+        """\
+        version: 1
+        robot: hexapod
+        units: {length: mm, angle: deg}
+        tool: [0, 0, 600, 0, 0, 0]
+        start: [0, 0, 1100, 0, 0, 0]
+        segments:
+          - linear: {to: [0, 0, 1100, 8, 0, 0], angular_speed: 2}
+          - dwell: 0.1
+        """
+    )
+    robot = load_robot("hexapod")
+    doc = load_yaml_text(text, "tool_roll.yaml", "trajectory file")
+    samples = sample_trajectory(robot, parse_trajectory(doc, "tool_roll.yaml"))
+    assert not samples.limit_notes and not samples.over_motion_limits.any()
+    jerk = np.abs(np.diff(samples.joint_acceleration, axis=0) / np.diff(samples.times)[:, None])
+    assert (jerk / robot.motion_limits.jerk).max() <= 1.0 + 1e-3
+    velocity = np.abs(np.gradient(samples.joints, samples.times, axis=0))
+    assert (velocity / robot.motion_limits.velocity).max() <= 1.0 + 1e-3

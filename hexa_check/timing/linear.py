@@ -37,8 +37,12 @@ class MoveTiming:
     limit_messages: tuple[str, ...]  #: why the programme cannot be followed as written (empty: it can)
 
 
-def time_linear_move(robot: Robot, path: LinearPath, step: Step, step_file: str | None = None) -> MoveTiming:
-    """Time ``step`` (a linear move along ``path``) for ``robot``; ``step_file`` names it in errors."""
+def time_linear_move(
+    robot: Robot, path: LinearPath, step: Step, step_file: str | None = None, tool: FloatArray | None = None
+) -> MoveTiming:
+    """Time ``step`` (a linear move along ``path``) for ``robot``; ``step_file`` names it in errors;
+    ``tool``: the TCP in the platform frame [m, rad] (6,) when ``path`` is the TCP's (the joints
+    are then those of the platform poses it implies)."""
     length, angle = path.length_m, path.angle_rad
     programmed = np.inf
     if step.speed_mps is not None and length > 0:
@@ -50,7 +54,12 @@ def time_linear_move(robot: Robot, path: LinearPath, step: Step, step_file: str 
         return MoveTiming(rest_to_rest(2.0 / duration, 8.0 / duration**2, 64.0 / duration**3, duration), duration, ())
     n = int(np.clip(np.ceil(max(length / GRID_STEP_M, angle / GRID_STEP_RAD)), 50, 4000)) + 1
     s = np.linspace(0.0, 1.0, n)
-    q = leg_limits(robot, path.poses(s)).joints
+    poses = path.poses(s)
+    if tool is not None:
+        from hexa_check.kinematics.tool import tcp_to_platform
+
+        poses = tcp_to_platform(poses, tool)
+    q = leg_limits(robot, poses).joints
     messages: list[str] = []
     if not np.all(np.isfinite(q)):
         # unreachable on the way: time by the programme alone; sampling reports the poses

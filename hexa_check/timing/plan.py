@@ -42,7 +42,7 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
             # cycles repeat their moves: time each distinct move once
             key = (path.start.tobytes(), path.end.tobytes(), step.speed_mps, step.angular_speed_rps, step.duration_s)
             if key not in timings:
-                timings[key] = time_linear_move(robot, path, step, trajectory.file)
+                timings[key] = time_linear_move(robot, path, step, trajectory.file, tool)
             timing = timings[key]
             notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
             pieces.append(Piece(step, t, timing.profile.duration_s, path, timing.profile))
@@ -52,7 +52,7 @@ def time_steps(robot: Robot, trajectory: Trajectory) -> tuple[list[Piece], list[
         elif step.kind == "circular":
             assert step.target is not None and step.via is not None
             arc = CircularPath(pose, np.asarray(step.target, dtype=float), np.asarray(step.via, dtype=float))
-            timing = time_linear_move(robot, arc, step, trajectory.file)
+            timing = time_linear_move(robot, arc, step, trajectory.file, tool)
             notes.extend(LimitNote(step.index, step.line, m) for m in timing.limit_messages)
             pieces.append(Piece(step, t, timing.profile.duration_s, arc, timing.profile))
         elif step.kind in ("joint", "ptp"):
