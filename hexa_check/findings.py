@@ -15,6 +15,7 @@ from hexa_check.runs import true_runs
 from hexa_check.sampling import SampledTrajectory
 
 if TYPE_CHECKING:
+    from hexa_check.motion_limits import MotionExcess
     from hexa_check.path_certificate import PathCertificate
 
 FloatArray = NDArray[np.float64]
@@ -127,7 +128,7 @@ def _finding(
         start_pose=samples.poses[start].copy(),
         line=samples.trajectory.steps[step_index].line
         if samples.sample_lines is None
-        else int(samples.sample_lines[start]),
+        else _log_line(samples, cause, start, end),
         step_index=step_index,
         lines=tuple(step_lines)
         if samples.sample_lines is None
@@ -276,19 +277,35 @@ def _stop_text(samples: SampledTrajectory, braking: BrakingResult, start: int, e
     return f"a stop from t = {t[trip]:.3f} s leaves the joint limits {into * 1e3:.0f} ms into it: {excess.text()}"
 
 
+def _run_motion(samples: SampledTrajectory, start: int, end: int) -> tuple[MotionExcess, int]:
+    """The motion-limit excesses of samples ``start`` .. ``end`` and the offset of their numbering
+    (a joint log's rows: their velocity and acceleration, checked here; else the samples' own)."""
+    from hexa_check.motion_limits import motion_excess
+
+    if samples.motion is not None:
+        return samples.motion, 0
+    rows = slice(start, end + 1)
+    skipped = np.zeros(end + 1 - start, dtype=np.bool_)
+    qd, qdd = samples.joint_velocity[rows], samples.joint_acceleration[rows]
+    return motion_excess(samples.robot.motion_limits, samples.times[rows], qd, qdd, skipped, jerk=False), start
+
+
 def _over_limits_text(samples: SampledTrajectory, start: int, end: int) -> str:
     """The worst joint rate of a ``limits`` run: which leg, velocity, acceleration or jerk, value
     and limit (hexa_check.motion_limits)."""
-    from hexa_check.motion_limits import motion_excess
+    motion, offset = _run_motion(samples, start, end)
+    return motion.text(start - offset, end - offset, samples.robot.motion_limits)
 
-    motion = samples.motion
-    if motion is None:  # a joint log: its rows' velocity and acceleration
-        rows = slice(start, end + 1)
-        skipped = np.zeros(end + 1 - start, dtype=np.bool_)
-        qd, qdd = samples.joint_velocity[rows], samples.joint_acceleration[rows]
-        motion = motion_excess(samples.robot.motion_limits, samples.times[rows], qd, qdd, skipped, jerk=False)
-        start, end = 0, end - start
-    return motion.text(start, end, samples.robot.motion_limits)
+
+def _log_line(samples: SampledTrajectory, cause: str, start: int, end: int) -> int:
+    """A joint log's line for a run: the row of the worst rate of a ``limits`` run, else the first row."""
+    assert samples.sample_lines is not None
+    if cause == "limits":
+        motion, offset = _run_motion(samples, start, end)
+        row = motion.worst(start - offset, end - offset)
+        if row is not None:
+            return int(samples.sample_lines[row + offset])
+    return int(samples.sample_lines[start])
 
 
 def plain_finding(

@@ -51,6 +51,16 @@ class MotionExcess:
     value: FloatArray
     time_s: FloatArray
 
+    def worst(self, start: int, end: int) -> int | None:
+        """The sample of the worst excess among samples ``start`` .. ``end`` (inclusive), one whose
+        rates cannot be evaluated first; None where none of them is over a limit."""
+        a, b = np.searchsorted(self.rows, [start, end + 1])
+        if a == b:
+            return None
+        ratio = self.ratio[a:b]
+        k = a + int(np.argmax(np.isnan(ratio))) if np.isnan(ratio).any() else a + int(np.argmax(ratio))
+        return int(self.rows[k])
+
     def text(self, start: int, end: int, limits: AxisLimits) -> str:
         """The worst excess of samples ``start`` .. ``end`` (inclusive), e.g. "leg 4 at -109530
         deg/s^3 jerk (limit 60000 deg/s^3) at t = 0.292 s"; rates that cannot be evaluated first."""

@@ -381,3 +381,21 @@ def test_a_broken_assumption_is_named_with_the_difference_that_breaks_it(
     figures = [(float(m.group(1)), float(m.group(2))) for m in named if m]
     assert figures, [s["message"] for s in segments]
     assert all(value > limit for value, limit in figures), figures
+
+
+def test_a_limits_finding_of_a_log_is_at_the_row_of_its_worst_rate(tmp_path: Path) -> None:
+    """A log whose joints speed up smoothly to 1.05x their velocity limit at t = 0.3 s (the
+    platform moves up): the run of rows over the limit begins about 0.1 s earlier, and the finding
+    named that first row (an audit's case, 45-300 lines before the fault). Reference: the row of
+    the largest central difference."""
+    times = np.arange(601) * 1e-3
+    limit = load_robot("hexa").motion_limits.velocity[0]
+    speed = 1.05 * limit * np.exp(-(((times - 0.3) / 0.1) ** 2))  # [rad/s]
+    q = np.radians(25.0) + np.concatenate([[0.0], np.cumsum((speed[1:] + speed[:-1]) / 2 * 1e-3)])
+    log = _write_log(tmp_path / "fast.csv", times, np.column_stack([q] * 6))
+    result = replay_file(str(log), ValidationOptions(escapes=False))
+    (finding,) = result.findings
+    assert finding.cause == "limits" and "velocity (limit 180 deg/s) at t = 0.300 s" in finding.message
+    worst = int(np.argmax(np.abs(np.gradient(q, times))))
+    assert finding.line == worst + 3  # two lines before the rows: the units comment and the header
+    assert finding.start_s < times[worst] - 0.05  # the run begins well before its worst row
