@@ -46,7 +46,8 @@ def assumption_text(robot: Robot) -> str:
     return (
         f"between logged rows each joint accelerates at most at the robot's motion limit "
         f"(|qdd| <= {shown} {lim.unit}/s^2), so it lies within its chord +- A h^2/8 over a row period h; "
-        "the log's second differences are checked against it"
+        "the log's second differences are checked against it; its jerk is not checked (a third difference of "
+        "recorded positions is their noise)"
     )
 
 
