@@ -5,7 +5,8 @@ CSV, comma or whitespace separated, ``#`` comments. The first non-comment line i
 brackets (``t[s],q1[deg],...``), by a comment line ``# units: deg`` (or ``rad``), or by the
 caller (``--units``); a declared unit that contradicts the option is an error. Times are in
 seconds (or ``ms``), strictly increasing. The CSV log ``simulate --log-dir`` writes
-(``t_s,state,index_m,...,q1_rad..q6_rad``) is read too: its time and joint columns, in SI.
+(``t_s,state,index_m,...,q1_rad..q6_rad``, ``q1_m..q6_m`` on prismatic robots) is read too: its time
+and joint columns, in SI.
 """
 
 from __future__ import annotations
@@ -73,15 +74,24 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None, prismatic: b
         if not stripped:
             continue
         fields = _fields(stripped, path, number)
-        if header is None and _sim_columns(fields) is not None:  # a `simulate --log-dir` log: SI columns
-            si_unit = "m" if prismatic else "rad"  # the simulation log is in SI (its q columns say _rad)
+        simulated = _sim_columns(fields) if header is None else None
+        if simulated is not None:  # a `simulate --log-dir` log: SI columns
+            picked, si_unit = simulated
+            if si_unit != ("m" if prismatic else "rad"):
+                actuators = "prismatic (lengths, m)" if prismatic else "revolute (angles, rad)"
+                raise InputError(
+                    f"a simulation log with joint columns in {si_unit}, expected {actuators} for this robot's "
+                    "actuators",
+                    path,
+                    number,
+                )
             if (angle_unit or declared or si_unit) != si_unit:
                 raise InputError(
                     f"a simulation log's joint columns are in {si_unit} (SI), not {angle_unit or declared}",
                     path,
                     number,
                 )
-            header_line, header, picked = number, fields, _sim_columns(fields)
+            header_line, header = number, fields
             angle_scale = 1.0
             continue
         if header is None:
@@ -115,7 +125,7 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None, prismatic: b
                 )
             angle_scale = table[unit]
             continue
-        if picked is not None:  # the simulation log's own row: its time and q1..q6 [rad] columns
+        if picked is not None:  # the simulation log's own row: its time and q1..q6 columns (SI)
             if len(fields) != len(header):
                 raise InputError(f"expected {len(header)} values as in the header, got {len(fields)}", path, number)
             fields = [fields[k] for k in picked]
@@ -153,7 +163,8 @@ def read_joint_log(path: str | Path, angle_unit: str | None = None, prismatic: b
     return JointLog(str(path), data[:, 0].copy(), data[:, 1:] * angle_scale, np.array(lines))
 
 
-SIM_LOG_COLUMNS = ("t_s", *(f"q{i}_rad" for i in range(1, 7)))  #: what replay takes from a simulation log
+#: what replay takes from a simulation log: time and the joints, in rad (revolute) or m (prismatic)
+SIM_LOG_COLUMNS = {unit: ("t_s", *(f"q{i}_{unit}" for i in range(1, 7))) for unit in ("rad", "m")}
 
 
 def _fields(row: str, path: str | Path, number: int) -> list[str]:
@@ -169,13 +180,16 @@ def _fields(row: str, path: str | Path, number: int) -> list[str]:
     return fields
 
 
-def _sim_columns(fields: list[str]) -> list[int] | None:
-    """The positions of t_s and q1_rad..q6_rad in a ``simulate --log-dir`` header (hexa_check.sim_log),
-    or None when ``fields`` is not such a header."""
+def _sim_columns(fields: list[str]) -> tuple[list[int], str] | None:
+    """The positions of t_s and q1..q6 in a ``simulate --log-dir`` header (hexa_check.sim_log) and
+    the joints' unit ("rad" or "m"), or None when ``fields`` is not such a header."""
     names = [f.strip().lower() for f in fields]
-    if not names or names[0] != "t_s" or "state" not in names or not set(SIM_LOG_COLUMNS) <= set(names):
+    if not names or names[0] != "t_s" or "state" not in names:
         return None
-    return [names.index(column) for column in SIM_LOG_COLUMNS]
+    for unit, columns in SIM_LOG_COLUMNS.items():
+        if set(columns) <= set(names):
+            return [names.index(column) for column in columns], unit
+    return None
 
 
 def _header(

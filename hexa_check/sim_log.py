@@ -11,14 +11,18 @@ from hexa_check.atomic import write_bytes_atomic, write_text_atomic
 from hexa_check.supervisor import STATES
 
 
-def write_log(log: dict[str, np.ndarray], stem: Path) -> list[Path]:
-    """Write ``stem``.csv and ``stem``.npz (SI units); return the paths."""
+def write_log(log: dict[str, np.ndarray], stem: Path, prismatic: bool = False) -> list[Path]:
+    """Write ``stem``.csv and ``stem``.npz (SI units); return the paths. ``prismatic``: the
+    actuators are leg lengths or sliders (6-UPS, 6-PUS), so the joint columns are in m (q1_m) and
+    their efforts in N (f1_n), else angles in rad (q1_rad) and torques in N m (tau1_nm)."""
+    joint = "m" if prismatic else "rad"
     columns = ["t_s", "state", "index_m", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"] + [
-        f"q{i}_rad" for i in range(1, 7)
+        f"q{i}_{joint}" for i in range(1, 7)
     ]
     physics = "tracking_error_m" in log  # a MuJoCo run: its per-cycle figures too
     if physics:
-        columns += ["tracking_error_m", "closure_error_m"] + [f"tau{i}_nm" for i in range(1, 7)]
+        effort = [f"f{i}_n" for i in range(1, 7)] if prismatic else [f"tau{i}_nm" for i in range(1, 7)]
+        columns += ["tracking_error_m", "closure_error_m", *effort]
     lines = [",".join(columns)]
     for k in range(log["t"].size):
         values = [f"{log['t'][k]:.6f}", STATES[int(log["state"][k])], f"{log['index'][k]:.9g}"]

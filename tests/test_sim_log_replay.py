@@ -42,3 +42,22 @@ def test_a_simulation_log_is_in_radians(tmp_path: Path) -> None:
     path.write_text(f"{header}\n{row},7\n")
     with pytest.raises(InputError, match="expected 15 values as in the header, got 16"):
         read_joint_log(path)
+
+
+def test_a_hexapods_simulation_log_names_its_lengths_in_metres(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The hexapod's leg lengths were written under q1_rad .. q6_rad (an audit's case)."""
+    run(["simulate", str(ROOT / "trajectories" / "hexapod_safe.yaml"), "--log-dir", str(tmp_path), "--format", "json"])
+    capsys.readouterr()
+    csv = tmp_path / "hexapod_safe.sim.csv"
+    header = csv.read_text().splitlines()[0].split(",")
+    assert header[9:15] == [f"q{i}_m" for i in range(1, 7)]
+    npz = np.load(tmp_path / "hexapod_safe.sim.npz")
+    log = read_joint_log(csv, prismatic=True)
+    np.testing.assert_allclose(log.joints, npz["joints"], rtol=1e-8, atol=1e-12)  # lengths [m], as logged
+    code = run(["replay", str(csv), "--robot", "hexapod", "--format", "json"])
+    report = json.loads(capsys.readouterr().out)["trajectories"][0]
+    assert code == 0 and report["index_min"] == pytest.approx(float(np.nanmin(npz["index"])), abs=1e-6)
+    assert run(["replay", str(csv)]) == 2  # the built-in hexa's actuators are revolute
+    assert "joint columns in m, expected revolute (angles, rad)" in capsys.readouterr().err

@@ -75,6 +75,7 @@ def simulate(
 
         for result in results:
             if result.log is not None:
-                write_log(result.log, Path(log_dir) / f"{Path(result.file).stem}.sim")
+                prismatic = result.sampled is not None and result.sampled.robot.prismatic
+                write_log(result.log, Path(log_dir) / f"{Path(result.file).stem}.sim", prismatic)
     write_html(results, html_dir)
     return finish_report(results, fmt, output)
