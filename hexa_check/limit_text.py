@@ -31,13 +31,17 @@ class LimitExcess:
     limit_rad: float  #: the range end passed (active) or the cone's half-angle (passive)
     excess_rad: float  #: how far beyond, > 0
     prismatic: bool = False  #: the active joint is a leg length [m] (6-UPS): its values are metres
+    slider: bool = False  #: ... a slider's position on its rail [m] (6-PUS)
 
     def text(self, leg: bool = True) -> str:
         """E.g. "leg 5 active joint at 101.23 deg (limit 100 deg, 1.23 deg beyond)" (``leg``: name it);
-        on a 6-UPS robot "leg 5 length 1101.20 mm (stroke end 1100 mm, 1.20 mm beyond)"."""
+        on a 6-UPS robot "leg 5 length 1101.20 mm (stroke end 1100 mm, 1.20 mm beyond)", on a 6-PUS
+        robot "leg 1 slider at 450.12 mm (rail end 450 mm, 0.12 mm beyond)"."""
         who = f"leg {self.leg + 1} " if leg else ""
         if self.joint == "active" and self.prismatic:
             value, limit, excess = 1e3 * np.array([self.value_rad, self.limit_rad, self.excess_rad])
+            if self.slider:
+                return f"{who}slider at {value:.2f} mm (rail end {limit:.5g} mm, {excess:.2f} mm beyond)"
             return f"{who}length {value:.2f} mm (stroke end {limit:.5g} mm, {excess:.2f} mm beyond)"
         value, limit, excess = np.degrees([self.value_rad, self.limit_rad, self.excess_rad])
         if self.joint == "active":
@@ -69,7 +73,8 @@ def worst_excess(robot: Robot, limits: LegLimits, rows: NDArray[np.intp] | None 
     if which == 0:
         angle = float(q[row, leg])
         bound = float(lo[leg] if angle < lo[leg] else hi[leg])
-        return LimitExcess(k, int(leg), "active", angle, bound, amount, prismatic=robot.prismatic)
+        slider = isinstance(robot.geometry, PusGeometry)
+        return LimitExcess(k, int(leg), "active", angle, bound, amount, prismatic=robot.prismatic, slider=slider)
     name = "universal" if which == 1 else "spherical"
     half = robot.universal_cone_half_angle if which == 1 else robot.spherical_cone_half_angle
     return LimitExcess(k, int(leg), name, amount + half, half, amount)

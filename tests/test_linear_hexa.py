@@ -271,3 +271,28 @@ def test_pus_file_errors_name_file_line_and_fix(old: str, new: str, line: int, m
     with pytest.raises(InputError) as err:
         parse_robot(load_yaml_text(text, "cell.yaml", "robot file"), "cell.yaml")
     assert err.value.line == line and message in str(err.value), str(err.value)
+
+
+def test_a_slider_past_its_rail_end_is_named_a_slider(tmp_path: Path) -> None:
+    """A linear Hexa moving up until leg 1's slider passes its rail end (450 mm): the message called
+    it a leg "length" at a "stroke end" (an audit's case). Reference: the slider root by the
+    quadratic formula (``_sliders``) at the reported time."""
+    import re
+
+    from hexa_check.validation import ValidationOptions, validate_file
+
+    path = tmp_path / "up.yaml"
+    path.write_text(
+        "version: 1\nrobot: linear_hexa\nunits: {length: mm, angle: deg}\nstart: [0, 0, 500, 0, 0, 0]\n"
+        "segments:\n  - linear: {to: [0, 0, 830, 0, 0, 0], speed: 150}\n  - dwell: 0.1\n"
+    )
+    result = validate_file(str(path), ValidationOptions(escapes=False))
+    finding = next(f for f in result.findings if f.cause == "joint_limit")
+    match = re.search(
+        r"at t = (\d+\.\d+) s .* \(leg (\d)\): slider at (\d+\.\d+) mm \(rail end 450 mm", finding.message
+    )
+    assert match, finding.message
+    samples = result.sampled
+    k = int(np.argmin(np.abs(samples.times - float(match.group(1)))))
+    q, _, _ = _sliders(samples.robot, samples.poses[k])
+    assert float(match.group(3)) == pytest.approx(1e3 * q[int(match.group(2)) - 1], abs=0.01)
