@@ -5,7 +5,7 @@ from __future__ import annotations
 import click
 import numpy as np
 
-from hexa_check.cli.options import json_option, pose_option, robot_option, units_option
+from hexa_check.cli.options import json_option, pose_option, pose_units_option, robot_option
 from hexa_check.exit_codes import ExitCode
 
 
@@ -26,7 +26,7 @@ Exit code 0 when the escape reaches the release threshold, 1 when it cannot, 2 o
     metavar="AXIS",
     help="Pose component kept fixed: x y z roll pitch yaw (repeat, or comma-separate).",
 )
-@units_option
+@pose_units_option("--pose")
 @robot_option
 @click.option("--rate", "rate_hz", type=click.FloatRange(min=1.0, max=100_000.0), help="Controller rate [Hz].")
 @json_option

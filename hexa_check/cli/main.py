@@ -38,8 +38,8 @@ COMMANDS: dict[str, tuple[str, str, str]] = {
         "map_command",
         "Map I over a workspace slice: singular regions and reach (SVG, PNG, HTML).",
     ),
-    "robot": ("hexa_check.cli.robot_cmd", "robot", "Show a robot description or export its URDF."),
-    "schema": ("hexa_check.cli.schema_cmd", "schema", "Print the JSON Schema of trajectory files."),
+    "robot": ("hexa_check.cli.robot_cmd", "robot", "Show a robot description or export its URDF or MJCF."),
+    "schema": ("hexa_check.cli.schema_cmd", "schema", "Print the JSON Schema of trajectory files or reports."),
 }
 
 

@@ -15,14 +15,21 @@ robot_option = click.option(
     metavar="NAME|PATH",
     help="Built-in robot name or robot YAML file.",
 )
-units_option = click.option(
-    "--units",
-    "units_text",
-    default="m,rad",
-    show_default=True,
-    metavar="LENGTH,ANGLE",
-    help="Units of --pose and --poses values: m|mm|cm and rad|deg, e.g. mm,deg.",
-)
+
+
+def pose_units_option(what: str) -> Callable[[Any], Any]:
+    """``--units LENGTH,ANGLE`` of the poses the command reads (``what``: e.g. "--pose and --poses")."""
+    return click.option(
+        "--units",
+        "units_text",
+        default="m,rad",
+        show_default=True,
+        metavar="LENGTH,ANGLE",
+        help=f"Units of {what} values: m|mm|cm and rad|deg, e.g. mm,deg.",
+    )
+
+
+units_option = pose_units_option("--pose and --poses")
 json_option = click.option("--json", "as_json", is_flag=True, help="Print JSON (SI units) instead of a table.")
 
 

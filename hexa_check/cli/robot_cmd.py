@@ -30,7 +30,7 @@ def robot() -> None:
 @robot_option
 @json_option
 def show(robot_ref: str, as_json: bool) -> int:
-    """Print the robot's geometry, limits and thresholds (JSON in SI units)."""
+    """Print the robot's geometry, limits and thresholds as a table (--json: every field, in SI units)."""
     from hexa_check.robot.loader import load_robot
     from hexa_check.robot.workspace import workspace_box
 
