@@ -127,6 +127,7 @@ def test_page_shows_findings_escapes_and_proposals(shipped: tuple[list[Trajector
     assert f"trajectories/fig3_escape.yaml:{finding.line}</code>" in html
     assert f'data-t0="{finding.start_s}" data-t1="{finding.end_s}"' in html
     assert "proposal (reshape)" in html and "fig3_escape.proposed.yaml" in html
+    assert "<dt>certified</dt><dd>no, proven I &gt;=" in html and "certified: certified" not in html
     assert "escape in 0.57 s" in html  # from the latest proven safe trip of both declared models (path+independent)
     data = embedded(html)
     assert data["spans"] == [[finding.start_s, finding.end_s, "index", finding.line]]

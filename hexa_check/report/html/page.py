@@ -72,7 +72,11 @@ def _summary(result: TrajectoryResult, page_dir: str | Path | None) -> str:
         ("lowest I", lowest),
         ("thresholds", f"stop {mm(result.stop_threshold_m, 1)} mm, release {mm(result.release_threshold_m, 1)} mm"),
         ("stop model", escape(result.stop_model)),
-        *([("certified", escape(certified_text(result)))] if result.certified is not None else []),
+        *(
+            [("certified", escape(certified_text(result).removeprefix("certified: ")))]
+            if result.certified is not None
+            else []
+        ),
         *(
             [("certificate assumes", escape(result.certificate_assumption))]
             if result.certificate_assumption is not None
