@@ -243,3 +243,32 @@ def test_joint_move_periods_are_proven_and_the_bound_holds_between_samples() -> 
     dense, _ = index_with_status(ROBOT, piece.path.poses(s))
     period = np.clip(np.searchsorted(samples.times, fine_t, side="right") - 1, 0, samples.times.size - 2)
     assert (certificate.index_bound[period] <= dense + 1e-12).all()
+
+
+def test_a_joint_move_on_a_slow_controller_keeps_its_poses(tmp_path: Path) -> None:
+    """A ptp move to pitch 23 deg on a 100 Hz robot: its samples are 10 ms apart and their steps
+    grow several-fold from one to the next as the move accelerates, which the direct kinematics'
+    branch-jump check took for jumps (an audit's case: "unreachable" from 0.03 s, lowest I
+    37 mm too high). Reference: the same move sampled at 1 kHz, whose poses at the common times
+    must be the 100 Hz ones; and the IK of each pose gives back the joints of the line."""
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.sampling import sample_trajectory
+    from hexa_check.trajectory import load_trajectory
+
+    builtin = Path(__file__).parents[1] / "hexa_check" / "robot" / "builtin" / "hexa.yaml"
+    robot_file = tmp_path / "slow.yaml"
+    robot_file.write_text(builtin.read_text().replace("controller: {rate_hz: 1000,", "controller: {rate_hz: 100,"))
+    body = "units: {length: mm, angle: deg}\nstart: [0, 0, 450, 0, 0, 0]\nsegments:\n"
+    body += "  - ptp: {to: [0, 0, 400, 0, 23, 0], speed: 0.6}\n"
+    slow = tmp_path / "slow_ptp.yaml"
+    slow.write_text(f"version: 1\nrobot: {robot_file}\n" + body)
+    fast = tmp_path / "fast_ptp.yaml"
+    fast.write_text(f"version: 1\nrobot: {robot_file}\nrate: 1000\n" + body)
+    robot = load_robot(robot_file)
+    coarse = sample_trajectory(robot, load_trajectory(slow))
+    fine = sample_trajectory(robot, load_trajectory(fast), rate_hz=1000.0)
+    assert coarse.times.size == 30 and np.isfinite(coarse.poses).all()
+    common = np.searchsorted(fine.times, coarse.times[:-1] - 1e-12)  # the last sample: the end of the move
+    np.testing.assert_allclose(coarse.poses[:-1], fine.poses[common], atol=1e-9)
+    np.testing.assert_allclose(leg_limits(robot, coarse.poses).joints, coarse.joints, atol=1e-9)
+    assert float(np.nanmin(coarse.index)) == pytest.approx(float(np.nanmin(fine.index)), abs=2e-4)

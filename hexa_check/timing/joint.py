@@ -70,7 +70,7 @@ class JointPath:
         """
         s = np.asarray(s, dtype=float)
         order = np.argsort(s, kind="stable")
-        sorted_poses = poses_along(self.robot, self.joints(s[order]), self.start_pose)
+        sorted_poses = self._sorted_poses(s[order])
         out = np.empty_like(sorted_poses)
         out[order] = sorted_poses
         if self.tool is not None:
@@ -78,6 +78,43 @@ class JointPath:
 
             return platform_to_tcp(out, self.tool)
         return out
+
+    def _sorted_poses(self, wanted: FloatArray) -> FloatArray:
+        """Poses at sorted path parameters: a warm-started sequence from the start pose along a
+        uniform grid of at most LINE_STEP_RAD of joint travel a step, then each wanted point solved
+        from the grid pose just before it. (Solved along the wanted points themselves, the steps of
+        a slow controller's samples grow several-fold from one to the next as a move accelerates,
+        which the branch-jump check takes for a jump.) NaN from the first unresolved point on."""
+        from hexa_check.kinematics.direct import direct_sequences
+
+        if wanted.size == 0:
+            return np.empty((0, 6))
+        last = max(float(wanted[-1]), 0.0)
+        steps = int(np.clip(np.ceil(self.travel_rad * last / LINE_STEP_RAD), 1, 200_000))
+        grid = np.linspace(0.0, last, steps + 1)
+        along = poses_along(self.robot, self.joints(grid), self.start_pose)
+        before = np.clip(np.searchsorted(grid, wanted, side="right") - 1, 0, grid.size - 1)
+        guesses = np.where(np.isfinite(along[before]), along[before], self.start_pose)
+        joints = self.joints(wanted)
+        solution = direct_sequences(self.robot, joints, guesses, np.ones(wanted.size, dtype=np.bool_))
+        poses = np.array(solution.poses, dtype=float)
+        good = solution.ok & np.all(np.isfinite(along[before]), axis=1)
+        good &= _ik_agrees(self.robot, poses, joints, good)
+        bad = np.flatnonzero(~good)
+        if bad.size:
+            poses[bad[0] :] = np.nan
+        return poses
+
+
+def _ik_agrees(robot: Robot, poses: FloatArray, joints: FloatArray, good: NDArray[np.bool_]) -> NDArray[np.bool_]:
+    """Rows whose IK gives back their joints (within BRANCH_TOL_RAD): the same branch (M,)."""
+    from hexa_check.kinematics.inverse import leg_limits
+
+    if not good.any():
+        return good.copy()
+    back = leg_limits(robot, np.where(good[:, None], poses, robot.home_pose)).joints
+    with np.errstate(invalid="ignore"):
+        return np.asarray(good & np.all(np.abs(wrap(back - joints)) <= BRANCH_TOL_RAD, axis=1), dtype=np.bool_)
 
 
 def poses_along(robot: Robot, joints: FloatArray, guess: FloatArray) -> FloatArray:
@@ -87,15 +124,10 @@ def poses_along(robot: Robot, joints: FloatArray, guess: FloatArray) -> FloatArr
     after it, is NaN.
     """
     from hexa_check.kinematics.direct import direct_kinematics
-    from hexa_check.kinematics.inverse import leg_limits
 
     solution = direct_kinematics(robot, joints, guess=guess)
     poses = np.array(solution.poses, dtype=float)
-    good = solution.ok.copy()
-    if good.any():
-        back = leg_limits(robot, np.where(good[:, None], poses, robot.home_pose)).joints
-        with np.errstate(invalid="ignore"):
-            good &= np.all(np.abs(wrap(back - joints)) <= BRANCH_TOL_RAD, axis=1)
+    good = _ik_agrees(robot, poses, joints, solution.ok)
     bad = np.flatnonzero(~good)
     if bad.size:
         poses[bad[0] :] = np.nan
