@@ -247,6 +247,25 @@ def test_quiet_prints_only_findings_and_the_summary(capsys: pytest.CaptureFixtur
     assert json.loads(out)["summary"]["findings"] == 1 and err == ""  # machine formats unchanged, stderr silent
 
 
+def test_quiet_into_a_file_writes_the_short_report_and_no_line_is_wrapped(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch
+) -> None:  # type: ignore[no-untyped-def]
+    """``-q -o`` wrote the full report, and a report into a file wrapped its lines at 120 columns,
+    cutting the ``file:line`` lines CI greps (an audit's cases)."""
+    monkeypatch.chdir(ROOT)
+    monkeypatch.delenv("GITHUB_STEP_SUMMARY", raising=False)
+    quiet, full = tmp_path / "q.txt", tmp_path / "full.txt"
+    assert run(["validate", *INPUTS[:2], "-q", "-o", str(quiet)]) == 1
+    assert run(["validate", *INPUTS[:2], "-o", str(full)]) == 1
+    capsys.readouterr()
+    lines = quiet.read_text().splitlines()
+    assert len(lines) == 2 and lines[0].startswith("tests/data/golden_index.yaml:8 (tilt in): index: 0.273-0.484 s")
+    assert lines[1] == "2 trajectories: 1 safe, 1 unsafe (1 finding), 0 errors"
+    report = full.read_text().splitlines()
+    finding = [line for line in report if "golden_index.yaml:8 (tilt in): index (" in line]
+    assert len(finding) == 1 and finding[0].rstrip().endswith("(stop 22 ms, 0.0 mm)")
+
+
 def test_formats_are_offered_by_the_cli_and_the_configuration() -> None:
     from hexa_check.config import FORMATS as CONFIG_FORMATS
     from hexa_check.report.core import FORMATS

@@ -84,11 +84,17 @@ def finish_report(results: Sequence[Any], fmt: str, output: str | None) -> int:
         append_step_summary(results)
         return int(ExitCode.ERROR)
     quiet = bool(click.get_current_context().meta.get(QUIET))
-    if quiet and fmt == "terminal" and not output:
+    if quiet and fmt == "terminal":
         from hexa_check.report.quiet import render_quiet
         from hexa_check.safe_text import clean_texts
 
-        click.echo(render_quiet(clean_texts(tuple(results))), nl=False)
+        text = render_quiet(clean_texts(tuple(results)))
+        if output:  # the short report into the file, whole or not at all
+            from hexa_check.atomic import write_text_atomic
+
+            write_text_atomic(output, text)
+        else:
+            click.echo(text, nl=False)
     else:
         render_report(results, fmt, output)
     if (fmt != "terminal" or output) and not quiet:

@@ -96,15 +96,16 @@ class TerminalReporter:
 
 
 def render_terminal(results: Sequence[TrajectoryResult], plain: bool) -> str:
-    """The report as text: with ``plain`` without colour at 120 columns (for a file), else as
-    stdout's console would print it (colour and width of a terminal, plain text otherwise)."""
+    """The report as text: with ``plain`` without colour, tables at 120 columns and no line wrapped
+    (for a file: a ``file:line: ...`` line stays one line for grep), else as stdout's console
+    would print it (colour and width of a terminal, plain text otherwise)."""
     from rich.console import Console
 
     from hexa_check.report.console import make_console
 
     if plain:
         buffer = io.StringIO()
-        console = Console(file=buffer, no_color=True, width=120, highlight=False)
+        console = Console(file=buffer, no_color=True, width=120, highlight=False, soft_wrap=True)
         _print_report(console, results)
         return buffer.getvalue()
     console = make_console()
