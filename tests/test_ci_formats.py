@@ -90,6 +90,19 @@ def test_fingerprints_are_stable_and_independent_of_how_the_path_was_given(resul
     assert len(set(first)) == len(first) and all(re.fullmatch("[0-9a-f]{64}", p) for p in first)
 
 
+def test_sarif_names_a_file_outside_the_source_root_by_an_absolute_uri(
+    results: list[TrajectoryResult], tmp_path: Path
+) -> None:
+    """Run from another folder, the files lie outside the source root: their absolute paths were
+    written as %SRCROOT%-relative URIs, which no viewer resolves (an audit's case)."""
+    log = json.loads(render_sarif(results, root=str(tmp_path)))
+    jsonschema.Draft7Validator(SARIF_SUBSET_SCHEMA).validate(log)
+    for r in log["runs"][0]["results"]:
+        location = r["locations"][0]["physicalLocation"]["artifactLocation"]
+        assert location["uri"].startswith("file:///") and "uriBaseId" not in location
+        assert Path(location["uri"].removeprefix("file://")).is_file()
+
+
 def test_sarif_of_every_shipped_programme_validates(shipped: list[TrajectoryResult]) -> None:
     log = json.loads(_in_root(render_sarif, shipped))
     jsonschema.Draft7Validator(SARIF_SUBSET_SCHEMA).validate(log)

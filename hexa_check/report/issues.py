@@ -39,15 +39,12 @@ class Issue:
 
 
 def relative_path(path: str, root: str | None = None) -> str:
-    """``path`` relative to ``root`` (default: the current folder) when inside it, "/" separated.
-
-    A path outside ``root`` stays as given (absolute paths are the user's own).
-    """
+    """``path`` relative to ``root`` (default: the current folder) when inside it, "/" separated;
+    a path outside ``root`` absolute (relative to ``root`` it would name another file)."""
     base = os.path.abspath(root or os.curdir)
     full = os.path.abspath(path)
-    if full == base or full.startswith(base.rstrip(os.sep) + os.sep):
-        path = os.path.relpath(full, base)
-    return path.replace(os.sep, "/")
+    inside = full == base or full.startswith(base.rstrip(os.sep) + os.sep)
+    return (os.path.relpath(full, base) if inside else full).replace(os.sep, "/")
 
 
 def without_location(message: str, file: str, line: int | None) -> str:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 from urllib.parse import quote
 
@@ -39,7 +40,7 @@ def sarif_log(results: Sequence[TrajectoryResult], root: str | None = None) -> d
                 "locations": [
                     {
                         "physicalLocation": {
-                            "artifactLocation": {"uri": quote(issue.path), "uriBaseId": "%SRCROOT%"},
+                            "artifactLocation": _artifact(issue.path),
                             "region": {"startLine": issue.line},
                         }
                     }
@@ -69,3 +70,11 @@ def sarif_log(results: Sequence[TrajectoryResult], root: str | None = None) -> d
 def render_sarif(results: Sequence[TrajectoryResult], root: str | None = None) -> str:
     """The SARIF 2.1.0 text."""
     return json.dumps(sarif_log(results, root), indent=2) + "\n"
+
+
+def _artifact(path: str) -> dict[str, str]:
+    """A SARIF artifactLocation: relative to the source root (%SRCROOT%, the folder the run started
+    in), or an absolute ``file://`` URI for a file outside it (a relative URI would not resolve)."""
+    if Path(path).is_absolute():
+        return {"uri": Path(path).as_uri()}
+    return {"uri": quote(path), "uriBaseId": "%SRCROOT%"}
