@@ -227,6 +227,14 @@ def _joint_move_rates(
         qdd[rows] = np.where(resolved, dq * u_ddot[rows, None], np.nan)
 
 
+def piece_poses(piece: Piece, local_t: FloatArray) -> FloatArray:
+    """The programme's poses (M, 6) [m, rad] of ``piece`` at its local times (M,) [s] (TCP poses
+    with a tool), through the piece's own timing."""
+    if isinstance(piece.path, HoldPath):
+        return piece.path.poses(local_t)
+    return piece.path.poses(_path_parameter(piece, np.asarray(local_t, dtype=float))[0])
+
+
 def _path_parameter(piece: Piece, local_t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
     """u, du/dt, d2u/dt2 at local times [s] of a moving piece, and the difference step du per row."""
     n = local_t.size

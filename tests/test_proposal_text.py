@@ -224,3 +224,43 @@ def test_joint_vias_are_written_in_the_file_units_of_their_robot() -> None:
     )
     revolute = move_item(step, units)
     assert revolute.startswith("{to: [28.6479, 34.3775, 40.107, 45.8366, 51.5662, 57.2958], speed: 0.5")
+
+
+@pytest.mark.parametrize("name", ["singular_crossing", "fig3_escape"])
+def test_a_reshape_says_what_it_does_to_the_timing(written: tuple[Path, Path, str], name: str) -> None:
+    """The via-point moves of a reshape are timed by the robot, and blended corners add the moves'
+    speeds: the proposal sped a 50 mm/s pass up to 76 mm/s and a 1.5 s step to 1.16 s without a
+    word (an audit's case). Reference: the TCP positions of both programmes sampled at 1 kHz."""
+    import numpy as np
+
+    from hexa_check.robot.loader import load_robot
+    from hexa_check.sampling import sample_trajectory
+
+    inputs, out, _ = written
+    text = (out / f"{name}.proposed.yaml").read_text()
+    match = re.search(
+        r"the stretch takes (\S+) s at up to (\S+) mm/s \(as programmed: (\S+) s at up to (\S+) mm/s", text
+    )
+    assert match, text[:2000]
+    robot = load_robot("hexa")
+
+    def stretch(path: Path, lines: set[int]) -> tuple[float, float]:
+        samples = sample_trajectory(robot, load_trajectory(path))
+        steps = [s.index for s in samples.trajectory.steps if s.line in lines]
+        rows = np.flatnonzero(np.isin(samples.step_of_sample, steps))
+        positions = samples.poses[rows[0] : rows[-1] + 2, :3]
+        speed = np.linalg.norm(np.diff(positions, axis=0), axis=1) / np.diff(samples.times[rows[0] : rows[-1] + 2])
+        pieces = [p for p in samples.pieces if p.step.index in steps]
+        return pieces[-1].start_s + pieces[-1].duration_s - pieces[0].start_s, float(speed.max()) * 1e3
+
+    original = load_trajectory(inputs / f"{name}.yaml")
+    reshaped = next(s for s in original.steps if f"line {s.line}: reshaped" in text)
+    proposed = load_trajectory(out / f"{name}.proposed.yaml")
+    new_lines = {s.line for s in proposed.steps if s.name and s.name.startswith(f"{reshaped.name} (")}
+    new_s, new_v = stretch(out / f"{name}.proposed.yaml", new_lines)
+    old_s, old_v = stretch(inputs / f"{name}.yaml", {reshaped.line})
+    figures = [float(v) for v in match.groups()]
+    assert figures[0] == pytest.approx(new_s, rel=5e-3) and figures[2] == pytest.approx(old_s, rel=5e-3)
+    assert figures[1] == pytest.approx(new_v, rel=2e-2) and figures[3] == pytest.approx(old_v, rel=2e-2)
+    cap = reshaped.speed_mps * 1e3 if reshaped.speed_mps else None
+    assert (cap is not None and new_v > cap * 1.001) == ("above the step's speed cap" in text)

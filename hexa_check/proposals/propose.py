@@ -51,6 +51,7 @@ def propose_for(
     changes: dict[int, Step | tuple[Step, ...]] = {}
     notes: list[str] = []
     slowed: dict[int, tuple[float, str]] = {}  #: the input's step -> its speed factor and note
+    reshaped: dict[int, str] = {}  #: the input's step -> its reshape note (its timing is added at the end)
     proposals: list[Proposal] = []
     for finding in findings:
         index = finding.step_index  # the move that led to the dip, or where the segment starts
@@ -75,6 +76,7 @@ def propose_for(
                 changes[index], summary = proposal
                 proposals.append(Proposal("reshape", summary))
                 notes.append(summary)
+                reshaped[index] = summary
             else:
                 proposals.append(Proposal("none", proposal))
             continue
@@ -100,6 +102,7 @@ def propose_for(
             changes[index] = moves if moves is not None else reshape.step
             proposals.append(Proposal("reshape", summary))
             notes.append(summary)
+            reshaped[index] = summary
         else:
             slowdown = find_slowdown(robot, trajectory, index, options, validate)
             if slowdown is None:
@@ -143,6 +146,13 @@ def propose_for(
                 else:
                     notes.append(slowdown.summary)
         adjusted = _with(trajectory, changes)
+    origin = _origins(trajectory, changes)
+    for index, summary in reshaped.items():  # a reshape's timing is the robot's: say what it is
+        from hexa_check.proposals.timing_note import timing_note
+
+        timed = summary + timing_note(robot, trajectory, index, adjusted, origin)
+        notes = [timed if n == summary else n for n in notes]
+        proposals = [Proposal(q.kind, timed) if q.summary == summary else q for q in proposals]
     return proposals, adjusted, notes, changes
 
 
