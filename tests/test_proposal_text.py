@@ -264,3 +264,22 @@ def test_a_reshape_says_what_it_does_to_the_timing(written: tuple[Path, Path, st
     assert figures[1] == pytest.approx(new_v, rel=2e-2) and figures[3] == pytest.approx(old_v, rel=2e-2)
     cap = reshaped.speed_mps * 1e3 if reshaped.speed_mps else None
     assert (cap is not None and new_v > cap * 1.001) == ("above the step's speed cap" in text)
+
+
+def test_a_reshape_that_moves_the_end_pose_says_so(written: tuple[Path, Path, str]) -> None:
+    """hexapod_fichter's reshape stops 5 deg short of the programmed yaw: the note called that a
+    "peak offset" (an audit's case). Reference: the proposal's last via target against the
+    programmed target."""
+    import numpy as np
+
+    inputs, out, _ = written
+    text = (out / "hexapod_fichter.proposed.yaml").read_text()
+    match = re.search(r"\(end pose moved by yaw (\S+) deg\)", text)
+    assert match and "the steps after it start from the moved end pose" in text, text[:1500]
+    original = load_trajectory(inputs / "hexapod_fichter.yaml")
+    proposed = load_trajectory(out / "hexapod_fichter.proposed.yaml")
+    reshaped = next(s for s in original.steps if f"line {s.line}: " in text and s.target is not None)
+    stem = f"{reshaped.name or 'reshaped'} ("
+    last = [s for s in proposed.steps if s.name and s.name.startswith(stem)][-1]
+    moved = np.degrees(np.asarray(last.target) - np.asarray(reshaped.target))
+    assert moved[5] == pytest.approx(float(match.group(1)), abs=0.01) and np.abs(moved[:5]).max() < 1e-6

@@ -117,9 +117,13 @@ def find_reshape(robot: Robot, samples: SampledTrajectory, index: int, margin_m:
     scale = [units.length_to_m] * 3 + [units.angle_to_rad] * 3
     names = [units.length] * 3 + [units.angle] * 3
     parts = [f"{axis} {delta[i] / scale[i]:+.3g} {names[i]}" for i, axis in enumerate(POSE_AXES) if abs(delta[i]) > 0]
+    moved = "end pose moved by" if float(s[worst]) >= 0.98 else "peak offset"  # bump(): the end moves too
     summary = (
-        f"line {step.line}: {head} (peak offset {', '.join(parts)}); lowest I on the step {low:.4f} m >= {target:.3f} m"
+        f"line {step.line}: {head} ({moved} {', '.join(parts)}); lowest I on the step {low:.4f} m >= {target:.3f} m"
     )
+    if moved.startswith("end"):
+        summary += "; the steps after it start from the moved end pose"
+
     return Reshape(new_step, delta, low, summary, float(s[worst]))
 
 
