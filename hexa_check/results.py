@@ -85,6 +85,11 @@ class Finding:
         return f" ({self.step_name})" if self.step_name else ""
 
     @property
+    def models_text(self) -> str:
+        """`` [path+independent stops]`` after a stop finding's message: the models that fail, else ""."""
+        return f" [{'+'.join(self.stop_models)} stops]" if self.stop_models else ""
+
+    @property
     def worst_pose_sample(self) -> int:
         """Sample to start an escape from when there is no safe trip before the segment."""
         return self.start_sample

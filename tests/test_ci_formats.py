@@ -300,3 +300,12 @@ def test_step_names_show_wherever_a_line_is_shown(results: list[TrajectoryResult
     assert json.loads(render_json(results))["trajectories"][1]["segments"][0]["step_name"] == "tilt in"
     assert "`tests/data/golden_index.yaml:8` tilt in |" in _in_root(render_markdown, results)
     assert "index (tilt in):" in json.loads(_in_root(render_gitlab, results))[0]["description"]
+
+
+@pytest.mark.parametrize("fmt", ["github", "junit", "markdown", "terminal", "sarif", "gitlab"])
+def test_every_format_names_the_stop_models_that_fail(fmt: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """The terminal said "[independent stops]" after a braking finding; GitHub, JUnit and
+    Markdown did not (an audit's case)."""
+    fast = str(ROOT / "trajectories" / "braking_fast_approach.yaml")
+    assert run(["validate", fast, "--no-escape", "--format", fmt]) == 1
+    assert "[independent stops]" in capsys.readouterr().out

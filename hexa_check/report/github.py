@@ -32,7 +32,7 @@ def render_github(results: Sequence[TrajectoryResult]) -> str:
         for f in result.findings:
             title = _escape_property(f"hexa-check {f.cause}")
             named = f"{f.step_name}: " if f.step_name else ""
-            text = _escape_data(f"{named}{f.start_s:.3f}-{f.end_s:.3f} s: {f.message}")
+            text = _escape_data(f"{named}{f.start_s:.3f}-{f.end_s:.3f} s: {f.message}{f.models_text}")
             where = file if f.file is None else _escape_property(f.file)
             out.append(f"::error file={where},line={f.line},title={title}::{text}")
     return "".join(line + "\n" for line in out)

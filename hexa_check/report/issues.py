@@ -70,7 +70,7 @@ def report_issues(results: Sequence[TrajectoryResult], root: str | None = None) 
                 raw.append((POLICY_WEAKENED, "warning", path, 1, warning, result.file))
         for f in result.findings:
             where = path if f.file is None else relative_path(f.file, root)
-            models = f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else ""
+            models = f.models_text
             named = f" ({f.step_name})" if f.step_name else ""
             text = f"{f.cause}{named}: {f.start_s:.3f}-{f.end_s:.3f} s: {f.message}{models}"
             raw.append((f.cause, "error", where, f.line, text, result.file))

@@ -56,6 +56,7 @@ def render_junit(results: Sequence[TrajectoryResult]) -> str:
             summary = f"{len(result.findings)} unsafe segment(s); first at line {first.line}: {first.cause}"
             body = "\n".join(
                 f"{f.file or result.file}:{f.line}{f.label}: {f.cause}: {f.start_s:.3f}-{f.end_s:.3f} s: {f.message}"
+                f"{f.models_text}"
                 for f in result.findings
             )
             lines.append(f'      <failure message={quoteattr(summary)} type="unsafe">{escape(body)}</failure>')

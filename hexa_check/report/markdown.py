@@ -62,7 +62,7 @@ def render_markdown(results: Sequence[TrajectoryResult], root: str | None = None
             named = f" {cell(f.step_name)}" if f.step_name else ""
             out.append(
                 f"| `{where}`{named} | {f.cause} | {f.start_s:.3f} | {f.end_s:.3f} | {_mm(f.index_min)} | "
-                f"{_mm(f.stop_index_min)} | {_s(f.latest_safe_trip_s)} | {cell(f.message)} |"
+                f"{_mm(f.stop_index_min)} | {_s(f.latest_safe_trip_s)} | {cell(f.message + f.models_text)} |"
             )
     errors = [r for r in results if r.status == "error"]
     if errors:

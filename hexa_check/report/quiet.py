@@ -15,7 +15,7 @@ def render_quiet(results: Sequence[TrajectoryResult]) -> str:
         if result.status == "error":
             lines.append(result.error or f"{result.file}: error")
         for f in result.findings:
-            models = f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else ""
+            models = f.models_text
             lines.append(
                 f"{f.file or result.file}:{f.line}{f.label}: {f.cause}: {f.start_s:.3f}-{f.end_s:.3f} s: "
                 f"{f.message}{models}"

@@ -195,7 +195,7 @@ def _print_report(console: Any, results: Sequence[TrajectoryResult]) -> None:
             )
         console.print(table)
         for n, f in enumerate(result.findings):
-            models = f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else ""
+            models = f.models_text
             where = escape(f.file or result.file)
             console.print(
                 f"  {where}:{f.line}{escape(f.label)}: [bold]{f.cause}[/] ({CAUSE_TEXT[f.cause]}): {escape(f.message)}"

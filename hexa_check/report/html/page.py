@@ -121,7 +121,7 @@ def _findings(result: TrajectoryResult, page_dir: str | Path | None) -> str:
             mm(f.stop_index_min, 2),
             seconds(f.latest_safe_trip_s),
             stop,
-            escape(lengths_in_mm(f.message) + (f" [{'+'.join(f.stop_models)} stops]" if f.stop_models else "")),
+            escape(lengths_in_mm(f.message) + f.models_text),
         ]
         row = "".join(f"<td>{c}</td>" for c in cells)
         rows.append(f'<tr data-t0="{f.start_s}" data-t1="{f.end_s}" id="finding-{n + 1}">{row}</tr>')
