@@ -1,5 +1,5 @@
 # Joint moves between two safe poses (I about 0.036 m and 0.034 m). The straight line between them
-# stays clear (lowest I 0.0336 m, see linear_same_poses below), but the joint-interpolated motion
+# stays clear (lowest I 0.0336 m as a linear move between them), but the joint-interpolated motion
 # (ptp: every joint on a straight line in joint space, synchronised) swings the platform through
 # the singular region: its lowest I is about 0.020 m, at 57 % of the move. hexa-check samples a
 # joint move by direct kinematics, so the dip is found. Unsafe on purpose.
