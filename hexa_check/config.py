@@ -1,8 +1,9 @@
 """Project configuration: ``hexa-check.toml`` or ``[tool.hexa-check]`` in ``pyproject.toml``.
 
-Searched from the current directory upwards: in each folder ``hexa-check.toml`` first, then a
-``pyproject.toml`` that has a ``[tool.hexa-check]`` table (one without it is passed over, as
-ruff does); the first found wins, none found is an empty :class:`Config`. Keys (all optional)::
+Searched from the current directory upwards, up to the repository's root (``.git``): in each
+folder ``hexa-check.toml`` first, then a ``pyproject.toml`` that has a ``[tool.hexa-check]``
+table (one without it is passed over, as ruff does); the first found wins, none found is an
+empty :class:`Config`; a config file that is there but cannot be read is an error. Keys (all optional)::
 
     robot = "robots/cell3.yaml"     # built-in name or robot file (relative: to the config file)
     rate = 2000                     # sampling rate [Hz], 1 .. 100000; a whole multiple of the robot's controller rate
@@ -81,7 +82,12 @@ def _rebuild(values: dict[str, Any], lines: dict[str, int]) -> Config:
 
 
 def find_config(start: str | Path | None = None) -> Path | None:
-    """The configuration file that applies in ``start`` (default: the current directory)."""
+    """The configuration file that applies in ``start`` (default: the current directory): the
+    search goes up to the repository's root (the first folder holding ``.git``) and no further,
+    so a file above a checkout does not change the checks inside it. A ``hexa-check.toml`` (or a
+    ``pyproject.toml``) that is there but is no readable file (a dangling link, a folder, a FIFO,
+    no permission) is an error: passing over it would check the folder without the settings it
+    asks for."""
     folder = Path(start or Path.cwd()).absolute()
     if folder.is_file():
         folder = folder.parent
@@ -89,9 +95,15 @@ def find_config(start: str | Path | None = None) -> Path | None:
         own = candidate / CONFIG_FILE
         if own.is_file():
             return own
+        if own.exists() or own.is_symlink():
+            raise InputError(
+                "is not a readable file (a dangling link, a folder or a special file), expected a TOML file", own
+            )
         pyproject = candidate / PYPROJECT
         if pyproject.is_file() and _has_table(pyproject):
             return pyproject
+        if (candidate / ".git").exists():  # the repository's root: the search ends here
+            return None
     return None
 
 
@@ -290,11 +302,12 @@ def _parse_toml(text: str, path: Path) -> dict[str, Any]:
 
 
 def _has_table(pyproject: Path) -> bool:
-    """Whether ``pyproject`` declares ``[tool.hexa-check]`` (a cheap text check, no parsing)."""
+    """Whether ``pyproject`` declares ``[tool.hexa-check]`` (a cheap text check, no parsing); one
+    that cannot be read is an error (it may hold the settings)."""
     try:
         text = pyproject.read_text("utf-8", errors="replace")
-    except OSError:
-        return False
+    except OSError as exc:
+        raise InputError(f"cannot read it ({exc.strerror}), expected a readable pyproject.toml", pyproject) from None
     return _table_line(text, TABLE) is not None or _key_line(text, (), "tool.hexa-check") is not None
 
 

@@ -300,3 +300,45 @@ def test_threshold_against_the_robot_keeps_hysteresis(hexa: Robot) -> None:
     with pytest.raises(InputError) as info:
         apply_thresholds(hexa, config)
     assert str(info.value).startswith("hexa-check.toml:7: stop_threshold: release threshold 0.031 m must be more")
+
+
+def test_the_search_ends_at_the_repository_root(tmp_path: Path) -> None:
+    """A hexa-check.toml above a checkout changed the verdicts inside it (an audit's case)."""
+    _write(tmp_path, "hexa-check.toml", "rate = 3000\n")
+    repo = tmp_path / "repo"
+    (repo / ".git").mkdir(parents=True)
+    inner = repo / "programmes"
+    inner.mkdir()
+    assert find_config(inner) is None and load_config(inner) == Config()
+    own = _write(repo, "hexa-check.toml", "rate = 2000\n")
+    assert find_config(inner) == own  # the repository's own is found
+
+
+@pytest.mark.parametrize("kind", ["dangling link", "folder"])
+def test_a_config_that_cannot_be_read_is_an_error(kind: str, tmp_path: Path) -> None:
+    """It was passed over, and the search went on upwards (or found nothing): a broken
+    hexa-check.toml with stricter settings turned an unsafe programme safe (an audit's case)."""
+    _write(tmp_path, "hexa-check.toml", "rate = 3000\n")
+    inner = tmp_path / "inner"
+    inner.mkdir()
+    broken = inner / "hexa-check.toml"
+    if kind == "folder":
+        broken.mkdir()
+    else:
+        broken.symlink_to(inner / "nothing.toml")
+    with pytest.raises(InputError, match="is not a readable file") as error:
+        find_config(inner)
+    assert str(error.value).startswith(f"{broken}: ")
+
+
+def test_help_and_version_work_beside_a_broken_config(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from hexa_check.cli.main import run
+
+    (tmp_path / "hexa-check.toml").symlink_to(tmp_path / "nothing.toml")
+    monkeypatch.chdir(tmp_path)
+    assert run(["--help"]) == 0 and run(["validate", "--help"]) == 0 and run(["--version"]) == 0
+    capsys.readouterr()
+    assert run(["validate", "x.yaml"]) == 2
+    assert "hexa-check.toml: is not a readable file" in capsys.readouterr().err

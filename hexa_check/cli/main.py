@@ -135,9 +135,15 @@ def run(argv: list[str] | None = None) -> int:
 
     tune_process_memory()  # before numpy is imported and the row kernels' threads start
     try:
-        from hexa_check.config import config_defaults_for_validate, load_config
+        from hexa_check.config import Config, config_defaults_for_validate, load_config
 
-        config = load_config()  # hexa-check.toml or [tool.hexa-check]; command-line options win
+        try:
+            config = load_config()  # hexa-check.toml or [tool.hexa-check]; command-line options win
+        except HexaCheckError:
+            words = sys.argv[1:] if argv is None else argv
+            if not {"-h", "--help", "--version"} & set(words):
+                raise
+            config = Config()  # help and the version need no configuration, a broken one included
         defaults = config_defaults_for_validate(config)
         result: Any = cli.main(
             args=argv,
