@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from hexa_check.errors import InputError
@@ -131,6 +132,17 @@ def reaction_samples(reaction_time_s: float, period_s: float) -> int:
     return max(1, math.ceil(reaction_time_s / period_s - 1e-9))
 
 
+def _same_robot(loaded: str, named: str) -> bool:
+    """Whether the robot file ``loaded`` (``builtin:NAME`` or a path) is the one ``named`` (a
+    built-in name or a resolved path)."""
+    if loaded.startswith("builtin:") or ("/" not in named and not named.endswith((".yaml", ".yml"))):
+        return loaded in (named, f"builtin:{named}")
+    try:
+        return Path(loaded).resolve() == Path(named).resolve()
+    except (OSError, ValueError):
+        return loaded == named
+
+
 def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOptions) -> Policy:
     """The policy for validating ``trajectory`` on ``robot`` under ``options``.
 
@@ -151,6 +163,12 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
             used_config = True
         else:
             sources["robot"] = COMMAND_LINE
+        if not _same_robot(robot.file, trajectory.robot_path):  # its limits, thresholds and stops decide
+            warnings.append(
+                f"robot {robot.file} ({sources['robot']}) replaces the robot the programme names "
+                f"({trajectory.robot_path}): this run checks the programme on another robot's limits, thresholds "
+                "and stop models"
+            )
     # --- rate: never below the robot's controller rate --------------------------------------
     floor = robot.rate_hz
     rate = floor

@@ -638,3 +638,22 @@ def test_one_list_of_report_formats() -> None:
     option = next(p for p in validate.params if p.name == "fmt")
     assert isinstance(option.type, click.Choice)
     assert tuple(option.type.choices) == vocabulary.FORMATS
+
+
+def test_a_configured_robot_that_replaces_the_programmes_is_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A config's ``robot`` with a lower stop threshold and one stop model turned an unsafe
+    programme safe without a warning (an audit's case); the same robot as the programme's is
+    none."""
+    weak = _robot_file(tmp_path, "weak.yaml", supervision__stop_threshold=0.020, controller__stops=["independent"])
+    (tmp_path / "hexa-check.toml").write_text(f'robot = "{weak}"\n')
+    path = _copy(FAST, tmp_path)
+    monkeypatch.chdir(tmp_path)
+    code, report = _json(capsys, str(path))
+    assert code == ExitCode.SAFE  # the weak robot's verdict, shown:
+    (warning,) = report["policy"]["warnings"]
+    assert warning.startswith(f"robot {weak} ({tmp_path / 'hexa-check.toml'}:1) replaces the robot the programme")
+    (tmp_path / "hexa-check.toml").write_text('robot = "hexa"\n')
+    code, report = _json(capsys, str(path))
+    assert code == ExitCode.FINDINGS and report["policy"]["warnings"] == []
