@@ -232,10 +232,16 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
             continue
         own = getattr(robot, f"{key}_m")
         flag = "--" + key.replace("_", "-")
+        configured = stop if key == "stop_threshold" else release  # the robot's, or a configuration's higher one
         if value < own:
             warnings.append(
                 f"{flag} {value:g} m is below robot {robot.file}'s {key.replace('_', ' ')} {own:g} m: "
                 "this run checks less than the robot's policy"
+            )
+        elif value < configured:
+            warnings.append(
+                f"{flag} {value:g} m is below the {key.replace('_', ' ')} {configured:g} m of {sources[key]}: "
+                "this run checks less than the configuration asks"
             )
         if key == "stop_threshold":
             stop = value

@@ -657,3 +657,19 @@ def test_a_configured_robot_that_replaces_the_programmes_is_a_warning(
     (tmp_path / "hexa-check.toml").write_text('robot = "hexa"\n')
     code, report = _json(capsys, str(path))
     assert code == ExitCode.FINDINGS and report["policy"]["warnings"] == []
+
+
+def test_a_command_line_threshold_below_the_configurations_is_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Only a value below the robot's was a warning: one between the robot's and a
+    configuration's raised threshold lowered it silently (an audit's case)."""
+    (tmp_path / "hexa-check.toml").write_text("stop_threshold = 0.031\nrelease_threshold = 0.033\n")
+    path = _copy(FAST, tmp_path)
+    monkeypatch.chdir(tmp_path)
+    _code, report = _json(capsys, str(path), "--stop-threshold", "0.030")
+    (warning,) = report["policy"]["warnings"]
+    assert warning == (
+        f"--stop-threshold 0.03 m is below the stop threshold 0.031 m of {tmp_path / 'hexa-check.toml'}:1: "
+        "this run checks less than the configuration asks"
+    )
