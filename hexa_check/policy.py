@@ -178,7 +178,7 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
     if config is not None:
         asked.append((config.rate_hz, "rate", config.file, config.lines.get("rate")))
     asked.append((options.rate_hz, "--rate", None, None))
-    for value, key, file, line in asked:  # later entries take precedence
+    for value, key, file, line in asked:  # each must be a multiple of the floor; the highest holds
         if value is None:
             continue
         if value < floor * (1.0 - RATE_TOLERANCE):
@@ -200,7 +200,9 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
                 file,
                 line,
             )
-        rate = value
+        if value <= rate * (1.0 + RATE_TOLERANCE) and "rate" in sources:
+            continue  # the highest rate asked for holds: a file or option may raise it, not lower another's
+        rate = max(rate, value)
         sources["rate"] = COMMAND_LINE if file is None else at(file, line)
         used_config |= config is not None and file == config.file and file is not None
     # --- thresholds: a file may raise them, only the command line may lower them ------------

@@ -673,3 +673,14 @@ def test_a_command_line_threshold_below_the_configurations_is_a_warning(
         f"--stop-threshold 0.03 m is below the stop threshold 0.031 m of {tmp_path / 'hexa-check.toml'}:1: "
         "this run checks less than the configuration asks"
     )
+
+
+def test_the_highest_rate_asked_for_holds(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A programme asking for 3000 Hz was sampled at 2000 Hz when --rate (or a config) said so:
+    a lower rate than the programme's, silently (an audit's case)."""
+    path = _copy(SINGULAR, tmp_path, "rate: 3000\n")
+    line = path.read_text("utf-8").splitlines().index("rate: 3000") + 1
+    _code, report = _json(capsys, str(path), "--rate", "2000")
+    assert report["rate_hz"] == 3000.0 and report["policy"]["sources"]["rate"] == f"{path}:{line}"
+    _code, report = _json(capsys, str(path), "--rate", "4000")
+    assert report["rate_hz"] == 4000.0 and report["policy"]["sources"]["rate"] == "command line"
