@@ -3,6 +3,8 @@
 A lock zeroes a pose component of the escape direction (paper eq. 19). Every source gives a
 list of axis names out of ``x y z roll pitch yaw`` (a comma-separated string is accepted too);
 each axis at most once, and at most five: with all six locked an escape cannot move at all.
+The programme's locks (else the robot's) always hold; a configuration or ``--lock`` adds to
+them (:func:`escape_locks`): a lock keeps the platform off something, so none may drop it.
 """
 
 from __future__ import annotations
@@ -52,3 +54,14 @@ def parse_lock_option(items: Sequence[str]) -> tuple[str, ...]:
     """``--lock`` values (repeatable, each comma-separated) -> axes, validated as every other source."""
     axes = [a.strip() for item in items for a in item.split(",") if a.strip()]
     return parse_locks(axes, None, None, key="--lock")
+
+
+def escape_locks(extra: Sequence[str] | None, programme: Sequence[str], robot: Sequence[str]) -> tuple[str, ...]:
+    """The locks of an escape: the programme's (else the robot's), and ``extra`` (a configuration's
+    or ``--lock``) added to them, in the order of POSE_AXES. An :class:`InputError` when together
+    they lock every axis."""
+    base = tuple(programme) or tuple(robot)
+    union = {*base, *(extra or ())}
+    if len(union) >= len(POSE_AXES):
+        raise InputError(f"--lock / locks with the programme's lock {list(base)}: {ALL_LOCKED}")
+    return tuple(axis for axis in POSE_AXES if axis in union)

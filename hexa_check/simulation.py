@@ -39,7 +39,9 @@ def simulate_trajectory(
     # validate), and the robot's reaction time between the trip and the start of the stop
     policy = resolve_policy(robot, trajectory, options)
     samples = sample_trajectory(robot, trajectory, policy.rate_hz)
-    locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
+    from hexa_check.locks import escape_locks
+
+    locks = escape_locks(options.locks, trajectory.locks, robot.escape_locks)  # extra ones add, never replace
     backend_name = options.backend or "kinematic"
     backend = make_backend(robot, backend_name, samples.period_s, model_options)
     threshold = stop_threshold(robot, trajectory)

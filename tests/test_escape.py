@@ -229,3 +229,16 @@ def test_an_escape_from_a_pose_above_release_is_not_needed() -> None:
     assert clear.ok and not clear.needed and clear.index[0] >= robot.release_threshold_m
     low = escape(robot, np.array([0.0, 0.0, 0.41, np.radians(20), np.radians(20), 0.0]), (), 1000.0)
     assert low.index[0] < robot.stop_threshold_m and low.needed
+
+
+def test_a_configured_lock_adds_to_the_programmes_and_never_replaces_it() -> None:
+    """A config's ``locks = ["roll"]`` replaced the programme's ``lock: [z]``, and the escape moved
+    4.7 mm in z, towards what the lock keeps it off (an audit's case)."""
+    from hexa_check.errors import InputError
+    from hexa_check.locks import escape_locks
+
+    assert escape_locks(["roll"], ("z",), ("x",)) == ("z", "roll")  # the programme's, plus the config's
+    assert escape_locks(None, (), ("z",)) == ("z",)  # the robot's when the programme has none
+    assert escape_locks(["x"], (), ("z",)) == ("x", "z")
+    with pytest.raises(InputError, match="all six axes locked"):
+        escape_locks(["x", "y", "roll"], ("z", "pitch", "yaw"), ())

@@ -24,7 +24,9 @@ def attach(
     ``options`` are the run's; ``validate`` is the check every proposal is searched and
     re-validated with (the pipeline passes :func:`hexa_check.check.validate_trajectory`).
     """
-    locks = options.locks if options.locks is not None else (trajectory.locks or robot.escape_locks)
+    from hexa_check.locks import escape_locks
+
+    locks = escape_locks(options.locks, trajectory.locks, robot.escape_locks)  # extra ones add, never replace
     escapes: list[EscapeResult | None] = []
     if options.escapes:
         for n, finding in enumerate(result.findings):
