@@ -309,3 +309,15 @@ def test_every_format_names_the_stop_models_that_fail(fmt: str, capsys: pytest.C
     fast = str(ROOT / "trajectories" / "braking_fast_approach.yaml")
     assert run(["validate", fast, "--no-escape", "--format", fmt]) == 1
     assert "[independent stops]" in capsys.readouterr().out
+
+
+def test_a_policy_warning_is_in_the_quiet_output_and_the_html_page(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Every other format carried it; ``-q`` and the HTML page did not (an audit's case)."""
+    fast = str(ROOT / "trajectories" / "braking_fast_approach.yaml")
+    assert run(["validate", fast, "--no-escape", "-q", "--stop-threshold", "0.02", "--html", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert f"{fast}: warning: --stop-threshold 0.02 m is below robot builtin:hexa's stop threshold" in out
+    page = (tmp_path / "braking_fast_approach.html").read_text()
+    assert "<dt>policy warning</dt>" in page and "--stop-threshold 0.02 m is below robot builtin:hexa" in page

@@ -9,11 +9,15 @@ from hexa_check.results import TrajectoryResult
 
 
 def render_quiet(results: Sequence[TrajectoryResult]) -> str:
-    """Nothing for a safe trajectory; a line per finding and per input error; the summary line."""
+    """Nothing for a safe trajectory within the robot's policy; a line per policy warning (a check
+    weaker than the robot's, say, even on a safe trajectory), per finding and per input error;
+    the summary line."""
     lines = []
     for result in results:
         if result.status == "error":
             lines.append(result.error or f"{result.file}: error")
+        if result.policy is not None:
+            lines.extend(f"{result.file}: warning: {w}" for w in result.policy.warnings)
         for f in result.findings:
             models = f.models_text
             lines.append(

@@ -84,6 +84,9 @@ def _summary(result: TrajectoryResult, page_dir: str | Path | None) -> str:
         ),
         ("findings", str(len(result.findings))),
     ]
+    if result.policy is not None and result.policy.warnings:  # a check weaker than the robot's: say so first
+        warnings = "<br>".join(escape(w) for w in result.policy.warnings)
+        rows.insert(0, ("policy warning", f'<span class="warning">{warnings}</span>'))
     kind = getattr(result, "kind", "validate")
     if kind != "validate":
         rows.insert(0, ("run", escape(str(kind))))
