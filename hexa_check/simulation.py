@@ -31,13 +31,15 @@ def simulate_trajectory(
     ``model_options`` (a :class:`hexa_check.physics.mjcf.ModelOptions`) overrides the MuJoCo model's
     time step, servo gains or torque clamp; unused by the kinematic backend.
     """
-    from hexa_check.policy import resolve_policy, stop_threshold
+    from hexa_check.policy import policy_robot, resolve_policy, stop_threshold
     from hexa_check.sampling import sample_trajectory
 
     options = options or ValidationOptions()
     # the gate's policy: never below the robot's controller rate (an InputError, exit 2, as in
-    # validate), and the robot's reaction time between the trip and the start of the stop
+    # validate), the robot's reaction time between the trip and the start of the stop, and the
+    # thresholds a configuration raised (the supervisor trips and releases at those, as validate)
     policy = resolve_policy(robot, trajectory, options)
+    robot = policy_robot(robot, policy)
     samples = sample_trajectory(robot, trajectory, policy.rate_hz)
     from hexa_check.locks import escape_locks
 

@@ -230,3 +230,19 @@ def test_the_stop_begins_one_reaction_time_after_the_trip(reaction_s: float) -> 
     first_stop = log["t"][log["state"] == STATES.index("stop")][0]
     assert first_stop == pytest.approx(seen.t_s + (cycles + 1) * 1e-3, abs=1e-12)
     assert ("after the" in seen.note) == (cycles > 0)
+
+
+def test_the_supervisor_trips_at_a_configurations_raised_threshold(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A config's stop threshold of 0.056 m: validate found the safe programme unsafe there,
+    simulate still tripped at 0.029 m and called it safe (an audit's case)."""
+    (tmp_path / "hexa-check.toml").write_text("stop_threshold = 0.056\nrelease_threshold = 0.058\n")
+    monkeypatch.chdir(tmp_path)
+    assert run(["simulate", SAFE, "--format", "json", "-o", str(tmp_path / "s.json")]) == 1
+    capsys.readouterr()
+    report = json.loads((tmp_path / "s.json").read_text())["trajectories"][0]
+    samples = validate_file(SAFE, ValidationOptions(escapes=False)).sampled
+    first_below = int(np.flatnonzero(~(samples.index >= 0.056))[0])
+    stop = next(e for e in report["events"] if e["state"] == "stop")
+    assert stop["t_s"] == pytest.approx(samples.times[first_below], abs=1e-12)

@@ -66,8 +66,20 @@ def simulate(
 
     paths = expand_paths(files)
     lock_list = parse_lock_option(locks)
+    context = click.get_current_context()
+    # the configuration reaches the policy itself (located; its thresholds, rate and stop model),
+    # as in validate and replay, not as options
+    if context.get_parameter_source("rate_hz") == click.core.ParameterSource.DEFAULT_MAP:
+        rate_hz = None
+    if context.get_parameter_source("stop_model") == click.core.ParameterSource.DEFAULT_MAP:
+        stop_model = None
     options = ValidationOptions(
-        robot=robot_ref, rate_hz=rate_hz, locks=lock_list or None, backend=backend, stop_model=stop_model
+        robot=robot_ref,
+        rate_hz=rate_hz,
+        locks=lock_list or None,
+        backend=backend,
+        stop_model=stop_model,
+        config=context.obj,
     )
     results = [simulate_file(p, options) for p in paths]
     if log_dir:
