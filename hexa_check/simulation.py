@@ -54,7 +54,7 @@ def simulate_trajectory(
     )
     log = run.log
     lines = _lines_of_cycles(samples, log["t"], run.stop_sample)
-    physics, physics_list = _physics(robot, backend, samples, run, lines, threshold)
+    physics, physics_list = _physics(robot, backend, samples, run, lines, threshold, stop_model)
     findings: tuple[Finding, ...] = ()
     if run.tripped and run.trip_sample is not None:
         k = run.trip_sample
@@ -139,9 +139,16 @@ def kinematic_physics(torques: dict[str, object] | None) -> dict[str, object]:
 
 
 def _physics(
-    robot: Robot, backend: Backend, samples: SampledTrajectory, run: SupervisedRun, lines: np.ndarray, threshold: float
+    robot: Robot,
+    backend: Backend,
+    samples: SampledTrajectory,
+    run: SupervisedRun,
+    lines: np.ndarray,
+    threshold: float,
+    stop_model: str,
 ) -> tuple[dict[str, object] | None, list[Finding]]:
-    """Physics digest and findings of a MuJoCo run (None, [] for the kinematic backend)."""
+    """Physics digest and findings of a MuJoCo run (None, [] for the kinematic backend); the
+    realised stop is compared with the ideal one of the model the supervisor commanded."""
     from hexa_check.backends.mujoco_backend import MujocoBackend
 
     if not isinstance(backend, MujocoBackend):
@@ -152,9 +159,14 @@ def _physics(
     kinematic_stop = None
     if run.stop_sample is not None:
         k = run.stop_sample
-        stop = RuckigStopper(robot.braking_limits, "independent").stop(
-            samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k], samples.period_s
-        )
+        if stop_model == "path":  # the controlled stop along the programmed path (as the supervisor's)
+            from hexa_check.braking.path_stop import path_stop_at
+
+            stop = path_stop_at(samples, k, samples.period_s)
+        else:
+            stop = RuckigStopper(robot.braking_limits, stop_model).stop(
+                samples.joints[k], samples.joint_velocity[k], samples.joint_acceleration[k], samples.period_s
+            )
         kinematic_stop = (stop.times, stop.joints)
     arrays = backend.log.arrays()
     compiled = backend.compiled

@@ -334,3 +334,23 @@ def test_replay_with_mujoco_needs_an_even_log(tmp_path: Path, capsys) -> None:  
     assert run(["replay", str(log), "--backend", "mujoco"]) == 2
     err = capsys.readouterr()
     assert f"{log}:6:" in err.out + err.err and "one row per controller cycle" in err.out + err.err
+
+
+def test_the_realised_stop_is_compared_with_the_stop_the_supervisor_commanded(tmp_path: Path) -> None:
+    """The linear Hexa tilting past its threshold (margin 1.2 mm): the supervisor commands a path
+    stop, but the physics block compared MuJoCo's with a per-axis one (lowest I 0.0284 m against
+    the path stop's 0.0288 m) and raised a false ``tracking`` finding (an audit's case).
+    Reference: the kinematic backend's run of the same programme, whose stop is the ideal one."""
+    path = tmp_path / "tilt.yaml"
+    path.write_text(
+        "version: 1\nrobot: linear_hexa\nunits: {length: mm, angle: deg}\nmargin: 1.2\n"
+        "start: [0, 0, 500, 0, 0, 0]\nsegments:\n  - linear: {to: [0, 0, 500, 0, 60, 0], angular_speed: 30}\n"
+        "  - dwell: 0.2\n"
+    )
+    physics = simulate_file(str(path), ValidationOptions(backend="mujoco"))
+    ideal = simulate_file(str(path), ValidationOptions(backend="kinematic"))
+    assert "tracking" not in [f.cause for f in physics.findings]
+    kinematic_stop = physics.physics["stop"]["kinematic"]  # type: ignore[index]
+    stop_event = next(e for e in ideal.events if e.state == "stop")
+    ideal_low = float(np.nanmin(ideal.log["index"][ideal.log["t"] >= stop_event.t_s]))  # type: ignore[index]
+    assert kinematic_stop["index_min"] == pytest.approx(ideal_low, abs=2e-5)
