@@ -182,3 +182,19 @@ def test_map_html_in_chromium(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     ARTIFACTS.mkdir(exist_ok=True)
     seen.page.screenshot(path=str(ARTIFACTS / "map.png"))
     seen.page.close()
+
+
+def test_the_summary_gives_the_share_of_the_poses_inside_the_limits_too(
+    robot,
+    wide: SliceMap,  # type: ignore[no-untyped-def]
+) -> None:
+    """ "33.2 % below the stop threshold inside the limits" was a share of every cell, where 87.4 %
+    of the cells inside the limits were below (an audit's case): the summary gives both."""
+    from hexa_check.cli.map_cmd import _summary
+    from hexa_check.units import Units
+
+    text = _summary(wide, robot, Units("mm", "deg"))
+    inside = wide.category == INSIDE
+    below = inside & (wide.index < robot.stop_threshold_m)
+    assert f"{below.mean():.1%} below the stop threshold" in text
+    assert f"({below.sum() / inside.sum():.1%} of those inside)" in text

@@ -164,10 +164,12 @@ def _summary(smap: SliceMap, robot: Robot, units: Units) -> str:
 
     from hexa_check.report.map import INSIDE, OUTSIDE_LIMITS, UNREACHABLE
 
+    inside_share = smap.fraction(INSIDE)
+    of_inside = f" ({smap.singular_fraction() / inside_share:.1%} of those inside)" if inside_share > 0 else ""
     text = (
         f"{smap.u.size} x {smap.v.size} poses: {smap.singular_fraction():.1%} below the stop threshold "
-        f"({robot.stop_threshold_m * 1e3:.1f} mm) inside the limits, {smap.fraction(OUTSIDE_LIMITS):.1%} outside "
-        f"joint limits, {smap.fraction(UNREACHABLE):.1%} unreachable"
+        f"({robot.stop_threshold_m * 1e3:.1f} mm) inside the limits{of_inside}, {smap.fraction(OUTSIDE_LIMITS):.1%} "
+        f"outside joint limits, {smap.fraction(UNREACHABLE):.1%} unreachable"
     )
     inside = np.where(smap.category == INSIDE, smap.index, np.nan)
     if np.isfinite(inside).any():

@@ -47,7 +47,7 @@ class SliceMap:
         return float(np.mean(self.category == category))
 
     def singular_fraction(self) -> float:
-        """Share of the cells inside the limits whose I is below the stop threshold."""
+        """Share of all the grid's cells that are inside the limits with I below the stop threshold."""
         with np.errstate(invalid="ignore"):
             return float(np.mean((self.category == INSIDE) & (self.index < self.stop_threshold_m)))
 
