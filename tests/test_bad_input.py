@@ -472,6 +472,7 @@ def test_bad_command_line_references(
         (["map", "--range", "x=-inf:5", "-o", "{folder}/m.svg"], "--range x=-inf:5: expected finite numbers"),
         (["map", "--fix", "0,0,nan,0,0,0", "-o", "{folder}/m.svg"], "--fix: expected finite numbers"),
         (["map", "--range", "x=1e300:1e301", "-o", "{folder}/m.svg"], "absurd for a pose"),
+        (["escape", "--pose", "0", "0", "0.41", "0.35", "0.35", "0", "--rate", "250"], "below the controller rate"),
     ],
 )
 def test_absurd_numbers_on_the_command_line_are_refused(

@@ -49,6 +49,11 @@ def escape(
         raise InputError("--pose X Y Z ROLL PITCH YAW is required")
     units = parse_units_option(units_text)
     robot = load_robot(robot_ref)
+    if rate_hz is not None and rate_hz < robot.rate_hz * (1.0 - 1e-9):  # as validate and simulate
+        raise InputError(
+            f"--rate {rate_hz:g} is below the controller rate of robot {robot.file} ({robot.rate_hz:g} Hz): "
+            f"an escape is commanded every controller cycle; expected {robot.rate_hz:g} Hz or more"
+        )
     lock_list = parse_lock_option(locks)
     result = run_escape(robot, np.array(command_line_pose(pose, units)), lock_list or robot.escape_locks, rate_hz)
     if as_json:
