@@ -252,9 +252,16 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
         sources[key] = COMMAND_LINE
     _check_threshold_size(robot, stop, release)
     if not release > stop:
+        # located at the setting that broke it: a configuration's line, else the command line
+        culprit = [
+            sources[k] for k in ("stop_threshold", "release_threshold") if sources.get(k, COMMAND_LINE) != COMMAND_LINE
+        ]
+        where_file, _, where_line = (culprit[0] if culprit else "").rpartition(":")
         raise InputError(
             f"release threshold {release:g} m must be more than the stop threshold {stop:g} m (hysteresis); "
-            f"robot {robot.file} has {robot.stop_threshold_m:g} / {robot.release_threshold_m:g} m"
+            f"robot {robot.file} has {robot.stop_threshold_m:g} / {robot.release_threshold_m:g} m",
+            where_file or None,
+            int(where_line) if where_line.isdigit() else None,
         )
     margin = trajectory.margin_m or 0.0
     if trajectory.margin_m is not None:

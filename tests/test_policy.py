@@ -684,3 +684,14 @@ def test_the_highest_rate_asked_for_holds(tmp_path: Path, capsys: pytest.Capture
     assert report["rate_hz"] == 3000.0 and report["policy"]["sources"]["rate"] == f"{path}:{line}"
     _code, report = _json(capsys, str(path), "--rate", "4000")
     assert report["rate_hz"] == 4000.0 and report["policy"]["sources"]["rate"] == "command line"
+
+
+def test_a_configurations_threshold_that_breaks_the_hysteresis_is_located_there(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """It was located at ``<command line>`` (an audit's case)."""
+    (tmp_path / "hexa-check.toml").write_text("# stricter\nstop_threshold = 0.035\n")
+    monkeypatch.chdir(tmp_path)
+    code, _out, err = _run(capsys, "validate", str(SINGULAR), "--no-escape")
+    assert code == ExitCode.ERROR
+    assert err.startswith(f"{tmp_path / 'hexa-check.toml'}:2: release threshold 0.031 m must be more than the stop")
