@@ -342,3 +342,14 @@ def test_help_and_version_work_beside_a_broken_config(
     capsys.readouterr()
     assert run(["validate", "x.yaml"]) == 2
     assert "hexa-check.toml: is not a readable file" in capsys.readouterr().err
+
+
+def test_the_configuration_knows_every_built_in_robot(tmp_path: Path) -> None:
+    """Only ``hexa`` was accepted, where ``--robot`` takes all three (an audit's case)."""
+    from hexa_check.config import BUILTIN_ROBOTS
+    from hexa_check.robot import loader
+
+    assert BUILTIN_ROBOTS == loader.BUILTIN_ROBOTS
+    for name in BUILTIN_ROBOTS:
+        _write(tmp_path, "hexa-check.toml", f'robot = "{name}"\n')
+        assert load_config(tmp_path).robot == name
