@@ -44,11 +44,7 @@ TABLE = ("tool", "hexa-check")  #: the table in pyproject.toml
 
 KEYS = ("robot", "rate", "stop_model", "locks", "format", "exhaustive", "stop_threshold", "release_threshold")
 AXES = ("x", "y", "z", "roll", "pitch", "yaw")
-BUILTIN_ROBOTS = (
-    "hexa",
-    "hexapod",
-    "linear_hexa",
-)  #: as hexa_check.robot.loader.BUILTIN_ROBOTS (tested; no import at start-up)
+BUILTIN_ROBOTS = ("hexa", "hexapod", "linear_hexa")  #: as robot.loader.BUILTIN_ROBOTS (tested; not imported here)
 RATE_MIN_HZ, RATE_MAX_HZ = 1.0, 100_000.0
 MAX_THRESHOLD_M = 1.0  #: an index threshold of a metre or more is a unit slip (millimetres written as metres)
 
