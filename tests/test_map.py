@@ -115,7 +115,8 @@ def test_map_svg(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert run(["map", *WIDE, "--resolution", "81", "-o", str(out)]) == 0
     summary = capsys.readouterr().out
     assert re.search(
-        r"81 x 81 poses: \d+\.\d% below the stop threshold \(29\.0 mm\) inside the limits \(\d+\.\d% of those inside\), "
+        r"81 x 81 poses: \d+\.\d% below the stop threshold \(29\.0 mm\) inside the limits "
+        r"\(\d+\.\d% of those inside\), "
         r"\d+\.\d% outside joint limits, \d+\.\d% unreachable",
         summary,
     )
