@@ -15,7 +15,6 @@ from hexa_check.runs import true_runs
 from hexa_check.sampling import SampledTrajectory
 
 if TYPE_CHECKING:
-    from hexa_check.motion_limits import MotionExcess
     from hexa_check.path_certificate import PathCertificate
 
 FloatArray = NDArray[np.float64]
@@ -42,8 +41,8 @@ def find_segments(
             "unreachable": ~evaluable,
             "joint_limit": evaluable & ~samples.limits.within_limits & (status == kernels.STATUS_OK),
             "index": evaluable & ~(samples.index >= threshold_m),
-            # samples steps: checked between their rows too, as notes at the row (_timing_findings)
-            "limits": samples.over_motion_limits & ~_in_samples_steps(samples),
+            # a programme's samples steps are left out of motion (their notes at the row: _timing_findings)
+            "limits": samples.over_motion_limits,
             "braking": (braking.reason != STOP_CLEAR) & (braking.reason != STOP_UNCERTIFIED),
             "uncertified": braking.reason == STOP_UNCERTIFIED,
         }
@@ -55,14 +54,6 @@ def find_segments(
     findings = [_finding(samples, braking, flags, threshold_m, a, b - 1, certificate) for a, b in true_runs(unsafe)]
     findings.extend(_timing_findings(samples, braking, threshold_m))
     return sorted(findings, key=lambda f: (f.start_s, CAUSES.index(f.cause)))
-
-
-def _in_samples_steps(samples: SampledTrajectory) -> NDArray[np.bool_]:
-    """Samples that lie in a ``samples`` step (its motion is checked by the samples-motion notes), (N,)."""
-    kinds = np.array([step.kind == "samples" for step in samples.trajectory.steps], dtype=np.bool_)
-    if samples.sample_lines is not None or not kinds.any():  # a replayed log keeps the per-sample check
-        return np.zeros(samples.times.size, dtype=np.bool_)
-    return np.asarray(kinds[samples.step_of_sample], dtype=np.bool_)
 
 
 def responsible_step(samples: SampledTrajectory, sample: int) -> int:
@@ -277,35 +268,17 @@ def _stop_text(samples: SampledTrajectory, braking: BrakingResult, start: int, e
     return f"a stop from t = {t[trip]:.3f} s leaves the joint limits {into * 1e3:.0f} ms into it: {excess.text()}"
 
 
-def _run_motion(samples: SampledTrajectory, start: int, end: int) -> tuple[MotionExcess, int]:
-    """The motion-limit excesses of samples ``start`` .. ``end`` and the offset of their numbering
-    (a joint log's rows: their velocity and acceleration, checked here; else the samples' own)."""
-    from hexa_check.motion_limits import motion_excess
-
-    if samples.motion is not None:
-        return samples.motion, 0
-    rows = slice(start, end + 1)
-    skipped = np.zeros(end + 1 - start, dtype=np.bool_)
-    qd, qdd = samples.joint_velocity[rows], samples.joint_acceleration[rows]
-    return motion_excess(samples.robot.motion_limits, samples.times[rows], qd, qdd, skipped, jerk=False), start
-
-
 def _over_limits_text(samples: SampledTrajectory, start: int, end: int) -> str:
     """The worst joint rate of a ``limits`` run: which leg, velocity, acceleration or jerk, value
     and limit (hexa_check.motion_limits)."""
-    motion, offset = _run_motion(samples, start, end)
-    return motion.text(start - offset, end - offset, samples.robot.motion_limits)
+    return samples.motion.text(start, end, samples.robot.motion_limits)
 
 
 def _log_line(samples: SampledTrajectory, cause: str, start: int, end: int) -> int:
     """A joint log's line for a run: the row of the worst rate of a ``limits`` run, else the first row."""
     assert samples.sample_lines is not None
-    if cause == "limits":
-        motion, offset = _run_motion(samples, start, end)
-        row = motion.worst(start - offset, end - offset)
-        if row is not None:
-            return int(samples.sample_lines[row + offset])
-    return int(samples.sample_lines[start])
+    row = samples.motion.worst(start, end) if cause == "limits" else None
+    return int(samples.sample_lines[start if row is None else row])
 
 
 def plain_finding(

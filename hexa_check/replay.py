@@ -28,6 +28,7 @@ from hexa_check.index.measure import index_with_status
 from hexa_check.joint_log import JointLog, read_joint_log
 from hexa_check.kinematics.direct import DK_OK, direct_kinematics
 from hexa_check.kinematics.inverse import leg_limits
+from hexa_check.motion_limits import motion_excess
 from hexa_check.options import ValidationOptions
 from hexa_check.results import Status, TrajectoryResult
 from hexa_check.robot.model import Robot
@@ -97,6 +98,10 @@ def samples_from_log(
         index_status=status,
         limits=limits,
         pieces=(piece,),
+        # the rows' rates against the limits; no jerk: a third difference of logged positions is their noise
+        motion=motion_excess(
+            robot.motion_limits, log.times - log.times[0], qd, qdd, np.zeros(log.times.size, dtype=np.bool_), jerk=False
+        ),
         sample_lines=log.lines,
     )
     return samples, failed

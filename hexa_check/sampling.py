@@ -51,13 +51,14 @@ class SampledTrajectory:
     index_status: NDArray[np.int8]  #: (N,) kernels.STATUS_*
     limits: LegLimits  #: joint angles, limit margins, passive cones, assembly mode per sample
     pieces: tuple[Piece, ...]
+    #: the motion against the motion limits: a programme's at least every
+    #: motion_limits.MOTION_STEP_S (velocity, acceleration, mean jerk), a joint log's rows'
+    #: velocity and acceleration (hexa_check.replay)
+    motion: MotionExcess
     limit_notes: tuple[LimitNote, ...] = field(default=())
     sample_lines: NDArray[np.int64] | None = None  #: input-file line of every sample (joint logs)
     tool: FloatArray | None = None  #: TCP offset [m, rad] (6,); None: ``poses`` are the programme's poses
     tcp_poses: FloatArray | None = None  #: (N, 6) [m, rad] the programme's (TCP) poses, with a tool
-    #: the programmed motion against the motion limits, at least every motion_limits.MOTION_STEP_S;
-    #: None (joint logs): the samples' velocity and acceleration alone
-    motion: MotionExcess | None = None
 
     @property
     def period_s(self) -> float:
@@ -71,17 +72,9 @@ class SampledTrajectory:
 
     @property
     def over_motion_limits(self) -> NDArray[np.bool_]:
-        """Samples whose joint velocity, acceleration or jerk, at the sample or between it and the
-        next one, exceed the motion limits (N,) (``motion``; samples steps: see ``motion``); a
-        joint log's rows: velocity and acceleration at the rows."""
-        if self.motion is not None:
-            return self.motion.over
-        lim = self.robot.motion_limits
-        with np.errstate(invalid="ignore"):
-            # written as "not within" so that NaN rates count as over the limits (fail closed)
-            fast = ~(np.abs(self.joint_velocity) <= lim.velocity * (1 + 1e-6))
-            hard = ~(np.abs(self.joint_acceleration) <= lim.acceleration * (1 + 1e-3))
-        return np.asarray((fast | hard).any(axis=1), dtype=np.bool_)
+        """Samples whose joint rates exceed the motion limits (N,), NaN rates included (fail closed):
+        ``motion.over`` (a programme's samples steps are left to their own check)."""
+        return self.motion.over
 
 
 def sample_trajectory(robot: Robot, trajectory: Trajectory, rate_hz: float | None = None) -> SampledTrajectory:
