@@ -51,27 +51,29 @@ class MotionExcess:
     value: FloatArray
     time_s: FloatArray
 
-    def worst(self, start: int, end: int) -> int | None:
-        """The sample of the worst excess among samples ``start`` .. ``end`` (inclusive), one whose
-        rates cannot be evaluated first; None where none of them is over a limit."""
+    def _pick(self, start: int, end: int) -> int | None:
+        """Index into ``rows`` of the worst excess of samples ``start`` .. ``end`` (inclusive), one
+        whose rates cannot be evaluated first; None where none of them is over a limit."""
         a, b = np.searchsorted(self.rows, [start, end + 1])
         if a == b:
             return None
-        ratio = self.ratio[a:b]
-        k = a + int(np.argmax(np.isnan(ratio))) if np.isnan(ratio).any() else a + int(np.argmax(ratio))
-        return int(self.rows[k])
+        unknown = np.isnan(self.ratio[a:b])
+        return a + int(np.argmax(unknown) if unknown.any() else np.argmax(self.ratio[a:b]))
+
+    def worst(self, start: int, end: int) -> int | None:
+        """The sample of the worst excess among samples ``start`` .. ``end`` (inclusive), one whose
+        rates cannot be evaluated first; None where none of them is over a limit."""
+        k = self._pick(start, end)
+        return None if k is None else int(self.rows[k])
 
     def text(self, start: int, end: int, limits: AxisLimits) -> str:
         """The worst excess of samples ``start`` .. ``end`` (inclusive), e.g. "leg 4 at -109530
         deg/s^3 jerk (limit 60000 deg/s^3) at t = 0.292 s"; rates that cannot be evaluated first."""
-        a, b = np.searchsorted(self.rows, [start, end + 1])
-        if a == b:
+        k = self._pick(start, end)
+        if k is None:
             return "joint rates beyond the motion limits"
-        ratio = self.ratio[a:b]
-        if np.isnan(ratio).any():
-            k = a + int(np.argmax(np.isnan(ratio)))
+        if np.isnan(self.ratio[k]):
             return f"joint rates cannot be evaluated at t = {self.time_s[k]:.3f} s (fail closed)"
-        k = a + int(np.argmax(ratio))
         kind, leg = int(self.kind[k]), int(self.leg[k])
         limit = (limits.velocity, limits.acceleration, limits.jerk)[kind][leg]
         unit = limits.unit + ("/s", "/s^2", "/s^3")[kind]
