@@ -146,11 +146,14 @@ def propose_for(
                 else:
                     notes.append(slowdown.summary)
         adjusted = _with(trajectory, changes)
-    origin = _origins(trajectory, changes)
-    for index, summary in reshaped.items():  # a reshape's timing is the robot's: say what it is
+    if reshaped:  # a reshape's timing is the robot's: say what it is
         from hexa_check.proposals.timing_note import timing_note
+        from hexa_check.timing.plan import time_steps
 
-        timed = summary + timing_note(robot, trajectory, index, adjusted, origin)
+        origin = _origins(trajectory, changes)
+        after, _ = time_steps(robot, adjusted)  # timed once for every reshape; the programme's: samples
+    for index, summary in reshaped.items():
+        timed = summary + timing_note(trajectory, index, samples.pieces, after, origin)
         notes = [timed if n == summary else n for n in notes]
         proposals = [Proposal(q.kind, timed) if q.summary == summary else q for q in proposals]
     return proposals, adjusted, notes, changes

@@ -37,6 +37,7 @@ OUTER_ITERATIONS = 6
 BISECTIONS = 30
 #: the box searched when the declared tolerances do not suffice [m, m, m, rad, rad, rad]
 GENEROUS = (0.05, 0.05, 0.05, float(np.radians(15)), float(np.radians(15)), float(np.radians(15)))
+END_PEAK = 0.98  #: a bump peaking this close to the step's end moves the end pose (bump())
 NEGLIGIBLE = 1e-3  #: offsets below this share of GENEROUS (0.05 mm, 0.015 deg) are dropped
 
 
@@ -53,9 +54,9 @@ class Reshape:
 
 def bump(s: FloatArray, peak: float) -> FloatArray:
     """Smooth weight w(s) on [0, 1]: 0 with zero slope and curvature at 0 (and at 1 unless peak = 1)."""
-    if peak >= 0.98:
+    if peak >= END_PEAK:
         return s**3 * (10.0 - 15.0 * s + 6.0 * s * s)  # C2 smoothstep: the end pose moves too
-    peak = min(max(peak, 0.02), 0.98)
+    peak = min(max(peak, 0.02), END_PEAK)
     a = 3.0 * max(1.0, peak / (1.0 - peak))
     b = 3.0 * max(1.0, (1.0 - peak) / peak)
     return (s / peak) ** a * ((1.0 - s) / (1.0 - peak)) ** b
@@ -117,13 +118,13 @@ def find_reshape(robot: Robot, samples: SampledTrajectory, index: int, margin_m:
     scale = [units.length_to_m] * 3 + [units.angle_to_rad] * 3
     names = [units.length] * 3 + [units.angle] * 3
     parts = [f"{axis} {delta[i] / scale[i]:+.3g} {names[i]}" for i, axis in enumerate(POSE_AXES) if abs(delta[i]) > 0]
-    moved = "end pose moved by" if float(s[worst]) >= 0.98 else "peak offset"  # bump(): the end moves too
+    end_moves = float(s[worst]) >= END_PEAK  # bump(): the end pose moves with the offset
+    moved = "end pose moved by" if end_moves else "peak offset"
     summary = (
         f"line {step.line}: {head} ({moved} {', '.join(parts)}); lowest I on the step {low:.4f} m >= {target:.3f} m"
     )
-    if moved.startswith("end"):
+    if end_moves:
         summary += "; the steps after it start from the moved end pose"
-
     return Reshape(new_step, delta, low, summary, float(s[worst]))
 
 

@@ -9,22 +9,21 @@ step's programmed speed cap.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hexa_check.sampling import piece_poses
-from hexa_check.timing.plan import time_steps
 
 if TYPE_CHECKING:
-    from hexa_check.robot.model import Robot
     from hexa_check.timing.piece import Piece
     from hexa_check.trajectory.model import Trajectory
 
 STEP_S = 1e-3  #: the speed is taken from positions this far apart [s]
 
 
-def stretch_timing(pieces: list[Piece] | tuple[Piece, ...], which: list[int]) -> tuple[float, float]:
+def stretch_timing(pieces: Sequence[Piece], which: list[int]) -> tuple[float, float]:
     """(duration [s], peak speed of the programme's point [m/s]) of the consecutive pieces ``which``."""
     chosen = [pieces[k] for k in which]
     start = chosen[0].start_s
@@ -40,12 +39,13 @@ def stretch_timing(pieces: list[Piece] | tuple[Piece, ...], which: list[int]) ->
     return end - start, peak
 
 
-def timing_note(robot: Robot, original: Trajectory, index: int, adjusted: Trajectory, origin: list[int]) -> str:
+def timing_note(
+    original: Trajectory, index: int, before: Sequence[Piece], after: Sequence[Piece], origin: list[int]
+) -> str:
     """``; the stretch takes 0.465 s at up to 76.2 mm/s (as programmed: 0.732 s at up to 22.4 mm/s;
     above the step's speed cap of 50 mm/s: blended corners add the moves' speeds)`` for the input's
-    step ``index``, replaced in ``adjusted`` by the steps ``origin`` maps to it."""
-    before, _ = time_steps(robot, original)
-    after, _ = time_steps(robot, adjusted)
+    step ``index``: ``before``, the programme's timed pieces, ``after``, the adjusted one's, whose
+    steps ``origin`` maps to the input's."""
     old_s, old_v = stretch_timing(before, [index])
     new_s, new_v = stretch_timing(after, [k for k, i in enumerate(origin) if i == index])
     unit = original.units.length
