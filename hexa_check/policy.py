@@ -252,16 +252,18 @@ def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOpti
         sources[key] = COMMAND_LINE
     _check_threshold_size(robot, stop, release)
     if not release > stop:
-        # located at the setting that broke it: a configuration's line, else the command line
-        culprit = [
-            sources[k] for k in ("stop_threshold", "release_threshold") if sources.get(k, COMMAND_LINE) != COMMAND_LINE
-        ]
-        where_file, _, where_line = (culprit[0] if culprit else "").rpartition(":")
+        # located at the setting that broke it: a configuration's line (only a configuration or the
+        # command line sets a threshold), else the command line
+        culprit = next(
+            (k for k in ("stop_threshold", "release_threshold") if sources.get(k, COMMAND_LINE) != COMMAND_LINE), None
+        )
+        where_file = config.file if culprit is not None and config is not None else None
+        where_line = config.lines.get(culprit) if culprit is not None and config is not None else None
         raise InputError(
             f"release threshold {release:g} m must be more than the stop threshold {stop:g} m (hysteresis); "
             f"robot {robot.file} has {robot.stop_threshold_m:g} / {robot.release_threshold_m:g} m",
-            where_file or None,
-            int(where_line) if where_line.isdigit() else None,
+            where_file,
+            where_line,
         )
     margin = trajectory.margin_m or 0.0
     if trajectory.margin_m is not None:
