@@ -63,17 +63,3 @@ def internal_error_line(exc: BaseException, file: str) -> str:
         f"{file}: internal error: {type(exc).__name__}: {exc}; this file could not be checked "
         "(set HEXA_CHECK_DEBUG=1 for a traceback)"
     )
-
-
-def error_location(exc: BaseException, trajectory_file: str) -> tuple[int | None, str | None]:
-    """(line, file) of an error met while checking ``trajectory_file``: the file is None when it
-    is that file itself (or the error has no file: the command line), else the file the line is in."""
-    line = getattr(exc, "line", None)
-    file = getattr(exc, "file", None)
-    if file is None:
-        return line, None
-    try:
-        same = Path(file).resolve() == Path(trajectory_file).resolve()
-    except (OSError, ValueError):
-        same = file == trajectory_file
-    return line, None if same else str(file)

@@ -118,3 +118,11 @@ def refuse_input(path: str | Path, what: str = "output") -> None:
     if source is not None:
         same = "" if os.path.abspath(source) == os.path.abspath(path) else f" ({source})"
         raise InputError(f"is an input of this run{same}; expected a new {what} file, not one the run reads", path)
+
+
+def same_file(a: str | Path, b: str | Path) -> bool:
+    """Whether paths ``a`` and ``b`` name one file (resolved; compared as given where they cannot be)."""
+    try:
+        return Path(a).resolve() == Path(b).resolve()
+    except (OSError, ValueError):
+        return str(a) == str(b)

@@ -28,10 +28,9 @@ def validate_file(path: str, options: ValidationOptions | None = None) -> Trajec
     try:
         return _validate(path, options)
     except HexaCheckError as exc:
-        from hexa_check.errors import error_location
+        from hexa_check.results import error_result
 
-        line, file = error_location(exc, path)
-        return TrajectoryResult(file=path, status=Status.ERROR, error=str(exc), error_line=line, error_file=file)
+        return error_result(exc, path)
     except Exception as exc:  # our bug: this file is an error, the others are still checked
         from hexa_check.errors import internal_error_line
 

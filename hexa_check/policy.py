@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from hexa_check.errors import InputError
@@ -137,10 +136,9 @@ def _same_robot(loaded: str, named: str) -> bool:
     built-in name or a resolved path)."""
     if loaded.startswith("builtin:") or ("/" not in named and not named.endswith((".yaml", ".yml"))):
         return loaded in (named, f"builtin:{named}")
-    try:
-        return Path(loaded).resolve() == Path(named).resolve()
-    except (OSError, ValueError):
-        return loaded == named
+    from hexa_check.input_files import same_file
+
+    return same_file(loaded, named)
 
 
 def resolve_policy(robot: Robot, trajectory: Trajectory, options: ValidationOptions) -> Policy:

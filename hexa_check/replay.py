@@ -296,9 +296,6 @@ def _replay_file(path: str, options: ValidationOptions | None, angle_unit: str |
             certificate_assumption=assumption_text(robot),
         )
     except HexaCheckError as exc:
-        from hexa_check.errors import error_location
+        from hexa_check.results import error_result
 
-        line, file = error_location(exc, path)
-        return TrajectoryResult(
-            file=path, status=Status.ERROR, error=str(exc), error_line=line, error_file=file, kind="replay"
-        )
+        return error_result(exc, path, "replay")

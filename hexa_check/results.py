@@ -204,3 +204,16 @@ def lowest_index(index: np.ndarray, times: np.ndarray) -> tuple[float | None, fl
         return None, None
     worst = int(np.nanargmin(index))
     return float(index[worst]), float(times[worst])
+
+
+def error_result(exc: BaseException, path: str, kind: str = "validate") -> TrajectoryResult:
+    """The ``error`` result of ``path`` for an input error ``exc``: its one line, and where it is
+    (``error_file``: the file the line is in when not ``path``, a samples CSV or a robot file)."""
+    from hexa_check.input_files import same_file
+
+    file = getattr(exc, "file", None)
+    other = None if file is None or same_file(file, path) else str(file)
+    line = getattr(exc, "line", None)
+    return TrajectoryResult(
+        file=path, status=Status.ERROR, error=str(exc), error_line=line, error_file=other, kind=kind
+    )

@@ -205,12 +205,9 @@ def simulate_file(path: str, options: ValidationOptions | None = None) -> Trajec
         robot = load_robot(options.robot or trajectory.robot_path)
         return replace(simulate_trajectory(robot, trajectory, options), file=path)
     except HexaCheckError as exc:
-        from hexa_check.errors import error_location
+        from hexa_check.results import error_result
 
-        line, file = error_location(exc, path)
-        return TrajectoryResult(
-            file=path, status=Status.ERROR, error=str(exc), error_line=line, error_file=file, kind="simulate"
-        )
+        return error_result(exc, path, "simulate")
     except Exception as exc:  # our bug: this file is an error, the others are still checked
         from hexa_check.errors import internal_error_line
 
